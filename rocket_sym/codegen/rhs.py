@@ -1,0 +1,162 @@
+"""The right-hand side of equations (21)-(22) as a CasADi function, generated from the SymPy model.
+
+The only source of the equations is :func:`rocket_sym.symbolic.dimensionless.first_order_system`;
+this module translates its ``rhs`` with :func:`rocket_sym.codegen.casadi_walker.to_casadi` and
+names the inputs and outputs after the model's own symbols, in the model's order.
+
+Examples
+--------
+>>> f = rhs_function()
+>>> f.name_in()
+['tau', 'z', 'p']
+>>> [float(v) for v in f(1.0, [0, 0, 1, 0], [0, 0, 0])]  # theta = 1 at tau = 1: y'' = 1, theta'' = -1
+[0.0, 1.0, 0.0, -1.0]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi
+
+from rocket_sym.codegen.casadi_walker import to_casadi
+
+__all__ = ["rhs_function", "model_system", "kinematics_functions", "Kinematics", "BLEND"]
+
+BLEND = 2
+"""The blended integration variable is xi = x(tau) + BLEND * tau (see :func:`kinematics_functions`)."""
+
+
+def model_system():
+    """Return the model's first-order system of equations (20)-(22).
+
+    Returns
+    -------
+    FirstOrderSystem
+        From :func:`rocket_sym.symbolic.dimensionless.first_order_system` (imported here, lazily,
+        because it imports SymPy).
+
+    Examples
+    --------
+    >>> [s.name for s in model_system().states]
+    ['y', 'ydot', 'theta', 'thetadot']
+    """
+    from rocket_sym.symbolic.dimensionless import first_order_system
+
+    return first_order_system()
+
+
+def rhs_function(system=None) -> casadi.Function:
+    """Build ``rhs(tau, z, p) -> dz/dtau`` as a CasADi SX function.
+
+    Parameters
+    ----------
+    system : FirstOrderSystem, optional
+        An object with ``independent``, ``states``, ``parameters`` and ``rhs`` (as returned by
+        :func:`rocket_sym.symbolic.dimensionless.first_order_system`); the model's own when omitted.
+
+    Returns
+    -------
+    casadi.Function
+        Inputs ``tau`` (1), ``z`` (the states, in ``system.states`` order: y, ẏ, θ, θ̇) and ``p`` (the
+        parameters in ``system.parameters`` order: K, J, B); output ``dz`` (d/dτ of each state).
+
+    Examples
+    --------
+    >>> rhs_function().name_out()
+    ['dz']
+    """
+    if system is None:
+        system = model_system()
+    tau = casadi.SX.sym(system.independent.name)
+    z = casadi.SX.sym("z", len(system.states))
+    p = casadi.SX.sym("p", len(system.parameters))
+    names = {system.independent.name: tau}
+    names.update({s.name: z[i] for i, s in enumerate(system.states)})
+    names.update({s.name: p[i] for i, s in enumerate(system.parameters)})
+    dz = casadi.vertcat(*[to_casadi(e, names) for e in system.rhs])
+    return casadi.Function("rhs", [tau, z, p], [dz], ["tau", "z", "p"], ["dz"], {"cse": True})
+
+
+@dataclass(frozen=True)
+class Kinematics:
+    """CasADi functions of one scalar each, generated from the model's ``x(tau)`` (equation (20)).
+
+    Attributes
+    ----------
+    x_of_tau : casadi.Function
+        ``x(tau)``, the dimensionless range (20).
+    tau_of_x : casadi.Function
+        The positive inverse of ``x(tau)``.
+    xi_of_tau : casadi.Function
+        The integration variable ``xi = x(tau) + BLEND * tau``.
+    tau_of_xi : casadi.Function
+        Its inverse, explicit (solved by SymPy at generation time).
+    dtau_dxi : casadi.Function
+        ``1 / (dxi/dtau)`` as a function of ``tau``.
+    """
+
+    x_of_tau: casadi.Function
+    tau_of_x: casadi.Function
+    xi_of_tau: casadi.Function
+    tau_of_xi: casadi.Function
+    dtau_dxi: casadi.Function
+
+
+def kinematics_functions(system=None) -> Kinematics:
+    """Generate the change of independent variable tau -> xi from the model's ``x(tau)``.
+
+    In ``x`` the yaw phase grows evenly (the frequency of (21) is about ``tau``, so the phase is
+    about ``tau**2 / 2 = x``) but ``d/dx = (1/tau) d/dtau`` is singular as ``tau -> 0``; in ``tau`` the
+    phase per unit grows without bound.  ``xi = x + 2 tau`` behaves like ``2 tau`` for small ``tau`` and
+    like ``x`` for large ``tau``: the phase advances by at most about one radian per unit of ``xi``, so a
+    step count proportional to the span of ``xi`` gives a uniform accuracy for every ``tau1``.
+
+    Parameters
+    ----------
+    system : FirstOrderSystem, optional
+        The model's first-order system (its ``independent`` symbol and ``x`` expression).
+
+    Returns
+    -------
+    Kinematics
+        The five scalar functions, all SX.
+
+    Examples
+    --------
+    >>> k = kinematics_functions()
+    >>> round(float(k.tau_of_xi(k.xi_of_tau(1.5))), 12)
+    1.5
+    """
+    import sympy as sp
+
+    if system is None:
+        system = model_system()
+    tau = system.independent
+    x_expr = sp.sympify(system.x)
+    xi_expr = x_expr + BLEND * tau
+    value = sp.Symbol("value", positive=True)
+    tau_of_x = _positive_root(sp.Eq(x_expr, value), tau, value)
+    tau_of_xi = _positive_root(sp.Eq(xi_expr, value), tau, value)
+    dtau_dxi = 1 / sp.diff(xi_expr, tau)
+
+    def scalar(name, arg_name, expr, arg_symbol):
+        a = casadi.SX.sym(arg_name)
+        return casadi.Function(name, [a], [to_casadi(expr, {arg_symbol.name: a})], [arg_name], [name])
+
+    return Kinematics(
+        x_of_tau=scalar("x", "tau", x_expr, tau),
+        tau_of_x=scalar("tau", "x", tau_of_x, value),
+        xi_of_tau=scalar("xi", "tau", xi_expr, tau),
+        tau_of_xi=scalar("tau", "xi", tau_of_xi, value),
+        dtau_dxi=scalar("dtau_dxi", "tau", dtau_dxi, tau),
+    )
+
+
+def _positive_root(equation, tau, value):
+    import sympy as sp
+
+    roots = [r for r in sp.solve(equation, tau) if r.subs(value, sp.Rational(7, 3)).is_positive]
+    if len(roots) != 1:
+        raise ValueError(f"expected one positive root of {equation} for {tau}, got {roots}")
+    return roots[0]

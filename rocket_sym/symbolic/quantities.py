@@ -1,0 +1,292 @@
+"""Every quantity of NOL BRR 103, declared once.
+
+Each :class:`Quantity` carries its SymPy symbol, the report's notation, LaTeX, its SI dimension
+(a ``sympy.physics.units`` :class:`~sympy.physics.units.Dimension`), a description and where the
+report introduces it.  Everything else in :mod:`rocket_sym` refers to these objects; nothing
+re-declares a symbol.
+
+Angles (θ, α, ε, θ_F, …) and aerodynamic coefficients are declared with ``Dimension(1)`` rather than
+SI's ``angle``: SI treats angle as a base dimension, which would make ``T θ`` (thrust times an angle)
+incommensurable with ``M d²y/dt²`` in equation (2).
+
+Physical magnitudes are ``positive=True`` so that roots of products simplify; signed quantities
+(θ, y, ε, B, …) are ``real=True``.
+
+Examples
+--------
+>>> from rocket_sym.symbolic.quantities import Q
+>>> Q.lambda_.notation
+'λ'
+>>> str(Q.k.dimension)
+'Dimension(time**(-4))'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import SimpleNamespace
+
+import sympy as sp
+from sympy.physics.units import Dimension, length, mass, time
+from sympy.printing.latex import LatexPrinter
+
+__all__ = [
+    "Quantity",
+    "QUANTITIES",
+    "Q",
+    "S",
+    "DIMENSIONLESS",
+    "t",
+    "tau",
+    "x_t",
+    "y_t",
+    "theta_t",
+    "x_tau",
+    "y_tau",
+    "theta_tau",
+    "FUNCTION_DIMENSIONS",
+    "VARIABLE_DIMENSIONS",
+    "symbol_dimensions",
+    "latex",
+]
+
+DIMENSIONLESS = Dimension(1)
+force = mass * length / time**2
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One quantity of the report.
+
+    Parameters
+    ----------
+    name : str
+        Python identifier used throughout rocket-sym (``"C_N_alpha"``, ``"tau1"``).
+    symbol : sympy.Symbol
+        The SymPy symbol (with assumptions) that stands for the quantity.
+    notation : str
+        The report's notation in Unicode (``"C_Nα"``).
+    latex : str
+        LaTeX for rendering.
+    dimension : sympy.physics.units.Dimension
+        SI dimension; ``Dimension(1)`` for dimensionless quantities and angles.
+    description : str
+        What the quantity is, in the report's words where possible.
+    introduced : str
+        Where the report introduces it (``"List of symbols"``, ``"eq. (17)"``).
+    """
+
+    name: str
+    symbol: sp.Symbol
+    notation: str
+    latex: str
+    dimension: Dimension
+    description: str
+    introduced: str
+
+    @property
+    def is_dimensionless(self) -> bool:
+        """True when the quantity has dimension 1."""
+        return self.dimension == DIMENSIONLESS
+
+
+def _q(name, notation, latex, dimension, description, introduced, *, sign="positive"):
+    assumptions = {"positive": True} if sign == "positive" else {"real": True}
+    return Quantity(
+        name=name,
+        symbol=sp.Symbol(name, **assumptions),
+        notation=notation,
+        latex=latex,
+        dimension=dimension,
+        description=description,
+        introduced=introduced,
+    )
+
+
+LOS = "List of symbols"
+
+_DECLARED = [
+    # --- the rocket and its flight (list of symbols, p. iv-v) ---
+    _q("T", "T", "T", force, "thrust force (constant)", LOS),
+    _q("epsilon", "ε", r"\epsilon", DIMENSIONLESS,
+       "ratio of the moment arm of the thrust about the centre of mass to the length of the rocket",
+       LOS, sign="real"),
+    _q("L", "L", "L", length, "length of the rocket", LOS),
+    _q("C_M_alpha", "C_Mα", r"C_{M_\alpha}", DIMENSIONLESS,
+       "aerodynamic moment coefficient per radian angle of attack (positive = statically stable)", LOS),
+    _q("C_N_alpha", "C_Nα", r"C_{N_\alpha}", DIMENSIONLESS,
+       "aerodynamic lift coefficient per radian angle of attack", LOS),
+    _q("rho_a", "ρ_a", r"\rho_a", mass / length**3, "air density", LOS),
+    _q("V", "V", "V", length / time, "flight speed of the rocket", LOS),
+    _q("A", "A", "A", length**2, "reference area for aerodynamic forces", LOS),
+    _q("D", "D", "D", length, "reference moment arm for aerodynamic moments (diameter)", LOS),
+    _q("alpha", "α", r"\alpha", DIMENSIONLESS,
+       "angle of attack, from the velocity vector to the rocket's axis, radians", LOS, sign="real"),
+    _q("R", "R", "R", length,
+       "distance of a propellant element dm from the centre of mass (jet damping)", "The forces acting"),
+    _q("R_e", "R_e", "R_e", length,
+       "distance from the centre of mass back to where the nozzle stops guiding the gas flow", LOS),
+    _q("R_B", "R_B", "R_B", length,
+       "radius of gyration of the burning surface about the centre of mass", LOS),
+    _q("r_e", "r_e", "r_e", length, "jet-damping radius, r_e² = R_e² − R_B²", LOS),
+    _q("mu", "μ", r"\mu", mass / time, "mass flow rate through the nozzle", LOS),
+    _q("M", "M", "M", mass, "mass of the rocket", LOS),
+    _q("I", "I", "I", mass * length**2,
+       "moment of inertia about a transverse axis through the centre of mass", LOS),
+    _q("lambda_", "λ", r"\lambda", length, "yaw wavelength", "eq. (5)"),
+    _q("omega", "ω", r"\omega", time**-1,
+       "yaw angular frequency [C_Mα ρ_a V² A D/(2I)]^(1/2) of the frozen-coefficient eq. (4)", "eq. (4)"),
+    _q("k", "k", "k", time**-4, "substitution (2πT/(λM))², eq. (8)", "eq. (8)"),
+    _q("K", "K", "K", DIMENSIONLESS, "coupling parameter between the y and θ equations", "eq. (17)"),
+    _q("J", "J", "J", DIMENSIONLESS, "jet damping parameter", "eq. (18)"),
+    _q("B", "B", "B", DIMENSIONLESS, "thrust moment bias parameter", "eq. (19)", sign="real"),
+    _q("Omega", "Ω", r"\Omega", time**-1, "rolling angular velocity about the longitudinal axis", LOS),
+    # --- the forces and moments of "The forces acting" ---
+    _q("N", "N", "N", force, "aerodynamic lift (normal force), y-component", "The forces acting",
+       sign="real"),
+    _q("T_y", "T_y", "T_y", force, "y-component of the thrust", "The forces acting", sign="real"),
+    _q("M_alpha", "M_α", r"M_\alpha", force * length, "static aerodynamic moment",
+       "The forces acting", sign="real"),
+    _q("M_J", "M_J", "M_J", force * length, "jet-damping moment", "The forces acting", sign="real"),
+    _q("M_T", "M_T", "M_T", force * length, "thrust-offset moment TεL", "The forces acting",
+       sign="real"),
+    # --- initial conditions (subscript 1) ---
+    _q("V_1", "V₁", "V_1", length / time, "launching speed of the rocket", "eq. (24)"),
+    _q("t_1", "t₁", "t_1", time, "time of launch (V = V₁)", "eq. (23)"),
+    _q("tau1", "τ₁", r"\tau_1", DIMENSIONLESS, "dimensionless time at launch", "eq. (24)"),
+    _q("theta1", "θ₁", r"\theta_1", DIMENSIONLESS, "initial yaw angle, radians", "eq. (26)", sign="real"),
+    _q("thetadot1", "θ̇₁", r"\dot{\theta}_1", DIMENSIONLESS,
+       "initial dimensionless yaw rate dθ/dτ", "eq. (25)", sign="real"),
+    _q("y1", "y₁", "y_1", DIMENSIONLESS, "initial lateral displacement, units of λ/2π", "eq. (26)",
+       sign="real"),
+    _q("ydot1", "ẏ₁", r"\dot{y}_1", DIMENSIONLESS, "initial dimensionless lateral velocity dy/dτ",
+       "eq. (26)", sign="real"),
+    _q("thetadot_t1", "(dθ/dt)₁", r"\left.\frac{d\theta}{dt}\right|_1", time**-1,
+       "initial physical yaw rate", "eq. (25)", sign="real"),
+    _q("ydot_t1", "(dy/dt)₁", r"\left.\frac{dy}{dt}\right|_1", length / time,
+       "initial lateral velocity", "Computations performed", sign="real"),
+    # --- the aircraft and disturbances (list of symbols, p. vi; eqs. (31)-(43)) ---
+    _q("m_mils", "m", "m", DIMENSIONLESS, "dispersion in mils", LOS, sign="real"),
+    _q("alpha_A", "α_A", r"\alpha_A", DIMENSIONLESS, "angle of attack of the airplane, radians", LOS),
+    _q("Delta_alpha_A", "Δα_A", r"\Delta\alpha_A", DIMENSIONLESS,
+       "variation in the airplane's angle of attack from a standard angle, radians", LOS, sign="real"),
+    _q("W", "W", "W", force, "gross weight of the attacking aircraft", LOS),
+    _q("W_prime", "W′", "W'", force, "effective weight W(cos δ + a/g)", "eq. (33)"),
+    _q("delta", "δ", r"\delta", DIMENSIONLESS, "dive angle of the attacking aircraft", LOS, sign="real"),
+    _q("V_A", "V_A", "V_A", length / time, "speed of the airplane", LOS),
+    _q("S", "S", "S", length**2, "reference area of the airplane", LOS),
+    _q("C_N_alpha_A", "C_Nα_A", r"C_{N_{\alpha_A}}", DIMENSIONLESS,
+       "lift coefficient per radian of the airplane", "eq. (32)"),
+    _q("a", "a", "a", length / time**2, "acceleration of the airplane", LOS, sign="real"),
+    _q("g", "g", "g", length / time**2, "acceleration of gravity", LOS),
+    _q("v", "v", "v", length / time, "lateral flow velocity of an atmospheric gust", LOS),
+    _q("G", "G", "G", length, "distance through an atmospheric gust", LOS),
+    _q("theta_F", "θ_F", r"\theta_F", DIMENSIONLESS, "effective angle of cross flow, radians", "eq. (36)"),
+    _q("C", "C", "C", length,
+       "distance the rocket must gain on the aircraft to escape the cross flow", "eq. (38)"),
+    _q("Delta_t", "Δt", r"\Delta t", time, "time to escape the cross flow", "eq. (38)"),
+    _q("y_over_x", "y/x", "y/x", DIMENSIONLESS,
+       "lateral drift as a fraction of range at x − x₁ = 36", "Results of computations", sign="real"),
+    _q("dW_over_W", "ΔW′/W′", r"\Delta W'/W'", DIMENSIONLESS, "relative variation of W′", "eq. (34)",
+       sign="real"),
+    _q("drho_over_rho", "Δρ_a/ρ_a", r"\Delta\rho_a/\rho_a", DIMENSIONLESS,
+       "relative variation of the air density", "eq. (34)", sign="real"),
+    _q("dV_A_over_V_A", "ΔV_A/V_A", r"\Delta V_A/V_A", DIMENSIONLESS,
+       "relative variation of the airplane's speed", "eq. (34)", sign="real"),
+    _q("dV1_over_V1", "ΔV₁/V₁", r"\Delta V_1/V_1", DIMENSIONLESS,
+       "relative uncertainty of the launching speed", "eq. (42)", sign="real"),
+]
+
+QUANTITIES: dict[str, Quantity] = {q.name: q for q in _DECLARED}
+"""All declared quantities by name."""
+
+Q = SimpleNamespace(**QUANTITIES)
+"""Attribute access to :data:`QUANTITIES` (``Q.K``, ``Q.lambda_``)."""
+
+S = SimpleNamespace(**{name: q.symbol for name, q in QUANTITIES.items()})
+"""Attribute access to the declared symbols (``S.K``, ``S.lambda_``)."""
+
+# Independent variables and the unknown functions of the equations of motion.
+t = sp.Symbol("t", positive=True)
+"""Time t, from the instant the (constant-thrust) rocket would have had zero speed (eq. (1))."""
+tau = sp.Symbol("tau", positive=True)
+"""Dimensionless time τ = k^(1/4) t, eq. (9)."""
+
+x_t = sp.Function("x", real=True)(t)
+y_t = sp.Function("y", real=True)(t)
+theta_t = sp.Function("theta", real=True)(t)
+"""Physical coordinates x(t), y(t) (length) and yaw angle θ(t) (radians)."""
+
+x_tau = sp.Function("xp", real=True)(tau)
+y_tau = sp.Function("yp", real=True)(tau)
+theta_tau = sp.Function("Theta", real=True)(tau)
+"""Dimensionless x′(τ) = 2πx/λ, y′(τ) = 2πy/λ (eqs. (12)-(13)) and θ as a function of τ."""
+
+FUNCTION_DIMENSIONS: dict[sp.Expr, Dimension] = {
+    x_t: length,
+    y_t: length,
+    theta_t: DIMENSIONLESS,
+    x_tau: DIMENSIONLESS,
+    y_tau: DIMENSIONLESS,
+    theta_tau: DIMENSIONLESS,
+}
+"""Dimension of each unknown function (its derivatives divide by the variable's dimension)."""
+
+VARIABLE_DIMENSIONS: dict[sp.Symbol, Dimension] = {t: time, tau: DIMENSIONLESS}
+
+LATEX_NAMES: dict[sp.Symbol, str] = {q.symbol: q.latex for q in _DECLARED}
+LATEX_NAMES[tau] = r"\tau"
+
+FUNCTION_LATEX: dict[str, str] = {"x": "x", "y": "y", "theta": r"\theta", "xp": "x'", "yp": "y'",
+                                  "Theta": r"\theta"}
+"""LaTeX of the unknown functions, by function name."""
+
+
+class _ReportLatexPrinter(LatexPrinter):
+    """LaTeX in the report's notation: declared symbol names and the unknown functions' names."""
+
+    def _print_Function(self, expr, exp=None):
+        name = FUNCTION_LATEX.get(expr.func.__name__)
+        if name is None:
+            return super()._print_Function(expr, exp)
+        return name if exp is None else f"{name}^{{{exp}}}"
+
+    def _print_Derivative(self, expr):
+        function, *variables = expr.args
+        name = FUNCTION_LATEX.get(getattr(function.func, "__name__", ""))
+        if name is None:
+            return super()._print_Derivative(expr)
+        order = sum(n for _, n in variables)
+        var = self._print(variables[0][0])
+        if order == 1:
+            return rf"\frac{{d {name}}}{{d {var}}}"
+        return rf"\frac{{d^{{{order}}} {name}}}{{d {var}^{{{order}}}}}"
+
+
+def symbol_dimensions() -> dict[sp.Symbol, Dimension]:
+    """Map every declared symbol (and t, τ) to its dimension.
+
+    Returns
+    -------
+    dict
+        ``{sympy.Symbol: Dimension}`` for all of :data:`QUANTITIES` and the independent variables.
+    """
+    dims = {q.symbol: q.dimension for q in _DECLARED}
+    dims.update(VARIABLE_DIMENSIONS)
+    return dims
+
+
+def latex(expr) -> str:
+    """Render a SymPy expression with the report's notation.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        Expression or equation built from the declared quantities.
+
+    Returns
+    -------
+    str
+        LaTeX, with ``lambda_`` shown as ``\\lambda``, ``C_N_alpha`` as ``C_{N_\\alpha}`` and so on.
+    """
+    return _ReportLatexPrinter({"symbol_names": LATEX_NAMES}).doprint(expr)
