@@ -1,0 +1,21 @@
+"""The dependency layering of design.md section 1, enforced by the import-linter contracts in pyproject."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_import_linter_contracts_are_kept():
+    lint = shutil.which("lint-imports") or str(Path(sys.executable).with_name("lint-imports"))
+    if not Path(lint).exists():
+        pytest.skip("import-linter is not installed (it is part of the test extra)")
+    if not (ROOT / "pyproject.toml").exists():
+        pytest.skip("tests run outside a source checkout")
+    result = subprocess.run([lint], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "0 broken" in result.stdout
