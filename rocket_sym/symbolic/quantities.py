@@ -195,6 +195,28 @@ _DECLARED = [
        "relative variation of the airplane's speed", "eq. (34)", sign="real"),
     _q("dV1_over_V1", "ΔV₁/V₁", r"\Delta V_1/V_1", DIMENSIONLESS,
        "relative uncertainty of the launching speed", "eq. (42)", sign="real"),
+    # --- interpretation of results: roll, resonance, weathercocking, cross flow (added for (31)-(43)) ---
+    _q("H_T", "H", "H", force * length * time,
+       "angular impulse of the thrust moment in the yaw plane", "Off-axis thrust", sign="real"),
+    _q("t_ref", "t_r", "t_r", time,
+       "time over which the thrust moment acts, against which the roll is compared", "Off-axis thrust"),
+    _q("roll_reduction", "R_Ω", r"R_\Omega", DIMENSIONLESS,
+       "reduction of the off-axis-thrust error by roll: unrolled over rolled angular impulse",
+       "Off-axis thrust"),
+    _q("ell", "x − x₁", r"x - x_1", DIMENSIONLESS, "distance flown from launch, units of λ/2π",
+       "Computations performed"),
+    _q("t_flight", "t − t₁", r"t - t_1", time, "time flown from launch", "Computations performed"),
+    _q("psi", "ψ", r"\psi", DIMENSIONLESS,
+       "direction of the impact point from the rocket's pointing direction, radians", "eq. (31)",
+       sign="real"),
+    _q("L_A", "L_A", "L_A", force, "lift of the airplane", "eq. (32)"),
+    _q("thetaddot_t1", "(d²θ/dt²)₁", r"\left.\frac{d^2\theta}{dt^2}\right|_1", time**-2,
+       "initial yaw acceleration", "eq. (36)", sign="real"),
+    _q("deviation_mils", "deviation", r"\text{deviation}", DIMENSIONLESS,
+       "deviation (constant sight correction) in mils", "eq. (41)", sign="real"),
+    _q("e_V", "d ln(τ₁² y/x)/d ln τ₁", r"\frac{d \ln(\tau_1^2 y/x)}{d \ln \tau_1}", DIMENSIONLESS,
+       "elasticity of the cross-flow deviation with respect to the launching speed (slope of figure 13)",
+       "eq. (42)", sign="real"),
 ]
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in _DECLARED}

@@ -1,0 +1,525 @@
+"""The physical-data boundary: a rocket description file (TOML) read with pint into SI floats.
+
+The file has three tables (schema in ``design.md`` section 2):
+
+* ``[rocket]``: mass M, transverse inertia I, length L, reference area A and diameter D, thrust T,
+  C_Nα and C_Mα (per radian), optionally the mass flow rate μ with either the jet-damping radius r_e
+  (``jet_damping_radius``) or R_e and R_B (``nozzle_flow_radius``, ``burning_surface_radius``; r_e² =
+  R_e² − R_B²), and the thrust offset ε (``thrust_offset``, moment arm / L);
+* ``[launch]``: launching speed V₁ and air density ρ_a;
+* ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω.
+
+Every dimensional value is a string with its unit (``"18.5 lb"``, ``"1300 lbf"``, ``"450 knot"``),
+parsed by pint and converted once to SI; a bare number is accepted only for dimensionless values, and for
+angles it means radians.  Mind that pint's ``lb`` is the pound-mass (``lbf`` is the pound-force).  Without
+``mass_flow_rate`` there is no jet damping (μ = 0, so J = 0); without ``thrust_offset`` ε = 0 (B = 0).
+
+Every problem raises :class:`rocket_sym.errors.InputError` naming the field (``rocket.thrust``), the value
+and what was expected; a typo in a field name is answered with the closest valid name.
+
+Examples
+--------
+>>> rocket = rocket_from_dict({
+...     "rocket": {"mass": "18.5 lb", "transverse_inertia": "0.75 slug*ft**2", "length": "4.2 ft",
+...                "reference_area": "0.04125 ft**2", "reference_diameter": "2.75 in",
+...                "thrust": "1300 lbf", "CN_alpha": 8.0, "CM_alpha": 6.0},
+...     "launch": {"speed": "450 knot", "air_density": "0.0020 slug/ft**3"}})
+>>> round(rocket.mass, 4), round(rocket.thrust, 1), rocket.mass_flow_rate
+(8.3915, 5782.7, 0.0)
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import tokenize
+import tomllib
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+from rocket_sym.errors import InputError
+
+__all__ = [
+    "Field",
+    "ROCKET_FIELDS",
+    "LAUNCH_FIELDS",
+    "DISTURBANCE_FIELDS",
+    "Rocket",
+    "Launch",
+    "Disturbances",
+    "unit_registry",
+    "load_rocket",
+    "rocket_from_dict",
+]
+
+
+@cache
+def unit_registry():
+    """The one pint registry of rocket-sym (created on first use, never modified afterwards).
+
+    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).
+
+    Returns
+    -------
+    pint.UnitRegistry
+
+    Examples
+    --------
+    >>> unit_registry().Quantity("12 rev/s").m_as("rad/s") > 75
+    True
+    """
+    import pint
+
+    registry = pint.UnitRegistry()
+    registry.define("rev = revolution")
+    return registry
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of the rocket description.
+
+    Parameters
+    ----------
+    key : str
+        Name in the TOML table.
+    symbol : str
+        The report's notation.
+    dimension : str
+        pint dimensionality (``"[mass]"``; ``""`` for dimensionless).
+    si_unit : str
+        Unit of the SI float stored (``"kg"``, ``"1/rad"``, ``"rad"``, ``""``).
+    kind : str
+        What the quantity is, for messages ("a force").
+    example : str
+        A valid value, for messages.
+    required : bool
+        Whether the field must be present.
+    sign : str
+        ``"positive"``, ``"nonnegative"`` or ``"any"``.
+    why : str
+        Why the sign matters, added to the message when it is wrong.
+    """
+
+    key: str
+    symbol: str
+    dimension: str
+    si_unit: str
+    kind: str
+    example: str
+    required: bool = True
+    sign: str = "positive"
+    why: str = ""
+
+
+_ANGLE = dict(dimension="", si_unit="rad", kind="an angle (a bare number is radians)")
+_RATIO = dict(dimension="", si_unit="", kind="a dimensionless ratio")
+
+ROCKET_FIELDS = (
+    Field("mass", "M", "[mass]", "kg", "a mass", '"18.5 lb"'),
+    Field("transverse_inertia", "I", "[mass]*[length]**2", "kg*m**2",
+          "a moment of inertia (mass × length²)", '"0.75 slug*ft**2"'),
+    Field("length", "L", "[length]", "m", "a length", '"4.2 ft"'),
+    Field("reference_area", "A", "[length]**2", "m**2", "an area", '"0.04125 ft**2"'),
+    Field("reference_diameter", "D", "[length]", "m", "a length", '"2.75 in"'),
+    Field("thrust", "T", "[mass]*[length]/[time]**2", "N", "a force", '"1300 lbf"'),
+    Field("CN_alpha", "C_Nα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.14/deg\")",
+          "8.0", sign="nonnegative"),
+    Field("CM_alpha", "C_Mα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.1/deg\")",
+          "6.0", why="C_Mα <= 0 is statically unstable: there is no yaw wavelength (5) and the model does "
+                     "not apply"),
+    Field("mass_flow_rate", "μ", "[mass]/[time]", "kg/s", "a mass flow rate", '"5.5 lb/s"',
+          required=False, sign="nonnegative"),
+    Field("nozzle_flow_radius", "R_e", "[length]", "m", "a length", '"2.0 ft"', required=False,
+          sign="nonnegative"),
+    Field("burning_surface_radius", "R_B", "[length]", "m", "a length", '"0.8 ft"', required=False,
+          sign="nonnegative"),
+    Field("jet_damping_radius", "r_e", "[length]", "m", "a length", '"1.83 ft"', required=False,
+          sign="nonnegative"),
+    Field("thrust_offset", "ε", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
+          required=False, sign="any"),
+)
+"""Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
+
+LAUNCH_FIELDS = (
+    Field("speed", "V₁", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
+    Field("air_density", "ρ_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
+)
+"""Fields of ``[launch]``."""
+
+DISTURBANCE_FIELDS = (
+    Field("aircraft_angle_of_attack", "α_A", example='"0.04 rad"', required=False, sign="nonnegative",
+          **_ANGLE),
+    Field("weight_factor_variation", "ΔW′/W′", example="0.10", required=False, sign="nonnegative",
+          **_RATIO),
+    Field("air_density_variation", "Δρ_a/ρ_a", example="0.0", required=False, sign="nonnegative",
+          **_RATIO),
+    Field("aircraft_speed_variation", "ΔV_A/V_A", example="0.05", required=False, sign="nonnegative",
+          **_RATIO),
+    Field("cross_flow_angle", "θ_F", example='"0.1 rad"', required=False, sign="nonnegative", **_ANGLE),
+    Field("cross_flow_distance", "C", dimension="[length]", si_unit="m", kind="a length",
+          example='"12 ft"', required=False),
+    Field("launch_speed_variation", "ΔV₁/V₁", example="0.10", required=False, sign="nonnegative",
+          **_RATIO),
+    Field("gust_speed", "v", dimension="[length]/[time]", si_unit="m/s", kind="a speed",
+          example='"10 ft/s"', required=False, sign="nonnegative"),
+    Field("gust_length", "G", dimension="[length]", si_unit="m", kind="a length", example='"20 ft"',
+          required=False, sign="nonnegative"),
+    Field("roll_rate", "Ω", dimension="1/[time]", si_unit="rad/s", kind="an angular rate",
+          example='"12 rev/s"', required=False, sign="nonnegative"),
+    Field("initial_yaw_rate", "(dθ/dt)₁", dimension="1/[time]", si_unit="rad/s",
+          kind="an angular rate", example='"0.05 rad/s"', required=False, sign="nonnegative"),
+)
+"""Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
+
+_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+
+_HINTS = {
+    "[mass]*[length]/[time]**2": " (pint's lb is the pound-mass; the pound-force is lbf)",
+    "[mass]": " (lb is the pound-mass; slug and kg work too)",
+    "[mass]*[length]**2": " (e.g. slug*ft**2, lb*ft**2 or kg*m**2)",
+    "[mass]/[length]**3": " (e.g. slug/ft**3 or kg/m**3)",
+    "1/[time]": " (e.g. rev/s, rad/s, rpm)",
+}
+
+
+@dataclass(frozen=True)
+class Rocket:
+    """A rocket's physical data in SI (floats), as understood from its description file.
+
+    Parameters
+    ----------
+    name : str
+        Free text.
+    mass : float
+        M, kg.
+    transverse_inertia : float
+        I, kg m², about a transverse axis through the centre of mass.
+    length : float
+        L, m.
+    reference_area : float
+        A, m².
+    reference_diameter : float
+        D, m.
+    thrust : float
+        T, N.
+    CN_alpha, CM_alpha : float
+        C_Nα and C_Mα, per radian (C_Mα > 0: statically stable).
+    mass_flow_rate : float
+        μ, kg/s (0 without jet damping).
+    jet_damping_radius : float
+        r_e, m, with r_e² = R_e² − R_B² (0 when not given).
+    thrust_offset : float
+        ε, thrust moment arm / L (0 when not given).
+    launch : Launch
+    disturbances : Disturbances
+    given : dict
+        ``{"rocket.mass": "18.5 lb", ...}``: each input as written, for the echo.
+    nozzle_flow_radius, burning_surface_radius : float or None
+        R_e and R_B, m, when given.
+    """
+
+    name: str
+    mass: float
+    transverse_inertia: float
+    length: float
+    reference_area: float
+    reference_diameter: float
+    thrust: float
+    CN_alpha: float
+    CM_alpha: float
+    mass_flow_rate: float
+    jet_damping_radius: float
+    thrust_offset: float
+    launch: "Launch"
+    disturbances: "Disturbances"
+    given: dict
+    nozzle_flow_radius: float | None = None
+    burning_surface_radius: float | None = None
+
+    def symbol_values(self) -> dict[str, float]:
+        """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
+
+        Returns
+        -------
+        dict of str to float
+            ``{"M": ..., "I": ..., "L": ..., "A": ..., "D": ..., "T": ..., "C_N_alpha": ...,
+            "C_M_alpha": ..., "mu": ..., "r_e": ..., "epsilon": ..., "rho_a": ..., "V_1": ...}``.
+        """
+        return {
+            "M": self.mass, "I": self.transverse_inertia, "L": self.length, "A": self.reference_area,
+            "D": self.reference_diameter, "T": self.thrust, "C_N_alpha": self.CN_alpha,
+            "C_M_alpha": self.CM_alpha, "mu": self.mass_flow_rate, "r_e": self.jet_damping_radius,
+            "epsilon": self.thrust_offset, "rho_a": self.launch.air_density, "V_1": self.launch.speed,
+        }
+
+    def to_dict(self) -> dict:
+        """Every input in SI: ``{"rocket.mass": {"value": 8.39, "unit": "kg", "symbol": "M",
+        "given": "18.5 lb"}, ...}``; fields not given are absent except the derived r_e.
+
+        Returns
+        -------
+        dict
+        """
+        out = {}
+        for prefix, table, obj in (("rocket", ROCKET_FIELDS, self), ("launch", LAUNCH_FIELDS, self.launch),
+                                   ("disturbances", DISTURBANCE_FIELDS, self.disturbances)):
+            for f in table:
+                key = f"{prefix}.{f.key}"
+                if f.key in _DERIVED_OR_DEFAULTED:
+                    given = self.given.get(key, _DERIVED_OR_DEFAULTED[f.key](self.given))
+                elif key in self.given:
+                    given = self.given[key]
+                else:
+                    continue
+                out[key] = {"value": getattr(obj, f.key), "unit": f.si_unit or "1", "symbol": f.symbol,
+                            "given": given}
+        return out
+
+
+def _r_e_origin(given: dict) -> str:
+    return "(from R_e² − R_B²)" if "rocket.nozzle_flow_radius" in given else "(not given: 0)"
+
+
+_DERIVED_OR_DEFAULTED = {
+    "mass_flow_rate": lambda given: "(not given: 0, no jet damping)",
+    "jet_damping_radius": _r_e_origin,
+    "thrust_offset": lambda given: "(not given: 0, no thrust offset)",
+}
+"""Fields always echoed, with where their value came from when the file does not give them."""
+
+
+@dataclass(frozen=True)
+class Launch:
+    """Launch conditions in SI.
+
+    Parameters
+    ----------
+    speed : float
+        V₁, m/s.
+    air_density : float
+        ρ_a, kg/m³.
+    """
+
+    speed: float
+    air_density: float
+
+
+@dataclass(frozen=True)
+class Disturbances:
+    """The disturbances of (31)-(43) in SI; ``None`` where not given.
+
+    Parameters
+    ----------
+    aircraft_angle_of_attack : float or None
+        α_A, rad.
+    weight_factor_variation, air_density_variation, aircraft_speed_variation : float or None
+        ΔW′/W′, Δρ_a/ρ_a, ΔV_A/V_A.
+    cross_flow_angle : float or None
+        θ_F, rad.
+    cross_flow_distance : float or None
+        C, m.
+    launch_speed_variation : float or None
+        ΔV₁/V₁.
+    gust_speed : float or None
+        v, m/s.
+    gust_length : float or None
+        G, m.
+    roll_rate : float or None
+        Ω, rad/s.
+    initial_yaw_rate : float or None
+        (dθ/dt)₁, rad/s, e.g. from a yawing airplane at firing.
+    """
+
+    aircraft_angle_of_attack: float | None = None
+    weight_factor_variation: float | None = None
+    air_density_variation: float | None = None
+    aircraft_speed_variation: float | None = None
+    cross_flow_angle: float | None = None
+    cross_flow_distance: float | None = None
+    launch_speed_variation: float | None = None
+    gust_speed: float | None = None
+    gust_length: float | None = None
+    roll_rate: float | None = None
+    initial_yaw_rate: float | None = None
+
+
+def _unknown(name: str, where: str, valid) -> InputError:
+    close = difflib.get_close_matches(name, list(valid), n=1, cutoff=0.6)
+    hint = f"; did you mean {close[0]!r}?" if close else f"; valid names: {', '.join(valid)}"
+    return InputError(f"unknown field {where}{name!r}{hint}")
+
+
+def _parse(f: Field, where: str, raw):
+    """Convert one raw TOML value to an SI float, or raise InputError."""
+    expected = f"{where} must be {f.kind}, e.g. {f.key} = {f.example}"
+    if isinstance(raw, bool) or not isinstance(raw, (str, int, float)):
+        raise InputError(f"{where} = {raw!r} is not a quantity; {expected}")
+    if isinstance(raw, (int, float)):
+        if f.dimension:
+            raise InputError(f"{where} = {raw!r} has no unit; {expected} (a string with its unit)")
+        value = float(raw)
+    else:
+        registry = unit_registry()
+        try:
+            quantity = registry.Quantity(raw)
+        except Exception as err:  # pint's parser raises many types (UndefinedUnitError, TokenError, ...)
+            if not isinstance(err, (ArithmeticError, AssertionError, AttributeError, LookupError,
+                                    SyntaxError, TypeError, ValueError, tokenize.TokenError)):
+                raise
+            raise InputError(f"{where} = {raw!r} is not a quantity pint understands ({err}); "
+                             f"{expected}") from None
+        if not isinstance(quantity, registry.Quantity):
+            quantity = registry.Quantity(quantity)
+        if quantity.dimensionality != registry.get_dimensionality(f.dimension or "[]"):
+            got = str(quantity.dimensionality) if quantity.dimensionality else "dimensionless"
+            raise InputError(f"{where} = {raw!r} has dimension {got}; {f.key} must be {f.kind} "
+                             f"({f.dimension or 'dimensionless'}){_HINTS.get(f.dimension, '')}, "
+                             f"e.g. {f.example}")
+        value = float(quantity.m_as(f.si_unit or "dimensionless"))
+    if not math.isfinite(value):
+        raise InputError(f"{where} = {raw!r} is not finite; {expected}")
+    if f.sign == "positive" and value <= 0:
+        because = f" ({f.why})" if f.why else ""
+        raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
+    if f.sign == "nonnegative" and value < 0:
+        raise InputError(f"{where} = {raw!r} must be >= 0; {expected}")
+    return value
+
+
+def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dict[str, str]]:
+    raw = data.get(name)
+    if raw is None:
+        if required:
+            raise InputError(f"missing table [{name}]")
+        return {}, {}
+    if not isinstance(raw, dict):
+        raise InputError(f"{name} must be a table [{name}], got {raw!r}")
+    known = {f.key: f for f in _TABLES[name]}
+    extra = ("name",) if name == "rocket" else ()
+    for key in raw:
+        if key not in known and key not in extra:
+            raise _unknown(key, f"{name}.", [*known, *extra])
+    values, given = {}, {}
+    for key, f in known.items():
+        where = f"{name}.{key}"
+        if key not in raw:
+            if f.required:
+                raise InputError(f"missing field {where} ({f.symbol}): expected {f.kind}, "
+                                 f"e.g. {key} = {f.example}")
+            continue
+        values[key] = _parse(f, where, raw[key])
+        given[where] = raw[key] if isinstance(raw[key], str) else repr(raw[key])
+    return values, given
+
+
+def _jet_damping_radius(values: dict[str, float]) -> float:
+    """r_e from the given radii; r_e² = R_e² − R_B² (list of symbols)."""
+    direct = values.get("jet_damping_radius")
+    R_e, R_B = values.get("nozzle_flow_radius"), values.get("burning_surface_radius")
+    if direct is not None:
+        if R_e is not None or R_B is not None:
+            raise InputError("rocket.jet_damping_radius (r_e) given together with rocket.nozzle_flow_radius/"
+                             "burning_surface_radius: give r_e directly or R_e and R_B, not both")
+        return direct
+    if (R_e is None) != (R_B is None):
+        missing = "burning_surface_radius" if R_B is None else "nozzle_flow_radius"
+        raise InputError(f"missing field rocket.{missing}: R_e and R_B go together (r_e² = R_e² − R_B²)")
+    if R_e is None:
+        if values.get("mass_flow_rate", 0.0) > 0:
+            raise InputError("missing field rocket.jet_damping_radius (or rocket.nozzle_flow_radius and "
+                             "rocket.burning_surface_radius): mass_flow_rate needs the jet-damping radius")
+        return 0.0
+    if R_e < R_B:
+        raise InputError(f"rocket.nozzle_flow_radius = {R_e:.6g} m is below rocket.burning_surface_radius "
+                         f"= {R_B:.6g} m: r_e² = R_e² − R_B² would be negative (expected R_e >= R_B)")
+    return math.sqrt(R_e**2 - R_B**2)
+
+
+def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
+    """Build a :class:`Rocket` from the parsed TOML tables.
+
+    Parameters
+    ----------
+    data : dict
+        ``{"rocket": {...}, "launch": {...}, "disturbances": {...}}`` as :mod:`tomllib` returns it.
+    source : str
+        Name used for the rocket when ``rocket.name`` is absent.
+
+    Returns
+    -------
+    Rocket
+
+    Raises
+    ------
+    InputError
+        For any missing, unknown, malformed, wrongly dimensioned or out-of-range value.
+    """
+    if not isinstance(data, dict):
+        raise InputError(f"a rocket description is a set of TOML tables, got {type(data).__name__}")
+    for key in data:
+        if key not in _TABLES:
+            raise _unknown(key, "table ", list(_TABLES))
+    rocket, given = _table(data, "rocket", True)
+    launch, given_launch = _table(data, "launch", True)
+    disturbances, given_dist = _table(data, "disturbances", False)
+    given.update(given_launch)
+    given.update(given_dist)
+    name = data["rocket"].get("name", source)
+    if not isinstance(name, str):
+        raise InputError(f"rocket.name = {name!r} must be a string")
+    r_e = _jet_damping_radius(rocket)
+    return Rocket(
+        name=name,
+        **{k: rocket[k] for k in ("mass", "transverse_inertia", "length", "reference_area",
+                                  "reference_diameter", "thrust", "CN_alpha", "CM_alpha")},
+        mass_flow_rate=rocket.get("mass_flow_rate", 0.0),
+        jet_damping_radius=r_e,
+        thrust_offset=rocket.get("thrust_offset", 0.0),
+        launch=Launch(**launch),
+        disturbances=Disturbances(**disturbances),
+        given=given,
+        nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
+        burning_surface_radius=rocket.get("burning_surface_radius"),
+    )
+
+
+def load_rocket(path) -> Rocket:
+    """Read a rocket description file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A TOML file with ``[rocket]``, ``[launch]`` and optionally ``[disturbances]``.
+
+    Returns
+    -------
+    Rocket
+        SI floats; ``Rocket.to_dict()`` echoes every input in SI.
+
+    Raises
+    ------
+    InputError
+        The file is missing or not TOML, or any field is wrong (the message names it).
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> rocket = load_rocket(files("rocket_sym.data") / "generic.toml")
+    >>> rocket.name
+    'generic 2.75-inch class rocket (design example)'
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
+    except UnicodeDecodeError:
+        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(f"rocket file {str(path)!r} is not valid TOML: {err}") from None
+    return rocket_from_dict(data, source=path.stem)
+
