@@ -93,8 +93,9 @@ def to_casadi(expr, symbols: Mapping[str, object]):
     >>> import casadi, sympy
     >>> x = sympy.Symbol("x")
     >>> sx = casadi.SX.sym("x")
-    >>> str(to_casadi(x**2 + sympy.Rational(1, 2), {"x": sx}))
-    '(sq(x)+0.5)'
+    >>> f = casadi.Function("f", [sx], [to_casadi(x**2 + sympy.Rational(1, 2), {"x": sx})])
+    >>> float(f(3.0))
+    9.5
     """
     return _Walker(symbols).walk(sp.sympify(expr))
 

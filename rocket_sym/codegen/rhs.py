@@ -9,7 +9,7 @@ Examples
 >>> f = rhs_function()
 >>> f.name_in()
 ['tau', 'z', 'p']
->>> [float(v) for v in f(1.0, [0, 0, 1, 0], [0, 0, 0])]  # theta = 1 at tau = 1: y'' = 1, theta'' = -1
+>>> f(1.0, [0, 0, 1, 0], [0, 0, 0]).full().ravel().tolist()  # theta = 1 at tau = 1: y'' = 1, theta'' = -1
 [0.0, 1.0, 0.0, -1.0]
 """
 

@@ -1,0 +1,343 @@
+"""The batch API: drift ratio y/(x - x1), whole trajectories and sensitivities of equations (20)-(22).
+
+All three take the report's dimensionless case: the parameters ``K`` (17), ``J`` (18), ``B`` (19),
+the launch time ``tau1`` (24), the initial yaw angle ``theta1`` and yaw rate ``thetadot1`` (25), with
+``y1 = ydot1 = 0`` (the report's choice of axes), and the distance flown ``length`` = ``x - x1`` in
+units of ``lambda / 2 pi`` (the report's tables use 36, 5.73 yaw wavelengths).
+
+Examples
+--------
+>>> import numpy as np
+>>> from rocket_sym.numeric.api import drift_ratio
+>>> np.round(drift_ratio(K=0.0, J=0.0, B=0.0, tau1=[0.5, 1.0], theta1=1.0), 3)  # Table 1
+array([0.593, 0.324])
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import casadi
+import numpy as np
+
+from rocket_sym.errors import InputError
+from rocket_sym.numeric import integrator as rk
+
+__all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case"]
+
+_ARGUMENTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
+
+
+@dataclass(frozen=True)
+class Case:
+    """Validated, broadcast inputs: one float array per argument, all of ``shape``."""
+
+    K: np.ndarray
+    J: np.ndarray
+    B: np.ndarray
+    tau1: np.ndarray
+    theta1: np.ndarray
+    thetadot1: np.ndarray
+    length: np.ndarray
+    shape: tuple
+
+    def rows(self, index=None):
+        """The seven inputs as ``1 x n`` rows (all cases, or those selected by ``index``)."""
+        arrays = [getattr(self, n).ravel() for n in _ARGUMENTS]
+        if index is not None:
+            arrays = [a[index] for a in arrays]
+        return [a.reshape(1, -1) for a in arrays]
+
+
+def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
+    """Check and broadcast the inputs of :func:`drift_ratio`.
+
+    Parameters
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : array_like
+        See :func:`drift_ratio`.
+
+    Returns
+    -------
+    Case
+        Float arrays of the common shape.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, or shapes
+        that do not broadcast.
+
+    Examples
+    --------
+    >>> validate(0, 0, 0, [1.0, 2.0]).shape
+    (2,)
+    >>> validate(0, 0, 0, -1.0)
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: tau1 must be > 0 (the launch time of (24)), got -1.0
+    """
+    values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
+    arrays = {}
+    for name, value in values.items():
+        try:
+            array = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
+        bad = ~np.isfinite(array)
+        if bad.any():
+            raise InputError(f"{name} must be finite, got {float(array[bad].flat[0])!r}")
+        arrays[name] = array
+    for name, meaning in (("tau1", "the launch time of (24)"), ("length", "the distance x - x1 flown")):
+        bad = arrays[name] <= 0
+        if bad.any():
+            raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{n}: {a.shape}" for n, a in arrays.items() if a.shape)
+        raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
+    broadcast = {n: np.array(np.broadcast_to(a, shape)) for n, a in arrays.items()}
+    return Case(**broadcast, shape=shape)
+
+
+def _groups(case: Case):
+    """Split the cases into groups sharing a step count, within a factor of two of each other.
+
+    Each group integrates at the step count its longest flight needs (:func:`rk.steps_for_span`),
+    so few step counts, hence few compiled functions, serve any batch.
+    """
+    span = rk.span_of(case.tau1.ravel(), case.length.ravel())
+    order = np.argsort(span)[::-1]
+    steps = np.array([rk.steps_for_span(s) for s in np.unique(span)])
+    needed = dict(zip(np.unique(span), steps))
+    while order.size:
+        top = needed[span[order[0]]]
+        own = np.array([needed[s] for s in span[order]])
+        take = own * 2 > top
+        yield top, np.sort(order[take])
+        order = order[~take]
+
+
+def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
+    """Lateral drift as a fraction of range, ``y / (x - x1)`` at ``x - x1 = length``.
+
+    Integrates (21)-(22) from ``tau = tau1`` (``y = ydot = 0``, ``theta = theta1``,
+    ``thetadot = thetadot1``) to ``tau_end = sqrt(tau1**2 + 2 length)`` (from (20)) with the generated
+    fixed-step RK8 integrator (:mod:`rocket_sym.numeric.integrator`); relative error about 1e-10.
+
+    Parameters
+    ----------
+    K : array_like
+        Coupling parameter (17).
+    J : array_like
+        Jet damping parameter (18).
+    B : array_like
+        Thrust moment bias parameter (19).
+    tau1 : array_like
+        Dimensionless launch time (24), > 0.
+    theta1 : array_like, optional
+        Initial yaw angle, radians.
+    thetadot1 : array_like, optional
+        Initial dimensionless yaw rate (25).
+    length : array_like, optional
+        Distance flown ``x - x1`` in units of ``lambda / 2 pi``, > 0 (default 36, 5.73 wavelengths).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        ``y / (x - x1)``, of the broadcast shape of the inputs (a float for scalar inputs).
+
+    Raises
+    ------
+    InputError
+        For non-finite values, ``tau1 <= 0``, ``length <= 0`` or shapes that do not broadcast.
+
+    Examples
+    --------
+    >>> round(drift_ratio(K=0.2, J=0.1, B=1.0, tau1=2.0), 3)  # Table 8, off-axis thrust
+    0.278
+    """
+    case = validate(K, J, B, tau1, theta1, thetadot1, length)
+    out = np.empty(math.prod(case.shape))
+    for n_steps, index in _groups(case):
+        f = rk.batch_function(n_steps, index.size)
+        out[index] = np.asarray(f(*case.rows(index)), float).ravel()
+    result = out.reshape(case.shape)
+    return float(result) if result.ndim == 0 else result
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """One trajectory of (20)-(22), sampled at points evenly spaced in the integration variable xi.
+
+    Attributes
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : float
+        The case.
+    distance : numpy.ndarray
+        ``x - x1``, units of ``lambda / 2 pi``; from 0 to ``length``.
+    x : numpy.ndarray
+        ``x = tau**2 / 2`` (20).
+    tau : numpy.ndarray
+        Dimensionless time (9).
+    theta : numpy.ndarray
+        Yaw angle, radians.
+    y : numpy.ndarray
+        Lateral displacement, units of ``lambda / 2 pi`` (12).
+    y_over_x : numpy.ndarray
+        ``y / (x - x1)``; its first value is the limit at launch, ``ydot1 / tau1 = 0``.
+    final_y_over_x : float
+        ``y / (x - x1)`` at ``x - x1 = length`` (what :func:`drift_ratio` returns).
+    n_steps : int
+        RK8 steps taken.
+    """
+
+    K: float
+    J: float
+    B: float
+    tau1: float
+    theta1: float
+    thetadot1: float
+    length: float
+    distance: np.ndarray
+    x: np.ndarray
+    tau: np.ndarray
+    theta: np.ndarray
+    y: np.ndarray
+    y_over_x: np.ndarray
+    final_y_over_x: float
+    n_steps: int
+
+    def to_dict(self) -> dict:
+        """Plain lists and floats, with the JSON keys of the ``rocket-sym trajectory`` contract.
+
+        Returns
+        -------
+        dict
+            ``distance, x, tau, theta, y, y_over_x`` (lists), ``final_y_over_x`` (float), and the case.
+
+        Examples
+        --------
+        >>> sorted(trajectory(0, 0, 1, 1.0, points=3).to_dict())[:4]
+        ['B', 'J', 'K', 'distance']
+        """
+        out = {}
+        for key, value in asdict(self).items():
+            out[key] = value.tolist() if isinstance(value, np.ndarray) else value
+        return out
+
+
+def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361) -> Trajectory:
+    """Integrate one case and return the flight sampled at ``points`` points.
+
+    The samples are evenly spaced in the integration variable ``xi = tau**2/2 + 2 tau`` (denser early
+    in the flight, where the motion is fastest in ``x``); each interval between samples holds the same
+    whole number of RK8 steps, at least as many in total as :func:`drift_ratio` takes.
+
+    Parameters
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : float
+        As for :func:`drift_ratio`, scalars.
+    points : int, optional
+        Number of samples, >= 2 (default 361).
+
+    Returns
+    -------
+    Trajectory
+        The sampled flight.
+
+    Raises
+    ------
+    InputError
+        As for :func:`drift_ratio`; also for arrays (use :func:`drift_ratio` for batches) or ``points < 2``.
+
+    Examples
+    --------
+    >>> t = trajectory(K=0.05, J=0.0, B=0.0, tau1=1.0, theta1=1.0)
+    >>> round(t.final_y_over_x, 3), float(t.distance[0]), float(t.distance[-1])
+    (0.332, 0.0, 36.0)
+    """
+    case = validate(K, J, B, tau1, theta1, thetadot1, length)
+    if case.shape != ():
+        raise InputError(f"trajectory takes one case (scalar arguments), got shape {case.shape}; "
+                         "use drift_ratio for batches")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
+        raise InputError(f"points must be an integer >= 2, got {points!r}")
+    functions = rk.generated()
+    tau1_f, length_f = float(case.tau1), float(case.length)
+    chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f))) // rk.CHUNK
+    per_sample = -(-chunks // (points - 1))
+    n_chunks = per_sample * (points - 1)
+    w0 = functions["start"](*[getattr(case, n).item() for n in _ARGUMENTS], n_chunks * rk.CHUNK)
+    history = functions["chunk"].mapaccum(n_chunks)(w0)
+    samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
+    tau, x, distance, y, theta = (np.asarray(v, float).ravel() for v in functions["observe"](samples, tau1_f))
+    distance[0] = 0.0
+    distance[-1] = length_f  # equal to rounding; the exact end of the flight
+    with np.errstate(divide="ignore", invalid="ignore"):
+        y_over_x = np.where(distance > 0, y / np.where(distance > 0, distance, 1.0), 0.0)
+    return Trajectory(
+        *(float(getattr(case, n)) for n in _ARGUMENTS),
+        distance=distance, x=x, tau=tau, theta=theta, y=y, y_over_x=y_over_x,
+        final_y_over_x=float(y[-1] / length_f), n_steps=n_chunks * rk.CHUNK,
+    )
+
+
+@dataclass(frozen=True)
+class Sensitivities:
+    """``y / (x - x1)`` and its derivatives, by CasADi's forward automatic differentiation.
+
+    Attributes
+    ----------
+    y_over_x : numpy.ndarray or float
+        As :func:`drift_ratio`.
+    d_tau1, d_K, d_J, d_B : numpy.ndarray or float
+        ``d(y/x)/d tau1``, ``d(y/x)/dK``, ``d(y/x)/dJ``, ``d(y/x)/dB``, of the same shape.
+    """
+
+    y_over_x: object
+    d_tau1: object
+    d_K: object
+    d_J: object
+    d_B: object
+
+
+def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sensitivities:
+    """Derivatives of the drift ratio with respect to ``tau1``, ``K``, ``J`` and ``B``.
+
+    Forward-mode automatic differentiation through the same RK8 integrator as :func:`drift_ratio`
+    (the derivative of the discrete solution, equal to the exact derivative to about the
+    integrator's accuracy).
+
+    Parameters
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : array_like
+        As for :func:`drift_ratio`.
+
+    Returns
+    -------
+    Sensitivities
+        Value and the four derivatives, each of the broadcast shape (floats for scalars).
+
+    Raises
+    ------
+    InputError
+        As for :func:`drift_ratio`.
+
+    Examples
+    --------
+    >>> s = sensitivities(K=0.0, J=0.0, B=1.0, tau1=1.0)
+    >>> round(s.y_over_x, 3), round(s.d_B, 3)  # linear in B: d(y/x)/dB = y/x at B = 1
+    (0.234, 0.234)
+    """
+    case = validate(K, J, B, tau1, theta1, thetadot1, length)
+    n = math.prod(case.shape)
+    out = np.empty((5, n))
+    for n_steps, index in _groups(case):
+        f = rk.batch_function(n_steps, index.size, "sensitivities")
+        out[:, index] = np.vstack([np.asarray(v, float).ravel() for v in f(*case.rows(index))])
+    values = [v.reshape(case.shape) for v in out]
+    values = [float(v) if v.ndim == 0 else v for v in values]
+    return Sensitivities(*values)
