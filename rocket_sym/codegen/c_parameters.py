@@ -1,0 +1,70 @@
+"""C target ``parameters``: physical rocket data -> λ, k, K, J, B, τ₁ and the θ̇₁ factor.
+
+The formulas are :func:`rocket_sym.symbolic.parameters.parameter_definitions` (equations (5), (8),
+(17), (18), (19), (24) and (25), written in the primary physical quantities), printed by SymPy's C99
+printer.  Every function takes SI values (kg, m, s, N; angles and coefficients per radian) of only the
+quantities its formula contains, in the order of
+:data:`rocket_sym.symbolic.parameters.PRIMARY_INPUTS`.
+
+Examples
+--------
+>>> from rocket_sym.codegen.c_target import CContext
+>>> code = emit(CContext("rs_", "0" * 64, "0.1.0"))
+>>> [r.name for r in code.routines]
+['lambda', 'k', 'K', 'J', 'B', 'tau1', 'thetadot_factor']
+>>> [a.name for a in code.routines[2].arguments]
+['M', 'I', 'A', 'D', 'C_N_alpha', 'C_M_alpha', 'rho_a']
+"""
+
+from __future__ import annotations
+
+from rocket_sym.codegen.c_formulas import formula_routine, formula_target
+from rocket_sym.codegen.c_printer import CResult, si_unit
+from rocket_sym.codegen.c_target import CContext, TargetCode
+
+__all__ = ["emit", "NAME", "ROUTINES"]
+
+NAME = "parameters"
+
+ROUTINES = (
+    # definition key, C name, result quantity (None: thetadot_factor), title, equation
+    ("lambda_", "lambda", "lambda_", "yaw wavelength", "eq. (5)"),
+    ("k", "k", "k", "the substitution k = (2 pi T/(lambda M))^2", "eq. (8)"),
+    ("K", "K", "K", "coupling parameter between the y and theta equations", "eq. (17)"),
+    ("J", "J", "J", "jet damping parameter", "eq. (18)"),
+    ("B", "B", "B", "thrust moment bias parameter", "eq. (19)"),
+    ("tau1", "tau1", "tau1", "dimensionless launch time", "eq. (24)"),
+    ("thetadot_factor", "thetadot_factor", None,
+     "factor turning a physical yaw rate (dtheta/dt)_1 [rad/s] into thetadot1 = d theta/d tau", "eq. (25)"),
+)
+"""The functions of this target, in order."""
+
+
+def emit(context: CContext) -> TargetCode:
+    """Generate the C functions of the dimensionless parameters.
+
+    Parameters
+    ----------
+    context : CContext
+        Prefix and provenance.
+
+    Returns
+    -------
+    TargetCode
+        ``<prefix>parameters.c``, declarations and README section.
+    """
+    from rocket_sym.symbolic.parameters import PRIMARY_INPUTS, parameter_definitions
+    from rocket_sym.symbolic.quantities import Q
+
+    definitions = parameter_definitions()
+    factor = CResult("thetadot_factor", si_unit(Q.thetadot1.dimension / Q.thetadot_t1.dimension),
+                     "thetadot1 / (dtheta/dt)_1, the factor of equation (25)")
+    routines = [
+        formula_routine(c_name, definitions[key], PRIMARY_INPUTS, result or factor, title, equation)
+        for key, c_name, result, title, equation in ROUTINES
+    ]
+    intro = ("Physical rocket data to the report's dimensionless parameters. Arguments are SI values "
+             "(kg, m, s; angles in radians, coefficients per radian); each function takes only the "
+             "quantities its formula contains.")
+    return formula_target(NAME, routines, context, "Dimensionless parameters (eqs. (5), (8), (17)-(19), "
+                          "(24), (25))", intro)

@@ -1,0 +1,285 @@
+"""C99 code for one SymPy expression: the target-independent core of the C generator.
+
+A :class:`CRoutine` describes one C function (name, ordered arguments with their units, result,
+SymPy expression, the report's equation); :func:`emit_definition` and :func:`emit_prototype` print it
+with :class:`RocketC99Printer`, a small subclass of SymPy's ``C99CodePrinter`` that prints the
+constants π and e as numeric literals (``M_PI`` is hidden by ``-std=c99``) and never uses the
+``M_SQRT2``-style macros, so the code compiles with any C99 compiler and only ``<math.h>``.
+Common subexpressions are hoisted into ``const double`` locals with :func:`sympy.cse`.
+
+Examples
+--------
+>>> import sympy as sp
+>>> x = sp.Symbol("x", positive=True)
+>>> r = CRoutine("twice_pi", (CArgument("x", "m", "a length"),), CResult("y", "m", "the result"),
+...              2 * sp.pi * x, "(none)", "example")
+>>> print(emit_prototype(r, "rs_"))
+double rs_twice_pi(double x);
+>>> RocketC99Printer().doprint(sp.sqrt(2) * sp.pi)
+'3.141592653589793*sqrt(2)'
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.physics.units.systems.si import dimsys_SI
+from sympy.printing.c import C99CodePrinter
+
+__all__ = [
+    "RocketC99Printer",
+    "CArgument",
+    "CResult",
+    "CRoutine",
+    "emit_prototype",
+    "emit_definition",
+    "emit_comment",
+    "si_unit",
+    "check_prefix",
+    "C_IDENTIFIER",
+]
+
+C_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+_SI_BASE = (("mass", "kg"), ("length", "m"), ("time", "s"), ("current", "A"),
+            ("temperature", "K"), ("amount_of_substance", "mol"), ("luminous_intensity", "cd"))
+
+
+class RocketC99Printer(C99CodePrinter):
+    """SymPy's C99 printer, printing number symbols as literals and using no math macros.
+
+    ``pi`` becomes ``3.141592653589793`` (the double nearest π, as ``repr`` prints it, which reads
+    back exactly), so no ``M_PI`` declaration is needed under ``-std=c99``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> RocketC99Printer().doprint(sp.E * sp.Symbol("x"))
+    '2.718281828459045*x'
+    """
+
+    def __init__(self, settings=None):
+        super().__init__({"math_macros": {}, **(settings or {})})
+
+    def _print_NumberSymbol(self, expr):
+        return repr(float(expr))
+
+    _print_Pi = _print_NumberSymbol
+    _print_Exp1 = _print_NumberSymbol
+
+
+@dataclass(frozen=True)
+class CArgument:
+    """One argument of a generated C function.
+
+    Parameters
+    ----------
+    name : str
+        The C parameter name (the quantity's name in :mod:`rocket_sym.symbolic.quantities`).
+    unit : str
+        SI unit of the value expected (``"1"`` for a pure number, angles in radians).
+    description : str
+        What the value is.
+    """
+
+    name: str
+    unit: str
+    description: str
+
+
+@dataclass(frozen=True)
+class CResult:
+    """What a generated C function returns.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name.
+    unit : str
+        SI unit of the value returned.
+    description : str
+        What the value is.
+    """
+
+    name: str
+    unit: str
+    description: str
+
+
+@dataclass(frozen=True)
+class CRoutine:
+    """A C function ``double <prefix><name>(double arg, ...)`` returning one SymPy expression.
+
+    Parameters
+    ----------
+    name : str
+        Function name without the prefix.
+    arguments : tuple of CArgument
+        In the order of the C signature; their names are the expression's free symbols.
+    result : CResult
+        The value returned.
+    expr : sympy.Expr
+        The expression, in the symbols named by ``arguments``.
+    equation : str
+        Where it comes from in the report (``"eq. (17)"``).
+    title : str
+        One line on what the function computes.
+    """
+
+    name: str
+    arguments: tuple[CArgument, ...]
+    result: CResult
+    expr: sp.Expr
+    equation: str
+    title: str
+
+    def __post_init__(self):
+        names = [a.name for a in self.arguments]
+        free = {s.name for s in self.expr.free_symbols}
+        if free - set(names):
+            raise ValueError(f"{self.name}: the expression depends on {sorted(free - set(names))}, "
+                             f"which are not arguments {names}")
+        for name in [self.name, *names]:
+            if not C_IDENTIFIER.match(name):
+                raise ValueError(f"{name!r} is not a C identifier")
+
+    def signature(self, prefix: str) -> str:
+        """The C declarator, e.g. ``double rs_K(double A, double C_N_alpha)``."""
+        args = ", ".join(f"double {a.name}" for a in self.arguments) or "void"
+        return f"double {prefix}{self.name}({args})"
+
+
+def emit_comment(lines, indent: str = "") -> str:
+    """A C block comment of the given lines (``*/`` inside a line is defused)."""
+    body = "\n".join(f"{indent} * {line}".rstrip() for line in lines)
+    return f"{indent}/*\n{body.replace('*/', '* /')}\n{indent} */"
+
+
+def emit_prototype(routine: CRoutine, prefix: str) -> str:
+    """The prototype of ``routine`` for the header.
+
+    Parameters
+    ----------
+    routine : CRoutine
+        The function.
+    prefix : str
+        The symbol prefix.
+
+    Returns
+    -------
+    str
+        One line ending in ``;``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> r = CRoutine("one", (), CResult("c", "1", "one"), sp.Integer(1), "-", "one")
+    >>> emit_prototype(r, "p_")
+    'double p_one(void);'
+    """
+    return routine.signature(prefix) + ";"
+
+
+def emit_definition(routine: CRoutine, prefix: str) -> str:
+    """The C definition of ``routine``, its doc comment and its body.
+
+    Parameters
+    ----------
+    routine : CRoutine
+        The function.
+    prefix : str
+        The symbol prefix.
+
+    Returns
+    -------
+    str
+        C99 source text.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> r = CRoutine("sq", (CArgument("x", "1", "x"),), CResult("y", "1", "x^2"), (x + 1)**2 * (x + 1),
+    ...              "-", "cube")
+    >>> print(emit_definition(r, "p_").splitlines()[-2].strip())
+    return pow(x + 1, 3);
+    """
+    printer = RocketC99Printer()
+    symbols = sp.numbered_symbols("t_")
+    replacements, (reduced,) = sp.cse([routine.expr], symbols=symbols, optimizations=None)
+    body = [f"    const double {printer.doprint(s)} = {printer.doprint(e)};" for s, e in replacements]
+    body.append(f"    return {printer.doprint(reduced)};")
+    return "\n".join([
+        emit_comment(describe(routine, prefix)),
+        routine.signature(prefix),
+        "{",
+        *body,
+        "}",
+    ])
+
+
+def describe(routine: CRoutine, prefix: str) -> list[str]:
+    """Lines documenting ``routine``: title, source equation, arguments in order with units, result."""
+    lines = [f"{prefix}{routine.name}: {routine.title} ({routine.equation}).", ""]
+    for i, a in enumerate(routine.arguments, 1):
+        lines.append(f"  {i}. {a.name} [{a.unit}]: {a.description}")
+    lines.append(f"Returns {routine.result.name} [{routine.result.unit}]: {routine.result.description}")
+    return lines
+
+
+def si_unit(dimension) -> str:
+    """The SI unit of a ``sympy.physics.units`` dimension, e.g. ``"kg m^2"``, ``"1"``.
+
+    Parameters
+    ----------
+    dimension : sympy.physics.units.Dimension
+        A dimension in SI's base dimensions.
+
+    Returns
+    -------
+    str
+        Base units with integer or rational powers; ``"1"`` for a dimensionless quantity.
+
+    Examples
+    --------
+    >>> from sympy.physics.units import length, mass, time
+    >>> si_unit(mass * length / time**2), si_unit(length / length)
+    ('kg m s^-2', '1')
+    """
+    powers = {str(d.name): p for d, p in dimsys_SI.get_dimensional_dependencies(dimension).items()}
+    parts = []
+    for base, unit in _SI_BASE:
+        power = powers.get(base, 0)
+        if power == 1:
+            parts.append(unit)
+        elif power != 0:
+            parts.append(f"{unit}^{power}")
+    return " ".join(parts) or "1"
+
+
+def check_prefix(prefix: str) -> str:
+    """Return ``prefix`` if it can start C identifiers, else raise ``InputError``.
+
+    Parameters
+    ----------
+    prefix : str
+        The symbol prefix (a letter, then letters, digits or ``_``; at most 32 characters).
+
+    Returns
+    -------
+    str
+        The same prefix.
+
+    Examples
+    --------
+    >>> check_prefix("rs_")
+    'rs_'
+    """
+    from rocket_sym.errors import InputError
+
+    if not isinstance(prefix, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,31}", prefix):
+        raise InputError(f"prefix: {prefix!r} cannot start C identifiers; expected a letter followed by "
+                         "letters, digits or '_' (at most 32 characters), e.g. 'rs_'")
+    return prefix

@@ -1,0 +1,368 @@
+"""C target ``solver``: y/(x − x₁) of equations (20)-(22), from CasADi's C generation of the integrator.
+
+The C is CasADi's own code generation (``casadi.CodeGenerator``) of the very functions the Python API
+evaluates — ``start``, ``chunk`` (``CHUNK`` fixed RK8 steps in the blended variable) and ``span`` —
+handed over in a :class:`SolverSpec`.  Around them a short C driver does what
+``rocket_sym.numeric.api.drift_ratio`` does for one case: validate, choose the step count ``N`` from
+the span of the flight with the same bucketing rule, apply ``chunk`` ``N / CHUNK`` times (the
+``mapaccum`` of the Python side, unrolled into a loop) and divide ``y`` by ``length``.  Every
+exported CasADi function is wrapped under the prefix (``<prefix>solver_chunk``), so two generated
+libraries can be linked into one program.
+
+Examples
+--------
+>>> spec = SolverSpec(functions={}, chunk=4, steps_per_xi=1.6, min_steps=16, bucket=8,
+...                   inputs=("K", "J", "B", "tau1", "theta1", "thetadot1", "length"))
+>>> print(steps_rule_c(spec, "rs_").splitlines()[0])
+static long long steps_for_span(double span)
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rocket_sym.codegen.c_printer import emit_comment
+from rocket_sym.codegen.c_target import CContext, CProgram, TargetCode
+
+__all__ = ["SolverSpec", "emit", "steps_rule_c", "NAME", "PROGRAM"]
+
+NAME = "solver"
+PROGRAM = "drift_ratio"
+
+_CASADI_NAMES = ("start", "chunk", "span")
+
+_UNITS = {
+    "K": ("1", "coupling parameter, eq. (17)"),
+    "J": ("1", "jet damping parameter, eq. (18)"),
+    "B": ("1", "thrust moment bias parameter, eq. (19)"),
+    "tau1": ("1", "dimensionless launch time, eq. (24); > 0"),
+    "theta1": ("rad", "initial yaw angle"),
+    "thetadot1": ("1", "initial dimensionless yaw rate d theta/d tau, eq. (25)"),
+    "length": ("lambda/(2 pi)", "distance flown x - x1; > 0 (the report's tables: 36)"),
+}
+
+
+@dataclass(frozen=True)
+class SolverSpec:
+    """The integrator to generate C for, as the Python API runs it.
+
+    Parameters
+    ----------
+    functions : dict of str to casadi.Function
+        ``start(K, J, B, tau1, theta1, thetadot1, length, n_steps) -> w``, ``chunk(w) -> w``
+        (``chunk`` RK8 steps) and ``span(tau1, length) -> xi_end - xi1``, SX functions.
+    chunk : int
+        Steps per ``chunk`` call.
+    steps_per_xi : float
+        Steps per unit of the integration variable's span.
+    min_steps : int
+        Fewest steps.
+    bucket : int
+        Step counts are rounded up to a multiple of ``chunk * 2**k``, the largest power of two with
+        ``2**k <= needed / (bucket * chunk)``.
+    inputs : tuple of str
+        The case inputs in order (``K, J, B, tau1, theta1, thetadot1, length``).
+    source_files : tuple of path-like
+        Source files that built ``functions`` (they enter the model hash).
+    """
+
+    functions: dict
+    chunk: int
+    steps_per_xi: float
+    min_steps: int
+    bucket: int
+    inputs: tuple
+    source_files: tuple = field(default_factory=tuple)
+
+
+def steps_rule_c(spec: SolverSpec, prefix: str) -> str:
+    """C of the step-count rule: ``max(min_steps, ceil(steps_per_xi * span))`` rounded up to a bucket.
+
+    Parameters
+    ----------
+    spec : SolverSpec
+        The constants of the rule.
+    prefix : str
+        The symbol prefix.
+
+    Returns
+    -------
+    str
+        A ``static`` C function; -1 when the count is not representable.
+    """
+    return f"""static long long steps_for_span(double span)
+{{
+    double needed = ceil({spec.steps_per_xi!r} * span), quantum;
+    int k;
+    if (!(needed < 9007199254740992.0)) return -1; /* 2^53: beyond any feasible flight */
+    if (needed < {spec.min_steps}.0) needed = {spec.min_steps}.0;
+    k = (int)floor(log2(needed / ({spec.bucket}.0 * {spec.chunk}.0)));
+    if (k < 0) k = 0;
+    quantum = {spec.chunk}.0 * ldexp(1.0, k);
+    return (long long)(ceil(needed / quantum) * quantum);
+}}"""
+
+
+def _casadi_sources(spec: SolverSpec, context: CContext) -> tuple[str, str]:
+    """CasADi's C for the prefixed wrappers of ``start``, ``chunk`` and ``span``: (source, header)."""
+    import casadi
+
+    wrapped = []
+    for name in _CASADI_NAMES:
+        f = spec.functions[name]
+        args = f.mx_in()
+        # A call node, not an inlined copy: the generated body of f is CasADi's code for f itself.
+        wrapped.append(casadi.Function(f"{context.prefix}solver_{name}", args, f.call(args),
+                                       f.name_in(), f.name_out()))
+    stem = f"{context.prefix}solver_casadi"
+    generator = casadi.CodeGenerator(stem, {"with_header": True, "prefix": f"{stem}_"})
+    for f in wrapped:
+        generator.add(f)
+    with tempfile.TemporaryDirectory() as tmp:
+        generator.generate(tmp + os.sep)
+        source = (Path(tmp) / f"{stem}.c").read_text()
+        header = (Path(tmp) / f"{stem}.h").read_text()
+    banner = context.banner() + "\n"
+    return banner + source, banner + header
+
+
+def emit(context: CContext) -> TargetCode:
+    """Generate the solver's C: CasADi's code, the driver, the program and their documentation.
+
+    Parameters
+    ----------
+    context : CContext
+        Prefix and provenance; ``context.solver`` is the :class:`SolverSpec` (the integrator's
+        functions and step rule).
+
+    Returns
+    -------
+    TargetCode
+        Sources ``<prefix>solver.c`` and ``<prefix>solver_casadi.c``, the private CasADi header and
+        the program ``drift_ratio``.
+    """
+    spec = context.solver
+    if not isinstance(spec, SolverSpec):
+        raise ValueError("the solver target needs context.solver, a SolverSpec of the integrator")
+    if tuple(spec.inputs) != tuple(_UNITS):
+        raise ValueError(f"the solver's inputs {spec.inputs} are not {tuple(_UNITS)}")
+    p, P = context.prefix, context.prefix.upper()
+    casadi_c, casadi_h = _casadi_sources(spec, context)
+    casadi_header = f"{p}solver_casadi.h"
+    args = ", ".join(f"double {n}" for n in spec.inputs)
+    n_state = spec.functions["chunk"].size1_in(0)
+
+    header = "\n".join([
+        f"/* Status codes of {p}drift_ratio. */",
+        f"#define {P}OK 0          /* success */",
+        f"#define {P}BAD_INPUT 1   /* an argument is not finite, or tau1 <= 0, or length <= 0 */",
+        f"#define {P}TOO_LONG 2    /* the step count is beyond 2^53 */",
+        f"#define {P}FAILURE 3     /* a generated function reported an error */",
+        "",
+        emit_comment([
+            f"{p}drift_ratio: y/(x - x1) at x - x1 = length, equations (20)-(22) integrated from",
+            "tau = tau1 with y = ydot = 0, theta = theta1, thetadot = thetadot1 (fixed-step RK8, the",
+            "same step count and arithmetic as rocket_sym.drift_ratio).",
+            "",
+            *(f"  {i}. {n} [{_UNITS[n][0]}]: {_UNITS[n][1]}" for i, n in enumerate(spec.inputs, 1)),
+            f"  8. y_over_x [1]: output, written only on {P}OK.",
+            f"Returns {P}OK, or {P}BAD_INPUT / {P}TOO_LONG / {P}FAILURE (y_over_x untouched).",
+            "Reentrant: all work space is on the stack.",
+        ]),
+        f"int {p}drift_ratio({args}, double *y_over_x);",
+        "",
+        emit_comment([f"{p}drift_ratio_steps: the RK8 step count {p}drift_ratio uses for this flight",
+                      "(tau1 > 0, length > 0, finite); -1 for invalid input or a count beyond 2^53."]),
+        f"long long {p}drift_ratio_steps(double tau1, double length);",
+        "",
+        emit_comment([f"{p}status_message: a static English description of a status code."]),
+        f"const char *{p}status_message(int status);",
+    ])
+
+    def call(name, inputs, outputs):
+        fn = f"{p}solver_{name}"
+        lines = [f"    const casadi_real *arg[{fn}_SZ_ARG + 1];",
+                 f"    casadi_real *res[{fn}_SZ_RES + 1];",
+                 f"    casadi_int iw[{fn}_SZ_IW + 1];",
+                 f"    casadi_real w[{fn}_SZ_W + 1];",
+                 "    int mem, flag;"]
+        lines += [f"    arg[{i}] = {v};" for i, v in enumerate(inputs)]
+        lines += [f"    res[{i}] = {v};" for i, v in enumerate(outputs)]
+        lines += [f"    mem = {fn}_checkout();",
+                  f"    flag = {fn}(arg, res, iw, w, mem);",
+                  f"    {fn}_release(mem);",
+                  "    return flag;"]
+        return "\n".join(lines)
+
+    n_steps_arg = "&n_steps_real"
+    start_inputs = [f"&{n}" for n in spec.inputs] + [n_steps_arg]
+    driver = f"""{context.banner()}
+
+#include <math.h>
+#include "{context.header_name}"
+#include "{casadi_header}"
+
+#define STATE_SIZE {n_state}
+#define CHUNK {spec.chunk}
+
+/* The step-count rule of rocket_sym.numeric.integrator.steps_for_span, on the span of xi. */
+{steps_rule_c(spec, p)}
+
+static int finite_positive(double v) {{ return isfinite(v) && v > 0.0; }}
+
+static int call_span(double tau1, double length, double *span)
+{{
+{call("span", ["&tau1", "&length"], ["span"])}
+}}
+
+static int call_start({args}, double n_steps_real, double *state)
+{{
+{call("start", start_inputs, ["state"])}
+}}
+
+static int call_chunk(const double *state, double *next)
+{{
+{call("chunk", ["state"], ["next"])}
+}}
+
+long long {p}drift_ratio_steps(double tau1, double length)
+{{
+    double span;
+    if (!finite_positive(tau1) || !finite_positive(length)) return -1;
+    if (call_span(tau1, length, &span) != 0 || !isfinite(span)) return -1;
+    return steps_for_span(span);
+}}
+
+int {p}drift_ratio({args}, double *y_over_x)
+{{
+    double state[2][STATE_SIZE];
+    long long n_steps, i;
+    int cur = 0;
+    if (!isfinite(K) || !isfinite(J) || !isfinite(B) || !isfinite(theta1) || !isfinite(thetadot1)
+        || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
+        return {P}BAD_INPUT;
+    n_steps = {p}drift_ratio_steps(tau1, length);
+    if (n_steps < 0) return {P}TOO_LONG;
+    if (call_start(K, J, B, tau1, theta1, thetadot1, length, (double)n_steps, state[0]) != 0)
+        return {P}FAILURE;
+    for (i = 0; i < n_steps / CHUNK; ++i) {{
+        if (call_chunk(state[cur], state[1 - cur]) != 0) return {P}FAILURE;
+        cur = 1 - cur;
+    }}
+    *y_over_x = state[cur][0] / length;
+    return {P}OK;
+}}
+
+const char *{p}status_message(int status)
+{{
+    switch (status) {{
+    case {P}OK: return "success";
+    case {P}BAD_INPUT: return "bad input: every argument must be finite, tau1 > 0 and length > 0";
+    case {P}TOO_LONG: return "the flight needs more than 2^53 integration steps";
+    case {P}FAILURE: return "a generated function reported an error";
+    default: return "unknown status";
+    }}
+}}
+"""
+    names = " ".join(spec.inputs)
+    main = f"""{context.banner()}
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "{context.header_name}"
+
+static const char *const NAMES[7] = {{{", ".join(f'"{n}"' for n in spec.inputs)}}};
+
+static void usage(FILE *out)
+{{
+    fputs("usage: {PROGRAM} {names}\\n"
+          "  prints y/(x - x1) at x - x1 = length (units of lambda/2pi), equations (20)-(22)\\n"
+          "  from tau = tau1 > 0 with y = ydot = 0, theta = theta1 [rad], thetadot = thetadot1.\\n",
+          out);
+}}
+
+int main(int argc, char **argv)
+{{
+    double v[7], y_over_x;
+    int i, status;
+    if (argc == 2 && (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0)) {{
+        usage(stdout);
+        return 0;
+    }}
+    if (argc != 8) {{
+        fprintf(stderr, "{PROGRAM}: error: expected 7 arguments, got %d\\n", argc - 1);
+        usage(stderr);
+        return 2;
+    }}
+    for (i = 0; i < 7; ++i) {{
+        char *end;
+        v[i] = strtod(argv[i + 1], &end);
+        if (end == argv[i + 1] || *end != '\\0' || !isfinite(v[i])) {{
+            fprintf(stderr, "{PROGRAM}: error: %s must be a finite number, got '%s'\\n", NAMES[i], argv[i + 1]);
+            usage(stderr);
+            return 2;
+        }}
+    }}
+    if (!(v[3] > 0.0)) {{
+        fprintf(stderr, "{PROGRAM}: error: tau1 must be > 0 (the launch time of (24)), got '%s'\\n", argv[4]);
+        usage(stderr);
+        return 2;
+    }}
+    if (!(v[6] > 0.0)) {{
+        fprintf(stderr, "{PROGRAM}: error: length must be > 0 (the distance x - x1 flown), got '%s'\\n", argv[7]);
+        usage(stderr);
+        return 2;
+    }}
+    status = {p}drift_ratio(v[0], v[1], v[2], v[3], v[4], v[5], v[6], &y_over_x);
+    if (status != {P}OK) {{
+        fprintf(stderr, "{PROGRAM}: error: %s\\n", {p}status_message(status));
+        return status == {P}BAD_INPUT ? 2 : 1;
+    }}
+    printf("%.17g\\n", y_over_x);
+    return 0;
+}}
+"""
+    readme = "\n".join([
+        "## Trajectory solver (eqs. (20)-(22))",
+        "",
+        "CasADi's C generation of the integrator that `rocket_sym.drift_ratio` evaluates (fixed-step "
+        f"RK8 in the blended variable xi = tau^2/2 + 2 tau, {spec.chunk} steps per `chunk` call), with "
+        f"the step count chosen as in Python: N = max({spec.min_steps}, ceil({spec.steps_per_xi!r} * "
+        f"span)) rounded up to a multiple of {spec.chunk}·2^k, 2^k the largest power of two not above "
+        f"N/({spec.bucket}·{spec.chunk}), where span is the growth of xi over the flight.",
+        "",
+        f"### `int {p}drift_ratio({args}, double *y_over_x)`",
+        "",
+        "| # | argument | unit | meaning |",
+        "|---|---|---|---|",
+        *(f"| {i} | `{n}` | {_UNITS[n][0]} | {_UNITS[n][1]} |" for i, n in enumerate(spec.inputs, 1)),
+        "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
+        "",
+        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, tau1 <= 0 or length <= 0), "
+        f"`{P}TOO_LONG` (2) or `{P}FAILURE` (3); `{p}status_message(status)` describes each. Reentrant.",
+        "",
+        f"### `long long {p}drift_ratio_steps(double tau1, double length)`",
+        "",
+        "The RK8 step count the solver takes for this flight (-1 for invalid input).",
+        "",
+        f"### Program `{PROGRAM} {names}`",
+        "",
+        "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
+        "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
+        "tau1 <= 0 or length <= 0.",
+        "",
+    ])
+    return TargetCode(
+        name=NAME,
+        sources={f"{p}solver.c": driver, f"{p}solver_casadi.c": casadi_c},
+        header=header,
+        readme=readme,
+        private_headers={casadi_header: casadi_h},
+        program_sources={f"{PROGRAM}_main.c": main},
+        programs=(CProgram(PROGRAM, f"{PROGRAM}_main.c", f"{PROGRAM} {names}"),),
+    )

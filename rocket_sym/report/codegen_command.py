@@ -1,0 +1,103 @@
+"""``rocket-sym codegen --out DIR``: write the standalone C project (sources, header, Makefile, README).
+
+The C generator lives in :mod:`rocket_sym.codegen.c_project`; the trajectory solver's C comes from the
+integrator's own CasADi functions (:func:`rocket_sym.numeric.integrator.generated`), which this module
+hands to it (``codegen`` may not import ``numeric``: the layering of ``design.md``).
+
+Examples
+--------
+>>> import tempfile
+>>> project = generate(tempfile.mkdtemp(), targets=["parameters"], prefix="demo_")
+>>> sorted(project.files)[:2]
+['Makefile', 'README.md']
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from rocket_sym.codegen.c_project import DEFAULT_PREFIX, TARGETS, check_targets, generate_c
+from rocket_sym.codegen.c_solver import SolverSpec
+
+__all__ = ["run", "generate", "solver_spec"]
+
+
+def solver_spec() -> SolverSpec:
+    """The integrator the Python API runs, as the C generator's :class:`SolverSpec`.
+
+    Returns
+    -------
+    SolverSpec
+        ``start``, ``chunk`` and ``span`` from :func:`rocket_sym.numeric.integrator.generated` and the
+        constants of :func:`rocket_sym.numeric.integrator.steps_for_span`.
+
+    Examples
+    --------
+    >>> solver_spec().chunk
+    4
+    """
+    from rocket_sym.numeric import integrator
+
+    functions = integrator.generated()
+    source = Path(integrator.__file__)
+    return SolverSpec(
+        functions={name: functions[name] for name in ("start", "chunk", "span")},
+        chunk=integrator.CHUNK,
+        steps_per_xi=integrator.STEPS_PER_XI,
+        min_steps=integrator.MIN_STEPS,
+        bucket=8,  # the 8 of integrator.steps_for_span; tests/test_codegen_c_solver.py checks the rule
+        inputs=integrator.CASE_INPUTS,
+        source_files=(source, source.with_name("rk8.py")),
+    )
+
+
+def generate(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool = False):
+    """Generate the C project for ``targets`` into ``out``, supplying the integrator when needed.
+
+    Parameters
+    ----------
+    out : path-like
+        Directory (created; a non-empty one only with ``force``).
+    targets : iterable of str, optional
+        From :data:`rocket_sym.codegen.c_project.TARGETS`; all when omitted.
+    prefix : str
+        Prefix of the exported C symbols.
+    force : bool
+        Overwrite generated files in a non-empty directory.
+
+    Returns
+    -------
+    rocket_sym.codegen.c_project.CProject
+        What was written.
+    """
+    chosen = check_targets(targets)
+    spec = solver_spec() if "solver" in chosen else None
+    return generate_c(out, chosen, prefix, force=force, solver=spec)
+
+
+def run(args) -> int:
+    """Run ``rocket-sym codegen``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``out``, ``force``, and optionally ``targets`` (comma-separated) and ``prefix``.
+
+    Returns
+    -------
+    int
+        0 on success (bad input raises :class:`~rocket_sym.errors.InputError`: exit 2).
+    """
+    targets = getattr(args, "targets", None)
+    if isinstance(targets, str):
+        targets = [t.strip() for t in targets.split(",") if t.strip()]
+    prefix = getattr(args, "prefix", None) or DEFAULT_PREFIX
+    project = generate(args.out, targets, prefix, force=args.force)
+    programs = ", ".join(p.name for p in project.programs)
+    print(f"wrote {len(project.files)} files to {project.directory} "
+          f"(targets: {', '.join(t.name for t in project.targets)}); build with `make -C {project.directory}`"
+          + (f" (library {project.context.library_name}, programs: {programs})" if programs else ""))
+    return 0
+
+
+_ = TARGETS  # re-exported for the CLI's help text
