@@ -1,0 +1,446 @@
+"""Compare each printed equation with the one rocket_sym derives; a disagreement is an erratum.
+
+For every printed equation (a chain ``m0 = m1 = ...``) and its derived counterpart (a
+:class:`~rocket_sym.symbolic.derived.Derived`, solved for its ``solve_for``):
+
+1. the member that contains the derived target is the *subject*; each other member is equated with it and
+   solved for the target (a matrix equation is taken element by element);
+2. both solutions are brought to one canonical form with the derivation's own substitutions: printed-only
+   functions by their definitions ((9), (13)); launch values "|₁" through the change of variables and
+   (14); V from (1); k from (8); λ from (5); R_e from r_e² = R_e² − R_B²;
+3. if the difference does not simplify to zero, the forms are split into terms (the coefficients of the
+   unknown functions and their derivatives) and compared term by term.  The reason is generated from
+   that comparison: a symbol found only in the printed text that makes the terms agree when solved for
+   (kind ``notation`` or ``transcription``, as :mod:`derivation.printed_symbols` classes the symbol); a
+   term with the opposite sign (``sign``); a symbol in place of another (``symbol``); a missing or extra
+   term (``term``); a wrong factor, printed/derived (``factor``);
+4. the printed form is checked for dimensions (:mod:`rocket_sym.symbolic.dimensions`); an inconsistent
+   one is an erratum of kind ``dimension`` whose reason names the offending terms.
+
+Nothing here lists the expected errata: they come out of the comparison.
+
+Examples
+--------
+>>> from derivation.check import check_all
+>>> checks = check_all()
+>>> {c.printed.id: c.status for c in checks}["15"]
+'ok'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from derivation.printed import PrintedEquation
+from derivation.printed_symbols import (
+    PRINTED_SYMBOLS,
+    function_definitions,
+    printed_dimensions,
+    printed_function_dimensions,
+)
+from rocket_sym.symbolic.derived import Derived, solve_unique
+from rocket_sym.symbolic.dimensions import DimensionCheck, check_equation
+from rocket_sym.symbolic.model import derive_all
+from rocket_sym.symbolic.quantities import S, latex, t, tau, theta_t, theta_tau, x_t, y_t, y_tau
+from rocket_sym.symbolic.scaling import to_dimensionless
+
+__all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_section", "check_all",
+           "canonical", "compare_forms"]
+
+
+@dataclass(frozen=True)
+class Discrepancy:
+    """One way a printed form differs from the derived one.
+
+    Attributes
+    ----------
+    kind : str
+        ``"dimension"``, ``"sign"``, ``"notation"``, ``"transcription"``, ``"symbol"``, ``"term"`` or
+        ``"factor"``.
+    reason : str
+        One line, generated from the comparison (inline LaTeX between ``$``).
+    """
+
+    kind: str
+    reason: str
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """A printed equation that disagrees with the derivation.
+
+    Attributes
+    ----------
+    id : str
+    kind : str
+    reason : str
+    printed : str
+        The printed LaTeX.
+    derived : str
+        LaTeX of the derived equation.
+    """
+
+    id: str
+    kind: str
+    reason: str
+    printed: str
+    derived: str
+
+    def as_dict(self) -> dict:
+        """The erratum as a JSON-ready dict."""
+        return {"id": self.id, "kind": self.kind, "reason": self.reason, "printed": self.printed,
+                "derived": self.derived}
+
+
+@dataclass(frozen=True)
+class EquationCheck:
+    """The comparison of one printed equation with its derived form.
+
+    Attributes
+    ----------
+    printed : PrintedEquation
+    derived : Derived
+    section : str
+        Title of the section module holding the printed form.
+    dimensions : DimensionCheck
+        Dimension check of the printed form (all members of the chain).
+    derived_dimensions : DimensionCheck
+        Dimension check of the derived equation.
+    discrepancies : tuple of Discrepancy
+    """
+
+    printed: PrintedEquation
+    derived: Derived
+    section: str
+    dimensions: DimensionCheck
+    derived_dimensions: DimensionCheck
+    discrepancies: tuple[Discrepancy, ...]
+
+    @property
+    def status(self) -> str:
+        """``"ok"`` or ``"erratum"``."""
+        return "erratum" if self.discrepancies else "ok"
+
+    @property
+    def note(self) -> str:
+        """The reasons, joined; or what agreed."""
+        if self.discrepancies:
+            return "; ".join(d.reason for d in self.discrepancies)
+        members = len(self.printed.members)
+        if members > 2:
+            return f"all {members} members of the chain agree with the derivation"
+        return "agrees with the derivation"
+
+    @property
+    def errata(self) -> tuple[Erratum, ...]:
+        """One :class:`Erratum` per discrepancy."""
+        derived = latex(self.derived.equation)
+        return tuple(Erratum(self.printed.id, d.kind, d.reason, self.printed.latex, derived)
+                     for d in self.discrepancies)
+
+
+# --- canonical form -------------------------------------------------------------------------------
+
+@lru_cache(maxsize=None)
+def _substitutions() -> dict:
+    derived = derive_all()
+    relations = []
+    for d in derived.values():
+        target = d.solve_for
+        if isinstance(target, (sp.Derivative, AppliedUndef)) and target.free_symbols == {tau}:
+            solution = d.solved()
+            if not solution.atoms(sp.Derivative, AppliedUndef):
+                relations.append((target, solution))
+    # Highest derivatives first, so that a function is never replaced inside its own derivative.
+    relations.sort(key=lambda pair: -_order(pair[0]))
+    launch_tau = [(sp.Derivative(theta_tau, tau), S.thetadot1), (sp.Derivative(y_tau, tau), S.ydot1),
+                  (theta_tau, S.theta1), (y_tau, S.y1)]
+    # The physical launch quantities are values at t = t₁ (their declared descriptions).
+    launch_physical = [(S.V_1, sp.Subs(sp.Derivative(x_t, t), t, S.t_1)),
+                       (S.thetadot_t1, sp.Subs(sp.Derivative(theta_t, t), t, S.t_1)),
+                       (S.ydot_t1, sp.Subs(sp.Derivative(y_t, t), t, S.t_1))]
+    return {
+        "functions": function_definitions(),
+        "relations": relations,
+        "launch_tau": launch_tau,
+        "launch_physical": launch_physical,
+        "V": derived["1"].solved(),
+        "k": derived["8"].solved(),
+        "lambda": derived["5"].solved(),
+        # List of symbols: r_e² = R_e² − R_B².
+        "R_e": sp.sqrt(S.r_e**2 + S.R_B**2),
+    }
+
+
+def _order(expr) -> int:
+    return sum(n for _, n in expr.variable_count) if isinstance(expr, sp.Derivative) else 0
+
+
+def _at_launch(node: sp.Subs) -> sp.Expr:
+    sub = _substitutions()
+    inner = node.expr
+    if t in node.variables:
+        inner = to_dimensionless(inner)
+    inner = inner.subs(sub["relations"]).doit()
+    inner = inner.subs(sub["launch_tau"])
+    return inner.subs(tau, S.tau1)
+
+
+def canonical(expr: sp.Basic) -> sp.Basic:
+    """Bring an expression to the form in which printed and derived results are compared.
+
+    Printed-only functions are replaced by their definitions, the physical launch quantities
+    (V₁, (dθ/dt)₁, (dy/dt)₁) and every value at launch ("|₁") are carried into τ through the change of
+    variables and (14), V is replaced by (1), k by (8), λ by (5) and R_e by r_e² = R_e² − R_B².
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+
+    Returns
+    -------
+    sympy.Basic
+        The expression in the primary quantities, t or τ, the unknown functions and the launch values
+        θ₁, θ̇₁, ẏ₁, y₁, τ₁.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.quantities import S
+    >>> canonical(S.ydot_t1 / S.V_1)
+    ydot1/tau1
+    """
+    sub = _substitutions()
+    e = sp.sympify(expr).subs(sub["functions"])
+    e = e.subs(sub["launch_physical"])
+    e = e.replace(lambda n: isinstance(n, sp.Subs), _at_launch)
+    e = e.subs(S.V, sub["V"]).subs(S.k, sub["k"]).subs(S.lambda_, sub["lambda"]).subs(S.R_e, sub["R_e"])
+    return e
+
+
+def _same(a, b) -> bool:
+    difference = sp.sympify(a) - sp.sympify(b)
+    if difference == 0 or sp.expand(difference) == 0:
+        return True
+    return sp.simplify(difference) == 0
+
+
+# --- term-by-term comparison ----------------------------------------------------------------------
+
+def _basis(*exprs) -> list[tuple[sp.Basic, sp.Dummy]]:
+    atoms = set()
+    for e in exprs:
+        atoms |= e.atoms(sp.Derivative)
+        atoms |= {f for f in e.atoms(AppliedUndef)}
+    ordered = sorted(atoms, key=lambda a: (-_order(a), str(a)))
+    return [(a, sp.Dummy(f"b{i}")) for i, a in enumerate(ordered)]
+
+
+def _terms(expr, basis) -> dict:
+    e = sp.expand(expr.subs(basis))
+    if not basis:
+        return {sp.S.One: e}
+    collected = sp.collect(e, [d for _, d in basis], evaluate=False)
+    back = {d: a for a, d in basis}
+    return {key.subs(back): coeff for key, coeff in collected.items()}
+
+
+def _tex(expr) -> str:
+    return f"${latex(expr)}$"
+
+
+def compare_forms(printed_value: sp.Expr, derived_value: sp.Expr) -> tuple[Discrepancy, ...]:
+    """The discrepancies between a printed and a derived solution for the same target.
+
+    Parameters
+    ----------
+    printed_value, derived_value : sympy.Expr
+        The two forms, solved for the same quantity (not yet canonical).
+
+    Returns
+    -------
+    tuple of Discrepancy
+        Empty when they agree.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.quantities import S
+    >>> compare_forms(-S.T / S.M, S.T / S.M)[0].kind
+    'sign'
+    """
+    pc, dc = canonical(printed_value), canonical(derived_value)
+    if _same(pc, dc):
+        return ()
+    found: list[Discrepancy] = []
+    basis = _basis(pc, dc)
+    p_terms, d_terms = _terms(pc, basis), _terms(dc, basis)
+
+    readings = {}
+    for symbol in sorted((s for s in PRINTED_SYMBOLS if pc.has(s)), key=str):
+        candidates = []
+        for key, coeff in p_terms.items():
+            if coeff.has(symbol):
+                solutions = sp.solve(sp.Eq(coeff, d_terms.get(key, 0)), symbol)
+                candidates.append(sp.simplify(solutions[0]) if len(solutions) == 1 else None)
+        if candidates and None not in candidates and all(_same(c, candidates[0]) for c in candidates):
+            readings[symbol] = candidates[0]
+    for symbol, value in readings.items():
+        info = PRINTED_SYMBOLS[symbol]
+        found.append(Discrepancy(
+            info.kind, f"printed {_tex(symbol)} is not a declared quantity; the forms agree in the terms "
+                       f"holding it if {_tex(sp.Eq(symbol, value))}"))
+    if readings:
+        pc = pc.subs(readings)
+        if _same(pc, dc):
+            return tuple(found)
+        p_terms = _terms(pc, basis)
+
+    swap = _symbol_swap(printed_value.subs(readings), derived_value, dc)
+    if swap is not None:
+        found.append(Discrepancy("symbol", f"the printed form has {_tex(swap[0])} where the derivation "
+                                           f"has {_tex(swap[1])}"))
+        return tuple(found)
+
+    keys = list(d_terms) + [k for k in p_terms if k not in d_terms]
+    for key in keys:
+        a, b = p_terms.get(key, sp.S.Zero), d_terms.get(key, sp.S.Zero)
+        if _same(a, b):
+            continue
+        if b == 0:
+            found.append(Discrepancy("term", f"printed term {_tex(a * key)} is not in the derived form"))
+        elif a == 0:
+            found.append(Discrepancy("term", f"derived term {_tex(b * key)} is missing from the printed form"))
+        elif _same(a, -b):
+            found.append(Discrepancy("sign", f"term {_tex(b * key)} has the opposite sign in the printed form"))
+        else:
+            ratio = sp.simplify(a / b)
+            found.append(Discrepancy("factor", f"term {_tex(b * key)} differs by the factor printed/derived "
+                                               f"= {_tex(ratio)}"))
+    return tuple(found)
+
+
+def _symbol_swap(printed_value, derived_value, derived_canonical):
+    """(printed symbol, derived symbol) when swapping one symbol makes the forms agree, else None."""
+    only_printed = sorted(printed_value.free_symbols - derived_value.free_symbols, key=str)
+    only_derived = sorted(derived_value.free_symbols - printed_value.free_symbols, key=str)
+    for old in only_printed:
+        for new in only_derived:
+            if _same(canonical(printed_value.subs(old, new)), derived_canonical):
+                return old, new
+    return None
+
+
+# --- one printed equation -------------------------------------------------------------------------
+
+def _printed_dimensions(printed: PrintedEquation) -> DimensionCheck:
+    checks = [check_equation(eq, printed_dimensions(), printed_function_dimensions())
+              for eq in printed.equations()]
+    bad = [c.message for c in checks if not c.consistent]
+    first = checks[0]
+    return DimensionCheck(not bad, first.lhs, first.rhs, "; ".join(bad))
+
+
+def _scalar_discrepancies(members, target, derived_solution, label_members: bool) -> list[Discrepancy]:
+    # Values at launch are evaluated first: solve() would otherwise rewrite the Subs nodes.
+    printed_members = members
+    members = [sp.sympify(m).replace(lambda n: isinstance(n, sp.Subs), _at_launch) for m in members]
+    subjects = [i for i, m in enumerate(members) if sp.sympify(m).has(target)]
+    if not subjects:
+        return [Discrepancy("transcription", f"no member of the printed form contains {_tex(target)}")]
+    subject = subjects[0]
+    found = []
+    for i, member in enumerate(members):
+        if i == subject or member == members[subject]:
+            continue
+        try:
+            value = solve_unique(sp.Eq(members[subject], member), target)
+        except (ValueError, NotImplementedError):
+            found.append(Discrepancy("transcription", f"member {i + 1} cannot be solved for {_tex(target)}"))
+            continue
+        for d in compare_forms(value, derived_solution):
+            prefix = f"member {i + 1} ({_tex(printed_members[i])}): " if label_members else ""
+            found.append(Discrepancy(d.kind, prefix + d.reason))
+    return found
+
+
+def check_printed(printed: PrintedEquation, derived: Derived, section: str = "") -> EquationCheck:
+    """Compare one printed equation with its derived form.
+
+    Parameters
+    ----------
+    printed : PrintedEquation
+    derived : Derived
+    section : str, optional
+        Title of the section the printed form stands in.
+
+    Returns
+    -------
+    EquationCheck
+    """
+    target = derived.solve_for
+    found: list[Discrepancy] = []
+    if isinstance(target, sp.MatrixBase):
+        for i, element in enumerate(target):
+            solution = solve_unique(sp.Eq(derived.equation.lhs[i], derived.equation.rhs[i]), element)
+            members = [m[i] for m in printed.members]
+            for d in _scalar_discrepancies(members, element, solution, False):
+                found.append(Discrepancy(d.kind, f"{_tex(element)}: {d.reason}"))
+    else:
+        found = _scalar_discrepancies(printed.members, target, derived.solved(), len(printed.members) > 2)
+
+    dimensions = _printed_dimensions(printed)
+    if not dimensions.consistent:
+        reason = f"the printed form is dimensionally inconsistent: `{dimensions.message}`"
+        if found:
+            reason += "; " + "; ".join(d.reason for d in found)
+        found = [Discrepancy("dimension", reason)]
+    return EquationCheck(printed, derived, section, dimensions, check_equation(derived.equation),
+                         tuple(found))
+
+
+def _derived_for(module) -> dict[str, Derived]:
+    provider = getattr(module, "derived_equations", None)
+    return provider() if provider is not None else derive_all()
+
+
+def check_section(module) -> tuple[EquationCheck, ...]:
+    """Check every printed equation of one section module.
+
+    Parameters
+    ----------
+    module : module
+        A section module (see :mod:`derivation`).
+
+    Returns
+    -------
+    tuple of EquationCheck
+
+    Raises
+    ------
+    LookupError
+        When a printed equation has no derived counterpart.
+    """
+    derived = _derived_for(module)
+    checks = []
+    for printed in module.printed_equations():
+        if printed.compare_with not in derived:
+            raise LookupError(f"{module.__name__}: printed equation {printed.id!r} has no derived form "
+                              f"{printed.compare_with!r}")
+        checks.append(check_printed(printed, derived[printed.compare_with], module.TITLE))
+    return tuple(checks)
+
+
+@lru_cache(maxsize=None)
+def check_all() -> tuple[EquationCheck, ...]:
+    """Check every printed equation of every registered section, in the report's order.
+
+    Returns
+    -------
+    tuple of EquationCheck
+    """
+    from derivation.sections import SECTIONS
+
+    return tuple(c for module in SECTIONS for c in check_section(module))

@@ -1,0 +1,138 @@
+"""Symbols that appear only in the printed report, not in rocket_sym's declarations.
+
+The transcription writes some quantities with a different or garbled notation: (6) prints ``C_N``
+and (7) ``C_M`` where the list of symbols has C_Nα and C_Mα; the OCR turned "Tε" into ``T_e`` in (3)
+and (19) and "εL" into ``eL`` in "The forces acting".  Each is declared here as its own symbol with the
+dimension it would need for the printed equation to be homogeneous.  Which declared quantity it stands
+for is *not* declared: :mod:`derivation.check` finds it by solving the comparison with the derived form.
+
+Two printed expressions need functions of t that the derivation writes otherwise: τ(t) in the chain
+rule (10) and x′(t) in (23).  They are definitions, not readings: τ(t) is the right side of (9) and
+x′(t) the right side of (13), both taken from the derivation.
+
+Examples
+--------
+>>> from derivation.printed_symbols import PRINTED_SYMBOLS, P
+>>> PRINTED_SYMBOLS[P.C_N].kind
+'notation'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from types import SimpleNamespace
+
+import sympy as sp
+from sympy.physics.units import Dimension, length, mass, time
+
+from rocket_sym.symbolic.quantities import DIMENSIONLESS, t, tau, x_tau
+
+__all__ = ["PrintedSymbol", "PrintedFunction", "PRINTED_SYMBOLS", "PRINTED_FUNCTIONS", "P",
+           "printed_dimensions", "printed_function_dimensions", "function_definitions"]
+
+
+@dataclass(frozen=True)
+class PrintedSymbol:
+    """A symbol used only by the printed text.
+
+    Attributes
+    ----------
+    symbol : sympy.Symbol
+    printed : str
+        How the transcription writes it.
+    dimension : Dimension
+        The dimension it needs for the printed equation to be homogeneous.
+    kind : str
+        ``"notation"`` (the report's own variant notation) or ``"transcription"`` (an OCR slip).
+    note : str
+    """
+
+    symbol: sp.Symbol
+    printed: str
+    dimension: Dimension
+    kind: str
+    note: str
+
+
+@dataclass(frozen=True)
+class PrintedFunction:
+    """A function of t written by the printed text, defined by a derived equation.
+
+    Attributes
+    ----------
+    function : sympy.Expr
+        The applied function, e.g. τ(t).
+    dimension : Dimension
+    defined_by : str
+        Id of the derived equation whose solution defines it.
+    solve_for : sympy.Basic
+        What to solve that equation for.
+    note : str
+    """
+
+    function: sp.Expr
+    dimension: Dimension
+    defined_by: str
+    solve_for: sp.Basic
+    note: str
+
+
+force = mass * length / time**2
+
+_SYMBOLS = [
+    PrintedSymbol(sp.Symbol("C_N", positive=True), "C_N", DIMENSIONLESS, "notation",
+                  "lift coefficient as (6) prints it (the list of symbols writes C_Nα)"),
+    PrintedSymbol(sp.Symbol("C_M", positive=True), "C_M", DIMENSIONLESS, "notation",
+                  "moment coefficient as (7) prints it (the list of symbols writes C_Mα)"),
+    PrintedSymbol(sp.Symbol("T_e", real=True), "T_e", force, "transcription",
+                  "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force"),
+    PrintedSymbol(sp.Symbol("e", real=True), "e", DIMENSIONLESS, "transcription",
+                  "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length"),
+]
+
+PRINTED_SYMBOLS: dict[sp.Symbol, PrintedSymbol] = {p.symbol: p for p in _SYMBOLS}
+"""Printed-only symbols by symbol."""
+
+P = SimpleNamespace(**{str(p.symbol): p.symbol for p in _SYMBOLS},
+                    tau_t=sp.Function("tau", positive=True)(t),
+                    xp_t=x_tau.func(t))
+"""Attribute access: ``P.C_N``, ``P.C_M``, ``P.T_e``, ``P.e``, ``P.tau_t`` (τ(t)), ``P.xp_t`` (x′(t))."""
+
+PRINTED_FUNCTIONS: tuple[PrintedFunction, ...] = (
+    PrintedFunction(P.tau_t, DIMENSIONLESS, "9", tau,
+                    "τ as a function of t in the chain rule (10): τ(t) = k^(1/4) t, eq. (9)"),
+    PrintedFunction(P.xp_t, DIMENSIONLESS, "13", x_tau,
+                    "x′ as a function of t in (23): x′ = 2πx/λ, eq. (13)"),
+)
+
+
+def printed_dimensions() -> dict[sp.Symbol, Dimension]:
+    """``{symbol: dimension}`` of the printed-only symbols, for the dimension checker."""
+    return {p.symbol: p.dimension for p in _SYMBOLS}
+
+
+def printed_function_dimensions() -> dict[sp.Expr, Dimension]:
+    """``{applied function: dimension}`` of the printed-only functions."""
+    return {f.function: f.dimension for f in PRINTED_FUNCTIONS}
+
+
+@lru_cache(maxsize=None)
+def function_definitions() -> dict[sp.Expr, sp.Expr]:
+    """Each printed-only function's definition, solved from the derived equation that defines it.
+
+    Returns
+    -------
+    dict
+        ``{τ(t): k**(1/4)*t, x′(t): 2*pi*x(t)/lambda_}``.
+
+    Examples
+    --------
+    >>> function_definitions()[P.tau_t]
+    k**(1/4)*t
+    """
+    from rocket_sym.symbolic.derived import solve_unique
+    from rocket_sym.symbolic.model import derive_all
+
+    derived = derive_all()
+    return {f.function: solve_unique(derived[f.defined_by].equation, f.solve_for) for f in PRINTED_FUNCTIONS}
