@@ -1,0 +1,102 @@
+"""What each of the report's figures 1-13 shows: caption, quantity plotted, case and jet damping.
+
+This is the report's own description of its figures (section "Results of computations" and the list of
+captions), held as data without matplotlib so that :mod:`rocket_sym.report.fits` can ask which case a
+figure shows when it checks the labels of (28) and (29).
+
+Figures 1-6 are sample trajectories for K = .05, J = 0 (solid) with J = .5 dashed; figures 7-12 are the
+final y/x of Tables 1-4 (J = 0) and 21-24 (J = .5, the largest jet damping computed) against τ1; figure 13
+is τ1² y/x of the yaw-rate case against τ1 (J = 0).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rocket_sym.errors import InputError
+
+__all__ = ["FigureSpec", "FIGURES", "FLIGHT_K", "FLIGHT_J", "FLIGHT_TAU1", "JET_DAMPING_MAX", "figure"]
+
+FLIGHT_K = 0.05
+"""K of the sample trajectories of figures 1-6 (the report: "for the case K = .05, J = 0")."""
+
+FLIGHT_J = (0.0, 0.5)
+"""J of the sample trajectories: J = 0 solid, J = .5 dashed (figures 1-6)."""
+
+FLIGHT_TAU1 = 1.0
+"""τ1 of the sample trajectories.  The transcription does not say which τ1 figures 1-6 use; rocket-sym
+chooses τ1 = 1 (the middle of the tables' range) and says so on every figure."""
+
+JET_DAMPING_MAX = 0.5
+"""J of figures 8, 10, 12 (Tables 21-24, "the maximum value of jet damping")."""
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of the report.
+
+    Parameters
+    ----------
+    number : int
+        Figure number, 1 to 13.
+    caption : str
+        The report's caption, in matplotlib mathtext.
+    kind : str
+        ``"yaw"`` (θ along the flight), ``"drift"`` (y/x along the flight), ``"final"`` (final y/x against
+        τ1) or ``"tau1_squared"`` (τ1² y/x against τ1).
+    case : str
+        ``"yaw_angle"`` (θ1 = 1), ``"yaw_rate"`` (θ̇1 = 1) or ``"off_axis_thrust"`` (B = 1), the keys of
+        :data:`rocket_sym.report.grid.CASES`.
+    J : tuple of float
+        Jet damping of the curves: (0, .5) for figures 1-6 (solid, dashed), one value otherwise.
+    """
+
+    number: int
+    caption: str
+    kind: str
+    case: str
+    J: tuple[float, ...]
+
+    @property
+    def stem(self) -> str:
+        """File name without extension: ``fig01`` ... ``fig13``."""
+        return f"fig{self.number:02d}"
+
+
+def _catalog() -> dict[int, FigureSpec]:
+    specs = [
+        FigureSpec(1, r"FIG. 1 YAWING MOTION ($\theta_1 = 1.0$)", "yaw", "yaw_angle", FLIGHT_J),
+        FigureSpec(2, r"FIG. 2 LATERAL DRIFT ($\theta_1 = 1.0$)", "drift", "yaw_angle", FLIGHT_J),
+        FigureSpec(3, r"FIG. 3 YAWING MOTION ($\dot{\theta}_1 = 1.0$)", "yaw", "yaw_rate", FLIGHT_J),
+        FigureSpec(4, r"FIG. 4 LATERAL DRIFT ($\dot{\theta}_1 = 1.0$)", "drift", "yaw_rate", FLIGHT_J),
+        FigureSpec(5, "FIG. 5 YAWING MOTION WITH OFF-AXIS THRUST", "yaw", "off_axis_thrust", FLIGHT_J),
+        FigureSpec(6, "FIG. 6 LATERAL DRIFT WITH OFF-AXIS THRUST", "drift", "off_axis_thrust", FLIGHT_J),
+        FigureSpec(7, "FIG. 7 INITIAL YAW ANGLE", "final", "yaw_angle", (0.0,)),
+        FigureSpec(8, "FIG. 8 INITIAL YAW ANGLE WITH JET DAMPING", "final", "yaw_angle", (JET_DAMPING_MAX,)),
+        FigureSpec(9, "FIG. 9 INITIAL YAW RATE", "final", "yaw_rate", (0.0,)),
+        FigureSpec(10, "FIG. 10 INITIAL YAW RATE WITH JET DAMPING", "final", "yaw_rate", (JET_DAMPING_MAX,)),
+        FigureSpec(11, "FIG. 11 OFF-AXIS THRUST", "final", "off_axis_thrust", (0.0,)),
+        FigureSpec(12, "FIG. 12 OFF-AXIS THRUST WITH JET DAMPING", "final", "off_axis_thrust",
+                   (JET_DAMPING_MAX,)),
+        FigureSpec(13, r"FIG. 13 $\tau_1^2\, y/x$ VERSUS $\tau_1$", "tau1_squared", "yaw_rate", (0.0,)),
+    ]
+    return {s.number: s for s in specs}
+
+
+FIGURES: dict[int, FigureSpec] = _catalog()
+"""Figure number -> :class:`FigureSpec`, for figures 1 to 13."""
+
+
+def figure(number: int) -> FigureSpec:
+    """The :class:`FigureSpec` of figure ``number`` (1-13).
+
+    Examples
+    --------
+    >>> from rocket_sym.report.figure_catalog import figure
+    >>> figure(9).case
+    'yaw_rate'
+    """
+    try:
+        return FIGURES[int(number)]
+    except (KeyError, ValueError, TypeError):
+        raise InputError(f"figure: {number!r} is not a figure of the report (expected 1 to 13)") from None
