@@ -43,7 +43,7 @@ from derivation.printed_symbols import (
     printed_function_dimensions,
 )
 from rocket_sym.symbolic.derived import Derived, solve_unique
-from rocket_sym.symbolic.dimensions import DimensionCheck, check_equation
+from rocket_sym.symbolic.dimensions import DimensionCheck, check_equation, dimension_name
 from rocket_sym.symbolic.model import derive_all
 from rocket_sym.symbolic.quantities import S, latex, t, tau, theta_t, theta_tau, x_t, y_t, y_tau
 from rocket_sym.symbolic.scaling import to_dimensionless
@@ -338,9 +338,17 @@ def _symbol_swap(printed_value, derived_value, derived_canonical):
 def _printed_dimensions(printed: PrintedEquation) -> DimensionCheck:
     checks = [check_equation(eq, printed_dimensions(), printed_function_dimensions())
               for eq in printed.equations()]
-    bad = [c.message for c in checks if not c.consistent]
+    bad = [_dimension_reason(eq, c) for eq, c in zip(printed.equations(), checks) if not c.consistent]
     first = checks[0]
     return DimensionCheck(not bad, first.lhs, first.rhs, "; ".join(bad))
+
+
+def _dimension_reason(equation, result: DimensionCheck) -> str:
+    """The failed check in the report's notation: both sides with their dimensions, or the bad terms."""
+    if result.lhs is None or result.rhs is None:
+        return result.message
+    return (f"{_tex(equation.lhs)} has dimension `{dimension_name(result.lhs)}` but {_tex(equation.rhs)} "
+            f"has `{dimension_name(result.rhs)}`")
 
 
 def _scalar_discrepancies(members, target, derived_solution, label_members: bool) -> list[Discrepancy]:
@@ -393,7 +401,7 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
 
     dimensions = _printed_dimensions(printed)
     if not dimensions.consistent:
-        reason = f"the printed form is dimensionally inconsistent: `{dimensions.message}`"
+        reason = f"the printed form is dimensionally inconsistent: {dimensions.message}"
         if found:
             reason += "; " + "; ".join(d.reason for d in found)
         found = [Discrepancy("dimension", reason)]
