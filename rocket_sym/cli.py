@@ -98,6 +98,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("codegen", help="standalone C99 sources with a Makefile")
     p.add_argument("--out", required=True, metavar="DIR")
     p.add_argument("--force", action="store_true", help="overwrite a non-empty DIR")
+    p.add_argument("--targets", metavar="LIST", default=None,
+                   help="comma-separated subset of parameters,dispersion,solver (default: all)")
+    p.add_argument("--prefix", default="rs_", help="prefix of every exported C symbol (default rs_)")
     return parser
 
 

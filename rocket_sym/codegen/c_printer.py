@@ -280,6 +280,6 @@ def check_prefix(prefix: str) -> str:
     from rocket_sym.errors import InputError
 
     if not isinstance(prefix, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]{0,31}", prefix):
-        raise InputError(f"prefix: {prefix!r} cannot start C identifiers; expected a letter followed by "
+        raise InputError(f"prefix (--prefix): {prefix!r} cannot start C identifiers; expected a letter followed by "
                          "letters, digits or '_' (at most 32 characters), e.g. 'rs_'")
     return prefix

@@ -94,7 +94,7 @@ def check_targets(targets) -> tuple[str, ...]:
     >>> check_targets(["fortran"])
     Traceback (most recent call last):
     ...
-    rocket_sym.errors.InputError: targets: unknown target 'fortran'; expected some of parameters, dispersion, solver
+    rocket_sym.errors.InputError: targets (--targets): unknown target 'fortran'; expected some of parameters, dispersion, solver
     """
     if targets is None:
         return tuple(TARGETS)
@@ -103,9 +103,9 @@ def check_targets(targets) -> tuple[str, ...]:
     chosen = list(targets)
     for name in chosen:
         if name not in TARGETS:
-            raise InputError(f"targets: unknown target {name!r}; expected some of {', '.join(TARGETS)}")
+            raise InputError(f"targets (--targets): unknown target {name!r}; expected some of {', '.join(TARGETS)}")
     if not chosen:
-        raise InputError(f"targets: no target chosen; expected some of {', '.join(TARGETS)}")
+        raise InputError(f"targets (--targets): no target chosen; expected some of {', '.join(TARGETS)}")
     return tuple(n for n in TARGETS if n in chosen)
 
 
@@ -137,7 +137,7 @@ def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProjec
     chosen = check_targets(targets)
     check_prefix(prefix)
     if c_solver.NAME in chosen and solver is None:
-        raise InputError("targets: the 'solver' target needs the integrator (solver=...); use "
+        raise InputError("targets (--targets): the 'solver' target needs the integrator (solver=...); use "
                          "rocket_sym.report.codegen_command.generate, which supplies it")
     extra = tuple(solver.source_files) if solver is not None else ()
     context = CContext(prefix, model_key(extra_files=extra), __version__, solver)
@@ -270,9 +270,12 @@ def _readme(context: CContext, codes) -> str:
         "```",
         "",
         f"Every exported symbol starts with `{context.prefix}`. All functions are pure (no global state) "
-        "and reentrant. Floating point: the default flags (`-O2 -std=c99`, no `-march=native`, no "
-        "`-ffast-math`) give the same doubles as rocket-sym's Python evaluation on x86-64; flags that "
-        "allow fused multiply-add contraction change the last digits.",
+        "and reentrant. Floating point: with the default flags (`-O2 -std=c99`, no `-march=native`, no "
+        "`-ffast-math`) the solver returned the same doubles as `rocket_sym.drift_ratio` in rocket-sym's "
+        "tests (gcc on x86-64); the formulas agree with the NumPy evaluation of the same SymPy "
+        "expressions to about 1e-15 relative. Flags that allow fused multiply-add contraction "
+        "(`-march=native` on a CPU with FMA, clang's default `-ffp-contract=on` there) change the "
+        "last digits.",
         "",
         "Files: " + ", ".join(f"`{f}`" for f in [context.header_name, *files, "Makefile"]) + ".",
         "",

@@ -91,7 +91,8 @@ def run(args) -> int:
     targets = getattr(args, "targets", None)
     if isinstance(targets, str):
         targets = [t.strip() for t in targets.split(",") if t.strip()]
-    prefix = getattr(args, "prefix", None) or DEFAULT_PREFIX
+    prefix = getattr(args, "prefix", None)
+    prefix = DEFAULT_PREFIX if prefix is None else prefix
     project = generate(args.out, targets, prefix, force=args.force)
     programs = ", ".join(p.name for p in project.programs)
     print(f"wrote {len(project.files)} files to {project.directory} "
