@@ -45,9 +45,10 @@ MILS_PER_RADIAN = 1000
 """The report's mil: a thousandth of a radian (m = 1,000 × angle in (31), (35), (41)-(43))."""
 
 DISPERSION_ORDER = (
-    "roll_angular_impulse", "roll_reduction", "yaw_frequency_in_flight", "flight_time",
+    "off_axis_thrust_error", "roll_angular_impulse", "roll_reduction", "off_axis_thrust_rolled", "yaw_frequency_in_flight", "flight_time",
     "31", "32", "33", "34", "35",
     "36", "37", "38", "39", "40", "41", "cross_flow_dispersion_general", "42", "43",
+    "yaw_rate_deviation",
 )
 """Ids of :func:`derive_dispersion`, in the report's order."""
 
@@ -66,6 +67,13 @@ def _positive_root(equation: sp.Eq, symbol: sp.Symbol) -> sp.Expr:
 
 def _roll() -> dict[str, Derived]:
     out = {}
+    unit_case = sp.Eq(S.deviation_mils, MILS_PER_RADIAN * S.y_over_x)
+    scaled = sp.Eq(S.deviation_mils, MILS_PER_RADIAN * S.y_over_x * S.B)
+    out["off_axis_thrust_error"] = Derived(
+        "off_axis_thrust_error", "Error from off-axis thrust without roll", scaled, S.deviation_mils,
+        (Step("the case B = 1 of the tables, y/x in mils", unit_case),
+         Step("(21)-(22) are linear in B: y for B is B times y for B = 1", scaled)),
+        OFF_AXIS)
     s = sp.Symbol("s", positive=True)
     moment = S.M_T * sp.sin(S.Omega * s)
     impulse = sp.integrate(moment, (s, 0, t))
@@ -101,6 +109,19 @@ def _roll() -> dict[str, Derived]:
          Step("ratio to the most probable rolled impulse M_T/Ω", eq),
          Step("at least (against the largest rolled impulse 2M_T/Ω)",
               sp.simplify(unrolled / largest))),
+        OFF_AXIS)
+
+    # The error is the drift the thrust moment's angular impulse produces, linear in that impulse.
+    scaled_by_impulse = scaled.rhs * mean / unrolled
+    if sp.simplify(scaled_by_impulse - scaled.rhs / reduction) != 0:
+        raise ArithmeticError("rolled off-axis error is not the unrolled one over R_Ω")
+    rolled = sp.Eq(S.deviation_mils, scaled.rhs / S.roll_reduction)
+    out["off_axis_thrust_rolled"] = Derived(
+        "off_axis_thrust_rolled", "Error from off-axis thrust with roll (most probable)", rolled,
+        S.deviation_mils,
+        (Step("the drift is linear in the angular impulse: scale by rolled/unrolled impulse",
+              sp.Eq(S.deviation_mils, scaled_by_impulse)),
+         Step("= the unrolled error over R_Ω", rolled)),
         OFF_AXIS)
 
     omega = yaw_angular_frequency()
@@ -292,6 +313,14 @@ def _yaw_rate() -> dict[str, Derived]:
               sp.Eq(S.thetadot_t1, gust_rate)),
          Step("(25)", sp.Eq(S.thetadot1, gust_theta)),
          Step("linearity in θ̇₁ (27), in mils", eq43)),
+        YAW_RATE)
+
+    physical = sp.Eq(S.deviation_mils, linear.rhs.subs(S.thetadot1, factor * S.thetadot_t1))
+    out["yaw_rate_deviation"] = Derived(
+        "yaw_rate_deviation", "Deviation from a yaw rate at firing (e.g. a yawing airplane)", physical,
+        S.deviation_mils,
+        (Step("linearity in θ̇₁ (27)", linear),
+         Step("θ̇₁ from the physical rate (25)", physical)),
         YAW_RATE)
     return out
 

@@ -1,0 +1,254 @@
+"""A rocket's predicted errors in mils, from each source the report treats.
+
+:func:`assess` converts the rocket to K, J, B, τ₁ (:mod:`rocket_sym.numeric.parameters`), integrates the
+three unit cases at those exact values (θ₁ = 1, θ̇₁ = 1 with its τ₁-sensitivity, B = 1 at x − x₁ = 36 and
+at one yaw cycle), and evaluates every applicable formula of :mod:`rocket_sym.numeric.dispersion`:
+
+========================  ==========================================  ======================
+source                    formula                                     needs
+========================  ==========================================  ======================
+off-axis thrust           ``off_axis_thrust_error`` (rolled: /R_Ω)    ``rocket.thrust_offset``
+weathercocking            (35) dispersion, (31) with α_A deviation    α_A and its variations
+cross flow                (41) deviation, (42) and slope dispersion   θ_F, C (ΔV₁/V₁)
+gust                      (43)                                        v, G
+yaw rate at firing        ``yaw_rate_deviation``                      (dθ/dt)₁
+========================  ==========================================  ======================
+
+Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and angles
+beyond :data:`LARGE_ANGLE` where the linearised model is at risk.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
+from rocket_sym.numeric.parameters import Parameters, rocket_parameters
+
+__all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "assess"]
+
+GRID = {"K": (0.0, 0.2), "J": (0.0, 0.5), "tau1": (0.5, 3.0)}
+"""The report's grid: K ∈ {0, .05, .10, .20}, J ∈ {0, ..., .50}, τ₁ ∈ {.5, 1, 2, 3}."""
+
+LARGE_ANGLE = 0.1
+"""Angle (rad) beyond which the small-angle linearisation is at risk (the report's forces are linear)."""
+
+
+@dataclass(frozen=True)
+class DriftRatios:
+    """y/(x − x₁) of the unit cases at the rocket's K, J, τ₁.
+
+    Attributes
+    ----------
+    yaw_angle : float
+        θ₁ = 1 at x − x₁ = 36.
+    yaw_rate : float
+        θ̇₁ = 1 at x − x₁ = 36.
+    yaw_rate_slope : float
+        d(y/x)/dτ₁ of the θ̇₁ = 1 case (the slope read off figure 13), from the integrator's sensitivities.
+    off_axis_thrust : float
+        B = 1 at x − x₁ = 36.
+    off_axis_thrust_one_cycle : float
+        B = 1 at x − x₁ = 2π.
+    """
+
+    yaw_angle: float
+    yaw_rate: float
+    yaw_rate_slope: float
+    off_axis_thrust: float
+    off_axis_thrust_one_cycle: float
+
+
+def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
+    """Integrate the unit cases at exact K, J, τ₁.
+
+    Parameters
+    ----------
+    K, J, tau1 : float
+
+    Returns
+    -------
+    DriftRatios
+    """
+    from rocket_sym.numeric.api import drift_ratio, sensitivities
+
+    B = np.array([0.0, 0.0, 1.0, 1.0])
+    theta1 = np.array([1.0, 0.0, 0.0, 0.0])
+    length = np.array([REFERENCE_LENGTH, REFERENCE_LENGTH, REFERENCE_LENGTH, ONE_YAW_CYCLE])
+    values = drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=np.array([0.0, 1.0, 0.0, 0.0]),
+                         length=length)
+    slope = sensitivities(K, J, 0.0, tau1, thetadot1=1.0, length=REFERENCE_LENGTH)
+    return DriftRatios(float(values[0]), float(values[1]), float(slope.d_tau1), float(values[2]),
+                       float(values[3]))
+
+
+@dataclass(frozen=True)
+class ErrorEstimate:
+    """One predicted error.
+
+    Attributes
+    ----------
+    id : str
+        ``"off_axis_thrust"``, ``"weathercocking_dispersion"``, ``"cross_flow_deviation"``, ...
+    title : str
+    kind : str
+        ``"deviation"`` (systematic: a sight correction) or ``"dispersion"`` (random from round to round).
+    mils : float
+    formula : str
+        Id of the derived formula evaluated (``"35"``, ``"off_axis_thrust_error"``).
+    inputs : dict
+        The values it was evaluated with.
+    """
+
+    id: str
+    title: str
+    kind: str
+    mils: float
+    formula: str
+    inputs: dict
+
+    def to_dict(self) -> dict:
+        """Plain dict for JSON."""
+        return {"id": self.id, "title": self.title, "kind": self.kind, "mils": self.mils,
+                "formula": self.formula, "inputs": self.inputs}
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """Everything ``rocket-sym assess`` reports.
+
+    Attributes
+    ----------
+    parameters : Parameters
+    drift : DriftRatios
+    errors : list of ErrorEstimate
+    roll : RollEffect or None
+    grid : dict
+        ``{"K": "inside"|"outside", ...}`` against :data:`GRID`.
+    warnings : list of str
+    """
+
+    parameters: Parameters
+    drift: DriftRatios
+    errors: list
+    roll: object
+    grid: dict
+    warnings: list = field(default_factory=list)
+
+
+def _evaluate(name, **inputs):
+    return float(getattr(formulas(), name)(**inputs))
+
+
+def assess(rocket) -> Assessment:
+    """Predicted deviations and dispersions of a rocket, in mils.
+
+    Parameters
+    ----------
+    rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+
+    Returns
+    -------
+    Assessment
+    """
+    p = rocket_parameters(rocket)
+    drift = drift_ratios(p.K, p.J, p.tau1)
+    d = rocket.disturbances
+    errors, warnings = [], []
+    grid = {}
+    for name, (low, high) in GRID.items():
+        value = getattr(p, name)
+        inside = low <= value <= high
+        grid[name] = "inside" if inside else "outside"
+        if not inside:
+            warnings.append(f"{name} = {value:.4g} is outside the report's grid [{low}, {high}]: computed "
+                            "all the same (the equations hold; the report's tables and fits do not cover it)")
+
+    roll = None
+    if d.roll_rate:
+        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1)
+        if roll.resonance:
+            warnings.append(
+                f"roll-yaw resonance: the roll rate {d.roll_rate:.4g} rad/s lies between half and twice the "
+                f"yaw frequency, which grows from {roll.yaw_frequency_launch:.4g} to "
+                f"{roll.yaw_frequency_end:.4g} rad/s from launch to x - x1 = 36; choose a roll rate below "
+                f"{roll.yaw_frequency_launch / 2:.4g} or above {2 * roll.yaw_frequency_end:.4g} rad/s")
+        warnings.extend(roll.notes)
+
+    if rocket.thrust_offset:
+        for eq_id, ratio, where in (("off_axis_thrust", drift.off_axis_thrust, "after 5.73 yaw cycles"),
+                                    ("off_axis_thrust_one_cycle", drift.off_axis_thrust_one_cycle,
+                                     "after one yaw cycle")):
+            inputs = {"B": p.B, "y_over_x": ratio}
+            errors.append(ErrorEstimate(eq_id, f"off-axis thrust without roll, {where}", "dispersion",
+                                        abs(_evaluate("off_axis_thrust_error", **inputs)),
+                                        "off_axis_thrust_error", inputs))
+        if roll is not None:
+            inputs = {"B": p.B, "y_over_x": drift.off_axis_thrust, "roll_reduction": roll.reduction}
+            errors.append(ErrorEstimate(
+                "off_axis_thrust_rolled", "off-axis thrust with roll (most probable; t_r = first yaw cycle)",
+                "dispersion", abs(_evaluate("off_axis_thrust_rolled", **inputs)), "off_axis_thrust_rolled",
+                inputs))
+
+    if d.aircraft_angle_of_attack is not None:
+        alpha = d.aircraft_angle_of_attack
+        inputs = {"y_over_x": drift.yaw_angle, "Delta_alpha_A": alpha}
+        errors.append(ErrorEstimate("weathercocking_deviation", "weathercocking by α_A (sight correction)",
+                                    "deviation", _evaluate("eq31", **inputs), "31", inputs))
+        variations = {"dW_over_W": d.weight_factor_variation, "drho_over_rho": d.air_density_variation,
+                      "dV_A_over_V_A": d.aircraft_speed_variation}
+        given = {k: v for k, v in variations.items() if v is not None}
+        if given:
+            # The file gives the size of each variation, not its sign: (35) is evaluated for each one alone
+            # and independent variations combine in quadrature (their signed sum could cancel).
+            each = {}
+            for name, size in given.items():
+                alone = {k: (size if k == name else 0.0) for k in variations}
+                each[name] = abs(_evaluate("eq35", alpha_A=alpha, y_over_x=drift.yaw_angle, **alone))
+            inputs = {"alpha_A": alpha, "y_over_x": drift.yaw_angle, **given,
+                      **{f"mils_from_{k}": v for k, v in each.items()}}
+            errors.append(ErrorEstimate("weathercocking_dispersion",
+                                        "weathercocking dispersion (each variation by (35), in quadrature)",
+                                        "dispersion", float(np.sqrt(sum(v**2 for v in each.values()))), "35",
+                                        inputs))
+        if alpha > LARGE_ANGLE:
+            warnings.append(f"aircraft_angle_of_attack = {alpha:.3g} rad is large: the linear model is at risk")
+
+    if d.cross_flow_angle is not None and d.cross_flow_distance is not None:
+        base = {"C": d.cross_flow_distance, "lambda_": p.lambda_m, "theta_F": d.cross_flow_angle,
+                "tau1": p.tau1, "y_over_x": drift.yaw_rate}
+        errors.append(ErrorEstimate("cross_flow_deviation", "cross flow (sight correction)", "deviation",
+                                    _evaluate("eq41", **base), "41", base))
+        if d.launch_speed_variation is not None:
+            inputs = {**base, "dV1_over_V1": d.launch_speed_variation}
+            errors.append(ErrorEstimate("cross_flow_dispersion", "cross flow dispersion (report's e_V = 1)",
+                                        "dispersion", _evaluate("eq42", **inputs), "42", inputs))
+            e_V = float(formulas().e_V(tau1=p.tau1, y_over_x=drift.yaw_rate,
+                                       dy_over_x_dtau1=drift.yaw_rate_slope))
+            inputs = {**inputs, "e_V": e_V}
+            errors.append(ErrorEstimate(
+                "cross_flow_dispersion_slope", "cross flow dispersion from the computed slope of figure 13",
+                "dispersion", abs(_evaluate("cross_flow_dispersion_general", **inputs)),
+                "cross_flow_dispersion_general", inputs))
+        if d.cross_flow_angle > LARGE_ANGLE:
+            warnings.append(f"cross_flow_angle = {d.cross_flow_angle:.3g} rad is large: the linear model is "
+                            "at risk")
+
+    if d.gust_speed is not None and d.gust_length is not None:
+        inputs = {"G": d.gust_length, "M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
+                  "v": d.gust_speed, "y_over_x": drift.yaw_rate}
+        errors.append(ErrorEstimate("gust_dispersion", "atmospheric gust", "dispersion",
+                                    _evaluate("eq43", **inputs), "43", inputs))
+        inclination = d.gust_speed / rocket.launch.speed
+        if inclination > LARGE_ANGLE:
+            warnings.append(f"gust inclination v/V1 = {inclination:.3g} rad is large: the linear model is at risk")
+
+    if d.initial_yaw_rate is not None:
+        inputs = {"M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
+                  "thetadot_t1": d.initial_yaw_rate, "y_over_x": drift.yaw_rate}
+        errors.append(ErrorEstimate("yaw_rate_deviation", "yaw rate at firing", "deviation",
+                                    _evaluate("yaw_rate_deviation", **inputs), "yaw_rate_deviation", inputs))
+    return Assessment(p, drift, errors, roll, grid, warnings)

@@ -1,0 +1,170 @@
+"""λ, k, K, J, B, τ₁ and the θ̇₁ factor of a rocket, evaluated through generated NumPy code.
+
+The formulas are :func:`rocket_sym.symbolic.parameters.parameter_definitions` ((5), (8), (17)-(19), τ₁
+from (24), the factor of (25)), printed once to NumPy source by
+:func:`rocket_sym.codegen.numpy_module.cached_numpy_module` and cached on disk: a warm cache evaluates
+them without importing SymPy.  The two inverse questions a designer asks are solved in SymPy and
+generated the same way: the launching speed V₁ that gives a chosen τ₁, and the thrust offset ε that gives
+a chosen B.
+
+All values are SI: λ in m, k in s⁻⁴, the θ̇₁ factor in s (θ̇₁ = factor × (dθ/dt)₁ in rad/s).
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> p = rocket_parameters(load_rocket(files("rocket_sym.data") / "generic.toml"))
+>>> round(p.K, 3), round(p.J, 3), round(p.tau1, 2)
+(0.066, 0.173, 1.49)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.errors import InputError
+
+__all__ = ["Parameters", "rocket_parameters", "launch_speed_for_tau1", "thrust_offset_for_B",
+           "generated", "PARAMETER_NAMES", "PRIMARY_INPUTS"]
+
+PARAMETER_NAMES = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor")
+"""Keys of :func:`~rocket_sym.symbolic.parameters.parameter_definitions`, one generated function each."""
+
+PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon",
+                  "rho_a", "V_1")
+"""Argument order of every generated parameter function (checked against the symbolic model's)."""
+
+
+def _build():
+    import sympy as sp
+
+    from rocket_sym.symbolic import parameters as symbolic
+    from rocket_sym.symbolic.quantities import Q, S
+
+    if tuple(symbolic.PRIMARY_INPUTS) != PRIMARY_INPUTS:
+        raise ArithmeticError(f"primary inputs changed: {symbolic.PRIMARY_INPUTS}")
+    definitions = symbolic.parameter_definitions()
+    args = tuple(getattr(S, n) for n in PRIMARY_INPUTS)
+    notation = {name: getattr(Q, name).notation for name in PARAMETER_NAMES if hasattr(Q, name)}
+    formulas = [Formula(name, args, definitions[name],
+                        f"{notation.get(name, name)} from the rocket's data (rocket_sym.symbolic.parameters).")
+                for name in PARAMETER_NAMES]
+
+    def inverse(target, unknown, name, doc):
+        roots = sp.solve(sp.Eq(definitions[target], getattr(S, target)), getattr(S, unknown))
+        if len(roots) != 1:
+            raise ArithmeticError(f"{name}: expected one root, got {roots}")
+        inverse_args = tuple(getattr(S, target) if n == unknown else getattr(S, n) for n in PRIMARY_INPUTS)
+        return Formula(name, inverse_args, roots[0], doc)
+
+    formulas.append(inverse("tau1", "V_1", "V_1_for_tau1",
+                            "Launching speed V₁ (m/s) giving the dimensionless launch time τ₁ (24)."))
+    formulas.append(inverse("B", "epsilon", "epsilon_for_B",
+                            "Thrust offset ε (moment arm / L) giving the thrust bias parameter B (19)."))
+    return formulas
+
+
+def generated():
+    """The generated NumPy module of the parameter formulas (from the disk cache when valid).
+
+    Returns
+    -------
+    types.ModuleType
+        Functions ``lambda_``, ``k``, ``K``, ``J``, ``B``, ``tau1``, ``thetadot_factor`` of the
+        arguments :data:`PRIMARY_INPUTS` (SI), and ``V_1_for_tau1`` (``tau1`` in place of ``V_1``),
+        ``epsilon_for_B`` (``B`` in place of ``epsilon``).
+    """
+    return cached_numpy_module("parameters", _build, extra_files=[__file__],
+                               expected=(*PARAMETER_NAMES, "V_1_for_tau1", "epsilon_for_B"))
+
+
+@dataclass(frozen=True)
+class Parameters:
+    """The dimensionless parameters of one rocket and launch.
+
+    Attributes
+    ----------
+    lambda_m : float
+        Yaw wavelength λ (5), m.
+    k_per_s4 : float
+        k (8), s⁻⁴.
+    K, J, B : float
+        (17), (18), (19).
+    tau1 : float
+        Dimensionless launch time, from (24).
+    thetadot_factor_s : float
+        (λM/(2πT))^(1/2) of (25), s: θ̇₁ = factor × (dθ/dt)₁.
+    """
+
+    lambda_m: float
+    k_per_s4: float
+    K: float
+    J: float
+    B: float
+    tau1: float
+    thetadot_factor_s: float
+
+    def to_dict(self) -> dict[str, float]:
+        """The contract's keys: ``lambda_m, k_per_s4, K, J, B, tau1, thetadot_factor``."""
+        return {"lambda_m": self.lambda_m, "k_per_s4": self.k_per_s4, "K": self.K, "J": self.J,
+                "B": self.B, "tau1": self.tau1, "thetadot_factor": self.thetadot_factor_s}
+
+
+def rocket_parameters(rocket) -> Parameters:
+    """λ, k, K, J, B, τ₁ and the θ̇₁ factor of a :class:`~rocket_sym.numeric.rocket.Rocket`.
+
+    Parameters
+    ----------
+    rocket : Rocket
+        SI data, as :func:`~rocket_sym.numeric.rocket.load_rocket` returns it.
+
+    Returns
+    -------
+    Parameters
+    """
+    module = generated()
+    values = rocket.symbol_values()
+    got = {name: float(getattr(module, name)(**values)) for name in PARAMETER_NAMES}
+    return Parameters(got["lambda_"], got["k"], got["K"], got["J"], got["B"], got["tau1"],
+                      got["thetadot_factor"])
+
+
+def launch_speed_for_tau1(rocket, tau1: float) -> float:
+    """The launching speed V₁ (m/s) that gives ``tau1``, the rest of the rocket unchanged.
+
+    Parameters
+    ----------
+    rocket : Rocket
+    tau1 : float
+        Wanted τ₁ (> 0).
+
+    Returns
+    -------
+    float
+        V₁ in m/s.
+    """
+    if not tau1 > 0:
+        raise InputError(f"tau1 must be > 0, got {tau1!r}")
+    values = rocket.symbol_values()
+    values.pop("V_1")
+    return float(generated().V_1_for_tau1(tau1=tau1, **values))
+
+
+def thrust_offset_for_B(rocket, B: float) -> float:
+    """The thrust offset ε (moment arm / L) that gives ``B``, the rest of the rocket unchanged.
+
+    Parameters
+    ----------
+    rocket : Rocket
+    B : float
+        Wanted thrust bias parameter.
+
+    Returns
+    -------
+    float
+        ε.
+    """
+    values = rocket.symbol_values()
+    values.pop("epsilon")
+    return float(generated().epsilon_for_B(B=B, **values))

@@ -1,0 +1,77 @@
+"""``rocket-sym assess ROCKET.toml``: predicted deviations and dispersions in mils, with warnings.
+
+JSON keys (stable): ``rocket``, ``parameters`` (as ``convert``), ``grid``, ``drift_ratios`` (y/x of the
+unit cases at the rocket's exact K, J, τ₁, and the slope d(y/x)/dτ₁), ``errors`` (``{id: {"title",
+"kind": "deviation"|"dispersion", "mils", "formula", "inputs"}}``), ``roll`` (null without a roll rate),
+``warnings`` (list of str), ``inputs`` (every input in SI).  The computation is
+:func:`rocket_sym.numeric.assessment.assess`.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict
+
+from rocket_sym.numeric.assessment import assess
+from rocket_sym.numeric.rocket import load_rocket
+
+__all__ = ["assess_document", "render_markdown", "run"]
+
+
+def assess_document(rocket) -> dict:
+    """The ``assess --format json`` document of a loaded rocket.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    dict
+    """
+    a = assess(rocket)
+    return {
+        "rocket": rocket.name,
+        "parameters": a.parameters.to_dict(),
+        "grid": a.grid,
+        "drift_ratios": asdict(a.drift),
+        "errors": {e.id: {k: v for k, v in e.to_dict().items() if k != "id"} for e in a.errors},
+        "roll": a.roll.to_dict() if a.roll is not None else None,
+        "warnings": list(a.warnings),
+        "inputs": rocket.to_dict(),
+    }
+
+
+def render_markdown(doc: dict) -> str:
+    """A person's view of :func:`assess_document`."""
+    p = doc["parameters"]
+    lines = [f"# {doc['rocket']}: predicted errors", "",
+             f"λ = {p['lambda_m']:.4g} m, K = {p['K']:.4g}, J = {p['J']:.4g}, B = {p['B']:.4g}, "
+             f"τ₁ = {p['tau1']:.4g} (grid: " + ", ".join(f"{k} {v}" for k, v in doc["grid"].items()) + ")",
+             "", "| y/x at the rocket's K, J, τ₁ | value |", "|---|---|"]
+    for key, value in doc["drift_ratios"].items():
+        lines.append(f"| {key} | {value:.4g} |")
+    lines += ["", "| error source | kind | mils | formula |", "|---|---|---|---|"]
+    for key, e in doc["errors"].items():
+        lines.append(f"| {e['title']} (`{key}`) | {e['kind']} | {e['mils']:.3g} | {e['formula']} |")
+    if not doc["errors"]:
+        lines.append("| (no disturbance given and no thrust offset) | | | |")
+    roll = doc["roll"]
+    if roll is not None:
+        lines += ["", f"Roll Ω = {roll['roll_rate']:.4g} rad/s: the error from off-axis thrust is divided by "
+                  f"R_Ω = Ω t_r = {roll['reduction']:.3g} with t_r = the first yaw cycle "
+                  f"({roll['first_cycle_time']:.3g} s); with the report's 1 s, {roll['reduction_report']:.3g}; "
+                  f"over the whole flight to x − x₁ = 36 ({roll['flight_time']:.3g} s), "
+                  f"{roll['reduction_flight']:.3g}. Yaw frequency from {roll['yaw_frequency_launch']:.3g} to "
+                  f"{roll['yaw_frequency_end']:.3g} rad/s."]
+    if doc["warnings"]:
+        lines += ["", "## Warnings", ""] + [f"- {w}" for w in doc["warnings"]]
+    return "\n".join(lines) + "\n"
+
+
+def run(args) -> int:
+    """``rocket-sym assess ROCKET.toml [--format markdown|json]``."""
+    doc = assess_document(load_rocket(args.rocket))
+    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    print(text, end="" if text.endswith("\n") else "\n")
+    return 0

@@ -1,0 +1,150 @@
+"""``rocket-sym examples``: the report's worked numerical examples, computed.
+
+Each example is evaluated through the generated formulas of :mod:`rocket_sym.numeric.dispersion`, with
+y/x from the integrator at the example's exact K, J, τ₁ (J = 0: the examples use figures 7, 9 and 11,
+the J = 0 plots).  The report's printed value, where this copy gives one, is a quotation (data), never an
+input.  JSON: ``{"<id>": {"value": float, "unit": "mil", "report": str|null, "formula": str,
+"inputs": {...}, "note": str}}``.
+
+Ids:
+
+* ``weathercocking_delta_alpha_A``, ``weathercocking_delta_alpha_A_speed``: Δα_A by (34) for α_A = .04 rad
+  and a 10 % change in W′, or a 5 % change in speed (report: 4 mils);
+* ``weathercocking``: (31) with y/x from the coarse formula (30) at τ₁ = 1 (the report's 2.5 mils comes
+  from (30): e^(−1) = .368); ``weathercocking_computed``: the same with the computed y/x (K = .05);
+* ``cross_flow_deviation`` (41), ``cross_flow_dispersion`` (42), ``cross_flow_dispersion_slope`` (with the
+  computed slope of figure 13): C = 12 ft, λ = 1200 ft, θ_F = .1, τ₁ = 2, K = .05, ΔV₁/V₁ = .10;
+* ``off_axis_thrust`` (x − x₁ = 36, 5.73 yaw cycles) and ``off_axis_thrust_one_cycle`` (x − x₁ = 2π):
+  B = 1, τ₁ = 1, K = .05 (report: .30 of the range, 300 mils);
+* ``roll_reduction_8_rev_s``, ``roll_reduction_16_rev_s`` (unit "1": the factor R_Ω = Ω t_r with the
+  report's t_r = 1 s) and ``off_axis_thrust_rolled_8_rev_s``, ``off_axis_thrust_rolled_16_rev_s`` (mils).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, REPORT_ROLL_TIME_S, formulas
+from rocket_sym.numeric.rocket import unit_registry
+
+__all__ = ["compute_examples", "render_markdown", "run"]
+
+
+def _m(text: str) -> float:
+    """A quantity the report states (``"12 ft"``) in SI, through pint."""
+    q = unit_registry().Quantity(text)
+    return float(q.to_base_units().magnitude)
+
+
+def _entry(f, name, inputs, unit="mil", report=None, note="", value=None):
+    value = float(getattr(f, name)(**inputs)) if value is None else value
+    return {"value": value, "unit": unit, "report": report, "formula": f.FORMULA_TEXT[name],
+            "inputs": inputs, "note": note}
+
+
+def compute_examples() -> dict:
+    """All worked examples.
+
+    Returns
+    -------
+    dict
+        ``{id: {"value", "unit", "report", "formula", "inputs", "note"}}``.
+    """
+    from rocket_sym.numeric.api import drift_ratio, sensitivities
+    from rocket_sym.report.empirical import PRINTED
+
+    f = formulas()
+    out = {}
+
+    # Weathercocking: alpha_A = .04 rad; 10 % in W' or 5 % in speed; tau1 = 1.
+    alpha_A, tau1_w = 0.04, 1.0
+    for key, change, what in (("weathercocking_delta_alpha_A", {"dW_over_W": 0.10}, "a 10 % change in W′"),
+                              ("weathercocking_delta_alpha_A_speed", {"dV_A_over_V_A": -0.05},
+                               "a 5 % change (decrease) in the airplane's speed")):
+        variations = {"dW_over_W": 0.0, "drho_over_rho": 0.0, "dV_A_over_V_A": 0.0, **change}
+        delta = float(f.eq34(alpha_A=alpha_A, **variations))
+        out[key] = {"value": 1000 * delta, "unit": "mil", "report": "Δα_A = 4 mils",
+                    "formula": f.FORMULA_TEXT["eq34"], "inputs": {"alpha_A": alpha_A, **variations},
+                    "note": f"Δα_A from (34) for {what}, in mils (1000 × rad)"}
+    delta_alpha = out["weathercocking_delta_alpha_A"]["value"] / 1000
+    coarse = float(PRINTED["30"](0.0, tau1_w))
+    out["weathercocking"] = _entry(
+        f, "eq31", {"y_over_x": coarse, "Delta_alpha_A": delta_alpha}, report="m = 2.5 mils",
+        note="(31) with y/x from the coarse formula (30), exp(−τ₁) at τ₁ = 1: the report's 2.5 mils "
+             "comes from (30)")
+    K_w = 0.05
+    computed = float(drift_ratio(K_w, 0.0, 0.0, tau1_w, theta1=1.0))
+    out["weathercocking_computed"] = _entry(
+        f, "eq31", {"y_over_x": computed, "Delta_alpha_A": delta_alpha}, report=None,
+        note=f"(31) with the computed y/x (θ₁ = 1, K = {K_w}, J = 0, τ₁ = 1, x − x₁ = 36); the report "
+             "names no K for this example")
+
+    # Cross flow: C = 12 ft, lambda = 1200 ft, theta_F = .1, tau1 = 2, K = .05, dV1/V1 = .10.
+    C, lam = _m("12 ft"), _m("1200 ft")
+    K_c, tau1_c = 0.05, 2.0
+    s = sensitivities(K_c, 0.0, 0.0, tau1_c, thetadot1=1.0, length=REFERENCE_LENGTH)
+    base = {"C": C, "lambda_": lam, "theta_F": 0.1, "tau1": tau1_c, "y_over_x": float(s.y_over_x)}
+    out["cross_flow_deviation"] = _entry(
+        f, "eq41", base, report=None,
+        note="(41) with y/x computed for θ̇₁ = 1, K = .05, J = 0, τ₁ = 2 (figure 9); the report expects it "
+             "to be 'perhaps ten times' the dispersion (its value is not in this copy); C and λ converted "
+             "from feet by pint (the formula is dimensionless)")
+    out["cross_flow_dispersion"] = _entry(
+        f, "eq42", {**base, "dV1_over_V1": 0.10}, report=None,
+        note="(42): the dispersion is the fraction ΔV₁/V₁ of the deviation (the report's value is left out "
+             "of this copy)")
+    e_V = float(f.e_V(tau1=tau1_c, y_over_x=float(s.y_over_x), dy_over_x_dtau1=float(s.d_tau1)))
+    out["cross_flow_dispersion_slope"] = _entry(
+        f, "cross_flow_dispersion_general", {**base, "dV1_over_V1": 0.10, "e_V": e_V}, report=None,
+        note=f"the same with the slope of figure 13 from the integrator's sensitivities: "
+             f"d(y/x)/dτ₁ = {float(s.d_tau1):.4g}, e_V = d ln(τ₁² y/x)/d ln τ₁ = {e_V:.4g} (the report "
+             "assumes 1)")
+    out["cross_flow_dispersion_slope"]["value"] = abs(out["cross_flow_dispersion_slope"]["value"])
+
+    # Off-axis thrust: B = 1, tau1 = 1, K = .05.
+    K_o, tau1_o = 0.05, 1.0
+    for key, length, where, report in (
+            ("off_axis_thrust", REFERENCE_LENGTH, "after 5.73 yaw cycles (x − x₁ = 36)",
+             ".30 of the range, or 300 mils"),
+            ("off_axis_thrust_one_cycle", ONE_YAW_CYCLE, "after one yaw cycle (x − x₁ = 2π)", None)):
+        ratio = float(drift_ratio(K_o, 0.0, 1.0, tau1_o, length=length))
+        out[key] = _entry(f, "off_axis_thrust_error", {"B": 1.0, "y_over_x": ratio}, report=report,
+                          note=f"B = 1, K = .05, J = 0, τ₁ = 1, {where}")
+    unrolled = out["off_axis_thrust"]["value"]
+    for rev in (8, 16):
+        omega = _m(f"{rev} rev/s")
+        inputs = {"Omega": omega, "t_ref": REPORT_ROLL_TIME_S}
+        out[f"roll_reduction_{rev}_rev_s"] = _entry(
+            f, "roll_reduction", inputs, unit="1",
+            report="a reduction of the order of a factor of 50 to 100 (8 to 16 rev/s, 50 to 100 rad/s)",
+            note="R_Ω = Ω t_r with t_r = 1 s, the time the report's factor implies; the angular impulse of "
+                 "the rolled thrust moment is most probably 1/Ω (at most 2/Ω) times the moment")
+        reduction = out[f"roll_reduction_{rev}_rev_s"]["value"]
+        out[f"off_axis_thrust_rolled_{rev}_rev_s"] = _entry(
+            f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled / 1000, "roll_reduction": reduction},
+            report=None, note=f"the off-axis-thrust example rolled at {rev} rev/s ({omega:.4g} rad/s), t_r = 1 s")
+    if not all(math.isfinite(v["value"]) for v in out.values()):
+        raise ArithmeticError("an example is not finite")
+    return out
+
+
+def render_markdown(examples: dict) -> str:
+    """A person's view of :func:`compute_examples`."""
+    lines = ["# The report's worked examples", "", "| id | computed | unit | report | note |",
+             "|---|---|---|---|---|"]
+    for key, e in examples.items():
+        lines.append(f"| `{key}` | {e['value']:.4g} | {e['unit']} | {e['report'] or '—'} | {e['note']} |")
+    lines += ["", "Formulas:", ""]
+    for key, e in examples.items():
+        lines.append(f"- `{key}`: ${e['formula']}$")
+    return "\n".join(lines) + "\n"
+
+
+def run(args) -> int:
+    """``rocket-sym examples [--format markdown|json]``."""
+    examples = compute_examples()
+    text = json.dumps(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
+        render_markdown(examples)
+    print(text, end="" if text.endswith("\n") else "\n")
+    return 0
