@@ -94,6 +94,11 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(name, help=text)
         p.add_argument("rocket", metavar="ROCKET.toml")
         p.add_argument("--format", choices=["markdown", "json"], default="markdown")
+        if name == "convert":
+            p.add_argument("--tau1", type=_number("--tau1"), action="append", metavar="T1",
+                           help="a tau1 to find the launch speed for (repeatable; default .5 1 2 3)")
+            p.add_argument("--B", type=_number("--B"), action="append", metavar="B",
+                           help="a B to find the thrust offset for (repeatable; default 1)")
 
     p = sub.add_parser("codegen", help="standalone C99 sources with a Makefile")
     p.add_argument("--out", required=True, metavar="DIR")
