@@ -161,7 +161,7 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     """
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
     out = np.empty(math.prod(case.shape))
-    for n_steps, index in _groups(case):
+    for n_steps, index in _groups(case) if out.size else ():
         f = rk.batch_function(n_steps, index.size)
         out[index] = np.asarray(f(*case.rows(index)), float).ravel()
     result = out.reshape(case.shape)
@@ -335,7 +335,7 @@ def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sens
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
     n = math.prod(case.shape)
     out = np.empty((5, n))
-    for n_steps, index in _groups(case):
+    for n_steps, index in _groups(case) if n else ():
         f = rk.batch_function(n_steps, index.size, "sensitivities")
         out[:, index] = np.vstack([np.asarray(v, float).ravel() for v in f(*case.rows(index))])
     values = [v.reshape(case.shape) for v in out]
