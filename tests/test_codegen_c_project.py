@@ -1,0 +1,135 @@
+"""The C project writer and ``rocket-sym codegen``: layout, prefix, provenance and bad input."""
+
+import re
+import shutil
+import subprocess
+
+import pytest
+from codegen_c_support import make
+
+from rocket_sym import __version__
+from rocket_sym.cli import main
+from rocket_sym.codegen.c_project import TARGETS, check_targets, generate_c, render_c
+from rocket_sym.codegen.cache import model_key
+from rocket_sym.errors import InputError
+from rocket_sym.report.codegen_command import generate, solver_spec
+
+
+@pytest.fixture(scope="module")
+def prefixed(tmp_path_factory):
+    """All targets with the prefix ``pp_``, built."""
+    out = tmp_path_factory.mktemp("c_project")
+    project = generate(out, prefix="pp_")
+    make(out)
+    return project, out
+
+
+def test_all_targets_are_registered_in_order():
+    assert list(TARGETS) == ["parameters", "dispersion", "solver"]
+    assert check_targets(None) == ("parameters", "dispersion", "solver")
+    assert check_targets(["solver", "parameters", "solver"]) == ("parameters", "solver")
+
+
+def test_layout_of_a_full_project(prefixed):
+    project, out = prefixed
+    assert sorted(project.files) == ["Makefile", "README.md", "drift_ratio_main.c", "pp_dispersion.c",
+                                     "pp_parameters.c", "pp_rocket.h", "pp_solver.c", "pp_solver_casadi.c",
+                                     "pp_solver_casadi.h"]
+    assert (out / "libpp_rocket.a").exists() and (out / "drift_ratio").exists()
+    assert [p.name for p in project.programs] == ["drift_ratio"]
+
+
+def test_every_exported_symbol_carries_the_prefix(prefixed):
+    _, out = prefixed
+    if shutil.which("nm") is None:
+        pytest.skip("no nm to list the library's symbols")
+    listing = subprocess.run(["nm", "-g", "--defined-only", str(out / "libpp_rocket.a")],
+                             capture_output=True, text=True, check=True).stdout
+    symbols = [line.split()[-1] for line in listing.splitlines() if len(line.split()) == 3]
+    assert symbols, listing
+    assert all(s.startswith("pp_") for s in symbols), [s for s in symbols if not s.startswith("pp_")]
+    assert {"pp_K", "pp_eq43", "pp_drift_ratio", "pp_solver_chunk"} <= set(symbols)
+
+
+def test_readme_lists_every_function_with_its_signature(prefixed):
+    project, _ = prefixed
+    readme = project.files["README.md"]
+    for routine in project.routines.values():
+        assert f"### `{routine.signature('pp_')}`" in readme
+    assert ("### `int pp_drift_ratio(double K, double J, double B, double tau1, double theta1, "
+            "double thetadot1, double length, double *y_over_x)`") in readme
+    assert "| 5 | `theta1` | rad |" in readme
+    assert "### Program `drift_ratio K J B tau1 theta1 thetadot1 length`" in readme
+
+
+def test_files_state_version_and_model_hash_of_the_cache_scheme(prefixed):
+    project, _ = prefixed
+    spec = solver_spec()
+    assert project.context.model_hash == model_key(extra_files=spec.source_files)
+    for name, text in project.files.items():
+        assert f"Model hash: {project.context.model_hash}" in text, name
+        assert f"rocket-sym {__version__}" in text, name
+
+
+def test_generation_is_deterministic():
+    first = render_c(["parameters"], prefix="d_").files
+    assert render_c(["parameters"], prefix="d_").files == first
+
+
+def test_prefix_changes_names_not_code():
+    a = render_c(["parameters"], prefix="a_").files["a_parameters.c"]
+    b = render_c(["parameters"], prefix="b_").files["b_parameters.c"]
+    assert re.sub(r"\ba_", "X", a) == re.sub(r"\bb_", "X", b)
+
+
+@pytest.mark.parametrize("prefix", ["", "9lives", "has space", "semi;colon", "x" * 40, "é_"])
+def test_bad_prefix_is_refused(prefix):
+    with pytest.raises(InputError, match="prefix"):
+        render_c(["parameters"], prefix=prefix)
+
+
+def test_unknown_or_empty_target_is_refused():
+    with pytest.raises(InputError, match="unknown target 'fortran'"):
+        check_targets(["parameters", "fortran"])
+    with pytest.raises(InputError, match="no target chosen"):
+        check_targets([])
+
+
+def test_solver_without_the_integrator_is_refused():
+    with pytest.raises(InputError, match="solver"):
+        render_c(["solver"])
+
+
+def test_non_empty_directory_needs_force(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    with pytest.raises(InputError, match="not empty.*--force"):
+        generate_c(tmp_path, ["parameters"])
+    generate_c(tmp_path, ["parameters"], force=True)
+    assert (tmp_path / "rs_parameters.c").exists()
+    assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+def test_out_that_is_a_file_is_refused(tmp_path):
+    target = tmp_path / "file"
+    target.write_text("x")
+    with pytest.raises(InputError, match="not a directory"):
+        generate_c(target, ["parameters"])
+
+
+def test_command_line_exit_codes(tmp_path, capsys):
+    out = tmp_path / "c"
+    assert main(["codegen", "--out", str(out), "--targets", "parameters"]) == 0
+    assert "wrote 4 files" in capsys.readouterr().out
+    before = (out / "rs_parameters.c").read_text()
+    (out / "rs_parameters.c").write_text("edited")
+    assert main(["codegen", "--out", str(out), "--targets", "parameters"]) == 2
+    err = capsys.readouterr().err
+    assert "rocket-sym codegen: error: --out" in err and "--force" in err
+    assert (out / "rs_parameters.c").read_text() == "edited"
+    assert main(["codegen", "--out", str(out), "--targets", "parameters", "--force"]) == 0
+    assert (out / "rs_parameters.c").read_text() == before
+    assert main(["codegen", "--out", str(tmp_path / "d"), "--targets", "parameters,cobol"]) == 2
+    assert "unknown target 'cobol'" in capsys.readouterr().err
+    assert main(["codegen", "--out", str(tmp_path / "e"), "--prefix", "1x"]) == 2
+    assert "--prefix" in capsys.readouterr().err
+    assert not (tmp_path / "d").exists() and not (tmp_path / "e").exists()
