@@ -9,6 +9,7 @@ Modules
 printed          :class:`~derivation.printed.PrintedEquation`, the record of one printed equation.
 printed_symbols  symbols that only the printed text uses (C_N, C_M, the OCR's T_e and e), with the
                  dimension they would need, and the printed functions τ(t), x′(t).
+empirical        (28)-(30) as printed, checked numerically by :mod:`rocket_sym.report.fits`.
 sections         the registry :data:`~derivation.sections.SECTIONS` of section modules, in order.
 check            the comparison; disagreements become :class:`~derivation.check.Erratum` records.
 report, render   the report as data (the JSON contract) and as Markdown / LaTeX.
@@ -29,6 +30,12 @@ A section module (``derivation/forces.py``, ``derivation/transformations.py``, .
    in :func:`rocket_sym.symbolic.model.derive_all` (the default).  Each printed equation is compared with
    the derived one of the same id (or ``PrintedEquation.derived_id``), solved for its ``solve_for``;
    a printed equation without a derived counterpart is an error, not a silent pass.
+4. optionally ``numerical_check(printed) -> (tuple[Discrepancy, ...], str)`` -- for equations that are
+   fitted to computed values, not derived (the empirical formulas (28)-(30), ``derivation/empirical.py``):
+   the symbolic comparison is replaced by this check, which returns the discrepancies it found (kinds
+   ``label``, ``accuracy``) and a remark for the note; ``derived_equations()`` then gives the computed
+   counterpart shown beside the printed form (the refit), and the dimension check still applies
+   (:func:`derivation.check.check_numerical`).
 
 To add a section, write the module and append it to :data:`derivation.sections.SECTIONS`; the check, the
 three output formats and ``reproduce`` pick it up with no other change.  A symbol the printed text uses

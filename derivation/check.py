@@ -48,7 +48,8 @@ from rocket_sym.symbolic.model import derive_all
 from rocket_sym.symbolic.quantities import S, latex, t, tau, theta_t, theta_tau, x_t, y_t, y_tau
 from rocket_sym.symbolic.scaling import to_dimensionless
 
-__all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_section", "check_all",
+__all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_numerical", "check_section",
+           "check_all",
            "canonical", "compare_forms"]
 
 
@@ -60,7 +61,9 @@ class Discrepancy:
     ----------
     kind : str
         ``"dimension"``, ``"sign"``, ``"notation"``, ``"transcription"``, ``"symbol"``, ``"term"`` or
-        ``"factor"``.
+        ``"factor"``; from a numerical check (:func:`check_numerical`) also ``"label"`` (the text says
+        the formula is for one case, computation says another) or ``"accuracy"`` (a claimed accuracy
+        the computed values refute).
     reason : str
         One line, generated from the comparison (inline LaTeX between ``$``).
     """
@@ -111,6 +114,9 @@ class EquationCheck:
     derived_dimensions : DimensionCheck
         Dimension check of the derived equation.
     discrepancies : tuple of Discrepancy
+    remark : str
+        What a numerical check found when it found no discrepancy (see :func:`check_numerical`); shown
+        as the note instead of "agrees with the derivation".
     """
 
     printed: PrintedEquation
@@ -119,6 +125,7 @@ class EquationCheck:
     dimensions: DimensionCheck
     derived_dimensions: DimensionCheck
     discrepancies: tuple[Discrepancy, ...]
+    remark: str = ""
 
     @property
     def status(self) -> str:
@@ -130,6 +137,8 @@ class EquationCheck:
         """The reasons, joined; or what agreed."""
         if self.discrepancies:
             return "; ".join(d.reason for d in self.discrepancies)
+        if self.remark:
+            return self.remark
         members = len(self.printed.members)
         if members > 2:
             return f"all {members} members of the chain agree with the derivation"
@@ -313,13 +322,38 @@ def compare_forms(printed_value: sp.Expr, derived_value: sp.Expr) -> tuple[Discr
             found.append(Discrepancy("term", f"printed term {_tex(a * key)} is not in the derived form"))
         elif a == 0:
             found.append(Discrepancy("term", f"derived term {_tex(b * key)} is missing from the printed form"))
-        elif _same(a, -b):
-            found.append(Discrepancy("sign", f"term {_tex(b * key)} has the opposite sign in the printed form"))
         else:
-            ratio = sp.simplify(a / b)
-            found.append(Discrepancy("factor", f"term {_tex(b * key)} differs by the factor printed/derived "
-                                               f"= {_tex(ratio)}"))
+            found += _coefficient_discrepancies(a, b, key)
     return tuple(found)
+
+
+def _monomials(expr) -> dict:
+    out: dict = {}
+    for term in sp.Add.make_args(sp.expand(expr)):
+        number, rest = term.as_coeff_Mul()
+        out[rest] = out.get(rest, 0) + number
+    return out
+
+
+def _coefficient_discrepancies(a, b, key) -> list[Discrepancy]:
+    """How the printed coefficient ``a`` of ``key`` differs from the derived ``b``."""
+    if _same(a, -b):
+        return [Discrepancy("sign", f"term {_tex(b * key)} has the opposite sign in the printed form")]
+    ma, mb = _monomials(a), _monomials(b)
+    if set(ma) == set(mb):
+        found = []
+        for monomial in mb:
+            if ma[monomial] == mb[monomial]:
+                continue
+            term = mb[monomial] * monomial * key
+            if ma[monomial] == -mb[monomial]:
+                found.append(Discrepancy("sign", f"term {_tex(term)} has the opposite sign in the printed form"))
+            else:
+                found.append(Discrepancy("factor", f"term {_tex(term)} differs by the factor printed/derived "
+                                                   f"= {_tex(ma[monomial] / mb[monomial])}"))
+        return found
+    ratio = sp.simplify(a / b)
+    return [Discrepancy("factor", f"term {_tex(b * key)} differs by the factor printed/derived = {_tex(ratio)}")]
 
 
 def _symbol_swap(printed_value, derived_value, derived_canonical):
@@ -409,6 +443,38 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
                          tuple(found))
 
 
+def check_numerical(printed: PrintedEquation, derived: Derived, section: str,
+                    discrepancies: tuple[Discrepancy, ...], remark: str = "") -> EquationCheck:
+    """The check of a printed equation that is fitted to computed values rather than derived.
+
+    The empirical formulas (28)-(30) have no symbolic derivation to compare with: the section module
+    computes their discrepancies numerically (``numerical_check``, see :mod:`derivation`) and ``derived``
+    shows the computed counterpart (e.g. the refitted formula).  The printed form is still checked for
+    dimensions.
+
+    Parameters
+    ----------
+    printed : PrintedEquation
+    derived : Derived
+    section : str
+    discrepancies : tuple of Discrepancy
+        Found by the numerical check.
+    remark : str, optional
+        What the numerical check found, for the note when there is no discrepancy.
+
+    Returns
+    -------
+    EquationCheck
+    """
+    found = list(discrepancies)
+    dimensions = _printed_dimensions(printed)
+    if not dimensions.consistent:
+        found.insert(0, Discrepancy("dimension", f"the printed form is dimensionally inconsistent: "
+                                                 f"{dimensions.message}"))
+    return EquationCheck(printed, derived, section, dimensions, check_equation(derived.equation),
+                         tuple(found), remark)
+
+
 def _derived_for(module) -> dict[str, Derived]:
     provider = getattr(module, "derived_equations", None)
     return provider() if provider is not None else derive_all()
@@ -432,12 +498,18 @@ def check_section(module) -> tuple[EquationCheck, ...]:
         When a printed equation has no derived counterpart.
     """
     derived = _derived_for(module)
+    numerical = getattr(module, "numerical_check", None)
     checks = []
     for printed in module.printed_equations():
         if printed.compare_with not in derived:
             raise LookupError(f"{module.__name__}: printed equation {printed.id!r} has no derived form "
                               f"{printed.compare_with!r}")
-        checks.append(check_printed(printed, derived[printed.compare_with], module.TITLE))
+        if numerical is None:
+            checks.append(check_printed(printed, derived[printed.compare_with], module.TITLE))
+        else:
+            discrepancies, remark = numerical(printed)
+            checks.append(check_numerical(printed, derived[printed.compare_with], module.TITLE,
+                                          tuple(discrepancies), remark))
     return tuple(checks)
 
 

@@ -12,7 +12,7 @@ Examples
 
 from __future__ import annotations
 
-from derivation import computations, equations_of_motion, forces, transformations, yaw_wavelength
+from derivation import computations, empirical, equations_of_motion, forces, transformations, yaw_wavelength
 
 __all__ = ["SECTIONS"]
 
@@ -22,5 +22,6 @@ SECTIONS = (
     yaw_wavelength,
     transformations,
     computations,
+    empirical,
 )
 """The section modules, in the report's order."""

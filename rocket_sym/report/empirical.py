@@ -22,8 +22,8 @@ import numpy as np
 __all__ = ["PrintedFormula", "PRINTED", "evaluate_form", "CASE_WORDS"]
 
 CASE_WORDS = {
-    "yaw_angle": "initial yaw angle θ1 = 1 (weathercocking)",
-    "yaw_rate": "initial yaw rate θ̇1 = 1",
+    "yaw_angle": "initial yaw angle θ₁ = 1 (weathercocking)",
+    "yaw_rate": "initial yaw rate θ̇₁ = 1",
     "off_axis_thrust": "off-axis thrust B = 1",
 }
 """The report's three cases (the ``case`` column of ``rocket-sym tables --format csv``), in words."""
