@@ -134,8 +134,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     module = importlib.import_module(COMMANDS[args.command])
+    extra = {}
+    if args.command == "reproduce":
+        # rocket_sym may not import derivation/ (design.md section 1): the command line hands it over.
+        from derivation.command import render
+
+        extra["render_derivation"] = render
     try:
-        return int(module.run(args) or 0)
+        return int(module.run(args, **extra) or 0)
     except InputError as err:
         print(f"rocket-sym {args.command}: error: {err}", file=sys.stderr)
         return 2

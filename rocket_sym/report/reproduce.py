@@ -1,0 +1,168 @@
+"""``rocket-sym reproduce``: the whole report into one directory, with an index a reader can follow.
+
+Each part of the reproduction is a :class:`Part`: a function that writes its files into the output
+directory and returns a :class:`PartResult` saying what it reproduced, what matched the report and what did
+not.  :func:`reproduce` runs them in order with progress on stderr and writes ``index.md`` from the results.
+
+The derivation report comes from :mod:`derivation`, which ``rocket_sym`` may not import (design.md,
+section 1); the command line passes its renderer in as ``render_derivation``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rocket_sym.errors import InputError
+
+__all__ = ["Part", "PartResult", "reproduce", "run"]
+
+
+@dataclass
+class PartResult:
+    """What one part of the reproduction wrote and found.
+
+    Attributes
+    ----------
+    title : str
+        Section title in ``index.md``.
+    files : list of str
+        Files written, relative to the output directory.
+    summary : str
+        Markdown paragraph(s): what was reproduced, what matched, what did not and why.
+    images : list of str
+        Images to show inline, relative to the output directory.
+    status : str
+        One line for the index's overview: what matched.
+    """
+
+    title: str
+    files: list[str] = field(default_factory=list)
+    summary: str = ""
+    images: list[str] = field(default_factory=list)
+    status: str = "reproduced"
+
+
+@dataclass(frozen=True)
+class Part:
+    """A named step of the reproduction: ``write(out_dir, progress) -> PartResult``."""
+
+    name: str
+    write: Callable[[Path, Callable[[str], None]], PartResult]
+
+
+def _progress(message: str) -> None:
+    print(f"rocket-sym reproduce: {message}", file=sys.stderr, flush=True)
+
+
+def _derivation_part(render: Callable[[str], str]) -> Part:
+    def write(out: Path, progress) -> PartResult:
+        markdown = render("markdown")
+        document = json.loads(render("json"))
+        (out / "derivation.md").write_text(markdown, encoding="utf-8")
+        (out / "derivation.json").write_text(json.dumps(document, indent=2) + "\n", encoding="utf-8")
+        equations = document["equations"]
+        errata = [e for e in equations if e["status"] == "erratum"]
+        inconsistent = [e["id"] for e in equations if not e["dimensionally_consistent"]]
+        lines = [
+            f"{len(equations)} equations and expressions of the report were rebuilt by SymPy from the "
+            f"physical quantities and compared with the printed forms: "
+            f"{len(equations) - len(errata)} agree, {len(errata)} are errata (misprints or transcription "
+            "slips, each with the derived form and a reason).",
+        ]
+        if inconsistent:
+            lines.append(f"Printed forms that are not dimensionally homogeneous: {', '.join(inconsistent)}.")
+        if errata:
+            lines.append("")
+            lines.append("| equation | reason |")
+            lines.append("|---|---|")
+            lines.extend(f"| ({e['id']}) | {e['note']} |" for e in errata)
+        status = f"{len(equations) - len(errata)} agree, {len(errata)} errata found"
+        return PartResult("Derivation and errata", ["derivation.md", "derivation.json"], "\n".join(lines),
+                          status=status)
+
+    return Part("derivation", write)
+
+
+def default_parts(render_derivation: Callable[[str], str] | None) -> list[Part]:
+    """The parts of the report's reproduction, in the order ``index.md`` presents them."""
+    from rocket_sym.report import reproduce_parts
+
+    parts = [_derivation_part(render_derivation)] if render_derivation is not None else []
+    return parts + reproduce_parts.parts()
+
+
+def _index(results: list[PartResult], seconds: float) -> str:
+    lines = [
+        "# NOL Ballistics Research Report 103, reproduced",
+        "",
+        "*Accuracy and dispersion of unguided, air-launched rockets* (NOL, 12 October 1965), rebuilt by "
+        "rocket-sym: the equations derived by SymPy with their units checked, the 288 trajectories "
+        "integrated by CasADi functions generated from those equations, the figures, the worked examples "
+        "and the empirical fits. Each section says what was reproduced, what matched the report, and what "
+        "did not and why.",
+        "",
+        "| part | status | files |",
+        "|---|---|---|",
+    ]
+    for r in results:
+        links = ", ".join(f"[{f}]({f})" for f in r.files[:6]) + (" ..." if len(r.files) > 6 else "")
+        lines.append(f"| [{r.title}](#{_anchor(r.title)}) | {r.status} | {links} |")
+    for r in results:
+        lines += ["", f"## {r.title}", "", r.summary.strip()]
+        for image in r.images:
+            lines += ["", f"![{Path(image).stem}]({image})"]
+    lines += ["", "---", f"Written by rocket-sym {_version()} in {seconds:.1f} s.", ""]
+    return "\n".join(lines)
+
+
+def _anchor(title: str) -> str:
+    return "".join(c for c in title.lower().replace(" ", "-") if c.isalnum() or c == "-")
+
+
+def _version() -> str:
+    from rocket_sym import __version__
+
+    return __version__
+
+
+def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> list[PartResult]:
+    """Run ``parts`` into ``out_dir`` and write ``index.md``.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output directory; created if missing. Existing files of the same names are replaced.
+    parts : list of Part
+        The parts to run, in order.
+    progress : callable, optional
+        Receives one-line progress messages.
+
+    Returns
+    -------
+    list of PartResult
+    """
+    out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"--out: {str(out)!r} exists and is not a directory")
+    out.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    results = []
+    for part in parts:
+        t0 = time.perf_counter()
+        progress(f"{part.name} ...")
+        results.append(part.write(out, progress))
+        progress(f"{part.name} done ({time.perf_counter() - t0:.1f} s)")
+    (out / "index.md").write_text(_index(results, time.perf_counter() - start), encoding="utf-8")
+    progress(f"wrote {out / 'index.md'}")
+    return results
+
+
+def run(args, render_derivation: Callable[[str], str] | None = None) -> int:
+    """``rocket-sym reproduce [--out DIR]``."""
+    reproduce(args.out, default_parts(render_derivation))
+    return 0

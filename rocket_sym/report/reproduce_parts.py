@@ -1,0 +1,115 @@
+"""The numeric parts of ``rocket-sym reproduce``: tables, figures, worked examples, empirical fits.
+
+Each function writes its files and returns a :class:`~rocket_sym.report.reproduce.PartResult` whose
+summary says, from the computed results themselves, what matched the report and what did not.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+__all__ = ["parts"]
+
+
+def _tables(out: Path, progress):
+    from rocket_sym.report.reproduce import PartResult
+    from rocket_sym.report.tables import LENGTH, compute_tables, render
+
+    cells = compute_tables(LENGTH)
+    files = {"tables.md": "markdown", "tables.csv": "csv", "tables.json": "json", "tables.tex": "latex"}
+    for name, fmt in files.items():
+        (out / name).write_text(render(cells, fmt, LENGTH), encoding="utf-8")
+    compared = [c for c in cells if c.agreement is not None]
+    status = {s: [c for c in compared if c.agreement.status == s] for s in ("match", "tie", "mismatch")}
+    lines = [
+        f"All {len(cells)} trajectories of Tables 1-24 were integrated to x − x₁ = {LENGTH:g} by the "
+        "CasADi integrator generated from equations (20)-(22). Of the "
+        f"{len(compared)} values printed in Tables 1-12 (the transcription lost the B = 1 column of "
+        "Tables 5 and 6; Tables 13-24 are computed only), "
+        f"**{len(status['match'])} match at the printed precision**, {len(status['tie'])} lie on a "
+        f"rounding tie, and {len(status['mismatch'])} differ in the last printed digit.",
+    ]
+    if status["tie"]:
+        lines.append("")
+        lines.append("Rounding ties (either rounding is right): " + ", ".join(
+            f"Table {c.table} τ₁ = {c.tau1:g} {c.case} (computed {c.y_over_x:.6g}, printed {c.printed})"
+            for c in status["tie"]) + ".")
+    if status["mismatch"]:
+        lines += ["", "| table | K | J | τ₁ | case | printed | computed | rounded | off by (last place) |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        lines += [f"| {c.table} | {c.K:g} | {c.J:g} | {c.tau1:g} | {c.case} | {c.printed} | "
+                  f"{c.y_over_x:.7f} | {c.agreement.rounded} | {c.agreement.units_off:.2f} |"
+                  for c in status["mismatch"]]
+        worst = max(c.agreement.units_off for c in status["mismatch"])
+        lines += ["", f"Each differing value lies within {worst - 0.5:.2f} of a unit of the last printed "
+                  "place beyond the rounding boundary: the printed digit is decided by the fifth "
+                  "significant figure, where the 1965 computation (or the transcription) and this one "
+                  "part. The computed values are confirmed independently to 1e-9 by SciPy's `solve_ivp` "
+                  "(see the test suite and `docs/numerics.md`), and no other end point or simple "
+                  "fixed-step scheme makes all printed values agree."]
+    overview = f"{len(status['match'])} of {len(compared)} printed values match"
+    if status["tie"]:
+        overview += f", {len(status['tie'])} ties"
+    if status["mismatch"]:
+        overview += f", {len(status['mismatch'])} differ in the last digit (explained)"
+    return PartResult("Tables 1-24", list(files), "\n".join(lines), status=overview)
+
+
+def _figures(out: Path, progress):
+    from rocket_sym.report.figure_catalog import FIGURES
+    from rocket_sym.report.figures import write_figures
+    from rocket_sym.report.reproduce import PartResult
+
+    directory = out / "figures"
+    paths = write_figures(directory, "png", progress=progress)
+    rel = [str(p.relative_to(out)) for p in paths]
+    lines = [f"Figures 1-13 drawn from computed trajectories (the originals did not survive the "
+             "transcription; their captions and the report's text say what each shows):", ""]
+    lines += [f"- [{FIGURES[n].caption}]({r})" for n, r in zip(sorted(FIGURES), rel)]
+    return PartResult("Figures 1-13", rel, "\n".join(lines), images=rel,
+                      status=f"{len(rel)} figures drawn")
+
+
+def _examples(out: Path, progress):
+    from rocket_sym.report.examples import compute_examples, render_markdown
+    from rocket_sym.report.reproduce import PartResult
+
+    examples = compute_examples()
+    (out / "examples.md").write_text(render_markdown(examples), encoding="utf-8")
+    (out / "examples.json").write_text(json.dumps(examples, indent=2, ensure_ascii=False) + "\n",
+                                       encoding="utf-8")
+    lines = ["| example | computed | report | note |", "|---|---|---|---|"]
+    lines += [f"| `{key}` | {e['value']:.4g} {e['unit']} | {e['report'] or '— (not in this copy)'} | "
+              f"{e['note']} |" for key, e in examples.items()]
+    with_value = [e for e in examples.values() if e["report"]]
+    return PartResult("Worked examples", ["examples.md", "examples.json"], "\n".join(lines),
+                      status=f"{len(examples)} computed, {len(with_value)} with the report's value beside")
+
+
+def _fits(out: Path, progress):
+    from rocket_sym.report.fits import check_all, render_markdown
+    from rocket_sym.report.reproduce import PartResult
+
+    checks = check_all()
+    (out / "fits.md").write_text(render_markdown(checks), encoding="utf-8")
+    (out / "fits.json").write_text(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2) + "\n",
+                                   encoding="utf-8")
+    lines = []
+    for key, c in checks.items():
+        lines.append(f"- ({key}): worst error {c.printed.table_max_rel_error:.1%} over the 16 table points "
+                     f"(refit {c.refit_errors.table_max_rel_error:.1%}); fits the {c.best_fit_case} case"
+                     + ("" if c.label_consistent else
+                        f", **but the report labels it {c.formula.label_case}** (an erratum)") + ". "
+                     + c.verdict())
+    mislabelled = [k for k, c in checks.items() if not c.label_consistent]
+    return PartResult("Empirical formulas (28)-(30)", ["fits.md", "fits.json"], "\n".join(lines),
+                      status=f"checked and refitted; mislabelled: {', '.join(mislabelled) or 'none'}")
+
+
+def parts():
+    """The numeric parts, in the order of the index."""
+    from rocket_sym.report.reproduce import Part
+
+    return [Part("tables", _tables), Part("figures", _figures), Part("examples", _examples),
+            Part("fits", _fits)]
