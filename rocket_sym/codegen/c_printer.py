@@ -16,7 +16,7 @@ Examples
 >>> print(emit_prototype(r, "rs_"))
 double rs_twice_pi(double x);
 >>> RocketC99Printer().doprint(sp.sqrt(2) * sp.pi)
-'3.141592653589793*sqrt(2)'
+'sqrt(2)*3.141592653589793'
 """
 
 from __future__ import annotations

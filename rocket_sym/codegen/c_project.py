@@ -216,9 +216,10 @@ def _makefile(context: CContext, codes) -> str:
     lines = [
         comment,
         "#",
-        "# Needs only a C99 compiler, ar and libm.  make CC=clang CFLAGS='-O3' to change them;",
-        "# the default -O2 -std=c99 (no -march=native, no -ffast-math) reproduces the Python values",
-        "# bit for bit on x86-64.",
+        "# Needs only a C99 compiler, ar and libm.  make CC=clang CFLAGS='-O3' to change them.",
+        "# The default -O2 -std=c99 reproduced rocket-sym's Python values bit for bit (gcc, x86-64):",
+        "# -std=c99 keeps gcc from fusing a*b+c (-ffp-contract=off); -ffast-math or FMA contraction",
+        "# (GNU mode with -march=native, clang's default) change the last digits.",
         "",
         "CC = cc",
         "AR = ar",
@@ -274,8 +275,8 @@ def _readme(context: CContext, codes) -> str:
         "`-ffast-math`) the solver returned the same doubles as `rocket_sym.drift_ratio` in rocket-sym's "
         "tests (gcc on x86-64); the formulas agree with the NumPy evaluation of the same SymPy "
         "expressions to about 1e-15 relative. Flags that allow fused multiply-add contraction "
-        "(`-march=native` on a CPU with FMA, clang's default `-ffp-contract=on` there) change the "
-        "last digits.",
+        "(gcc's GNU mode with `-march=native` on a CPU with FMA, clang's default `-ffp-contract=on` "
+        "there) change the last digits; `-std=c99` keeps gcc from contracting.",
         "",
         "Files: " + ", ".join(f"`{f}`" for f in [context.header_name, *files, "Makefile"]) + ".",
         "",

@@ -13,7 +13,7 @@ Examples
 --------
 >>> spec = SolverSpec(functions={}, chunk=4, steps_per_xi=1.6, min_steps=16, bucket=8,
 ...                   inputs=("K", "J", "B", "tau1", "theta1", "thetadot1", "length"))
->>> print(steps_rule_c(spec, "rs_").splitlines()[0])
+>>> print(steps_rule_c(spec).splitlines()[0])
 static long long steps_for_span(double span)
 """
 
@@ -78,15 +78,13 @@ class SolverSpec:
     source_files: tuple = field(default_factory=tuple)
 
 
-def steps_rule_c(spec: SolverSpec, prefix: str) -> str:
+def steps_rule_c(spec: SolverSpec) -> str:
     """C of the step-count rule: ``max(min_steps, ceil(steps_per_xi * span))`` rounded up to a bucket.
 
     Parameters
     ----------
     spec : SolverSpec
         The constants of the rule.
-    prefix : str
-        The symbol prefix.
 
     Returns
     -------
@@ -209,7 +207,7 @@ def emit(context: CContext) -> TargetCode:
 #define CHUNK {spec.chunk}
 
 /* The step-count rule of rocket_sym.numeric.integrator.steps_for_span, on the span of xi. */
-{steps_rule_c(spec, p)}
+{steps_rule_c(spec)}
 
 static int finite_positive(double v) {{ return isfinite(v) && v > 0.0; }}
 

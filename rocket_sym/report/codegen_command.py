@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rocket_sym.codegen.c_project import DEFAULT_PREFIX, TARGETS, check_targets, generate_c
+from rocket_sym.codegen.c_project import DEFAULT_PREFIX, check_targets, generate_c
 from rocket_sym.codegen.c_solver import SolverSpec
 
 __all__ = ["run", "generate", "solver_spec"]
@@ -100,5 +100,3 @@ def run(args) -> int:
           + (f" (library {project.context.library_name}, programs: {programs})" if programs else ""))
     return 0
 
-
-_ = TARGETS  # re-exported for the CLI's help text
