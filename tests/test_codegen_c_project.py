@@ -116,6 +116,13 @@ def test_out_that_is_a_file_is_refused(tmp_path):
         generate_c(target, ["parameters"])
 
 
+def test_unwritable_out_is_refused(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(InputError, match="cannot write"):
+        generate_c(blocker / "sub", ["parameters"])
+
+
 def test_command_line_exit_codes(tmp_path, capsys):
     out = tmp_path / "c"
     assert main(["codegen", "--out", str(out), "--targets", "parameters"]) == 0

@@ -179,7 +179,8 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
     Raises
     ------
     InputError
-        ``out`` is a file, or a non-empty directory without ``force``; or as :func:`render_c`.
+        ``out`` is a file, a non-empty directory without ``force`` or cannot be written; or as
+        :func:`render_c`.
     """
     out = Path(out)
     if out.exists() and not out.is_dir():
@@ -188,9 +189,12 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
         raise InputError(f"--out: directory {str(out)!r} is not empty; choose another or pass --force "
                          "to overwrite the generated files in it")
     project = render_c(targets, prefix, solver)
-    out.mkdir(parents=True, exist_ok=True)
-    for name, text in project.files.items():
-        (out / name).write_text(text)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        for name, text in project.files.items():
+            (out / name).write_text(text)
+    except OSError as err:
+        raise InputError(f"--out: cannot write to {str(out)!r}: {err.strerror or err}") from None
     return CProject(project.context, project.targets, project.files, out)
 
 
