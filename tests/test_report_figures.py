@@ -240,3 +240,21 @@ def test_write_figures_other_formats_report_progress(tmp_path, fmt, magic):
     assert [p.name for p in paths] == [f"fig02.{fmt}", f"fig07.{fmt}"]
     assert len(messages) == 2 and "figure 7" in messages[1]
     assert all(p.read_bytes().lstrip().startswith(magic) for p in paths)
+
+
+@pytest.mark.parametrize("key", ["28", "29", "30"])
+def test_fit_figures_plot_the_relative_errors_the_fits_report(key):
+    from rocket_sym.report.figures import fit_figure
+    from rocket_sym.report.fits import check_all
+
+    check = check_all()[key]
+    fig = fit_figure(key, check)
+    assert fig.get_suptitle() == f"EQUATION ({key}) AGAINST THE COMPUTED y/x"
+    printed = by_gid(fig, "printed-formula")
+    refit = by_gid(fig, "refit")
+    assert len(printed) == len(refit) == 4
+    worst_printed = max(np.abs(line.get_ydata()).max() for line in printed.values())
+    worst_refit = max(np.abs(line.get_ydata()).max() for line in refit.values())
+    assert worst_printed == pytest.approx(100 * check.printed.fine_max_rel_error, rel=1e-9)
+    assert worst_refit == pytest.approx(100 * check.refit_errors.fine_max_rel_error, rel=1e-9)
+    assert ("label names" in fig.axes[0].get_title()) == (not check.label_consistent)

@@ -34,6 +34,8 @@ __all__ = [
     "final_figure",
     "tau1_squared_figure",
     "write_figures",
+    "fit_figure",
+    "write_fit_figures",
     "run",
 ]
 
@@ -320,6 +322,96 @@ def write_figures(out_dir, fmt: str = "png", progress: Callable[[str], None] | N
         written.append(path)
         if progress is not None:
             progress(f"figure {number} -> {path}")
+    return written
+
+
+def fit_figure(key: str, check=None) -> Figure:
+    """Relative error of an empirical formula, as printed and refitted, against the computed y/x.
+
+    Parameters
+    ----------
+    key : {"28", "29", "30"}
+        Equation number.
+    check : rocket_sym.report.fits.FitCheck, optional
+        The formula's check; computed when omitted.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Per K, against τ1 on the fine grid of the fits, in percent: formula / computed − 1 of the printed
+        formula (solid, label ``K = ...``, gid ``printed-formula K=...``) and of the refit (dashed, gid
+        ``refit K=...``), for the case the formula fits best; the claimed accuracy as a band if any.
+
+    Examples
+    --------
+    >>> fig = fit_figure("29")
+    >>> fig.get_suptitle()
+    'EQUATION (29) AGAINST THE COMPUTED y/x'
+    """
+    from rocket_sym.report.empirical import PRINTED, evaluate_form
+    from rocket_sym.report.fits import check_formula, computed_drift_ratios
+
+    if key not in PRINTED:
+        raise InputError(f"equation: {key!r} is not one of {', '.join(PRINTED)}")
+    check = check_formula(PRINTED[key]) if check is None else check
+    computed = computed_drift_ratios()
+    case, tau1 = check.best_fit_case, computed.tau1
+    fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
+    fig.suptitle(f"EQUATION ({key}) AGAINST THE COMPUTED y/x", fontsize=12, fontweight="bold")
+    ax = fig.subplots()
+    label = ("as its label says" if check.label_consistent else
+             f"its label names {_CASE_SUBTITLE[check.formula.label_case].split(',')[0]}")
+    ax.set_title(f"case it fits best: {_CASE_SUBTITLE[case]}, $J = 0$ ({label})\n"
+                 f"max error at the table points: printed {check.printed.table_max_rel_error:.1%}, "
+                 f"refit {check.refit_errors.table_max_rel_error:.1%}", fontsize=9)
+    if check.formula.claimed_accuracy is not None:
+        a = 100 * check.formula.claimed_accuracy
+        ax.axhspan(-a, a, color="0.9", label=f"claimed: within a few percent (±{a:g} %)")
+    ax.axhline(0.0, color="0.5", linewidth=0.6)
+    for i, K in enumerate(grid.K_VALUES):
+        y = computed.values[case][i]
+        for coefficients, style, width, name in (((check.formula.prefactor, check.formula.rate), "-", 1.4,
+                                                  "printed-formula"),
+                                                 ((check.refit.prefactor, check.refit.rate), "--", 1.0, "refit")):
+            error = 100 * (evaluate_form(*coefficients, K, tau1) / y - 1.0)
+            line, = ax.plot(tau1, error, style, color=K_COLORS[K], linewidth=width,
+                            label=_k_label(K) if name == "printed-formula" else "_refit")
+            line.set_gid(f"{name} K={K:g}")
+    handles, labels = ax.get_legend_handles_labels()
+    handles += [Line2D([], [], linestyle="-", color="0.3"), Line2D([], [], linestyle="--", color="0.3")]
+    labels += [f"({key}) as printed", f"({key}) refitted (minimax)"]
+    ax.legend(handles, labels, loc="best", fontsize=8, ncols=2)
+    ax.set_xlim(tau1[0], tau1[-1])
+    ax.set_xlabel(r"launch time $\tau_1$ (dimensionless, eq. 24)")
+    ax.set_ylabel(r"formula / computed $y/x$ $-$ 1 (%)")
+    ax.grid(True, color="0.88", linewidth=0.6)
+    return fig
+
+
+def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
+    """Write :func:`fit_figure` for (28), (29), (30) as ``fit28.<fmt>`` ... into ``out_dir``.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+    fmt : {"png", "pdf", "svg"}
+    dpi : int, optional
+
+    Returns
+    -------
+    list of Path
+    """
+    from rocket_sym.report.fits import check_all
+
+    if fmt not in FORMATS:
+        raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for key, check in check_all().items():
+        path = out / f"fit{key}.{fmt}"
+        fit_figure(key, check).savefig(path, format=fmt, dpi=dpi)
+        written.append(path)
     return written
 
 
