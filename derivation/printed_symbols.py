@@ -89,6 +89,14 @@ _SYMBOLS = [
                   "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force"),
     PrintedSymbol(sp.Symbol("e", real=True), "e", DIMENSIONLESS, "transcription",
                   "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length"),
+    # (34)-(36), "Interpretation of results" (derivation/interpretation.py)
+    PrintedSymbol(sp.Symbol("dV_over_V", real=True), "ΔV/V", DIMENSIONLESS, "notation",
+                  "(34) writes the airplane's speed V (the list of symbols: V is the flight speed of the "
+                  "rocket, or of the aircraft)"),
+    PrintedSymbol(sp.Symbol("drho_alpha_over_rho_alpha", real=True), "Δρα/ρα", DIMENSIONLESS,
+                  "transcription", "the OCR's Δρα/ρα in (35); a ratio of like quantities"),
+    PrintedSymbol(sp.Symbol("rho_alpha", positive=True), "ρ_α", mass / length**3, "transcription",
+                  "the OCR's ρ_α in (36); it multiplies V₁² A D like a density"),
 ]
 
 PRINTED_SYMBOLS: dict[sp.Symbol, PrintedSymbol] = {p.symbol: p for p in _SYMBOLS}

@@ -12,7 +12,8 @@ Examples
 
 from __future__ import annotations
 
-from derivation import computations, empirical, equations_of_motion, forces, transformations, yaw_wavelength
+from derivation import (computations, empirical, equations_of_motion, forces, interpretation, transformations,
+                        yaw_wavelength)
 
 __all__ = ["SECTIONS"]
 
@@ -23,5 +24,6 @@ SECTIONS = (
     transformations,
     computations,
     empirical,
+    interpretation,
 )
 """The section modules, in the report's order."""
