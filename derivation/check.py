@@ -161,7 +161,7 @@ def _substitutions() -> dict:
     for d in derived.values():
         target = d.solve_for
         if isinstance(target, (sp.Derivative, AppliedUndef)) and target.free_symbols == {tau}:
-            solution = d.solved()
+            solution = _derived_solution(d)
             if not solution.atoms(sp.Derivative, AppliedUndef):
                 relations.append((target, solution))
     # Highest derivatives first, so that a function is never replaced inside its own derivative.
@@ -177,12 +177,32 @@ def _substitutions() -> dict:
         "relations": relations,
         "launch_tau": launch_tau,
         "launch_physical": launch_physical,
-        "V": derived["1"].solved(),
-        "k": derived["8"].solved(),
-        "lambda": derived["5"].solved(),
+        "V": _derived_solution(derived["1"]),
+        "k": _derived_solution(derived["8"]),
+        "lambda": _derived_solution(derived["5"]),
         # List of symbols: r_e² = R_e² − R_B².
         "R_e": sp.sqrt(S.r_e**2 + S.R_B**2),
     }
+
+
+def _solve_for(equation: sp.Eq, target: sp.Basic) -> sp.Expr:
+    """``equation`` solved for ``target``; linear equations directly, others by :func:`solve_unique`.
+
+    The target is replaced by exact node (``xreplace``), so solving for dθ/dt never touches d²θ/dt².
+    """
+    x = sp.Dummy("target")
+    expr = (equation.lhs - equation.rhs).xreplace({target: x})
+    if not expr.has(x):
+        raise ValueError(f"{target} does not occur in {equation}")
+    slope = sp.diff(expr, x)
+    if not slope.has(x):
+        return -expr.xreplace({x: 0}) / slope
+    return solve_unique(sp.Eq(expr, 0), x)
+
+
+@lru_cache(maxsize=None)
+def _derived_solution(derived: Derived) -> sp.Expr:
+    return _solve_for(derived.equation, derived.solve_for)
 
 
 def _order(expr) -> int:
@@ -398,7 +418,7 @@ def _scalar_discrepancies(members, target, derived_solution, label_members: bool
         if i == subject or member == members[subject]:
             continue
         try:
-            value = solve_unique(sp.Eq(members[subject], member), target)
+            value = _solve_for(sp.Eq(members[subject], member), target)
         except (ValueError, NotImplementedError):
             found.append(Discrepancy("transcription", f"member {i + 1} cannot be solved for {_tex(target)}"))
             continue
@@ -426,12 +446,13 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
     found: list[Discrepancy] = []
     if isinstance(target, sp.MatrixBase):
         for i, element in enumerate(target):
-            solution = solve_unique(sp.Eq(derived.equation.lhs[i], derived.equation.rhs[i]), element)
+            solution = _solve_for(sp.Eq(derived.equation.lhs[i], derived.equation.rhs[i]), element)
             members = [m[i] for m in printed.members]
             for d in _scalar_discrepancies(members, element, solution, False):
                 found.append(Discrepancy(d.kind, f"{_tex(element)}: {d.reason}"))
     else:
-        found = _scalar_discrepancies(printed.members, target, derived.solved(), len(printed.members) > 2)
+        found = _scalar_discrepancies(printed.members, target, _derived_solution(derived),
+                                      len(printed.members) > 2)
 
     dimensions = _printed_dimensions(printed)
     if not dimensions.consistent:
