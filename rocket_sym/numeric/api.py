@@ -108,16 +108,13 @@ def _groups(case: Case):
     Each group integrates at the step count its longest flight needs (:func:`rk.steps_for_span`),
     so few step counts, hence few compiled functions, serve any batch.
     """
-    span = rk.span_of(case.tau1.ravel(), case.length.ravel())
-    order = np.argsort(span)[::-1]
-    steps = np.array([rk.steps_for_span(s) for s in np.unique(span)])
-    needed = dict(zip(np.unique(span), steps))
-    while order.size:
-        top = needed[span[order[0]]]
-        own = np.array([needed[s] for s in span[order]])
-        take = own * 2 > top
-        yield top, np.sort(order[take])
-        order = order[~take]
+    steps = rk.steps_for_span(rk.span_of(case.tau1.ravel(), case.length.ravel())).ravel()
+    remaining = np.arange(steps.size)
+    while remaining.size:
+        top = int(steps[remaining].max())
+        take = steps[remaining] * 2 > top
+        yield top, remaining[take]
+        remaining = remaining[~take]
 
 
 def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):

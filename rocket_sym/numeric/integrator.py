@@ -85,31 +85,36 @@ MIN_STEPS = 16
 CHUNK = 4
 """RK8 steps per call of the generated ``chunk`` function; step counts are multiples of it."""
 
-_OPTIONS = {"chunk": CHUNK, "flags": ["-O2"], "layout": STATE_LAYOUT, "format": 1}
+_OPTIONS = {"chunk": CHUNK, "flags": ["-O2", "-fno-math-errno"], "layout": STATE_LAYOUT, "format": 1}
+"""Generation options (part of the cache key).  ``-fno-math-errno`` lets the compiler emit the ``sqrt``
+instruction without a branch to libm for errno (the results are the same IEEE square roots)."""
 
 
-def steps_for_span(span) -> int:
-    """Return the bucketed number of RK8 steps for a flight whose ``xi`` grows by ``span``.
+def steps_for_span(span):
+    """Return the bucketed number of RK8 steps for flights whose ``xi`` grows by ``span``.
 
     Parameters
     ----------
-    span : float
+    span : float or array_like
         ``xi_end - xi1`` (from :func:`span_of`).
 
     Returns
     -------
-    int
-        ``max(MIN_STEPS, ceil(STEPS_PER_XI * span))`` rounded up to a multiple of
-        ``CHUNK * 2**k``, where ``2**k`` is the largest power of two not above ``needed / (8 CHUNK)``.
+    int or numpy.ndarray of int
+        ``needed = max(MIN_STEPS, ceil(STEPS_PER_XI * span))`` rounded up to a multiple of
+        ``CHUNK * 2**k``, where ``2**k`` is the largest power of two not above ``needed / (8 CHUNK)``
+        (so at most 1/8 more steps than needed, and few distinct counts).
 
     Examples
     --------
     >>> steps_for_span(span_of(0.5, 36.0)), steps_for_span(span_of(0.5, 3600.0))
     (88, 6144)
     """
-    needed = max(MIN_STEPS, math.ceil(STEPS_PER_XI * float(span)))
-    quantum = CHUNK * 2 ** max(0, math.floor(math.log2(needed / (8 * CHUNK))))
-    return int(math.ceil(needed / quantum) * quantum)
+    span = np.asarray(span, float)
+    needed = np.maximum(MIN_STEPS, np.ceil(STEPS_PER_XI * span))
+    quantum = CHUNK * 2.0 ** np.maximum(0, np.floor(np.log2(needed / (8 * CHUNK))))
+    steps = (np.ceil(needed / quantum) * quantum).astype(np.int64)
+    return int(steps) if steps.ndim == 0 else steps
 
 
 def span_of(tau1, length):
@@ -133,7 +138,13 @@ def span_of(tau1, length):
     51.088007
     """
     tau1, length = np.broadcast_arrays(np.asarray(tau1, float), np.asarray(length, float))
-    flat = generated()["span"](tau1.reshape(1, -1), length.reshape(1, -1))
+    n = tau1.size
+    if n == 0:
+        return np.zeros(tau1.shape)
+    span = compiled_drift_ratio(0, "span").function
+    if n > 1:
+        span = _mapped(span, n)
+    flat = span(tau1.reshape(1, -1), length.reshape(1, -1))
     return np.asarray(flat, float).reshape(tau1.shape)
 
 
@@ -267,7 +278,12 @@ def sensitivity_function(functions, n_steps: int, name: str = "sensitivities") -
                            ["y_over_x"] + [f"d_{n}" for n in SENSITIVITY_INPUTS])
 
 
-_BUILDERS = {"drift_ratio": compose, "sensitivities": sensitivity_function}
+def _span_builder(functions, n_steps, name):
+    return casadi.Function(name, functions["span"].sx_in(), functions["span"].call(functions["span"].sx_in()),
+                           functions["span"].name_in(), functions["span"].name_out())
+
+
+_BUILDERS = {"drift_ratio": compose, "sensitivities": sensitivity_function, "span": _span_builder}
 """Kinds of batch function -> builder from the generated functions and a step count."""
 
 
@@ -362,8 +378,9 @@ def compiled_drift_ratio(n_steps: int, kind: str = "drift_ratio") -> Compiled:
     ----------
     n_steps : int
         From :func:`steps_for_span`.
-    kind : {"drift_ratio", "sensitivities"}
-        The value alone (:func:`compose`) or with its derivatives (:func:`sensitivity_function`).
+    kind : {"drift_ratio", "sensitivities", "span"}
+        The value alone (:func:`compose`), with its derivatives (:func:`sensitivity_function`), or the
+        ``span`` function of :func:`library_functions` (``n_steps`` unused, pass 0).
 
     Returns
     -------
@@ -464,8 +481,11 @@ def batch_function(n_steps: int, n_cases: int, kind: str = "drift_ratio") -> cas
     (1, 3)
     """
     single = compiled_drift_ratio(n_steps, kind).function
-    if n_cases == 1:
-        return single
+    return single if n_cases == 1 else _mapped(single, n_cases)
+
+
+@lru_cache(maxsize=32)
+def _mapped(function, n_cases):
     if n_cases < THREAD_MIN_CASES or threads() == 1:
-        return single.map(n_cases)
-    return single.map(n_cases, "thread", threads())
+        return function.map(n_cases)
+    return function.map(n_cases, "thread", threads())

@@ -88,7 +88,7 @@ def compare_printed(value: float, printed: str) -> Agreement:
     --------
     >>> compare_printed(0.0935, ".0935").rounded
     '0.0935'
-    >>> compare_printed(0.2935, ".293").status
+    >>> compare_printed(0.293546, ".293").status
     'mismatch'
     """
     decimals = len(printed.split(".")[1]) if "." in printed else 0
