@@ -9,12 +9,15 @@ builds the library and ``drift_ratio`` with the system compiler at the Makefile'
 * CasADi's virtual machine evaluating ``compose(generated(), n)`` (the same graph, not compiled).
 """
 
+import math
 import platform
 import shutil
 import subprocess
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from codegen_c_support import compile_program, make, run_lines
 
 import rocket_sym
@@ -136,6 +139,53 @@ def test_library_refuses_bad_input_with_a_status(built):
     out = run_lines(harness, ["d 0 0 0 0 1 0 36", "d 0 0 0 1 1 0 -1", "d nan 0 0 1 1 0 36",
                               "d 0 0 inf 1 1 0 36"])
     assert out[0::2] == ["1"] * 4 and out[1::2] == ["-12345"] * 4
+
+
+def test_overflowing_integration_is_reported_not_printed(built):
+    out, harness = built
+    status, value = run_lines(harness, ["d 1e6 0 0 0.1 1 0 36"])
+    assert status == "4" and math.isnan(float(value))  # RS_NOT_FINITE, the nan written back
+    assert math.isnan(rocket_sym.drift_ratio(1e6, 0.0, 0.0, 0.1, 1.0, 0.0, 36.0))  # Python agrees
+    done = subprocess.run([str(out / "drift_ratio"), "1e6", "0", "0", "0.1", "1", "0", "36"],
+                          capture_output=True, text=True)
+    assert done.returncode == 1 and "not finite" in done.stderr and done.stdout == ""
+
+
+def _accepted(text: str) -> float | None:
+    """What the program must accept: a C floating constant that is finite (strtod, whole string)."""
+    try:
+        hexadecimal = text.lstrip("+-")[:2].lower() == "0x"
+        value = float.fromhex(text) if hexadecimal else float(text)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
+_ARGUMENT = st.one_of(
+    st.floats(min_value=0.01, max_value=40.0).map(repr),
+    st.sampled_from(["0", "-1", "1e999", "-0", "nan", "inf", "", "1e", ".", "+-1", "1.5x", "0x", "--2"]),
+    st.text(alphabet="0123456789.-+eEx", min_size=1, max_size=4),
+)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(_ARGUMENT, min_size=7, max_size=7))
+def test_program_accepts_exactly_the_finite_numbers_with_positive_tau1_and_length(built, args):
+    out, _ = built
+    # Bounded parameters: the property is about parsing, not about huge K or J.
+    args = list(args)
+    values = [_accepted(a) for a in args]
+    for i in (0, 1):
+        if values[i] is not None and abs(values[i]) > 1:
+            args[i], values[i] = "0.1", 0.1
+    done = subprocess.run([str(out / "drift_ratio"), *args], capture_output=True, text=True, timeout=60)
+    valid = all(v is not None for v in values) and values[3] > 0 and values[6] > 0
+    if valid:
+        assert done.returncode == 0, (args, done.stderr)
+        assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*values), rel=RTOL, abs=1e-300)
+    else:
+        assert done.returncode == 2, (args, done.stdout, done.stderr)
+        assert "usage: drift_ratio" in done.stderr
 
 
 def test_program_prints_y_over_x_with_17_digits(built):

@@ -159,6 +159,7 @@ def emit(context: CContext) -> TargetCode:
         f"#define {P}BAD_INPUT 1   /* an argument is not finite, or tau1 <= 0, or length <= 0 */",
         f"#define {P}TOO_LONG 2    /* the step count is beyond 2^53 */",
         f"#define {P}FAILURE 3     /* a generated function reported an error */",
+        f"#define {P}NOT_FINITE 4  /* the result overflowed: parameters far outside the model's range */",
         "",
         emit_comment([
             f"{p}drift_ratio: y/(x - x1) at x - x1 = length, equations (20)-(22) integrated from",
@@ -166,8 +167,9 @@ def emit(context: CContext) -> TargetCode:
             "same step count and arithmetic as rocket_sym.drift_ratio).",
             "",
             *(f"  {i}. {n} [{_UNITS[n][0]}]: {_UNITS[n][1]}" for i, n in enumerate(spec.inputs, 1)),
-            f"  8. y_over_x [1]: output, written only on {P}OK.",
-            f"Returns {P}OK, or {P}BAD_INPUT / {P}TOO_LONG / {P}FAILURE (y_over_x untouched).",
+            f"  8. y_over_x [1]: output, written on {P}OK (and on {P}NOT_FINITE: the inf or nan).",
+            f"Returns {P}OK, or {P}BAD_INPUT / {P}TOO_LONG / {P}FAILURE (y_over_x untouched) or",
+            f"{P}NOT_FINITE (the fixed-step integration overflowed, e.g. for huge K or negative J).",
             "Reentrant: all work space is on the stack.",
         ]),
         f"int {p}drift_ratio({args}, double *y_over_x);",
@@ -251,7 +253,7 @@ int {p}drift_ratio({args}, double *y_over_x)
         cur = 1 - cur;
     }}
     *y_over_x = state[cur][0] / length;
-    return {P}OK;
+    return isfinite(*y_over_x) ? {P}OK : {P}NOT_FINITE;
 }}
 
 const char *{p}status_message(int status)
@@ -261,6 +263,7 @@ const char *{p}status_message(int status)
     case {P}BAD_INPUT: return "bad input: every argument must be finite, tau1 > 0 and length > 0";
     case {P}TOO_LONG: return "the flight needs more than 2^53 integration steps";
     case {P}FAILURE: return "a generated function reported an error";
+    case {P}NOT_FINITE: return "the result is not finite: the parameters are far outside the model's range";
     default: return "unknown status";
     }}
 }}
@@ -342,7 +345,9 @@ int main(int argc, char **argv)
         "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
         "",
         f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, tau1 <= 0 or length <= 0), "
-        f"`{P}TOO_LONG` (2) or `{P}FAILURE` (3); `{p}status_message(status)` describes each. Reentrant.",
+        f"`{P}TOO_LONG` (2), `{P}FAILURE` (3) or `{P}NOT_FINITE` (4: the integration overflowed, e.g. "
+        f"for a huge K or a negative J; `y_over_x` then holds the inf or nan); "
+        f"`{p}status_message(status)` describes each. Reentrant.",
         "",
         f"### `long long {p}drift_ratio_steps(double tau1, double length)`",
         "",
@@ -352,7 +357,7 @@ int main(int argc, char **argv)
         "",
         "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
         "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
-        "tau1 <= 0 or length <= 0.",
+        "tau1 <= 0 or length <= 0; 1 with a message when the result is not finite.",
         "",
     ])
     return TargetCode(
