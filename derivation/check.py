@@ -185,24 +185,26 @@ def _substitutions() -> dict:
     }
 
 
-def _solve_for(equation: sp.Eq, target: sp.Basic) -> sp.Expr:
-    """``equation`` solved for ``target``; linear equations directly, others by :func:`solve_unique`.
+def _solve_for(lhs, rhs, target: sp.Basic) -> sp.Expr:
+    """``lhs = rhs`` solved for ``target``; linear equations directly, others by :func:`solve_unique`.
 
-    The target is replaced by exact node (``xreplace``), so solving for dθ/dt never touches d²θ/dt².
+    The sides are passed separately so that SymPy never evaluates a wrong printed equation to ``False``
+    (λ = −2π(...) with λ positive); the target is replaced by exact node (``xreplace``), so solving for
+    dθ/dt never touches d²θ/dt².
     """
     x = sp.Dummy("target")
-    expr = (equation.lhs - equation.rhs).xreplace({target: x})
+    expr = (sp.sympify(lhs) - sp.sympify(rhs)).xreplace({target: x})
     if not expr.has(x):
-        raise ValueError(f"{target} does not occur in {equation}")
+        raise ValueError(f"{target} does not occur in {lhs} = {rhs}")
     slope = sp.diff(expr, x)
     if not slope.has(x):
         return -expr.xreplace({x: 0}) / slope
-    return solve_unique(sp.Eq(expr, 0), x)
+    return solve_unique(sp.Eq(expr, 0, evaluate=False), x)
 
 
 @lru_cache(maxsize=None)
 def _derived_solution(derived: Derived) -> sp.Expr:
-    return _solve_for(derived.equation, derived.solve_for)
+    return _solve_for(derived.equation.lhs, derived.equation.rhs, derived.solve_for)
 
 
 def _order(expr) -> int:
@@ -312,7 +314,7 @@ def compare_forms(printed_value: sp.Expr, derived_value: sp.Expr) -> tuple[Discr
         candidates = []
         for key, coeff in p_terms.items():
             if coeff.has(symbol):
-                solutions = sp.solve(sp.Eq(coeff, d_terms.get(key, 0)), symbol)
+                solutions = sp.solve(coeff - d_terms.get(key, 0), symbol)
                 candidates.append(sp.simplify(solutions[0]) if len(solutions) == 1 else None)
         if candidates and None not in candidates and all(_same(c, candidates[0]) for c in candidates):
             readings[symbol] = candidates[0]
@@ -418,7 +420,7 @@ def _scalar_discrepancies(members, target, derived_solution, label_members: bool
         if i == subject or member == members[subject]:
             continue
         try:
-            value = _solve_for(sp.Eq(members[subject], member), target)
+            value = _solve_for(members[subject], member, target)
         except (ValueError, NotImplementedError):
             found.append(Discrepancy("transcription", f"member {i + 1} cannot be solved for {_tex(target)}"))
             continue
@@ -446,7 +448,7 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
     found: list[Discrepancy] = []
     if isinstance(target, sp.MatrixBase):
         for i, element in enumerate(target):
-            solution = _solve_for(sp.Eq(derived.equation.lhs[i], derived.equation.rhs[i]), element)
+            solution = _solve_for(derived.equation.lhs[i], derived.equation.rhs[i], element)
             members = [m[i] for m in printed.members]
             for d in _scalar_discrepancies(members, element, solution, False):
                 found.append(Discrepancy(d.kind, f"{_tex(element)}: {d.reason}"))

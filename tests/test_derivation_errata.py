@@ -7,6 +7,8 @@ import dataclasses
 import types
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 import sympy as sp
 
 from derivation import computations, equations_of_motion, forces, transformations, yaw_wavelength
@@ -176,3 +178,24 @@ def test_section_module_may_supply_its_own_derived_forms():
     module.printed_equations = lambda: (PrintedEquation("e1", "speed", "V = Tt/M", (S.V, S.T * t / S.M)),)
     (result,) = check_section(module)
     assert result.status == "ok"
+
+
+_TERM_EQUATIONS = ("2", "5", "8", "15", "16", "21", "22", "17", "24")
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(key=st.sampled_from(_TERM_EQUATIONS), index=st.integers(0, 10),
+       change=st.sampled_from(["sign", "double", "drop"]))
+def test_any_planted_term_change_is_caught(printed, key, index, change):
+    """Flip, double or drop any one term of the right side of a correct printed form: always an erratum."""
+    p = printed[key]
+    lhs, rhs = p.members
+    terms = sp.Add.make_args(sp.expand(rhs))
+    term = terms[index % len(terms)]
+    replacement = {"sign": -term, "double": 2 * term, "drop": 0}[change]
+    if change == "drop" and len(terms) == 1:
+        replacement = 2 * term
+    wrong_rhs = sp.Add(*[t_ for t_ in terms if t_ is not term]) + replacement
+    result = check_printed(_planted(p, lhs, wrong_rhs), derive_all()[key])
+    assert result.status == "erratum", (key, term, change)
+    assert check_printed(p, derive_all()[key]).status == "ok"
