@@ -37,7 +37,9 @@ __all__ = [
     "CASES",
     "ComputedDriftRatios",
     "CaseError",
+    "Refit",
     "FitCheck",
+    "printed_tables_1_4",
     "computed_drift_ratios",
     "check_formula",
     "refit",
@@ -468,7 +470,7 @@ def run(args) -> int:
         raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")
     checks = check_all()
     if fmt == "json":
-        print(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2))
+        print(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2, ensure_ascii=False))
     else:
         print(render_markdown(checks), end="")
     return 0
