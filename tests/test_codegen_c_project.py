@@ -5,7 +5,7 @@ import shutil
 import subprocess
 
 import pytest
-from codegen_c_support import make
+from codegen_c_support import compiler, make
 
 from rocket_sym import __version__
 from rocket_sym.cli import main
@@ -49,6 +49,42 @@ def test_every_exported_symbol_carries_the_prefix(prefixed):
     assert symbols, listing
     assert all(s.startswith("pp_") for s in symbols), [s for s in symbols if not s.startswith("pp_")]
     assert {"pp_K", "pp_eq43", "pp_drift_ratio", "pp_solver_chunk"} <= set(symbols)
+
+
+def test_rocket_sym_written_c_is_warning_free_under_pedantic_c99(prefixed):
+    project, out = prefixed
+    ours = [n for n in project.files if n.endswith(".c") and "casadi" not in n]  # CasADi's own C aside
+    for name in ours:
+        done = subprocess.run([compiler(), "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2",
+                               "-I", str(out), "-c", str(out / name), "-o", str(out / (name + ".chk.o"))],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, f"{name}:\n{done.stderr}"
+
+
+def test_two_prefixes_link_into_one_program(prefixed, tmp_path):
+    project, out = prefixed
+    other = tmp_path / "qq"
+    generate(other, targets=["solver"], prefix="qq_")
+    make(other)
+    source = tmp_path / "both.c"
+    source.write_text("""#include <stdio.h>
+#include "pp_rocket.h"
+#include "qq_rocket.h"
+int main(void)
+{
+    double a, b;
+    if (pp_drift_ratio(0.1, 0.0, 0.0, 2.0, 1.0, 0.0, 36.0, &a) != PP_OK) return 1;
+    if (qq_drift_ratio(0.1, 0.0, 0.0, 2.0, 1.0, 0.0, 36.0, &b) != QQ_OK) return 1;
+    printf("%.17g %.17g %.17g\\n", a, b, pp_K(8.4, 1.0, 0.00383, 0.0698, 8.0, 6.0, 1.0));
+    return 0;
+}
+""")
+    program = tmp_path / "both"
+    subprocess.run([compiler(), "-std=c99", "-O2", "-I", str(out), "-I", str(other), str(source),
+                    str(out / "libpp_rocket.a"), str(other / "libqq_rocket.a"), "-lm", "-o", str(program)],
+                   check=True, capture_output=True)
+    a, b, _ = subprocess.run([str(program)], capture_output=True, text=True, check=True).stdout.split()
+    assert a == b and round(float(a), 4) == 0.1085  # Table 3: K = .10, J = 0, tau1 = 2, theta1 = 1
 
 
 def test_readme_lists_every_function_with_its_signature(prefixed):
