@@ -58,7 +58,9 @@ __all__ = [
 def unit_registry():
     """The one pint registry of rocket-sym (created on first use, never modified afterwards).
 
-    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).
+    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).  pint's parsed definitions are
+    cached in ``<rocket-sym cache>/pint`` (building the registry from its text takes about 0.5 s); where
+    that directory cannot be written, the registry is built without a cache.
 
     Returns
     -------
@@ -71,7 +73,14 @@ def unit_registry():
     """
     import pint
 
-    registry = pint.UnitRegistry()
+    from rocket_sym.codegen.cache import cache_dir
+
+    folder = cache_dir() / "pint"
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        registry = pint.UnitRegistry(cache_folder=folder)
+    except OSError:
+        registry = pint.UnitRegistry()
     registry.define("rev = revolution")
     return registry
 
