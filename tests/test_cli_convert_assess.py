@@ -138,3 +138,16 @@ def test_assess_runs_on_every_example(name, capsys):
     assert main(["assess", str(DATA / name), "--format", "json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["parameters"]["K"] > 0
+
+
+def test_assess_warns_when_the_angle_of_attack_leaves_the_linear_range(capsys, tmp_path):
+    """B ≈ 1.85 (ε = .005) drives |α| to about .5 rad: the small-angle model is at risk, and it says so."""
+    text = (DATA / "generic.toml").read_text().replace("thrust_offset = 0.0005", "thrust_offset = 0.005")
+    path = tmp_path / "offset.toml"
+    path.write_text(text)
+    assert main(["assess", str(path), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["peak_angle_of_attack"]["off-axis thrust"] > 0.3
+    assert any(w.startswith("off-axis thrust: the angle of attack reaches") for w in doc["warnings"])
+    # The generic file's own disturbances stay within 0.1 rad except the cross flow's θ_F = 0.1 itself.
+    assert doc["peak_angle_of_attack"]["weathercocking"] == pytest.approx(0.04, rel=1e-3)

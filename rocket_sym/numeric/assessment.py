@@ -14,8 +14,10 @@ gust                      (43)                                        v, G
 yaw rate at firing        ``yaw_rate_deviation``                      (dθ/dt)₁
 ========================  ==========================================  ======================
 
-Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and angles
-beyond :data:`LARGE_ANGLE` where the linearised model is at risk.
+Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and a peak
+angle of attack along the flight beyond :data:`LARGE_ANGLE` where the linearised model is at risk (each
+disturbance's size times the largest |α| of its unit case, from the integrator's trajectories; the cross
+flow's and the gust's own inclinations θ_F and v/V₁ count too).
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ import numpy as np
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 
-__all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "assess"]
+__all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
+           "peak_angles", "assess"]
 
 GRID = {"K": (0.0, 0.2), "J": (0.0, 0.5), "tau1": (0.5, 3.0)}
 """The report's grid: K ∈ {0, .05, .10, .20}, J ∈ {0, ..., .50}, τ₁ ∈ {.5, 1, 2, 3}."""
@@ -85,6 +88,48 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
 
 
 @dataclass(frozen=True)
+class PeakAngles:
+    """Largest |α| from launch to x − x₁ = 36 of each unit case (radians per unit input).
+
+    Attributes
+    ----------
+    yaw_angle, yaw_rate, off_axis_thrust : float
+        max |α| for θ₁ = 1, θ̇₁ = 1 and B = 1; a disturbance's peak is its size times this (linearity).
+    """
+
+    yaw_angle: float
+    yaw_rate: float
+    off_axis_thrust: float
+
+
+PEAK_SAMPLES = 1441
+"""Samples of the trajectories scanned for the peak angle of attack (ẏ by second-order differences)."""
+
+
+def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
+    """The largest angle of attack α = θ − ẏ/τ along each unit case, from the integrator's trajectories.
+
+    Parameters
+    ----------
+    K, J, tau1 : float
+
+    Returns
+    -------
+    PeakAngles
+    """
+    from rocket_sym.numeric.api import trajectory
+
+    alpha = formulas().angle_of_attack
+    peaks = []
+    for B, theta1, thetadot1 in ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)):
+        t = trajectory(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1, length=REFERENCE_LENGTH,
+                       points=PEAK_SAMPLES)
+        ydot = np.gradient(t.y, t.tau, edge_order=2)
+        peaks.append(float(np.max(np.abs(alpha(theta=t.theta, ydot=ydot, tau=t.tau)))))
+    return PeakAngles(*peaks)
+
+
+@dataclass(frozen=True)
 class ErrorEstimate:
     """One predicted error.
 
@@ -128,6 +173,8 @@ class Assessment:
     grid : dict
         ``{"K": "inside"|"outside", ...}`` against :data:`GRID`.
     warnings : list of str
+    peak_angle_of_attack : dict
+        ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
     """
 
     parameters: Parameters
@@ -136,6 +183,7 @@ class Assessment:
     roll: object
     grid: dict
     warnings: list = field(default_factory=list)
+    peak_angle_of_attack: dict = field(default_factory=dict)
 
 
 def _evaluate(name, **inputs):
@@ -214,8 +262,6 @@ def assess(rocket) -> Assessment:
                                         "weathercocking dispersion (each variation by (35), in quadrature)",
                                         "dispersion", float(np.sqrt(sum(v**2 for v in each.values()))), "35",
                                         inputs))
-        if alpha > LARGE_ANGLE:
-            warnings.append(f"aircraft_angle_of_attack = {alpha:.3g} rad is large: the linear model is at risk")
 
     if d.cross_flow_angle is not None and d.cross_flow_distance is not None:
         base = {"C": d.cross_flow_distance, "lambda_": p.lambda_m, "theta_F": d.cross_flow_angle,
@@ -233,22 +279,53 @@ def assess(rocket) -> Assessment:
                 "cross_flow_dispersion_slope", "cross flow dispersion from the computed slope of figure 13",
                 "dispersion", abs(_evaluate("cross_flow_dispersion_general", **inputs)),
                 "cross_flow_dispersion_general", inputs))
-        if d.cross_flow_angle > LARGE_ANGLE:
-            warnings.append(f"cross_flow_angle = {d.cross_flow_angle:.3g} rad is large: the linear model is "
-                            "at risk")
 
     if d.gust_speed is not None and d.gust_length is not None:
         inputs = {"G": d.gust_length, "M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
                   "v": d.gust_speed, "y_over_x": drift.yaw_rate}
         errors.append(ErrorEstimate("gust_dispersion", "atmospheric gust", "dispersion",
                                     _evaluate("eq43", **inputs), "43", inputs))
-        inclination = d.gust_speed / rocket.launch.speed
-        if inclination > LARGE_ANGLE:
-            warnings.append(f"gust inclination v/V1 = {inclination:.3g} rad is large: the linear model is at risk")
 
     if d.initial_yaw_rate is not None:
         inputs = {"M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
                   "thetadot_t1": d.initial_yaw_rate, "y_over_x": drift.yaw_rate}
         errors.append(ErrorEstimate("yaw_rate_deviation", "yaw rate at firing", "deviation",
                                     _evaluate("yaw_rate_deviation", **inputs), "yaw_rate_deviation", inputs))
-    return Assessment(p, drift, errors, roll, grid, warnings)
+    peaks = _peak_angles(rocket, p, errors)
+    for source, angle in peaks.items():
+        if angle > LARGE_ANGLE:
+            warnings.append(f"{source}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
+                            "linearised forces (small angles) are at risk and the error is an estimate")
+    return Assessment(p, drift, errors, roll, grid, warnings, peaks)
+
+
+def _peak_angles(rocket, p: Parameters, errors) -> dict:
+    """Largest |α| of each disturbance given: its size (θ₁, θ̇₁ or B) times the unit case's peak."""
+    d = rocket.disturbances
+    sizes = {}
+    if d.aircraft_angle_of_attack is not None:
+        sizes["weathercocking"] = ("yaw_angle", d.aircraft_angle_of_attack)
+    by_id = {e.id: e for e in errors}
+    f = formulas()
+    if "cross_flow_deviation" in by_id:
+        inputs = by_id["cross_flow_deviation"].inputs
+        thetadot1 = float(f.eq40(C=inputs["C"], lambda_=inputs["lambda_"], tau1=inputs["tau1"],
+                                 theta_F=inputs["theta_F"]))
+        sizes["cross flow"] = ("yaw_rate", thetadot1)
+    if "gust_dispersion" in by_id:
+        # (43) over 1000 y/x is the gust's θ̇₁.
+        gust = by_id["gust_dispersion"]
+        sizes["gust"] = ("yaw_rate", gust.mils / (1000 * gust.inputs["y_over_x"]))
+    if d.initial_yaw_rate is not None:
+        sizes["yaw rate at firing"] = ("yaw_rate", p.thetadot_factor_s * d.initial_yaw_rate)
+    if rocket.thrust_offset:
+        sizes["off-axis thrust"] = ("off_axis_thrust", abs(p.B))
+    if not sizes:
+        return {}
+    unit = peak_angles(p.K, p.J, p.tau1)
+    peaks = {source: abs(size) * getattr(unit, case) for source, (case, size) in sizes.items()}
+    if d.cross_flow_angle is not None:
+        peaks["cross flow"] = max(peaks.get("cross flow", 0.0), d.cross_flow_angle)
+    if d.gust_speed is not None:
+        peaks["gust"] = max(peaks.get("gust", 0.0), d.gust_speed / rocket.launch.speed)
+    return peaks

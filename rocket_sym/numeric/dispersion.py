@@ -89,9 +89,22 @@ def _build():
     out.append(Formula("e_V", (S.tau1, S.y_over_x, slope), e_V,
                        "Elasticity of the cross-flow deviation with the launching speed (slope of fig. 13).",
                        latex(sp.Eq(S.e_V, e_V.subs(slope, sp.Symbol(r"\frac{d(y/x)}{d\tau_1}"))))))
+    # The angle of attack α = θ − (1/V) dy/dt of "The forces acting", in the dimensionless variables.
+    from rocket_sym.symbolic.dimensionless import first_order_system
+    from rocket_sym.symbolic.forces import forces
+    from rocket_sym.symbolic.motion import speed
+    from rocket_sym.symbolic.quantities import theta_tau, y_tau
+    from rocket_sym.symbolic.scaling import to_dimensionless
+
+    states = {str(s): s for s in first_order_system().states}
+    alpha = to_dimensionless(forces().alpha.subs(S.V, speed())).subs(S.k, derive_scaling()["8"].equation.rhs)
+    alpha = sp.simplify(alpha.subs({sp.Derivative(y_tau, tau): states["ydot"], theta_tau: states["theta"]}))
+    out.append(Formula("angle_of_attack", (states["theta"], states["ydot"], tau), alpha,
+                       "Angle of attack α = θ − ẏ/τ in the dimensionless variables (forces, (9)-(13)).",
+                       latex(sp.Eq(S.alpha, alpha))))
     nine = derive_scaling()["9"].equation
     out.append(Formula("time_of_tau", (tau, S.k), solve_unique(nine, t), "Physical time t from τ (9)."))
-    if len(out) != len(DISPERSION_ORDER) + 2:
+    if len(out) != len(DISPERSION_ORDER) + 3:
         raise ArithmeticError("dispersion formulas out of step")
     return out
 
@@ -103,12 +116,14 @@ def formulas():
     -------
     types.ModuleType
         One function per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
-        :func:`function_name`), plus ``e_V(tau1, y_over_x, dy_over_x_dtau1)`` and ``time_of_tau(tau, k)``.
+        :func:`function_name`), plus ``e_V(tau1, y_over_x, dy_over_x_dtau1)``, ``time_of_tau(tau, k)`` and
+        ``angle_of_attack(theta, ydot, tau)``.
         Each takes keyword arguments named after the report's symbols (SI, angles in radians, results in
         mils where the formula gives mils).
     """
     return cached_numpy_module("dispersion", _build, extra_files=[__file__],
-                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau"))
+                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau",
+                                         "angle_of_attack"))
 
 
 def elasticity(tau1: float, y_over_x: float, slope: float) -> float:

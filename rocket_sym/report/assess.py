@@ -3,6 +3,7 @@
 JSON keys (stable): ``rocket``, ``parameters`` (as ``convert``), ``grid``, ``drift_ratios`` (y/x of the
 unit cases at the rocket's exact K, J, τ₁, and the slope d(y/x)/dτ₁), ``errors`` (``{id: {"title",
 "kind": "deviation"|"dispersion", "mils", "formula", "inputs"}}``), ``roll`` (null without a roll rate),
+``peak_angle_of_attack`` (``{source: rad}``, the largest |α| each disturbance causes along the flight),
 ``warnings`` (list of str), ``inputs`` (every input in SI).  The computation is
 :func:`rocket_sym.numeric.assessment.assess`.
 """
@@ -37,6 +38,7 @@ def assess_document(rocket) -> dict:
         "drift_ratios": asdict(a.drift),
         "errors": {e.id: {k: v for k, v in e.to_dict().items() if k != "id"} for e in a.errors},
         "roll": a.roll.to_dict() if a.roll is not None else None,
+        "peak_angle_of_attack": dict(a.peak_angle_of_attack),
         "warnings": list(a.warnings),
         "inputs": rocket.to_dict(),
     }
@@ -64,6 +66,9 @@ def render_markdown(doc: dict) -> str:
                   f"over the whole flight to x − x₁ = 36 ({roll['flight_time']:.3g} s), "
                   f"{roll['reduction_flight']:.3g}. Yaw frequency from {roll['yaw_frequency_launch']:.3g} to "
                   f"{roll['yaw_frequency_end']:.3g} rad/s."]
+    if doc["peak_angle_of_attack"]:
+        lines += ["", "Largest angle of attack along the flight: " + ", ".join(
+            f"{k} {v:.3g} rad" for k, v in doc["peak_angle_of_attack"].items())]
     if doc["warnings"]:
         lines += ["", "## Warnings", ""] + [f"- {w}" for w in doc["warnings"]]
     return "\n".join(lines) + "\n"
