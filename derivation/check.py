@@ -407,6 +407,9 @@ def _dimension_reason(equation, result: DimensionCheck) -> str:
             f"has `{dimension_name(result.rhs)}`")
 
 
+_TERM_KINDS = ("sign", "factor", "term")
+
+
 def _scalar_discrepancies(members, target, derived_solution, label_members: bool) -> list[Discrepancy]:
     # Values at launch are evaluated first: solve() would otherwise rewrite the Subs nodes.
     printed_members = members
@@ -426,6 +429,9 @@ def _scalar_discrepancies(members, target, derived_solution, label_members: bool
             continue
         for d in compare_forms(value, derived_solution):
             prefix = f"member {i + 1} ({_tex(printed_members[i])}): " if label_members else ""
+            if d.kind in _TERM_KINDS and _order(target):
+                # Terms are those of the equation solved for its highest derivative: say so.
+                prefix += f"solved for {_tex(target)}, "
             found.append(Discrepancy(d.kind, prefix + d.reason))
     return found
 
