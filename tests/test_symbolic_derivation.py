@@ -140,3 +140,21 @@ def test_tau1_and_25(derived):
 def test_1_speed_and_20(derived):
     assert _same(derived["1"].solved(), S.T * t / S.M)
     assert sp.expand(derived["20"].solved() - tau**2 / 2) == 0
+
+
+def test_claim_thrust_does_not_appear_in_B():
+    """'It is noted from equation (19) that the thrust does not appear in the expression for B.'"""
+    B = parameter_definitions()["B"]
+    assert S.T not in B.free_symbols
+    assert S.T in parameter_definitions()["J"].free_symbols  # J keeps it: the claim is specific to B
+
+
+def test_claim_B_one_is_a_geometric_mean_of_arms():
+    """'B = 1.0 ... equivalent to making the moment arm of the off-axis thrust the same fraction of the
+    radius of gyration of the rocket as the radius of gyration is of the distance unit λ/2π.'"""
+    radius_of_gyration = sp.sqrt(S.I / S.M)
+    arm = S.epsilon * S.L
+    B = derive_all()["19"].solved()
+    claim = sp.Eq(arm / radius_of_gyration, radius_of_gyration / (S.lambda_ / (2 * sp.pi)))
+    arm_for_B_one = sp.solve(sp.Eq(B, 1), S.epsilon)[0] * S.L
+    assert sp.simplify(claim.lhs.subs(S.epsilon, arm_for_B_one / S.L) - claim.rhs) == 0
