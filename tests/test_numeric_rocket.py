@@ -23,6 +23,8 @@ def generic() -> dict:
 def to_toml(data: dict) -> str:
     """A minimal TOML writer for the test files (tables of strings and numbers)."""
     def value(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
         if isinstance(v, str):
             return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
         if isinstance(v, float) and math.isnan(v):
@@ -109,8 +111,8 @@ BAD = {
     "missing field": (_edit("rocket", "thrust", _DELETE), ["rocket.thrust", "missing"]),
     "missing table": (lambda d: d.pop("launch"), ["[launch]"]),
     "unknown field (typo)": (lambda d: d["rocket"].update(trust=d["rocket"].pop("thrust")),
-                             ["rocket.", "'trust'", "did you mean 'thrust'"]),
-    "unknown table": (lambda d: d.update(lauch=d.pop("launch")), ["'lauch'", "did you mean 'launch'"]),
+                             ["'rocket.trust'", "did you mean 'rocket.thrust'"]),
+    "unknown table": (lambda d: d.update(lauch=d.pop("launch")), ["'lauch'", "unknown table", "did you mean 'launch'"]),
     "wrong dimension": (_edit("rocket", "thrust", "590 kg"),
                         ["rocket.thrust", "'590 kg'", "must be a force", "lbf", "pound-force"]),
     "lb for a force": (_edit("rocket", "thrust", "1300 lb"), ["rocket.thrust", "pound-mass", "lbf"]),
@@ -139,6 +141,11 @@ BAD = {
     "roll rate without time": (_edit("disturbances", "roll_rate", "12 rev"),
                                ["disturbances.roll_rate", "angular rate"]),
     "unparseable": (_edit("rocket", "length", "4.2 ft ("), ["rocket.length", "not a quantity"]),
+    "division by zero": (_edit("rocket", "length", "1/0 ft"), ["rocket.length", "not a quantity"]),
+    "operator only": (_edit("rocket", "length", "**"), ["rocket.length", "not a quantity"]),
+    "empty string": (_edit("rocket", "length", ""), ["rocket.length", "not a quantity"]),
+    "boolean": (_edit("rocket", "CN_alpha", True), ["rocket.CN_alpha", "not a quantity"]),
+    "both r_e forms": (_edit("rocket", "jet_damping_radius", "1 ft"), ["rocket.jet_damping_radius", "not both"]),
 }
 
 

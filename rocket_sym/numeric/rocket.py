@@ -354,10 +354,18 @@ class Disturbances:
     initial_yaw_rate: float | None = None
 
 
-def _unknown(name: str, where: str, valid) -> InputError:
+def _unknown(kind: str, prefix: str, name: str, valid) -> InputError:
+    """``unknown field 'rocket.trust'; did you mean 'rocket.thrust'?`` (closest name by difflib)."""
     close = difflib.get_close_matches(name, list(valid), n=1, cutoff=0.6)
-    hint = f"; did you mean {close[0]!r}?" if close else f"; valid names: {', '.join(valid)}"
-    return InputError(f"unknown field {where}{name!r}{hint}")
+    hint = (f"; did you mean {prefix + close[0]!r}?" if close
+            else f"; valid names: {', '.join(prefix + v for v in valid)}")
+    return InputError(f"unknown {kind} {prefix + name!r}{hint}")
+
+
+_PARSE_ERRORS = (ArithmeticError, AssertionError, AttributeError, LookupError, SyntaxError, TypeError,
+                 ValueError, tokenize.TokenError)
+"""What pint's expression parser raises on nonsense ("fast": UndefinedUnitError, an AttributeError;
+"(": TokenError; "1/0": ZeroDivisionError; "**": AssertionError; "": ValueError)."""
 
 
 def _parse(f: Field, where: str, raw):
@@ -373,10 +381,7 @@ def _parse(f: Field, where: str, raw):
         registry = unit_registry()
         try:
             quantity = registry.Quantity(raw)
-        except Exception as err:  # pint's parser raises many types (UndefinedUnitError, TokenError, ...)
-            if not isinstance(err, (ArithmeticError, AssertionError, AttributeError, LookupError,
-                                    SyntaxError, TypeError, ValueError, tokenize.TokenError)):
-                raise
+        except _PARSE_ERRORS as err:
             raise InputError(f"{where} = {raw!r} is not a quantity pint understands ({err}); "
                              f"{expected}") from None
         if not isinstance(quantity, registry.Quantity):
@@ -409,7 +414,7 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
     extra = ("name",) if name == "rocket" else ()
     for key in raw:
         if key not in known and key not in extra:
-            raise _unknown(key, f"{name}.", [*known, *extra])
+            raise _unknown("field", f"{name}.", key, [*known, *extra])
     values, given = {}, {}
     for key, f in known.items():
         where = f"{name}.{key}"
@@ -469,7 +474,7 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         raise InputError(f"a rocket description is a set of TOML tables, got {type(data).__name__}")
     for key in data:
         if key not in _TABLES:
-            raise _unknown(key, "table ", list(_TABLES))
+            raise _unknown("table", "", key, list(_TABLES))
     rocket, given = _table(data, "rocket", True)
     launch, given_launch = _table(data, "launch", True)
     disturbances, given_dist = _table(data, "disturbances", False)
