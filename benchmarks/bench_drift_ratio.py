@@ -29,6 +29,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from rocket_sym.numeric import integrator as rk
+from rocket_sym.numeric import api
 from rocket_sym.numeric.api import drift_ratio, sensitivities
 from rocket_sym.report.grid import LENGTH, case_arrays, report_cases
 from rocket_sym.symbolic.dimensionless import first_order_system
@@ -47,7 +48,8 @@ def machine() -> dict:
     except OSError:
         pass
     return {"nproc": os.cpu_count(), "threads_used": rk.threads(), "cpu": model,
-            "python": platform.python_version(), "platform": platform.platform()}
+            "python": platform.python_version(), "platform": platform.platform(),
+            "load_average_at_start": os.getloadavg()}
 
 
 def scipy_loop(arrays, rtol, index=None):
@@ -109,10 +111,18 @@ def main() -> None:
         "rocket_sym_seconds": t_ours, "scipy_dop853_loop_seconds": t_loop, "ratio": t_loop / t_ours,
         "rocket_sym_max_rel_error": float(np.max(np.abs(ours - tight) / np.abs(tight))),
         "scipy_loop_max_rel_error": float(np.max(np.abs(loop - tight) / np.abs(tight))),
-        "n_steps": sorted({int(n) for n, _ in __import__("rocket_sym.numeric.api", fromlist=["_groups"])._groups(
-            __import__("rocket_sym.numeric.api", fromlist=["validate"]).validate(**arrays))}),
+        "n_steps": sorted({int(n) for n, _ in api._groups(api.validate(**arrays))}),
         "targets": {"seconds": 2e-3, "ratio": 2000, "max_rel_error": 1e-9},
     }
+    # The compiled function alone, one thread and two (the API uses one thread below 512 cases).
+    (n_steps, _), = api._groups(api.validate(**arrays))
+    single = rk.compiled_drift_ratio(n_steps).function
+    rows = api.validate(**arrays).rows()
+    for label, mapped in (("serial", single.map(288)), ("threads", single.map(288, "thread", rk.threads()))):
+        mapped(*rows)
+        result["report_288"][f"kernel_{label}_seconds"] = best_time(lambda: mapped(*rows), 50)
+    result["report_288"]["ns_per_case_step_serial"] = (
+        result["report_288"]["kernel_serial_seconds"] / 288 / n_steps * 1e9)
     t_sens = best_time(lambda: sensitivities(**arrays), 5)
     result["report_288"]["sensitivities_seconds"] = t_sens
     result["report_288"]["sensitivities_over_value"] = t_sens / t_ours
@@ -150,6 +160,7 @@ def main() -> None:
         walls.append(time.perf_counter() - start)
     result["warm_tables_process"] = {"best_seconds": min(walls), "median_seconds": float(np.median(walls)),
                                      "target_seconds": 1.0}
+    result["machine"]["load_average_at_end"] = os.getloadavg()
     print(json.dumps(result, indent=1))
 
 

@@ -37,7 +37,7 @@ def numpy_function(expr, args):
     Returns
     -------
     callable
-        ``f(*values)``; ``values`` are array_like and broadcast together.  Its ``__doc__`` names the
+        ``f(*values)``; ``values`` are array_like (converted to float arrays) and broadcast together.  Its ``__doc__`` names the
         argument order.
 
     Examples
@@ -52,6 +52,7 @@ def numpy_function(expr, args):
     scalar = not isinstance(expr, sp.MatrixBase)
 
     def function(*values):
+        values = [np.asarray(v, dtype=float) for v in values]
         result = raw(*values)
         if scalar:
             shape = np.broadcast_shapes(*(np.shape(v) for v in values)) if values else ()

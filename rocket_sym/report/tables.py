@@ -35,7 +35,7 @@ from rocket_sym.numeric.api import drift_ratio
 from rocket_sym.report.grid import CASES, LENGTH, TAU1_VALUES, case_arrays, report_cases, table_parameters
 
 __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printed_values", "compute_tables",
-           "render", "run"]
+           "summary", "render", "run"]
 
 TIE_TOLERANCE = 1e-9
 """Relative distance from a half unit of the last printed place under which a value is a rounding tie."""
@@ -179,7 +179,21 @@ def compute_tables(length: float = LENGTH) -> list[TableCell]:
     return cells
 
 
-def _summary(cells) -> dict:
+def summary(cells) -> dict:
+    """Counts of the comparison with the printed values, and the disagreements, for reports.
+
+    Returns
+    -------
+    dict
+        ``computed, printed_compared, match, tie, mismatch`` (counts) and ``mismatches`` (list of dicts
+        with ``table, tau1, case, printed, computed, units_off``).
+
+    Examples
+    --------
+    >>> s = summary(compute_tables())
+    >>> s["computed"], s["printed_compared"]
+    (288, 136)
+    """
     compared = [c for c in cells if c.agreement]
     counts = {s: sum(c.agreement.status == s for c in compared) for s in ("match", "tie", "mismatch")}
     return {"computed": len(cells), "printed_compared": len(compared), **counts,
@@ -211,7 +225,7 @@ def _printed_note(cell) -> str:
 def render_markdown(cells, length) -> str:
     """The 24 tables in Markdown, computed value beside the printed one."""
     out = [f"# Tables 1-24: y/(x - x1) at x - x1 = {length:g} ({length / (2 * math.pi):.2f} yaw cycles)", ""]
-    s = _summary(cells)
+    s = summary(cells)
     out.append(f"Computed by the generated RK8 integrator. Printed values (Tables 1-12, transcription) compared "
                f"at their printed precision: {s['printed_compared']} compared, {s['match']} match, "
                f"{s['tie']} on a rounding tie, {s['mismatch']} differ. ✓ same digits; ✗ differ; — not in the copy.")
@@ -259,7 +273,7 @@ def render_json(cells, length) -> str:
                              "agreement": asdict(c.agreement) if c.agreement else None}
             out_rows.append(row)
         tables.append({"table": table, "K": K, "J": J, "rows": out_rows})
-    return json.dumps({"length": length, "summary": _summary(cells), "tables": tables}, indent=1)
+    return json.dumps({"length": length, "summary": summary(cells), "tables": tables}, indent=1)
 
 
 def render_latex(cells, length) -> str:
