@@ -206,7 +206,7 @@ def _weathercocking() -> dict[str, Derived]:
         WEATHERCOCKING)
 
     delta = solve_unique(eq34, S.Delta_alpha_A)
-    eq35 = sp.Eq(S.m_mils, sp.factor(eq31.rhs.subs(S.Delta_alpha_A, delta), S.alpha_A))
+    eq35 = sp.Eq(S.m_mils, sp.factor(eq31.rhs.subs(S.Delta_alpha_A, delta)))
     out["35"] = Derived(
         "35", "Weathercocking dispersion from the flight conditions", eq35, S.m_mils,
         (Step("Δα_A from (34)", sp.Eq(S.Delta_alpha_A, delta)),
