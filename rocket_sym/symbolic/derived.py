@@ -91,7 +91,9 @@ def solve_unique(equation: sp.Eq, target: sp.Basic) -> sp.Expr:
         If there is not exactly one solution.
     """
     dummy = sp.Dummy("target")
-    eq = equation.subs(target, dummy)
+    # xreplace, not subs: subs would also rewrite higher derivatives of target (d²θ/dt² becomes
+    # d(dummy)/dt = 0 when solving for dθ/dt).
+    eq = equation.xreplace({target: dummy})
     solutions = sp.solve(eq, dummy, dict=False)
     if len(solutions) != 1:
         raise ValueError(f"expected one solution for {target}, got {solutions}")

@@ -119,8 +119,8 @@ def _derive() -> tuple[Forces, dict[str, Derived]]:
     jet_symbol = S.M_J
     eq_jet = Derived(
         "jet_damping_moment", "Jet-damping moment", sp.Eq(jet_symbol, jet), jet_symbol,
-        (Step("moment of momentum of an element dm at radius R: dm R² dθ/dt",
-              sp.Eq(jet_symbol, element_momentum)),
+        (Step("an element dm at radius R has moment of momentum dm R² dθ/dt: the flow μ carries "
+              "μ R² dθ/dt per unit time", sp.Eq(jet_symbol, S.mu * element_momentum)),
          Step("flow μ enters at R_B and leaves at R_e", sp.Eq(jet_symbol, carried)),
          Step("r_e² = R_e² − R_B²", sp.Eq(jet_symbol, jet))),
         SECTION)
