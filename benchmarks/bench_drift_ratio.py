@@ -114,7 +114,7 @@ def main() -> None:
         "n_steps": sorted({int(n) for n, _ in api._groups(api.validate(**arrays))}),
         "targets": {"seconds": 2e-3, "ratio": 2000, "max_rel_error": 1e-9},
     }
-    # The compiled function alone, one thread and two (the API uses one thread below 512 cases).
+    # The compiled function alone, one thread and two (the API uses one thread below THREAD_MIN_CASES).
     (n_steps, _), = api._groups(api.validate(**arrays))
     single = rk.compiled_drift_ratio(n_steps).function
     rows = api.validate(**arrays).rows()

@@ -122,7 +122,9 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
 
     Integrates (21)-(22) from ``tau = tau1`` (``y = ydot = 0``, ``theta = theta1``,
     ``thetadot = thetadot1``) to ``tau_end = sqrt(tau1**2 + 2 length)`` (from (20)) with the generated
-    fixed-step RK8 integrator (:mod:`rocket_sym.numeric.integrator`); relative error about 1e-10.
+    fixed-step RK8 integrator (:mod:`rocket_sym.numeric.integrator`): relative error about 1e-11 on the
+    report's cases and within 1e-9 over the tested range (tau1 0.1 to 10, up to 100 yaw cycles); where
+    disturbances cancel, within 1e-9 of the size of their separate effects (``docs/numerics.md``).
 
     Parameters
     ----------

@@ -13,8 +13,8 @@ Each trajectory is mapped onto ``s in [0, 1]``, ``xi = xi1 + s (xi_end - xi1)``,
 a trajectory is governed by the step in ``xi``: :func:`steps_for_span` takes ``STEPS_PER_XI`` steps
 per unit of ``xi_end - xi1`` (at least ``MIN_STEPS``) and rounds up to a bucket (a multiple of
 ``CHUNK`` times a power of two, at most 1/8 more steps than needed).  Longer flights (more yaw
-cycles) get proportionally more steps; the relative error stays about 1e-10 or better on the report's
-cases and the accepted range (``docs/numerics.md``).
+cycles) get proportionally more steps; the relative error is about 3e-11 on the report's cases and
+within 1e-9 over the tested range, tau1 from 0.1 to 10 and up to 100 yaw cycles (``docs/numerics.md``).
 
 **Generated functions.** :func:`library_functions` generates, from the SymPy model, four SX functions:
 ``start`` (initial state vector from the case), ``chunk`` (``CHUNK`` RK8 steps), ``span``
@@ -143,7 +143,7 @@ def span_of(tau1, length):
         return np.zeros(tau1.shape)
     span = compiled_drift_ratio(0, "span").function
     if n > 1:
-        span = _mapped(span, n)
+        span = _serial(span, n)  # a few flops per case: threads would cost more than they save
     flat = span(tau1.reshape(1, -1), length.reshape(1, -1))
     return np.asarray(flat, float).reshape(tau1.shape)
 
@@ -453,7 +453,7 @@ def threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-THREAD_MIN_CASES = 512
+THREAD_MIN_CASES = 64
 """Below this batch size one thread is faster than starting threads."""
 
 
@@ -482,6 +482,11 @@ def batch_function(n_steps: int, n_cases: int, kind: str = "drift_ratio") -> cas
     """
     single = compiled_drift_ratio(n_steps, kind).function
     return single if n_cases == 1 else _mapped(single, n_cases)
+
+
+@lru_cache(maxsize=32)
+def _serial(function, n_cases):
+    return function.map(n_cases)
 
 
 @lru_cache(maxsize=32)
