@@ -63,7 +63,7 @@ _RELATIONS = {
 }
 
 
-def to_casadi(expr, symbols: Mapping[str, object]):
+def to_casadi(expr, symbols: Mapping[str, object], late=()):
     """Translate ``expr`` into a CasADi expression.
 
     Parameters
@@ -75,6 +75,10 @@ def to_casadi(expr, symbols: Mapping[str, object]):
         ``Piecewise`` (with relational and boolean conditions), relations and ``And``/``Or``/``Not``.
     symbols : mapping of str to casadi.SX or casadi.MX
         CasADi expression for each SymPy symbol name appearing in ``expr``.
+    late : iterable of str, optional
+        Names of symbols whose values arrive last (the states of an integrator).  Sums and products
+        combine the terms free of them first, then the rest in a balanced tree, which shortens the
+        chain of dependent operations through those symbols (the same value up to rounding).
 
     Returns
     -------
@@ -97,13 +101,26 @@ def to_casadi(expr, symbols: Mapping[str, object]):
     >>> float(f(3.0))
     9.5
     """
-    return _Walker(symbols).walk(sp.sympify(expr))
+    return _Walker(symbols, frozenset(late)).walk(sp.sympify(expr))
 
 
 class _Walker:
-    def __init__(self, symbols):
+    def __init__(self, symbols, late=frozenset()):
         self.symbols = symbols
+        self.late = late
         self.memo = {}
+
+    def _combine(self, args, operation):
+        early = [a for a in args if not self._is_late(a)]
+        late = [a for a in args if self._is_late(a)]
+        values = []
+        if early:
+            values.append(_fold(operation, [self.walk(a) for a in early]))
+        values += [self.walk(a) for a in late]
+        return _balanced(operation, values)
+
+    def _is_late(self, node):
+        return bool(self.late) and any(s.name in self.late for s in node.free_symbols)
 
     def walk(self, node):
         # Shared subexpressions of a SymPy tree are the same object: translate them once.
@@ -136,17 +153,9 @@ class _Walker:
         if node is sp.S.false:
             return 0.0
         if node.is_Add:
-            terms = [self.walk(a) for a in node.args]
-            total = terms[0]
-            for term in terms[1:]:
-                total = total + term
-            return total
+            return self._combine(node.args, lambda a, b: a + b)
         if node.is_Mul:
-            factors = [self.walk(a) for a in node.args]
-            product = factors[0]
-            for factor in factors[1:]:
-                product = product * factor
-            return product
+            return self._combine(node.args, lambda a, b: a * b)
         if node.is_Pow:
             return self._power(node)
         if isinstance(node, sp.Piecewise):
@@ -210,6 +219,13 @@ class _Walker:
                 result = float("nan")
             result = casadi.if_else(self.walk(condition), v, result)
         return result
+
+
+def _balanced(function, values):
+    while len(values) > 1:
+        pairs = [function(values[i], values[i + 1]) for i in range(0, len(values) - 1, 2)]
+        values = pairs + ([values[-1]] if len(values) % 2 else [])
+    return values[0]
 
 
 def _fold(function, values):

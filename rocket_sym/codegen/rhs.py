@@ -74,7 +74,8 @@ def rhs_function(system=None) -> casadi.Function:
     names = {system.independent.name: tau}
     names.update({s.name: z[i] for i, s in enumerate(system.states)})
     names.update({s.name: p[i] for i, s in enumerate(system.parameters)})
-    dz = casadi.vertcat(*[to_casadi(e, names) for e in system.rhs])
+    late = [s.name for s in system.states]
+    dz = casadi.vertcat(*[to_casadi(e, names, late) for e in system.rhs])
     return casadi.Function("rhs", [tau, z, p], [dz], ["tau", "z", "p"], ["dz"], {"cse": True})
 
 

@@ -180,8 +180,10 @@ def library_functions(system=None) -> dict[str, casadi.Function]:
 
     xi, z, p = casadi.SX.sym("xi"), casadi.SX.sym("z", n_z), casadi.SX.sym("p", n_p)
     tau = kin.tau_of_xi(xi)
-    f_xi = casadi.Function("f_xi", [xi, z, p], [rhs(tau, z, p) * kin.dtau_dxi(tau)], ["xi", "z", "p"], ["dz"])
-    step = rk8_step(f_xi, n_z)
+    # dz/dxi = (dz/dtau)(tau(xi)) * dtau/dxi; the factor is folded into the RK coefficients.
+    f_tau = casadi.Function("f_tau", [xi, z, p], [rhs(tau, z, p)], ["xi", "z", "p"], ["dz"])
+    dtau_dxi = casadi.Function("dtau_dxi", [xi], [kin.dtau_dxi(tau)], ["xi"], ["dtau_dxi"])
+    step = rk8_step(f_tau, n_z, scale=dtau_dxi)
 
     w = casadi.SX.sym("w", len(STATE_LAYOUT))
     z_c, xi_c, h, p_c = w[0:4], w[4], w[5], w[6:9]

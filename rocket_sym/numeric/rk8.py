@@ -62,7 +62,8 @@ def dop853_tableau() -> Tableau:
     )
 
 
-def rk8_step(f: casadi.Function, n_states: int, tableau: Tableau | None = None) -> casadi.Function:
+def rk8_step(f: casadi.Function, n_states: int, tableau: Tableau | None = None,
+             scale: casadi.Function | None = None) -> casadi.Function:
     """Build one explicit Runge-Kutta step ``step(t, z, h, *params) -> z(t + h)``.
 
     Parameters
@@ -73,6 +74,10 @@ def rk8_step(f: casadi.Function, n_states: int, tableau: Tableau | None = None) 
         Length of ``z``.
     tableau : Tableau, optional
         The method; :func:`dop853_tableau` when omitted.
+    scale : casadi.Function, optional
+        A scalar function ``s(t)``: the right-hand side is then ``s(t) f(t, z, ...)``.  The factor is
+        folded into each stage's coefficients ``h a_ij s(t_j)``, which depend on ``t`` only, so it costs
+        nothing on the chain of dependent operations through ``z`` (a change of independent variable).
 
     Returns
     -------
@@ -93,16 +98,19 @@ def rk8_step(f: casadi.Function, n_states: int, tableau: Tableau | None = None) 
     z = casadi.SX.sym("z", n_states)
     h = casadi.SX.sym("h")
     extra = [casadi.SX.sym(f.name_in(i), f.size_in(i)) for i in range(2, f.n_in())]
-    k = []
+    k, weight = [], []
     for i, c_i in enumerate(tab.c):
         z_i = z
+        # Oldest stage first: the newest k_j, on the critical path, is added last.
         for j in range(i):
             if tab.a[i][j] != 0.0:
-                z_i = z_i + h * tab.a[i][j] * k[j]
-        k.append(f(t + c_i * h, z_i, *extra))
+                z_i = z_i + (h * tab.a[i][j] * weight[j]) * k[j]
+        t_i = t + c_i * h
+        k.append(f(t_i, z_i, *extra))
+        weight.append(1.0 if scale is None else scale(t_i))
     z_next = z
-    for b_i, k_i in zip(tab.b, k):
+    for b_i, k_i, w_i in zip(tab.b, k, weight):
         if b_i != 0.0:
-            z_next = z_next + h * b_i * k_i
+            z_next = z_next + (h * b_i * w_i) * k_i
     names = ["t", "z", "h"] + [f.name_in(i) for i in range(2, f.n_in())]
     return casadi.Function("rk8_step", [t, z, h, *extra], [z_next], names, ["z_next"])
