@@ -89,3 +89,18 @@ def test_sensitivities_broadcast_and_linearity_in_B():
     assert s.d_B.shape == (3,)
     np.testing.assert_allclose(s.d_B, s.d_B[1], rtol=1e-12)  # y/x is linear in B
     np.testing.assert_allclose(s.y_over_x, [0.0, s.d_B[1], 2 * s.d_B[1]], rtol=1e-12, atol=1e-15)
+
+
+def test_too_long_a_flight_is_refused_with_the_argument_named():
+    with pytest.raises(InputError, match="length"):
+        drift_ratio(K=0.0, J=0.0, B=1.0, tau1=1.0, length=1e9)
+    from rocket_sym.numeric.api import trajectory
+
+    with pytest.raises(InputError, match="length"):
+        trajectory(K=0.0, J=0.0, B=1.0, tau1=1.0, length=1e9)
+
+
+def test_one_hundred_yaw_cycles():
+    length = 200 * math.pi
+    value = drift_ratio(K=0.05, J=0.1, B=0.0, tau1=1.0, theta1=1.0, length=length)
+    assert math.isfinite(value) and value > 0

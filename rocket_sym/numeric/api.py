@@ -109,6 +109,10 @@ def _groups(case: Case):
     so few step counts, hence few compiled functions, serve any batch.
     """
     steps = rk.steps_for_span(rk.span_of(case.tau1.ravel(), case.length.ravel())).ravel()
+    if steps.max() > rk.MAX_STEPS:
+        worst = int(np.argmax(steps))
+        raise InputError(f"length = {case.length.ravel()[worst]!r} is too long a flight: it needs {steps[worst]} "
+                         f"integration steps, more than the limit of {rk.MAX_STEPS} (about 4e5 yaw cycles)")
     remaining = np.arange(steps.size)
     while remaining.size:
         top = int(steps[remaining].max())
@@ -266,6 +270,7 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
         raise InputError(f"points must be an integer >= 2, got {points!r}")
     functions = rk.generated()
     tau1_f, length_f = float(case.tau1), float(case.length)
+    next(_groups(case))  # refuses flights longer than the integrator's limit
     chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f))) // rk.CHUNK
     per_sample = -(-chunks // (points - 1))
     n_chunks = per_sample * (points - 1)

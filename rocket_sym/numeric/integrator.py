@@ -55,6 +55,7 @@ __all__ = [
     "CASE_INPUTS",
     "STEPS_PER_XI",
     "MIN_STEPS",
+    "MAX_STEPS",
     "CHUNK",
     "steps_for_span",
     "span_of",
@@ -81,6 +82,9 @@ STEPS_PER_XI = 1.6
 
 MIN_STEPS = 16
 """Fewest steps of any trajectory."""
+
+MAX_STEPS = 2**22
+"""Most steps of any trajectory (about 2.6e6 units of xi, some 4e5 yaw cycles); longer flights are refused."""
 
 CHUNK = 4
 """RK8 steps per call of the generated ``chunk`` function; step counts are multiples of it."""
@@ -238,7 +242,7 @@ def compose(functions, n_steps: int, name: str = "drift_ratio") -> casadi.Functi
         raise ValueError(f"n_steps must be a positive multiple of {CHUNK}, got {n_steps}")
     case = [casadi.MX.sym(n) for n in CASE_INPUTS]
     w0 = functions["start"](*case, n_steps)
-    w_end = functions["chunk"].mapaccum(n_steps // CHUNK)(w0)[:, -1]
+    w_end = functions["chunk"].fold(n_steps // CHUNK)(w0)  # mapaccum keeping only the last state
     return casadi.Function(name, case, [w_end[0] / case[-1]], list(CASE_INPUTS), ["y_over_x"])
 
 
