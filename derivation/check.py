@@ -41,11 +41,12 @@ from derivation.printed_symbols import (
     function_definitions,
     printed_dimensions,
     printed_function_dimensions,
+    printed_latex,
 )
 from rocket_sym.symbolic.derived import Derived, solve_unique
 from rocket_sym.symbolic.dimensions import DimensionCheck, check_equation, dimension_name
 from rocket_sym.symbolic.model import derive_all
-from rocket_sym.symbolic.quantities import S, latex, t, tau, theta_t, theta_tau, x_t, y_t, y_tau
+from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, x_t, y_t, y_tau
 from rocket_sym.symbolic.scaling import to_dimensionless
 
 __all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_numerical", "check_section",
@@ -147,7 +148,7 @@ class EquationCheck:
     @property
     def errata(self) -> tuple[Erratum, ...]:
         """One :class:`Erratum` per discrepancy."""
-        derived = latex(self.derived.equation)
+        derived = printed_latex(self.derived.equation)
         return tuple(Erratum(self.printed.id, d.kind, d.reason, self.printed.latex, derived)
                      for d in self.discrepancies)
 
@@ -280,7 +281,7 @@ def _terms(expr, basis) -> dict:
 
 
 def _tex(expr) -> str:
-    return f"${latex(expr)}$"
+    return f"${printed_latex(expr)}$"
 
 
 def compare_forms(printed_value: sp.Expr, derived_value: sp.Expr) -> tuple[Discrepancy, ...]:

@@ -26,9 +26,9 @@ from types import SimpleNamespace
 import sympy as sp
 from sympy.physics.units import Dimension, length, mass, time
 
-from rocket_sym.symbolic.quantities import DIMENSIONLESS, t, tau, x_tau
+from rocket_sym.symbolic.quantities import DIMENSIONLESS, latex, t, tau, x_tau
 
-__all__ = ["PrintedSymbol", "PrintedFunction", "PRINTED_SYMBOLS", "PRINTED_FUNCTIONS", "P",
+__all__ = ["PrintedSymbol", "PrintedFunction", "PRINTED_SYMBOLS", "PRINTED_FUNCTIONS", "P", "printed_latex",
            "printed_dimensions", "printed_function_dimensions", "function_definitions"]
 
 
@@ -46,6 +46,8 @@ class PrintedSymbol:
     kind : str
         ``"notation"`` (the report's own variant notation) or ``"transcription"`` (an OCR slip).
     note : str
+    latex : str
+        LaTeX as the transcription writes it.
     """
 
     symbol: sp.Symbol
@@ -53,6 +55,7 @@ class PrintedSymbol:
     dimension: Dimension
     kind: str
     note: str
+    latex: str
 
 
 @dataclass(frozen=True)
@@ -82,21 +85,22 @@ force = mass * length / time**2
 
 _SYMBOLS = [
     PrintedSymbol(sp.Symbol("C_N", positive=True), "C_N", DIMENSIONLESS, "notation",
-                  "lift coefficient as (6) prints it (the list of symbols writes C_Nα)"),
+                  "lift coefficient as (6) prints it (the list of symbols writes C_Nα)", "C_N"),
     PrintedSymbol(sp.Symbol("C_M", positive=True), "C_M", DIMENSIONLESS, "notation",
-                  "moment coefficient as (7) prints it (the list of symbols writes C_Mα)"),
+                  "moment coefficient as (7) prints it (the list of symbols writes C_Mα)", "C_M"),
     PrintedSymbol(sp.Symbol("T_e", real=True), "T_e", force, "transcription",
-                  "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force"),
+                  "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force", "T_e"),
     PrintedSymbol(sp.Symbol("e", real=True), "e", DIMENSIONLESS, "transcription",
-                  "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length"),
+                  "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length", "e"),
     # (34)-(36), "Interpretation of results" (derivation/interpretation.py)
     PrintedSymbol(sp.Symbol("dV_over_V", real=True), "ΔV/V", DIMENSIONLESS, "notation",
                   "(34) writes the airplane's speed V (the list of symbols: V is the flight speed of the "
-                  "rocket, or of the aircraft)"),
+                  "rocket, or of the aircraft)", r"\Delta V/V"),
     PrintedSymbol(sp.Symbol("drho_alpha_over_rho_alpha", real=True), "Δρα/ρα", DIMENSIONLESS,
-                  "transcription", "the OCR's Δρα/ρα in (35); a ratio of like quantities"),
+                  "transcription", "the OCR's Δρα/ρα in (35); a ratio of like quantities",
+                  r"\Delta\rho\alpha/\rho\alpha"),
     PrintedSymbol(sp.Symbol("rho_alpha", positive=True), "ρ_α", mass / length**3, "transcription",
-                  "the OCR's ρ_α in (36); it multiplies V₁² A D like a density"),
+                  "the OCR's ρ_α in (36); it multiplies V₁² A D like a density", r"\rho_\alpha"),
 ]
 
 PRINTED_SYMBOLS: dict[sp.Symbol, PrintedSymbol] = {p.symbol: p for p in _SYMBOLS}
@@ -113,6 +117,17 @@ PRINTED_FUNCTIONS: tuple[PrintedFunction, ...] = (
     PrintedFunction(P.xp_t, DIMENSIONLESS, "13", x_tau,
                     "x′ as a function of t in (23): x′ = 2πx/λ, eq. (13)"),
 )
+
+
+def printed_latex(expr) -> str:
+    """LaTeX of ``expr`` in the report's notation, printed-only symbols as the transcription writes them.
+
+    Examples
+    --------
+    >>> printed_latex(P.dV_over_V)
+    '\\\\Delta V/V'
+    """
+    return latex(expr, {p.symbol: p.latex for p in _SYMBOLS})
 
 
 def printed_dimensions() -> dict[sp.Symbol, Dimension]:

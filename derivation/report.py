@@ -20,16 +20,16 @@ from functools import lru_cache
 import sympy as sp
 
 from derivation.check import EquationCheck, Erratum, check_all
+from derivation.printed_symbols import printed_latex
 from rocket_sym.symbolic.dimensions import DefinedDimension, defined_dimensions, dimension_name
 from rocket_sym.symbolic.model import derive_all
-from rocket_sym.symbolic.quantities import latex
 
 __all__ = ["DerivationReport", "derivation_report", "step_latex"]
 
 
 def step_latex(expr: sp.Basic) -> str:
     """LaTeX of a derivation step in the report's notation."""
-    return latex(expr)
+    return printed_latex(expr)
 
 
 @dataclass(frozen=True)
@@ -90,8 +90,8 @@ class DerivationReport:
                 "derived_dimensionally_consistent": c.derived_dimensions.consistent,
                 "dimension": c.derived_dimensions.dimension,
                 "printed": c.printed.latex,
-                "printed_sympy": latex(sp.Eq(c.printed.members[0], c.printed.members[-1], evaluate=False)),
-                "derived": latex(c.derived.equation),
+                "printed_sympy": printed_latex(sp.Eq(c.printed.members[0], c.printed.members[-1], evaluate=False)),
+                "derived": printed_latex(c.derived.equation),
                 "derived_id": c.derived.id,
                 "note": c.note,
                 "kind": kinds[0] if len(kinds) == 1 else ", ".join(kinds),
@@ -103,7 +103,7 @@ class DerivationReport:
             "dimensions": {name: dimension_name(d.computed) for name, d in self.dimensions.items()},
             "dimension_checks": {
                 name: {"computed": dimension_name(d.computed), "declared": dimension_name(d.declared),
-                       "agrees_with_declaration": d.agrees, "from": d.source, "expression": latex(d.expression)}
+                       "agrees_with_declaration": d.agrees, "from": d.source, "expression": printed_latex(d.expression)}
                 for name, d in self.dimensions.items()},
             "errata": [e.as_dict() for e in self.errata],
         }

@@ -57,9 +57,9 @@ def test_errata_of_the_transcription_found(checks):
     assert _kinds(checks["7"]) == {"sign", "notation"}
     sign = next(d for d in checks["7"].discrepancies if d.kind == "sign")
     assert r"\mu r_e^{2}" in sign.reason and "opposite sign" in sign.reason
-    assert _kinds(checks["3"]) == {"transcription"} and r"T_{e} = T \epsilon" in checks["3"].note
-    assert r"C_{N} = C_{N_\alpha}" in checks["6"].note
-    assert r"T_{e} = T \epsilon" in checks["19"].note and "member 2" in checks["19"].note
+    assert _kinds(checks["3"]) == {"transcription"} and r"T_e = T \epsilon" in checks["3"].note
+    assert r"C_N = C_{N_\alpha}" in checks["6"].note
+    assert r"T_e = T \epsilon" in checks["19"].note and "member 2" in checks["19"].note
     standard = checks["standard_input"]
     assert _kinds(standard) == {"dimension"}
     assert not standard.dimensions.consistent

@@ -298,17 +298,21 @@ def symbol_dimensions() -> dict[sp.Symbol, Dimension]:
     return dims
 
 
-def latex(expr) -> str:
+def latex(expr, names: dict | None = None) -> str:
     """Render a SymPy expression with the report's notation.
 
     Parameters
     ----------
     expr : sympy.Basic
         Expression or equation built from the declared quantities.
+    names : dict, optional
+        Extra ``{symbol: LaTeX}`` for symbols not declared here (the printed-only symbols of
+        :mod:`derivation`).
 
     Returns
     -------
     str
         LaTeX, with ``lambda_`` shown as ``\\lambda``, ``C_N_alpha`` as ``C_{N_\\alpha}`` and so on.
     """
-    return _ReportLatexPrinter({"symbol_names": LATEX_NAMES}).doprint(expr)
+    symbol_names = {**LATEX_NAMES, **(names or {})}
+    return _ReportLatexPrinter({"symbol_names": symbol_names}).doprint(expr)
