@@ -1,4 +1,5 @@
-"""Every ```python block in docs/*.md runs (from the repository root), so the documentation stays true."""
+"""Every ```python block in docs/*.md and README.md runs (from the repository root), so the documentation
+stays true."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ _BLOCK = re.compile(r"^```python[^\n]*\n(.*?)^```", re.DOTALL | re.MULTILINE)
 
 
 def _blocks():
-    for page in sorted(DOCS.glob("*.md")):
+    for page in [*sorted(DOCS.glob("*.md")), DOCS.parent / "README.md"]:
         text = page.read_text(encoding="utf-8")
         for match in _BLOCK.finditer(text):
             line = text[:match.start()].count("\n") + 1
