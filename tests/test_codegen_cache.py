@@ -85,6 +85,19 @@ def test_corrupted_files_are_regenerated(tmp_path, monkeypatch):
     assert disk.load_function(entry / "span.casadi") is not None
 
 
+def test_empty_function_file_is_treated_as_missing(tmp_path, monkeypatch):
+    # casadi.Function.deserialize("") returns a null Function instead of raising.
+    monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
+    good = rk.generated.__wrapped__()["span"](1.0, 36.0)
+    (entry,) = list(tmp_path.iterdir())
+    for name in ("span.casadi", "chunk.casadi"):
+        (entry / name).write_text("")
+    assert disk.load_function(entry / "span.casadi") is None
+    functions = rk.generated.__wrapped__()
+    assert float(functions["span"](1.0, 36.0)) == float(good)
+    assert disk.load_function(entry / "span.casadi") is not None
+
+
 @pytest.mark.skipif(disk.find_compiler() is None, reason="needs a C compiler")
 def test_corrupted_library_is_rebuilt(tmp_path):
     code = """

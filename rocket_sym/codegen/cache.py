@@ -242,9 +242,11 @@ def load_function(path):
     path = Path(path)
     try:
         text = path.read_text()
-        return casadi.Function.deserialize(text)
+        function = casadi.Function.deserialize(text)
     except (OSError, UnicodeDecodeError, RuntimeError, ValueError):
         return None
+    # An empty file deserializes to a null Function rather than raising.
+    return None if function.is_null() else function
 
 
 def find_compiler() -> str | None:
