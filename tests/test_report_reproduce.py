@@ -64,3 +64,12 @@ def test_out_that_is_a_file_is_refused(tmp_path):
     assert result.returncode == 2
     assert "--out" in result.stderr and "not a directory" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("command", ["reproduce", "figures"])
+def test_out_that_cannot_be_created_is_refused(command):
+    result = subprocess.run([sys.executable, "-m", "rocket_sym.cli", command, "--out", "/proc/rocket-sym/x"],
+                            capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "--out: cannot create '/proc/rocket-sym/x'" in result.stderr
+    assert "Traceback" not in result.stderr

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from rocket_sym.codegen import c_dispersion, c_parameters, c_solver
 from rocket_sym.codegen.c_printer import check_prefix, emit_comment
-from rocket_sym.codegen.c_target import CContext, TargetCode
+from rocket_sym.codegen.c_target import CContext
 from rocket_sym.errors import InputError
 
 __all__ = ["TARGETS", "DEFAULT_PREFIX", "CProject", "render_c", "generate_c", "check_targets"]

@@ -21,6 +21,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import FixedLocator, NullFormatter
 
 from rocket_sym.errors import InputError
+from rocket_sym.report.output import output_directory
 from rocket_sym.report import grid
 from rocket_sym.report.figure_catalog import FIGURES, FLIGHT_K, FLIGHT_TAU1, FigureSpec
 
@@ -306,14 +307,11 @@ def write_figures(out_dir, fmt: str = "png", progress: Callable[[str], None] | N
     """
     if fmt not in FORMATS:
         raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out: {str(out)!r} exists and is not a directory")
     numbers = sorted(FIGURES) if numbers is None else [int(n) for n in numbers]
     unknown = [n for n in numbers if n not in FIGURES]
     if unknown:
         raise InputError(f"figure: {unknown[0]!r} is not a figure of the report (expected 1 to 13)")
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_directory(out_dir)
     written = []
     for number in numbers:
         path = out / f"{FIGURES[number].stem}.{fmt}"
@@ -405,8 +403,7 @@ def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
 
     if fmt not in FORMATS:
         raise InputError(f"--format: {fmt!r} is not one of {', '.join(FORMATS)}")
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_directory(out_dir)
     written = []
     for key, check in check_all().items():
         path = out / f"fit{key}.{fmt}"

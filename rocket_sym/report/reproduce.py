@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from rocket_sym.errors import InputError
+from rocket_sym.report.output import output_directory
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
 
@@ -146,10 +146,7 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
     -------
     list of PartResult
     """
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out: {str(out)!r} exists and is not a directory")
-    out.mkdir(parents=True, exist_ok=True)
+    out = output_directory(out_dir)
     start = time.perf_counter()
     results = []
     for part in parts:

@@ -64,7 +64,7 @@ def _figures(out: Path, progress):
     directory = out / "figures"
     paths = write_figures(directory, "png", progress=progress)
     rel = [str(p.relative_to(out)) for p in paths]
-    lines = [f"Figures 1-13 drawn from computed trajectories (the originals did not survive the "
+    lines = ["Figures 1-13 drawn from computed trajectories (the originals did not survive the "
              "transcription; their captions and the report's text say what each shows):", ""]
     lines += [f"- [{FIGURES[n].caption}]({r})" for n, r in zip(sorted(FIGURES), rel)]
     return PartResult("Figures 1-13", rel, "\n".join(lines), images=rel,

@@ -52,7 +52,7 @@ class FirstOrderSystem:
 @lru_cache(maxsize=None)
 def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     scaling = derive_scaling()
-    xdot, ydot, yddot = sp.diff(x_tau, tau), sp.diff(y_tau, tau), sp.diff(y_tau, tau, 2)
+    ydot, yddot = sp.diff(y_tau, tau), sp.diff(y_tau, tau, 2)
     thdot, thddot = sp.diff(theta_tau, tau), sp.diff(theta_tau, tau, 2)
 
     x_solution = sp.dsolve(scaling["14"].equation, x_tau, ics={x_tau.subs(tau, 0): 0})

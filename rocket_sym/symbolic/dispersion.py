@@ -36,7 +36,7 @@ from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t
-from rocket_sym.symbolic.scaling import derive_scaling, eliminate_C_M_alpha, k_definition
+from rocket_sym.symbolic.scaling import eliminate_C_M_alpha, k_definition
 from rocket_sym.symbolic.yaw import derive_yaw, yaw_angular_frequency
 
 __all__ = ["derive_dispersion", "DISPERSION_ORDER", "MILS_PER_RADIAN"]

@@ -23,7 +23,7 @@ SECTION = "The equations of motion"
 @lru_cache(maxsize=None)
 def _derive() -> dict[str, Derived]:
     f = forces()
-    M, T, I = S.M, S.T, S.I
+    M, I = S.M, S.I
 
     # (1): Newton along x with the thrust's x-component (drag ignored, assumption 2), V(0) = 0.
     newton_x = sp.Eq(M * sp.diff(x_t, t, 2), f.thrust_x)

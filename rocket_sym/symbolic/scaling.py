@@ -86,7 +86,7 @@ def _coefficient(expr: sp.Expr, factor: sp.Expr) -> sp.Expr:
 def _derive() -> tuple[dict[str, Derived], sp.Expr]:
     motion = derive_motion()
     V = speed()
-    M, T, I = S.M, S.T, S.I
+    M, I = S.M, S.I
     out: dict[str, Derived] = {}
 
     # (6)
