@@ -59,6 +59,14 @@ def _progress(message: str) -> None:
     print(f"rocket-sym reproduce: {message}", file=sys.stderr, flush=True)
 
 
+SLIP_KINDS = frozenset({"notation", "transcription"})
+"""Erratum kinds that are not errors of substance (the report's variant notation, OCR slips)."""
+
+
+def _kinds(erratum: dict) -> set[str]:
+    return {k.strip() for k in erratum.get("kind", "").split(",") if k.strip()}
+
+
 def _derivation_part(render: Callable[[str], str]) -> Part:
     def write(out: Path, progress) -> PartResult:
         markdown = render("markdown")
@@ -67,21 +75,25 @@ def _derivation_part(render: Callable[[str], str]) -> Part:
         (out / "derivation.json").write_text(json.dumps(document, indent=2) + "\n", encoding="utf-8")
         equations = document["equations"]
         errata = [e for e in equations if e["status"] == "erratum"]
+        substantive = [e for e in errata if _kinds(e) - SLIP_KINDS]
+        slips = [e for e in errata if not _kinds(e) - SLIP_KINDS]
         inconsistent = [e["id"] for e in equations if not e["dimensionally_consistent"]]
         lines = [
             f"{len(equations)} equations and expressions of the report were rebuilt by SymPy from the "
             f"physical quantities and compared with the printed forms: "
-            f"{len(equations) - len(errata)} agree, {len(errata)} are errata (misprints or transcription "
-            "slips, each with the derived form and a reason).",
+            f"{len(equations) - len(errata)} agree; {len(substantive)} disagree in substance (the "
+            "mathematics or a claim of the report is wrong as printed) and {0} only in notation or by a "
+            "transcription (OCR) slip. Each erratum comes with the derived form and a reason.".format(
+                len(slips)),
         ]
         if inconsistent:
             lines.append(f"Printed forms that are not dimensionally homogeneous: {', '.join(inconsistent)}.")
-        if errata:
-            lines.append("")
-            lines.append("| equation | reason |")
-            lines.append("|---|---|")
-            lines.extend(f"| ({e['id']}) | {e['note']} |" for e in errata)
-        status = f"{len(equations) - len(errata)} agree, {len(errata)} errata found"
+        for title, group in (("In substance", substantive), ("Notation and transcription", slips)):
+            if group:
+                lines += ["", f"**{title}**", "", "| equation | kind | reason |", "|---|---|---|"]
+                lines.extend(f"| ({e['id']}) | {e.get('kind', '')} | {e['note']} |" for e in group)
+        status = (f"{len(equations) - len(errata)} agree; errata: {len(substantive)} in substance, "
+                  f"{len(slips)} notation/transcription")
         return PartResult("Derivation and errata", ["derivation.md", "derivation.json"], "\n".join(lines),
                           status=status)
 
