@@ -53,7 +53,12 @@ def _number(name):
 
 def build_parser() -> argparse.ArgumentParser:
     """Build the argument parser of the contract in ``design.md`` section 2."""
-    parser = _Parser(prog="rocket-sym", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="rocket-sym",
+                     description="NOL Ballistics Research Report 103 (1965) as checked, executable "
+                                 "mathematics: derivation with unit checks and errata, the 288 "
+                                 "trajectories, figures, worked examples, physical rockets to errors "
+                                 "in mils, and standalone C.",
+                     epilog="Exit status: 0 success, 2 bad input, 1 failure.")
     parser.add_argument("--version", action="version", version=_version())
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
@@ -70,12 +75,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--length", type=_number("--length"), default=36.0,
                    help="distance flown x - x1, in units of lambda/2pi (default 36)")
 
-    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)")
-    for name in ("K", "J", "B", "tau1"):
-        p.add_argument(f"--{name}", type=_number(f"--{name}"), required=True)
-    p.add_argument("--theta1", type=_number("--theta1"), default=0.0)
-    p.add_argument("--thetadot1", type=_number("--thetadot1"), default=0.0)
-    p.add_argument("--length", type=_number("--length"), default=36.0)
+    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)",
+                       description="One trajectory of the dimensionless equations (20)-(22), from launch "
+                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
+    meanings = {
+        "K": "coupling parameter K, eq. (17), >= 0 (report: 0 to .20)",
+        "J": "jet damping parameter J, eq. (18), >= 0 (report: 0 to .50)",
+        "B": "thrust moment bias parameter B, eq. (19) (report: 0 or 1)",
+        "tau1": "dimensionless launch time tau1, eq. (24), > 0 (report: .5 to 3)",
+    }
+    for name, meaning in meanings.items():
+        p.add_argument(f"--{name}", type=_number(f"--{name}"), required=True, help=meaning)
+    p.add_argument("--theta1", type=_number("--theta1"), default=0.0,
+                   help="initial yaw angle, radians (default 0; the weathercocking case is 1)")
+    p.add_argument("--thetadot1", type=_number("--thetadot1"), default=0.0,
+                   help="initial dimensionless yaw rate d theta/d tau, eq. (25) (default 0)")
+    p.add_argument("--length", type=_number("--length"), default=36.0,
+                   help="distance flown x - x1, units of lambda/2pi (default 36 = 5.73 yaw cycles)")
     p.add_argument("--points", type=int, default=361, help="number of output points (default 361)")
     p.add_argument("--format", choices=["csv", "json"], default="csv")
 
