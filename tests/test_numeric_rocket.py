@@ -5,6 +5,7 @@ import subprocess
 import sys
 import tomllib
 from importlib.resources import files
+from pathlib import Path
 
 import pytest
 
@@ -39,6 +40,18 @@ def to_toml(data: dict) -> str:
         lines += [f"{k} = {value(v)}" for k, v in rows.items()]
         lines.append("")
     return "\n".join(lines)
+
+
+REPO_EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+@pytest.mark.skipif(not REPO_EXAMPLES.is_dir(), reason="tests run outside a source checkout")
+def test_examples_folder_and_package_data_hold_the_same_rockets():
+    # examples/ is what a user starts from; the package ships the same files for the tests and the CLI.
+    in_repo = sorted(p.name for p in REPO_EXAMPLES.glob("*.toml"))
+    assert in_repo == sorted(EXAMPLES)
+    for name in in_repo:
+        assert (REPO_EXAMPLES / name).read_text() == (DATA / name).read_text(), name
 
 
 @pytest.mark.parametrize("name", EXAMPLES)
