@@ -158,3 +158,11 @@ def test_claim_B_one_is_a_geometric_mean_of_arms():
     claim = sp.Eq(arm / radius_of_gyration, radius_of_gyration / (S.lambda_ / (2 * sp.pi)))
     arm_for_B_one = sp.solve(sp.Eq(B, 1), S.epsilon)[0] * S.L
     assert sp.simplify(claim.lhs.subs(S.epsilon, arm_for_B_one / S.L) - claim.rhs) == 0
+
+
+def test_no_derivation_step_repeats_the_one_before():
+    from rocket_sym.symbolic.model import derive_all
+
+    for key, derived in derive_all().items():
+        for before, after in zip(derived.steps, derived.steps[1:]):
+            assert before.expr != after.expr, (key, before.description, after.description)

@@ -52,3 +52,4 @@ def test_latex_uses_the_report_notation():
     assert latex(S.C_N_alpha * S.rho_a) == r"C_{N_\alpha} \rho_a"
     assert set(symbol_dimensions()) >= {q.symbol for q in QUANTITIES.values()}
     assert sp.Symbol("t", positive=True) in symbol_dimensions()
+

@@ -243,7 +243,8 @@ def _yaw_rate() -> dict[str, Derived]:
     eq38 = sp.Eq(S.Delta_t, _positive_root(escape, S.Delta_t))
     out["38"] = Derived(
         "38", "Time to escape the cross flow", eq38, S.Delta_t,
-        (Step("relative speed on the airplane, T s/M from (1)", relative_speed),
+        (Step("speed gained on the airplane s seconds after firing, at the acceleration T/M of (1)",
+              relative_speed),
          Step("distance C gained in Δt", escape),
          Step("solve for Δt", eq38)),
         YAW_RATE)

@@ -118,8 +118,12 @@ def _derive() -> dict[str, Derived]:
     lateral = sp.Eq(S.theta1, solve_unique(same_angle, S.theta1))
     out["lateral_velocity"] = Derived(
         "lateral_velocity", "Lateral launch velocity as an initial yaw angle", lateral, S.theta1,
-        (Step("α in launcher axes (θ = 0) equals α in velocity axes (dy/dt = 0)", same_angle),
-         Step("solve for θ₁", lateral)),
+        (Step("angle of attack at launch", sp.Eq(S.alpha, alpha)),
+         Step("in launcher axes: the rocket along x (θ = 0), moving sideways at (dy/dt)₁",
+              sp.Eq(S.alpha, launcher_axes)),
+         Step("in the report's axes: x along the velocity (dy/dt = 0), θ = θ₁",
+              sp.Eq(S.alpha, velocity_axes)),
+         Step("the same physical angle: solve for θ₁", lateral)),
         SECTION)
 
     sets = initial_condition_sets()

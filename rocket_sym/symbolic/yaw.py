@@ -42,13 +42,14 @@ def _derive() -> tuple[dict[str, Derived], sp.Expr]:
     solution = sp.dsolve(eq4, theta_t).rhs
     omega = _angular_frequency(solution)
     period = 2 * sp.pi / omega
-    wavelength = sp.simplify(S.V * period)
+    flown = sp.Mul(S.V, period, evaluate=False)
+    wavelength = sp.simplify(flown)
     d5 = Derived(
         "5", "Yaw wavelength", sp.Eq(S.lambda_, wavelength), S.lambda_,
         (Step("solve (4) with constant coefficients", sp.Eq(theta_t, solution)),
          Step("angular frequency of the oscillation", sp.Eq(S.omega, omega)),
-         Step("distance flown in one period 2π/ω", sp.Eq(S.lambda_, S.V * period)),
-         Step("simplify (V cancels)", sp.Eq(S.lambda_, wavelength))),
+         Step("distance flown in one period 2π/ω", sp.Eq(S.lambda_, flown)),
+         Step("V cancels", sp.Eq(S.lambda_, wavelength))),
         SECTION)
     return {"4": d4, "5": d5}, omega
 
