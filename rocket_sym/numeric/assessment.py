@@ -236,8 +236,11 @@ def assess(rocket) -> Assessment:
                                         "off_axis_thrust_error", inputs))
         if roll is not None:
             inputs = {"B": p.B, "y_over_x": drift.off_axis_thrust, "roll_reduction": roll.reduction}
+            label = "off-axis thrust with roll (most probable; t_r = first yaw cycle)"
+            if roll.resonance:
+                label += " — NOT VALID: the roll rate is in roll-yaw resonance (see the warnings)"
             errors.append(ErrorEstimate(
-                "off_axis_thrust_rolled", "off-axis thrust with roll (most probable; t_r = first yaw cycle)",
+                "off_axis_thrust_rolled", label,
                 "dispersion", abs(_evaluate("off_axis_thrust_rolled", **inputs)), "off_axis_thrust_rolled",
                 inputs))
 

@@ -50,9 +50,10 @@ def render_markdown(doc: dict) -> str:
     lines = [f"# {doc['rocket']}: predicted errors", "",
              f"λ = {p['lambda_m']:.4g} m, K = {p['K']:.4g}, J = {p['J']:.4g}, B = {p['B']:.4g}, "
              f"τ₁ = {p['tau1']:.4g} (grid: " + ", ".join(f"{k} {v}" for k, v in doc["grid"].items()) + ")",
-             "", "| y/x at the rocket's K, J, τ₁ | value |", "|---|---|"]
+             "", "| at the rocket's K, J, τ₁ (from the integrator) | value |", "|---|---|"]
     for key, value in doc["drift_ratios"].items():
-        lines.append(f"| {key} | {value:.4g} |")
+        name = "d(y/x)/dτ₁, yaw-rate case" if key == "yaw_rate_slope" else f"y/x, {key.replace('_', ' ')}"
+        lines.append(f"| {name} | {value:.4g} |")
     lines += ["", "| error source | kind | mils | formula |", "|---|---|---|---|"]
     for key, e in doc["errors"].items():
         lines.append(f"| {e['title']} (`{key}`) | {e['kind']} | {e['mils']:.3g} | {e['formula']} |")

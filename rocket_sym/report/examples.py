@@ -116,10 +116,12 @@ def compute_examples() -> dict:
         omega = _m(f"{rev} rev/s")
         inputs = {"Omega": omega, "t_ref": REPORT_ROLL_TIME_S}
         out[f"roll_reduction_{rev}_rev_s"] = _entry(
-            f, "roll_reduction", inputs, unit="1",
+            f, "roll_reduction", inputs, unit="ratio",
             report="a reduction of the order of a factor of 50 to 100 (8 to 16 rev/s, 50 to 100 rad/s)",
-            note="R_Ω = Ω t_r with t_r = 1 s, the time the report's factor implies; the angular impulse of "
-                 "the rolled thrust moment is most probably 1/Ω (at most 2/Ω) times the moment")
+            note="R_Ω = Ω t_r: the rolled angular impulse is most probably 1/Ω (at most 2/Ω) times the "
+                 "moment, against t_r times it unrolled. The report states no t_r; its factor of 50 to 100 "
+                 "at 50 to 100 rad/s means t_r = 1 s, which is therefore the report's assumption, not a "
+                 "result (`assess` uses a real rocket's time of the first yaw cycle)")
         reduction = out[f"roll_reduction_{rev}_rev_s"]["value"]
         out[f"off_axis_thrust_rolled_{rev}_rev_s"] = _entry(
             f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled / 1000, "roll_reduction": reduction},
