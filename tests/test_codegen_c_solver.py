@@ -115,7 +115,7 @@ def test_bit_identical_to_casadi_virtual_machine(built):
     c_values = _run_cases(harness, cases)
     functions = integrator.generated()
     for case, value in zip(cases, c_values):
-        n = integrator.steps_for_span(float(integrator.span_of(case[3], case[6])))
+        n = integrator.steps_for_span(float(integrator.span_of(case[3], case[6])), case[3])
         vm = float(integrator.compose(functions, n)(*case))
         assert value == pytest.approx(vm, rel=RTOL, abs=0)
         if X86_64:
@@ -125,11 +125,13 @@ def test_bit_identical_to_casadi_virtual_machine(built):
 def test_step_count_rule_matches_python(built):
     _, harness = built
     rng = np.random.default_rng(3)
-    tau1 = np.concatenate([10 ** rng.uniform(-1.5, 1.2, 600), [0.1, 0.5, 1.0, 2.0, 3.0, 10.0]])
-    length = np.concatenate([10 ** rng.uniform(-3, 3.5, 600), [36.0] * 6])
+    edges = [integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX]  # where the step density changes
+    edges += [float(np.nextafter(e, d)) for e in edges for d in (0.0, np.inf)]
+    tau1 = np.concatenate([10 ** rng.uniform(-1.5, 1.2, 600), [0.1, 0.5, 1.0, 2.0, 3.0, 10.0], edges])
+    length = np.concatenate([10 ** rng.uniform(-3, 3.5, 600), [36.0] * (6 + len(edges))])
     got = [int(v) for v in run_lines(harness, [f"s {float(t)!r} {float(l)!r}" for t, l in zip(tau1, length)])]
     spans = integrator.span_of(tau1, length)
-    expected = [integrator.steps_for_span(float(s)) for s in spans]
+    expected = [integrator.steps_for_span(float(s), float(t)) for s, t in zip(spans, tau1)]
     assert got == expected
     assert len(set(expected)) > 20  # the sample crosses many buckets
 

@@ -57,6 +57,20 @@ def test_accuracy_holds_for_small_and_large_tau1_and_long_flights(tau1, length):
         assert drift_ratio(**full) == pytest.approx(reference, rel=1e-9), full
 
 
+@pytest.mark.parametrize("tau1", [0.3, 4.0])
+@pytest.mark.parametrize("length", [2 * np.pi, 36.0, 200.0])
+def test_accuracy_holds_at_the_edges_of_the_lower_step_density(tau1, length):
+    # tau1 = 0.3 and 4 are integrated at CORE_STEPS_PER_XI, where its error is largest; the worst
+    # corners of K and J found there (J = 0.6 with a yaw rate at 0.3, K = J = 0 with a yaw angle at 4).
+    from rocket_sym.numeric import integrator as rk
+
+    assert rk.CORE_TAU1_MIN <= tau1 <= rk.CORE_TAU1_MAX
+    for K, J in ((0.0, 0.6), (0.0, 0.0), (0.1, 0.0)):
+        for case in ({"theta1": 1.0}, {"thetadot1": 1.0}, {"B": 1.0}):
+            full = {"K": K, "J": J, "B": 0.0, "tau1": tau1, "length": length, **case}
+            assert drift_ratio(**full) == pytest.approx(reference_drift_ratio(**full), rel=1e-9), full
+
+
 def test_radau_agrees_too():
     # A third integrator (implicit Radau IIA), on a few cases.
     for tau1 in (0.5, 3.0):

@@ -36,6 +36,9 @@ def test_mixed_lengths_in_one_batch():
 def test_step_count_grows_with_distance_flown():
     n = [rk.steps_for_span(float(rk.span_of(1.0, L))) for L in (36.0, 360.0, 3600.0)]
     assert n[0] < n[1] < n[2] and n[2] / n[0] > 50
+    for tau1 in (0.1, 1.0, 10.0):  # with the density of the launch time, too
+        n = [rk.steps_for_span(float(rk.span_of(tau1, L)), tau1) for L in (1.0, 36.0, 360.0, 3600.0)]
+        assert n[0] <= n[1] < n[2] < n[3] and n[3] / n[1] > 50, (tau1, n)
 
 
 @pytest.mark.parametrize("kwargs, field", [

@@ -52,6 +52,19 @@ def test_step_counts_are_bucketed_multiples_of_the_chunk():
     assert len(set(steps.tolist())) < 70
 
 
+def test_step_density_is_lower_only_in_the_core_range_of_tau1():
+    tau1 = np.array([0.1, rk.CORE_TAU1_MIN, 1.0, rk.CORE_TAU1_MAX, np.nextafter(rk.CORE_TAU1_MAX, 5.0), 10.0])
+    core = np.array([False, True, True, True, False, False])
+    assert rk.CORE_STEPS_PER_XI < rk.STEPS_PER_XI
+    np.testing.assert_array_equal(rk.steps_per_xi(tau1), np.where(core, rk.CORE_STEPS_PER_XI, rk.STEPS_PER_XI))
+    spans = rk.span_of(tau1, 36.0)
+    steps = rk.steps_for_span(spans, tau1)
+    assert np.all(steps >= rk.steps_per_xi(tau1) * spans) and np.all(steps % rk.CHUNK == 0)
+    assert np.all(steps <= rk.steps_for_span(spans))  # never more than the density for any tau1
+    assert np.all(steps[core] < rk.steps_for_span(spans[core]))
+    assert rk.steps_for_span(float(spans[2]), 1.0) == rk.steps_for_span(spans, tau1)[2]  # scalars as arrays
+
+
 def test_compose_rejects_bad_step_counts():
     with pytest.raises(ValueError, match="multiple"):
         rk.compose(rk.generated(), 10)

@@ -4,7 +4,7 @@ The C is CasADi's own code generation (``casadi.CodeGenerator``) of the very fun
 evaluates — ``start``, ``chunk`` (``CHUNK`` fixed RK8 steps in the blended variable) and ``span`` —
 handed over in a :class:`SolverSpec`.  Around them a short C driver does what
 ``rocket_sym.numeric.api.drift_ratio`` does for one case: validate, choose the step count ``N`` from
-the span of the flight with the same bucketing rule, apply ``chunk`` ``N / CHUNK`` times (the
+the span of the flight and its launch time with the same rule, apply ``chunk`` ``N / CHUNK`` times (the
 ``mapaccum`` of the Python side, unrolled into a loop) and divide ``y`` by ``length``.  Every
 exported CasADi function is wrapped under the prefix (``<prefix>solver_chunk``), so two generated
 libraries can be linked into one program.
@@ -12,9 +12,10 @@ libraries can be linked into one program.
 Examples
 --------
 >>> spec = SolverSpec(functions={}, chunk=4, steps_per_xi=1.6, min_steps=16, bucket=8,
-...                   inputs=("K", "J", "B", "tau1", "theta1", "thetadot1", "length"))
+...                   inputs=("K", "J", "B", "tau1", "theta1", "thetadot1", "length"),
+...                   core_steps_per_xi=1.2, core_tau1=(0.3, 4.0))
 >>> print(steps_rule_c(spec).splitlines()[0])
-static long long steps_for_span(double span)
+static long long steps_for_span(double span, double tau1)
 """
 
 from __future__ import annotations
@@ -57,7 +58,7 @@ class SolverSpec:
     chunk : int
         Steps per ``chunk`` call.
     steps_per_xi : float
-        Steps per unit of the integration variable's span.
+        Steps per unit of the integration variable's span, for ``tau1`` outside ``core_tau1``.
     min_steps : int
         Fewest steps.
     bucket : int
@@ -65,6 +66,10 @@ class SolverSpec:
         ``2**k <= needed / (bucket * chunk)``.
     inputs : tuple of str
         The case inputs in order (``K, J, B, tau1, theta1, thetadot1, length``).
+    core_steps_per_xi : float
+        Steps per unit of span for ``core_tau1[0] <= tau1 <= core_tau1[1]``.
+    core_tau1 : tuple of float
+        The closed range of ``tau1`` integrated at ``core_steps_per_xi``.
     source_files : tuple of path-like
         Source files that built ``functions`` (they enter the model hash).
     """
@@ -75,11 +80,17 @@ class SolverSpec:
     min_steps: int
     bucket: int
     inputs: tuple
+    core_steps_per_xi: float
+    core_tau1: tuple
     source_files: tuple = field(default_factory=tuple)
 
 
 def steps_rule_c(spec: SolverSpec) -> str:
-    """C of the step-count rule: ``max(min_steps, ceil(steps_per_xi * span))`` rounded up to a bucket.
+    """C of the step-count rule: ``max(min_steps, ceil(density * span))`` rounded up to a bucket.
+
+    ``density`` is ``core_steps_per_xi`` for ``tau1`` in ``core_tau1`` (closed), else ``steps_per_xi``;
+    the operations are those of :func:`rocket_sym.numeric.integrator.steps_for_span`, in the same
+    order, so the C count equals the Python one.
 
     Parameters
     ----------
@@ -91,9 +102,11 @@ def steps_rule_c(spec: SolverSpec) -> str:
     str
         A ``static`` C function; -1 when the count is not representable.
     """
-    return f"""static long long steps_for_span(double span)
+    low, high = spec.core_tau1
+    return f"""static long long steps_for_span(double span, double tau1)
 {{
-    double needed = ceil({spec.steps_per_xi!r} * span), quantum;
+    double density = (tau1 >= {float(low)!r} && tau1 <= {float(high)!r}) ? {float(spec.core_steps_per_xi)!r} : {float(spec.steps_per_xi)!r};
+    double needed = ceil(density * span), quantum;
     int k;
     if (!(needed < 9007199254740992.0)) return -1; /* 2^53: beyond any feasible flight */
     if (needed < {spec.min_steps}.0) needed = {spec.min_steps}.0;
@@ -233,7 +246,7 @@ long long {p}drift_ratio_steps(double tau1, double length)
     double span;
     if (!finite_positive(tau1) || !finite_positive(length)) return -1;
     if (call_span(tau1, length, &span) != 0 || !isfinite(span)) return -1;
-    return steps_for_span(span);
+    return steps_for_span(span, tau1);
 }}
 
 int {p}drift_ratio({args}, double *y_over_x)
@@ -333,9 +346,11 @@ int main(int argc, char **argv)
         "",
         "CasADi's C generation of the integrator that `rocket_sym.drift_ratio` evaluates (fixed-step "
         f"RK8 in the blended variable xi = tau^2/2 + 2 tau, {spec.chunk} steps per `chunk` call), with "
-        f"the step count chosen as in Python: N = max({spec.min_steps}, ceil({spec.steps_per_xi!r} * "
-        f"span)) rounded up to a multiple of {spec.chunk}·2^k, 2^k the largest power of two not above "
-        f"N/({spec.bucket}·{spec.chunk}), where span is the growth of xi over the flight.",
+        f"the step count chosen as in Python: N = max({spec.min_steps}, ceil(d * span)) rounded up to a "
+        f"multiple of {spec.chunk}·2^k, 2^k the largest power of two not above N/({spec.bucket}·{spec.chunk}), "
+        f"where span is the growth of xi over the flight and the step density d is "
+        f"{float(spec.core_steps_per_xi)!r} for {float(spec.core_tau1[0])!r} <= tau1 <= "
+        f"{float(spec.core_tau1[1])!r}, {float(spec.steps_per_xi)!r} otherwise.",
         "",
         f"### `int {p}drift_ratio({args}, double *y_over_x)`",
         "",

@@ -105,10 +105,12 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
 def _groups(case: Case):
     """Split the cases into groups sharing a step count, within a factor of two of each other.
 
-    Each group integrates at the step count its longest flight needs (:func:`rk.steps_for_span`),
-    so few step counts, hence few compiled functions, serve any batch.
+    Each group integrates at the largest step count of its members (:func:`rk.steps_for_span`, from
+    the span of each flight and its launch time), so few step counts, hence few compiled functions,
+    serve any batch.
     """
-    steps = rk.steps_for_span(rk.span_of(case.tau1.ravel(), case.length.ravel())).ravel()
+    tau1 = case.tau1.ravel()
+    steps = rk.steps_for_span(rk.span_of(tau1, case.length.ravel()), tau1).ravel()
     if steps.max() > rk.MAX_STEPS:
         worst = int(np.argmax(steps))
         raise InputError(f"length = {case.length.ravel()[worst]!r} is too long a flight: it needs {steps[worst]} "
@@ -271,7 +273,7 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     functions = rk.generated()
     tau1_f, length_f = float(case.tau1), float(case.length)
     next(_groups(case))  # refuses flights longer than the integrator's limit
-    chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f))) // rk.CHUNK
+    chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f)), tau1_f) // rk.CHUNK
     per_sample = -(-chunks // (points - 1))
     n_chunks = per_sample * (points - 1)
     w0 = functions["start"](*[getattr(case, n).item() for n in _ARGUMENTS], n_chunks * rk.CHUNK)

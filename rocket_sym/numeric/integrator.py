@@ -10,11 +10,15 @@ Each trajectory is mapped onto ``s in [0, 1]``, ``xi = xi1 + s (xi_end - xi1)``,
 :mod:`rocket_sym.numeric.rk8`).
 
 **Step count.** The yaw phase advances by at most about one radian per unit of ``xi``, so the error of
-a trajectory is governed by the step in ``xi``: :func:`steps_for_span` takes ``STEPS_PER_XI`` steps
-per unit of ``xi_end - xi1`` (at least ``MIN_STEPS``) and rounds up to a bucket (a multiple of
-``CHUNK`` times a power of two, at most 1/8 more steps than needed).  Longer flights (more yaw
-cycles) get proportionally more steps; the relative error is about 3e-11 on the report's cases and
-within 1e-9 over the tested range, tau1 from 0.1 to 10 and up to 100 yaw cycles (``docs/numerics.md``).
+a trajectory is governed by the step in ``xi``: :func:`steps_for_span` takes
+:func:`steps_per_xi` steps per unit of ``xi_end - xi1`` (at least ``MIN_STEPS``) and rounds up to a
+bucket (a multiple of ``CHUNK`` times a power of two, at most ``1/BUCKET`` more steps than needed).
+The density depends on the launch time: ``CORE_STEPS_PER_XI`` for ``CORE_TAU1_MIN <= tau1 <=
+CORE_TAU1_MAX``, where the error of a uniform grid is smallest, ``STEPS_PER_XI`` outside (the error
+at small ``tau1`` comes from the start of the flight, at large ``tau1`` from the faster yaw phase per
+unit of ``xi``).  Longer flights (more yaw cycles) get proportionally more steps; the relative error
+is at most about 5e-10 in the core range and within 1e-9 over the tested range, tau1 from 0.1 to 10
+and up to 100 yaw cycles (``docs/numerics.md``).
 
 **Generated functions.** :func:`library_functions` generates, from the SymPy model, four SX functions:
 ``start`` (initial state vector from the case), ``chunk`` (``CHUNK`` RK8 steps), ``span``
@@ -29,7 +33,7 @@ one-line notice); :func:`batch_function` maps it over a batch and over threads.
 
 Examples
 --------
->>> f = drift_ratio_function(steps_for_span(span_of(1.0, 36.0)))
+>>> f = drift_ratio_function(steps_for_span(span_of(1.0, 36.0), 1.0))
 >>> f.name_in()
 ['K', 'J', 'B', 'tau1', 'theta1', 'thetadot1', 'length']
 >>> round(float(f(0.05, 0.0, 0.0, 1.0, 1.0, 0.0, 36.0)), 3)  # Table 2, theta1 = 1, tau1 = 1
@@ -54,9 +58,14 @@ __all__ = [
     "STATE_LAYOUT",
     "CASE_INPUTS",
     "STEPS_PER_XI",
+    "CORE_STEPS_PER_XI",
+    "CORE_TAU1_MIN",
+    "CORE_TAU1_MAX",
+    "BUCKET",
     "MIN_STEPS",
     "MAX_STEPS",
     "CHUNK",
+    "steps_per_xi",
     "steps_for_span",
     "span_of",
     "library_functions",
@@ -78,7 +87,20 @@ CASE_INPUTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
 """Inputs of one trajectory, in the order of the public API and of the generated C."""
 
 STEPS_PER_XI = 1.6
-"""Steps per unit of the integration variable xi (see ``docs/numerics.md`` for the study behind it)."""
+"""Steps per unit of the integration variable xi outside the core range of ``tau1`` (and for any ``tau1``
+when it is not given); see ``docs/numerics.md`` for the study behind it."""
+
+CORE_STEPS_PER_XI = 1.2
+"""Steps per unit of xi for ``CORE_TAU1_MIN <= tau1 <= CORE_TAU1_MAX`` (relative error <= 5e-10 there)."""
+
+CORE_TAU1_MIN = 0.3
+"""Smallest ``tau1`` integrated at ``CORE_STEPS_PER_XI``."""
+
+CORE_TAU1_MAX = 4.0
+"""Largest ``tau1`` integrated at ``CORE_STEPS_PER_XI``."""
+
+BUCKET = 8
+"""Step counts are rounded up to a multiple of ``CHUNK * 2**k``, ``2**k <= needed / (BUCKET * CHUNK)``."""
 
 MIN_STEPS = 16
 """Fewest steps of any trajectory."""
@@ -94,29 +116,59 @@ _OPTIONS = {"chunk": CHUNK, "flags": ["-O2", "-fno-math-errno"], "layout": STATE
 instruction without a branch to libm for errno (the results are the same IEEE square roots)."""
 
 
-def steps_for_span(span):
+def steps_per_xi(tau1=None):
+    """Return the step density (RK8 steps per unit of ``xi``) for flights launched at ``tau1``.
+
+    Parameters
+    ----------
+    tau1 : array_like, optional
+        Dimensionless launch time (24).  When omitted, the density that serves every ``tau1``.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``CORE_STEPS_PER_XI`` where ``CORE_TAU1_MIN <= tau1 <= CORE_TAU1_MAX``, else ``STEPS_PER_XI``.
+
+    Examples
+    --------
+    >>> float(steps_per_xi(0.1)), float(steps_per_xi(1.0)), steps_per_xi()
+    (1.6, 1.2, 1.6)
+    """
+    if tau1 is None:
+        return STEPS_PER_XI
+    tau1 = np.asarray(tau1, float)
+    return np.where((tau1 >= CORE_TAU1_MIN) & (tau1 <= CORE_TAU1_MAX), CORE_STEPS_PER_XI, STEPS_PER_XI)
+
+
+def steps_for_span(span, tau1=None):
     """Return the bucketed number of RK8 steps for flights whose ``xi`` grows by ``span``.
 
     Parameters
     ----------
     span : float or array_like
         ``xi_end - xi1`` (from :func:`span_of`).
+    tau1 : float or array_like, optional
+        The flights' launch times (broadcast with ``span``), which choose the step density
+        (:func:`steps_per_xi`); when omitted, ``STEPS_PER_XI``, enough for any ``tau1``.
 
     Returns
     -------
     int or numpy.ndarray of int
-        ``needed = max(MIN_STEPS, ceil(STEPS_PER_XI * span))`` rounded up to a multiple of
-        ``CHUNK * 2**k``, where ``2**k`` is the largest power of two not above ``needed / (8 CHUNK)``
-        (so at most 1/8 more steps than needed, and few distinct counts).
+        ``needed = max(MIN_STEPS, ceil(steps_per_xi(tau1) * span))`` rounded up to a multiple of
+        ``CHUNK * 2**k``, where ``2**k`` is the largest power of two not above
+        ``needed / (BUCKET CHUNK)`` (so at most ``1/BUCKET`` more steps than needed, and few
+        distinct counts).
 
     Examples
     --------
-    >>> steps_for_span(span_of(0.5, 36.0)), steps_for_span(span_of(0.5, 3600.0))
-    (88, 6144)
+    >>> steps_for_span(span_of(0.5, 36.0), 0.5), steps_for_span(span_of(0.5, 3600.0), 0.5)
+    (64, 4608)
+    >>> steps_for_span(span_of(0.1, 36.0), 0.1), steps_for_span(span_of(0.5, 36.0))
+    (88, 88)
     """
     span = np.asarray(span, float)
-    needed = np.maximum(MIN_STEPS, np.ceil(STEPS_PER_XI * span))
-    quantum = CHUNK * 2.0 ** np.maximum(0, np.floor(np.log2(needed / (8 * CHUNK))))
+    needed = np.maximum(MIN_STEPS, np.ceil(steps_per_xi(tau1) * span))
+    quantum = CHUNK * 2.0 ** np.maximum(0, np.floor(np.log2(needed / (BUCKET * CHUNK))))
     steps = (np.ceil(needed / quantum) * quantum).astype(np.int64)
     return int(steps) if steps.ndim == 0 else steps
 
@@ -298,7 +350,8 @@ def drift_ratio_function(n_steps: int, system=None) -> casadi.Function:
 
     For standalone C: ``drift_ratio_function(n).generate("drift_ratio.c")`` gives code that needs only
     libm.  The step count is fixed per generated function (``mapaccum`` needs it at build time); choose
-    it with ``steps_for_span(span_of(tau1, length))`` for the largest flight the C code must serve, or
+    it with ``steps_for_span(span_of(tau1, length), tau1)`` for the largest flight the C code must serve
+    (without ``tau1``, a density that serves any launch time), or
     generate several functions for ranges of ``length``.
 
     Parameters

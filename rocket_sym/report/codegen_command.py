@@ -45,8 +45,10 @@ def solver_spec() -> SolverSpec:
         chunk=integrator.CHUNK,
         steps_per_xi=integrator.STEPS_PER_XI,
         min_steps=integrator.MIN_STEPS,
-        bucket=8,  # the 8 of integrator.steps_for_span; tests/test_codegen_c_solver.py checks the rule
+        bucket=integrator.BUCKET,
         inputs=integrator.CASE_INPUTS,
+        core_steps_per_xi=integrator.CORE_STEPS_PER_XI,
+        core_tau1=(integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX),
         source_files=(source, source.with_name("rk8.py")),
     )
 
