@@ -22,6 +22,7 @@ from codegen_c_support import compile_program, make, run_lines
 
 import rocket_sym
 from rocket_sym.cli import main
+from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator
 from rocket_sym.report.grid import case_arrays, report_cases
 
@@ -139,8 +140,17 @@ def test_step_count_rule_matches_python(built):
 def test_library_refuses_bad_input_with_a_status(built):
     _, harness = built
     out = run_lines(harness, ["d 0 0 0 0 1 0 36", "d 0 0 0 1 1 0 -1", "d nan 0 0 1 1 0 36",
-                              "d 0 0 inf 1 1 0 36"])
-    assert out[0::2] == ["1"] * 4 and out[1::2] == ["-12345"] * 4
+                              "d 0 0 inf 1 1 0 36", "d -1 0 0 1 1 0 36", "d 0 -0.5 0 1 1 0 36"])
+    assert out[0::2] == ["1"] * 6 and out[1::2] == ["-12345"] * 6
+
+
+def test_too_long_a_flight_is_refused_as_python_refuses_it(built):
+    out, _ = built
+    with pytest.raises(InputError, match="too long a flight"):
+        rocket_sym.drift_ratio(0.05, 0.0, 0.0, 1.0, 1.0, 0.0, 1e9)
+    done = subprocess.run([str(out / "drift_ratio"), "0.05", "0", "0", "1", "1", "0", "1e9"],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "too long" in done.stderr and done.stdout == ""
 
 
 def test_overflowing_integration_is_reported_not_printed(built):
@@ -181,7 +191,8 @@ def test_program_accepts_exactly_the_finite_numbers_with_positive_tau1_and_lengt
         if values[i] is not None and abs(values[i]) > 1:
             args[i], values[i] = "0.1", 0.1
     done = subprocess.run([str(out / "drift_ratio"), *args], capture_output=True, text=True, timeout=60)
-    valid = all(v is not None for v in values) and values[3] > 0 and values[6] > 0
+    valid = (all(v is not None for v in values) and values[0] >= 0 and values[1] >= 0 and values[3] > 0
+             and values[6] > 0)
     if valid:
         assert done.returncode == 0, (args, done.stderr)
         assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*values), rel=RTOL, abs=1e-300)
@@ -209,6 +220,8 @@ def test_program_prints_y_over_x_with_17_digits(built):
     (["0.05", "0", "nan", "1", "1", "0", "36"], "B must be a finite number, got 'nan'"),
     (["0.05", "0", "0", "1", "1e999", "0", "36"], "theta1 must be a finite number, got '1e999'"),
     (["0.05", "0", "0", "0", "1", "0", "36"], "tau1 must be > 0"),
+    (["-0.05", "0", "0", "1", "1", "0", "36"], "K must be >= 0"),
+    (["0.05", "-0.1", "0", "1", "1", "0", "36"], "J must be >= 0"),
     (["0.05", "0", "0", "1", "1", "0", "-36"], "length must be > 0"),
     (["0.05", "0", "0", "1", "1", "0", ""], "length must be a finite number, got ''"),
 ])

@@ -72,6 +72,9 @@ class SolverSpec:
         The closed range of ``tau1`` integrated at ``core_steps_per_xi``.
     source_files : tuple of path-like
         Source files that built ``functions`` (they enter the model hash).
+    max_steps : int
+        The largest step count accepted (:data:`rocket_sym.numeric.integrator.MAX_STEPS`); a longer
+        flight is refused, as the Python API refuses it.
     """
 
     functions: dict
@@ -83,6 +86,7 @@ class SolverSpec:
     core_steps_per_xi: float
     core_tau1: tuple
     source_files: tuple = field(default_factory=tuple)
+    max_steps: int = 2**53
 
 
 def steps_rule_c(spec: SolverSpec) -> str:
@@ -100,7 +104,7 @@ def steps_rule_c(spec: SolverSpec) -> str:
     Returns
     -------
     str
-        A ``static`` C function; -1 when the count is not representable.
+        A ``static`` C function; -1 when the count exceeds ``spec.max_steps``.
     """
     low, high = spec.core_tau1
     return f"""static long long steps_for_span(double span, double tau1)
@@ -113,7 +117,8 @@ def steps_rule_c(spec: SolverSpec) -> str:
     k = (int)floor(log2(needed / ({spec.bucket}.0 * {spec.chunk}.0)));
     if (k < 0) k = 0;
     quantum = {spec.chunk}.0 * ldexp(1.0, k);
-    return (long long)(ceil(needed / quantum) * quantum);
+    needed = ceil(needed / quantum) * quantum;
+    return needed > {spec.max_steps}.0 ? -1 : (long long)needed;
 }}"""
 
 
@@ -169,8 +174,8 @@ def emit(context: CContext) -> TargetCode:
     header = "\n".join([
         f"/* Status codes of {p}drift_ratio. */",
         f"#define {P}OK 0          /* success */",
-        f"#define {P}BAD_INPUT 1   /* an argument is not finite, or tau1 <= 0, or length <= 0 */",
-        f"#define {P}TOO_LONG 2    /* the step count is beyond 2^53 */",
+        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K < 0, J < 0, tau1 <= 0 or length <= 0 */",
+        f"#define {P}TOO_LONG 2    /* the flight needs more than {spec.max_steps} steps */",
         f"#define {P}FAILURE 3     /* a generated function reported an error */",
         f"#define {P}NOT_FINITE 4  /* the result overflowed: parameters far outside the model's range */",
         "",
@@ -182,13 +187,14 @@ def emit(context: CContext) -> TargetCode:
             *(f"  {i}. {n} [{_UNITS[n][0]}]: {_UNITS[n][1]}" for i, n in enumerate(spec.inputs, 1)),
             f"  8. y_over_x [1]: output, written on {P}OK (and on {P}NOT_FINITE: the inf or nan).",
             f"Returns {P}OK, or {P}BAD_INPUT / {P}TOO_LONG / {P}FAILURE (y_over_x untouched) or",
-            f"{P}NOT_FINITE (the fixed-step integration overflowed, e.g. for huge K or negative J).",
+            f"{P}NOT_FINITE (the fixed-step integration overflowed, e.g. for a huge K).",
             "Reentrant: all work space is on the stack.",
         ]),
         f"int {p}drift_ratio({args}, double *y_over_x);",
         "",
         emit_comment([f"{p}drift_ratio_steps: the RK8 step count {p}drift_ratio uses for this flight",
-                      "(tau1 > 0, length > 0, finite); -1 for invalid input or a count beyond 2^53."]),
+                      f"(tau1 > 0, length > 0, finite); -1 for invalid input or a count beyond "
+                      f"{spec.max_steps}."]),
         f"long long {p}drift_ratio_steps(double tau1, double length);",
         "",
         emit_comment([f"{p}status_message: a static English description of a status code."]),
@@ -255,7 +261,7 @@ int {p}drift_ratio({args}, double *y_over_x)
     long long n_steps, i;
     int cur = 0;
     if (!isfinite(K) || !isfinite(J) || !isfinite(B) || !isfinite(theta1) || !isfinite(thetadot1)
-        || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
+        || K < 0.0 || J < 0.0 || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
         return {P}BAD_INPUT;
     n_steps = {p}drift_ratio_steps(tau1, length);
     if (n_steps < 0) return {P}TOO_LONG;
@@ -273,8 +279,8 @@ const char *{p}status_message(int status)
 {{
     switch (status) {{
     case {P}OK: return "success";
-    case {P}BAD_INPUT: return "bad input: every argument must be finite, tau1 > 0 and length > 0";
-    case {P}TOO_LONG: return "the flight needs more than 2^53 integration steps";
+    case {P}BAD_INPUT: return "bad input: every argument must be finite, K >= 0, J >= 0, tau1 > 0 and length > 0";
+    case {P}TOO_LONG: return "the flight is too long: it needs more than {spec.max_steps} integration steps";
     case {P}FAILURE: return "a generated function reported an error";
     case {P}NOT_FINITE: return "the result is not finite: the parameters are far outside the model's range";
     default: return "unknown status";
@@ -322,6 +328,16 @@ int main(int argc, char **argv)
             return 2;
         }}
     }}
+    if (!(v[0] >= 0.0)) {{
+        fprintf(stderr, "{PROGRAM}: error: K must be >= 0 (K of (17) is proportional to the lift slope), got '%s'\\n", argv[1]);
+        usage(stderr);
+        return 2;
+    }}
+    if (!(v[1] >= 0.0)) {{
+        fprintf(stderr, "{PROGRAM}: error: J must be >= 0 (J of (18) is proportional to mu r_e^2), got '%s'\\n", argv[2]);
+        usage(stderr);
+        return 2;
+    }}
     if (!(v[3] > 0.0)) {{
         fprintf(stderr, "{PROGRAM}: error: tau1 must be > 0 (the launch time of (24)), got '%s'\\n", argv[4]);
         usage(stderr);
@@ -335,7 +351,7 @@ int main(int argc, char **argv)
     status = {p}drift_ratio(v[0], v[1], v[2], v[3], v[4], v[5], v[6], &y_over_x);
     if (status != {P}OK) {{
         fprintf(stderr, "{PROGRAM}: error: %s\\n", {p}status_message(status));
-        return status == {P}BAD_INPUT ? 2 : 1;
+        return (status == {P}BAD_INPUT || status == {P}TOO_LONG) ? 2 : 1;
     }}
     printf("%.17g\\n", y_over_x);
     return 0;
@@ -359,9 +375,9 @@ int main(int argc, char **argv)
         *(f"| {i} | `{n}` | {_UNITS[n][0]} | {_UNITS[n][1]} |" for i, n in enumerate(spec.inputs, 1)),
         "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
         "",
-        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, tau1 <= 0 or length <= 0), "
+        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, K < 0, J < 0, tau1 <= 0 or length <= 0), "
         f"`{P}TOO_LONG` (2), `{P}FAILURE` (3) or `{P}NOT_FINITE` (4: the integration overflowed, e.g. "
-        f"for a huge K or a negative J; `y_over_x` then holds the inf or nan); "
+        f"for a huge K; `y_over_x` then holds the inf or nan); "
         f"`{p}status_message(status)` describes each. Reentrant.",
         "",
         f"### `long long {p}drift_ratio_steps(double tau1, double length)`",
@@ -372,7 +388,8 @@ int main(int argc, char **argv)
         "",
         "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
         "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
-        "tau1 <= 0 or length <= 0; 1 with a message when the result is not finite.",
+        "K < 0, J < 0, tau1 <= 0, length <= 0 or a flight too long to integrate; 1 with a message when "
+        "the result is not finite.",
         "",
     ])
     return TargetCode(

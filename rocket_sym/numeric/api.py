@@ -66,8 +66,8 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     Raises
     ------
     InputError
-        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, or shapes
-        that do not broadcast.
+        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, ``K < 0``,
+        ``J < 0``, or shapes that do not broadcast.
 
     Examples
     --------
@@ -93,6 +93,12 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
         bad = arrays[name] <= 0
         if bad.any():
             raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
+    # K < 0 (C_Nα < 0) or J < 0 (jet "anti-damping") make the motion grow without bound: outside the model.
+    for name, meaning in (("K", "K of (17) is proportional to the lift slope C_Nα > 0"),
+                          ("J", "J of (18) is proportional to μ r_e² >= 0")):
+        bad = arrays[name] < 0
+        if bad.any():
+            raise InputError(f"{name} must be >= 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
@@ -113,7 +119,8 @@ def _groups(case: Case):
     steps = rk.steps_for_span(rk.span_of(tau1, case.length.ravel()), tau1).ravel()
     if steps.max() > rk.MAX_STEPS:
         worst = int(np.argmax(steps))
-        raise InputError(f"length = {case.length.ravel()[worst]!r} is too long a flight: it needs {steps[worst]} "
+        raise InputError(f"length = {float(case.length.ravel()[worst])!r} is too long a flight: it needs "
+                         f"{int(steps[worst])} "
                          f"integration steps, more than the limit of {rk.MAX_STEPS} (about 4e5 yaw cycles)")
     remaining = np.arange(steps.size)
     while remaining.size:

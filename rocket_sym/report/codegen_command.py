@@ -50,6 +50,7 @@ def solver_spec() -> SolverSpec:
         core_steps_per_xi=integrator.CORE_STEPS_PER_XI,
         core_tau1=(integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX),
         source_files=(source, source.with_name("rk8.py")),
+        max_steps=integrator.MAX_STEPS,
     )
 
 
