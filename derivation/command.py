@@ -14,9 +14,12 @@ Examples
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
+import rocket_sym
 from derivation.render import latex_document, markdown
 from derivation.report import derivation_report
+from rocket_sym.codegen import cache as disk
 from rocket_sym.errors import InputError
 
 __all__ = ["FORMATS", "render", "run"]
@@ -45,12 +48,33 @@ def render(fmt: str) -> str:
     """
     if fmt not in FORMATS:
         raise InputError(f"--format: unknown format {fmt!r}; expected one of {', '.join(FORMATS)}")
+    path = _cached_path(fmt)
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        pass
     report = derivation_report()
     if fmt == "json":
-        return json.dumps(report.as_json(), indent=2, ensure_ascii=False) + "\n"
-    if fmt == "latex":
-        return latex_document(report)
-    return markdown(report)
+        text = json.dumps(report.as_json(), indent=2, ensure_ascii=False) + "\n"
+    elif fmt == "latex":
+        text = latex_document(report)
+    else:
+        text = markdown(report)
+    disk.atomic_write_bytes(path, text.encode("utf-8"))
+    return text
+
+
+def _cached_path(fmt: str) -> Path:
+    """Where the rendered report of this source tree is kept.
+
+    The derivation takes seconds of SymPy; its text depends only on the source of ``rocket_sym`` and
+    ``derivation`` (the fits' numbers come from the integrator) and the versions, which the key hashes, so
+    a changed source or version is recomputed, never served stale.
+    """
+    sources = sorted(p for package in (Path(__file__).parent, Path(rocket_sym.__file__).parent)
+                     for p in package.rglob("*.py"))
+    key = disk.model_key(extra_files=sources, options={"derive": fmt})
+    return disk.entry_dir(key) / f"derivation.{fmt}"
 
 
 def run(args) -> int:
