@@ -23,6 +23,7 @@ import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
+from rocket_sym.numeric.batch import evaluate
 
 __all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case"]
 
@@ -48,6 +49,11 @@ class Case:
         if index is not None:
             arrays = [a[index] for a in arrays]
         return [a.reshape(1, -1) for a in arrays]
+
+    def columns(self, index=None):
+        """The seven inputs as contiguous 1-D float arrays (all cases, or those selected by ``index``)."""
+        arrays = [getattr(self, n).reshape(-1) for n in _ARGUMENTS]
+        return arrays if index is None else [a[index] for a in arrays]
 
 
 def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
@@ -174,8 +180,11 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
     out = np.empty(math.prod(case.shape))
     for n_steps, index in _groups(case) if out.size else ():
-        f = rk.batch_function(n_steps, index.size)
-        out[index] = np.asarray(f(*case.rows(index)), float).ravel()
+        f = rk.compiled_drift_ratio(n_steps).function
+        if index.size == out.size:  # one step count for all: no gathering, results written in place
+            out[:] = evaluate(f, case.columns())[0]
+        else:
+            out[index] = evaluate(f, case.columns(index))[0]
     result = out.reshape(case.shape)
     return float(result) if result.ndim == 0 else result
 
@@ -349,8 +358,8 @@ def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sens
     n = math.prod(case.shape)
     out = np.empty((5, n))
     for n_steps, index in _groups(case) if n else ():
-        f = rk.batch_function(n_steps, index.size, "sensitivities")
-        out[:, index] = np.vstack([np.asarray(v, float).ravel() for v in f(*case.rows(index))])
+        f = rk.compiled_drift_ratio(n_steps, "sensitivities").function
+        out[:, index] = evaluate(f, case.columns(index))
     values = [v.reshape(case.shape) for v in out]
     values = [float(v) if v.ndim == 0 else v for v in values]
     return Sensitivities(*values)

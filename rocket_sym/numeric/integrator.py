@@ -29,7 +29,8 @@ assembles them into ``drift_ratio(K, J, B, tau1, theta1, thetadot1, length) -> y
 step count; :func:`drift_ratio_function` does it for the generated SX functions, ready for
 ``Function.generate`` (standalone C).  :func:`compiled_drift_ratio` compiles it, once per step count,
 into a shared library in the disk cache when a C compiler works (else CasADi's virtual machine, with a
-one-line notice); :func:`batch_function` maps it over a batch and over threads.
+one-line notice); :func:`batch_function` maps it over a batch and over threads, and
+:func:`rocket_sym.numeric.batch.evaluate` evaluates it on NumPy arrays, in chunks for large batches.
 
 Examples
 --------
@@ -46,13 +47,14 @@ import math
 import os
 import sys
 from dataclasses import dataclass
-from functools import cache, lru_cache
+from functools import cache
 from pathlib import Path
 
 import casadi
 import numpy as np
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.numeric.batch import THREAD_MIN_CASES, evaluate, mapped, threads
 
 __all__ = [
     "STATE_LAYOUT",
@@ -78,6 +80,7 @@ __all__ = [
     "compiled_drift_ratio",
     "batch_function",
     "threads",
+    "THREAD_MIN_CASES",
 ]
 
 STATE_LAYOUT = ("y", "ydot", "theta", "thetadot", "xi", "h", "K", "J", "B")
@@ -197,11 +200,9 @@ def span_of(tau1, length):
     n = tau1.size
     if n == 0:
         return np.zeros(tau1.shape)
-    span = compiled_drift_ratio(0, "span").function
-    if n > 1:
-        span = _serial(span, n)  # a few flops per case: threads would cost more than they save
-    flat = span(tau1.reshape(1, -1), length.reshape(1, -1))
-    return np.asarray(flat, float).reshape(tau1.shape)
+    # About 0.1 us per case, mostly CasADi's per-call overhead: two threads were slower than one (1e6 cases).
+    flat = evaluate(compiled_drift_ratio(0, "span").function, [tau1, length], threaded=False)
+    return flat.reshape(tau1.shape)
 
 
 def library_functions(system=None) -> dict[str, casadi.Function]:
@@ -493,30 +494,6 @@ def _notice(reason: str) -> None:
           file=sys.stderr)
 
 
-def threads() -> int:
-    """Number of threads for batch evaluation: the CPUs this process may use.
-
-    Returns
-    -------
-    int
-        At least 1.
-
-    Examples
-    --------
-    >>> threads() >= 1
-    True
-    """
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:
-        return max(1, os.cpu_count() or 1)
-
-
-THREAD_MIN_CASES = 64
-"""Below this batch size one thread is faster than starting threads."""
-
-
-@lru_cache(maxsize=32)
 def batch_function(n_steps: int, n_cases: int, kind: str = "drift_ratio") -> casadi.Function:
     """``drift_ratio`` for ``n_cases`` cases at ``n_steps`` steps, mapped over threads.
 
@@ -539,17 +516,4 @@ def batch_function(n_steps: int, n_cases: int, kind: str = "drift_ratio") -> cas
     >>> batch_function(64, 3).size_out(0)
     (1, 3)
     """
-    single = compiled_drift_ratio(n_steps, kind).function
-    return single if n_cases == 1 else _mapped(single, n_cases)
-
-
-@lru_cache(maxsize=32)
-def _serial(function, n_cases):
-    return function.map(n_cases)
-
-
-@lru_cache(maxsize=32)
-def _mapped(function, n_cases):
-    if n_cases < THREAD_MIN_CASES or threads() == 1:
-        return function.map(n_cases)
-    return function.map(n_cases, "thread", threads())
+    return mapped(compiled_drift_ratio(n_steps, kind).function, n_cases)
