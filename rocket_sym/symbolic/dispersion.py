@@ -159,7 +159,9 @@ def _weathercocking() -> dict[str, Derived]:
     # impact point lies the fraction y/x of θ₁ from the velocity (the weighted-average reading of y/x).
     psi = -S.alpha_A + S.y_over_x * S.alpha_A
     variation = sp.diff(psi, S.alpha_A) * S.Delta_alpha_A
-    m31 = sp.factor(-MILS_PER_RADIAN * variation)
+    m31 = sp.Mul(MILS_PER_RADIAN, 1 - S.y_over_x, S.Delta_alpha_A, evaluate=False)  # as printed
+    if sp.expand(m31 + MILS_PER_RADIAN * variation) != 0:
+        raise ArithmeticError(f"(31): {m31} is not the derived -1000 × {variation}")
     eq31 = sp.Eq(S.m_mils, m31)
     out["31"] = Derived(
         "31", "Weathercocking dispersion", eq31, S.m_mils,
@@ -206,7 +208,7 @@ def _weathercocking() -> dict[str, Derived]:
         WEATHERCOCKING)
 
     delta = solve_unique(eq34, S.Delta_alpha_A)
-    eq35 = sp.Eq(S.m_mils, sp.factor(eq31.rhs.subs(S.Delta_alpha_A, delta)))
+    eq35 = sp.Eq(S.m_mils, eq31.rhs.subs(S.Delta_alpha_A, delta))
     out["35"] = Derived(
         "35", "Weathercocking dispersion from the flight conditions", eq35, S.m_mils,
         (Step("Δα_A from (34)", sp.Eq(S.Delta_alpha_A, delta)),
