@@ -79,8 +79,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="One trajectory of the dimensionless equations (20)-(22), from launch "
                                    "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
     meanings = {
-        "K": "coupling parameter K, eq. (17), >= 0 (report: 0 to .20)",
-        "J": "jet damping parameter J, eq. (18), >= 0 (report: 0 to .50)",
+        "K": "coupling parameter K, eq. (17), 0 to 2 (report: 0 to .20)",
+        "J": "jet damping parameter J, eq. (18), 0 to 2 (report: 0 to .50)",
         "B": "thrust moment bias parameter B, eq. (19) (report: 0 or 1)",
         "tau1": "dimensionless launch time tau1, eq. (24), > 0 (report: .5 to 3)",
     }

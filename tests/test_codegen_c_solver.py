@@ -153,14 +153,25 @@ def test_too_long_a_flight_is_refused_as_python_refuses_it(built):
     assert done.returncode == 2 and "too long" in done.stderr and done.stdout == ""
 
 
-def test_overflowing_integration_is_reported_not_printed(built):
+@pytest.mark.parametrize("K, J", [(1e6, 0.0), (2.5, 0.0), (0.05, 2.5)])
+def test_K_and_J_beyond_the_accurate_range_are_refused_as_python_refuses_them(built, K, J):
+    # Near K = 12 the fixed-step scheme goes unstable; above K_MAX, J_MAX its 1e-9 is not established.
     out, harness = built
-    status, value = run_lines(harness, ["d 1e6 0 0 0.1 1 0 36"])
-    assert status == "4" and math.isnan(float(value))  # RS_NOT_FINITE, the nan written back
-    assert math.isnan(rocket_sym.drift_ratio(1e6, 0.0, 0.0, 0.1, 1.0, 0.0, 36.0))  # Python agrees
-    done = subprocess.run([str(out / "drift_ratio"), "1e6", "0", "0", "0.1", "1", "0", "36"],
+    status, value = run_lines(harness, [f"d {K!r} {J!r} 0 0.1 1 0 36"])
+    assert status == "1" and value == "-12345"  # RS_BAD_INPUT, y_over_x untouched
+    with pytest.raises(InputError, match="must be <= 2"):
+        rocket_sym.drift_ratio(K, J, 0.0, 0.1, 1.0, 0.0, 36.0)
+    done = subprocess.run([str(out / "drift_ratio"), repr(K), repr(J), "0", "0.1", "1", "0", "36"],
                           capture_output=True, text=True)
-    assert done.returncode == 1 and "not finite" in done.stderr and done.stdout == ""
+    assert done.returncode == 2 and "accuracy is not established" in done.stderr and done.stdout == ""
+
+
+def test_largest_accepted_K_and_J_are_integrated(built):
+    out, _ = built
+    args = ["2", "2", "1", "1", "1", "1", "36"]
+    done = subprocess.run([str(out / "drift_ratio"), *args], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*map(float, args)), rel=RTOL)
 
 
 def _accepted(text: str) -> float | None:

@@ -56,6 +56,8 @@ def test_step_count_grows_with_distance_flown():
     (dict(tau1=[1.0, 2.0], K=[0.0, 0.1, 0.2]), "broadcast"),
     (dict(tau1=1.0, K=-0.05), "K must be >= 0"),
     (dict(tau1=1.0, J=[0.1, -3.0]), "J must be >= 0"),
+    (dict(tau1=1.0, K=2.5), "K must be <= 2"),
+    (dict(tau1=1.0, J=[0.5, 12.0]), "J must be <= 2"),
 ])
 def test_bad_input_names_the_argument(kwargs, field):
     args = dict(K=0.0, J=0.0, B=0.0)

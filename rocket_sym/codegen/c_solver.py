@@ -72,6 +72,8 @@ class SolverSpec:
         The closed range of ``tau1`` integrated at ``core_steps_per_xi``.
     source_files : tuple of path-like
         Source files that built ``functions`` (they enter the model hash).
+    k_max, j_max : float
+        The largest K and J accepted (:data:`rocket_sym.numeric.integrator.K_MAX`, ``J_MAX``).
     max_steps : int
         The largest step count accepted (:data:`rocket_sym.numeric.integrator.MAX_STEPS`); a longer
         flight is refused, as the Python API refuses it.
@@ -87,6 +89,8 @@ class SolverSpec:
     core_tau1: tuple
     source_files: tuple = field(default_factory=tuple)
     max_steps: int = 2**53
+    k_max: float = float("inf")
+    j_max: float = float("inf")
 
 
 def steps_rule_c(spec: SolverSpec) -> str:
@@ -174,7 +178,8 @@ def emit(context: CContext) -> TargetCode:
     header = "\n".join([
         f"/* Status codes of {p}drift_ratio. */",
         f"#define {P}OK 0          /* success */",
-        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K < 0, J < 0, tau1 <= 0 or length <= 0 */",
+        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K or J outside [0, {spec.k_max:g}], "
+        f"tau1 <= 0 or length <= 0 */",
         f"#define {P}TOO_LONG 2    /* the flight needs more than {spec.max_steps} steps */",
         f"#define {P}FAILURE 3     /* a generated function reported an error */",
         f"#define {P}NOT_FINITE 4  /* the result overflowed: parameters far outside the model's range */",
@@ -261,7 +266,8 @@ int {p}drift_ratio({args}, double *y_over_x)
     long long n_steps, i;
     int cur = 0;
     if (!isfinite(K) || !isfinite(J) || !isfinite(B) || !isfinite(theta1) || !isfinite(thetadot1)
-        || K < 0.0 || J < 0.0 || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
+        || !(K >= 0.0 && K <= {float(spec.k_max)!r}) || !(J >= 0.0 && J <= {float(spec.j_max)!r})
+        || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
         return {P}BAD_INPUT;
     n_steps = {p}drift_ratio_steps(tau1, length);
     if (n_steps < 0) return {P}TOO_LONG;
@@ -279,7 +285,7 @@ const char *{p}status_message(int status)
 {{
     switch (status) {{
     case {P}OK: return "success";
-    case {P}BAD_INPUT: return "bad input: every argument must be finite, K >= 0, J >= 0, tau1 > 0 and length > 0";
+    case {P}BAD_INPUT: return "bad input: every argument must be finite, 0 <= K <= {spec.k_max:g}, 0 <= J <= {spec.j_max:g}, tau1 > 0 and length > 0";
     case {P}TOO_LONG: return "the flight is too long: it needs more than {spec.max_steps} integration steps";
     case {P}FAILURE: return "a generated function reported an error";
     case {P}NOT_FINITE: return "the result is not finite: the parameters are far outside the model's range";
@@ -338,6 +344,11 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }}
+    if (!(v[0] <= {float(spec.k_max)!r}) || !(v[1] <= {float(spec.j_max)!r})) {{
+        fprintf(stderr, "{PROGRAM}: error: K must be <= {spec.k_max:g} and J <= {spec.j_max:g}: beyond, the integrator's accuracy is not established, got K = '%s', J = '%s'\\n", argv[1], argv[2]);
+        usage(stderr);
+        return 2;
+    }}
     if (!(v[3] > 0.0)) {{
         fprintf(stderr, "{PROGRAM}: error: tau1 must be > 0 (the launch time of (24)), got '%s'\\n", argv[4]);
         usage(stderr);
@@ -375,7 +386,8 @@ int main(int argc, char **argv)
         *(f"| {i} | `{n}` | {_UNITS[n][0]} | {_UNITS[n][1]} |" for i, n in enumerate(spec.inputs, 1)),
         "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
         "",
-        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, K < 0, J < 0, tau1 <= 0 or length <= 0), "
+        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, K or J outside "
+        f"[0, {spec.k_max:g}], tau1 <= 0 or length <= 0), "
         f"`{P}TOO_LONG` (2), `{P}FAILURE` (3) or `{P}NOT_FINITE` (4: the integration overflowed, e.g. "
         f"for a huge K; `y_over_x` then holds the inf or nan); "
         f"`{p}status_message(status)` describes each. Reentrant.",
@@ -388,7 +400,8 @@ int main(int argc, char **argv)
         "",
         "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
         "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
-        "K < 0, J < 0, tau1 <= 0, length <= 0 or a flight too long to integrate; 1 with a message when "
+        f"K or J outside [0, {spec.k_max:g}], tau1 <= 0, length <= 0 or a flight too long to integrate; "
+        "1 with a message when "
         "the result is not finite.",
         "",
     ])

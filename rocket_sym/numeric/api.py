@@ -72,8 +72,9 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     Raises
     ------
     InputError
-        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, ``K < 0``,
-        ``J < 0``, or shapes that do not broadcast.
+        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, ``K`` or
+        ``J`` outside ``[0, 2]`` (:data:`~rocket_sym.numeric.integrator.K_MAX`, ``J_MAX``), or shapes that
+        do not broadcast.
 
     Examples
     --------
@@ -105,6 +106,13 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
         bad = arrays[name] < 0
         if bad.any():
             raise InputError(f"{name} must be >= 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
+    # Above these the fixed-step integrator's 1e-9 is not established (rk.K_MAX, rk.J_MAX): say so.
+    for name, largest in (("K", rk.K_MAX), ("J", rk.J_MAX)):
+        bad = arrays[name] > largest
+        if bad.any():
+            raise InputError(f"{name} must be <= {largest:g}: beyond it the integrator's accuracy is not "
+                             f"established (the report's grid reaches K = .20, J = .50), got "
+                             f"{float(arrays[name][bad].flat[0])!r}")
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:

@@ -111,6 +111,15 @@ MIN_STEPS = 16
 MAX_STEPS = 2**22
 """Most steps of any trajectory (about 2.6e6 units of xi, some 4e5 yaw cycles); longer flights are refused."""
 
+K_MAX = 2.0
+"""Largest K accepted: up to here the fixed step count keeps 1e-9 (measured against ``solve_ivp``,
+tau1 0.1 to 10, the three disturbance cases); at K = 5 errors reach 5e-9 and near K = 12 the explicit
+scheme goes unstable. The report's grid reaches K = .20."""
+
+J_MAX = 2.0
+"""Largest J accepted, for the same reason (J = 5 gives 1.3e-8 at tau1 = 0.3); the report's grid reaches
+J = .50, "perhaps twice as large as might be expected in practice"."""
+
 CHUNK = 4
 """RK8 steps per call of the generated ``chunk`` function; step counts are multiples of it."""
 

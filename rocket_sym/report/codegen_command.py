@@ -51,6 +51,8 @@ def solver_spec() -> SolverSpec:
         core_tau1=(integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX),
         source_files=(source, source.with_name("rk8.py")),
         max_steps=integrator.MAX_STEPS,
+        k_max=integrator.K_MAX,
+        j_max=integrator.J_MAX,
     )
 
 
