@@ -72,7 +72,7 @@ def _cached_path(fmt: str) -> Path:
     a changed source or version is recomputed, never served stale.
     """
     sources = sorted(p for package in (Path(__file__).parent, Path(rocket_sym.__file__).parent)
-                     for p in package.rglob("*.py"))
+                     for pattern in ("*.py", "*.csv", "*.toml") for p in package.rglob(pattern))
     key = disk.model_key(extra_files=sources, options={"derive": fmt})
     return disk.entry_dir(key) / f"derivation.{fmt}"
 

@@ -111,7 +111,7 @@ def compute_examples() -> dict:
         ratio = float(drift_ratio(K_o, 0.0, 1.0, tau1_o, length=length))
         out[key] = _entry(f, "off_axis_thrust_error", {"B": 1.0, "y_over_x": ratio}, report=report,
                           note=f"B = 1, K = .05, J = 0, τ₁ = 1, {where}")
-    unrolled = out["off_axis_thrust"]["value"]
+    unrolled_ratio = out["off_axis_thrust"]["inputs"]["y_over_x"]
     for rev in (8, 16):
         omega = _m(f"{rev} rev/s")
         inputs = {"Omega": omega, "t_ref": REPORT_ROLL_TIME_S}
@@ -124,7 +124,7 @@ def compute_examples() -> dict:
                  "result (`assess` uses a real rocket's time of the first yaw cycle)")
         reduction = out[f"roll_reduction_{rev}_rev_s"]["value"]
         out[f"off_axis_thrust_rolled_{rev}_rev_s"] = _entry(
-            f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled / 1000, "roll_reduction": reduction},
+            f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled_ratio, "roll_reduction": reduction},
             report=None, note=f"the off-axis-thrust example rolled at {rev} rev/s ({omega:.4g} rad/s), t_r = 1 s")
     if not all(math.isfinite(v["value"]) for v in out.values()):
         raise ArithmeticError("an example is not finite")

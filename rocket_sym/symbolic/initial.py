@@ -46,7 +46,6 @@ def is_linear_homogeneous(rhs, states) -> bool:
     return True
 
 
-@lru_cache(maxsize=None)
 def initial_condition_sets() -> dict[str, dict[str, int]]:
     """The initial-value sets (26), (27) and the off-axis-thrust set, derived from the superposition argument.
 
@@ -59,6 +58,11 @@ def initial_condition_sets() -> dict[str, dict[str, int]]:
     dict
         ``{"26": {"theta": 1, "thetadot": 0, "ydot": 0, "y": 0}, "27": {...}, "off_axis_thrust": {...}}``.
     """
+    return {key: dict(values) for key, values in _sets().items()}
+
+
+@lru_cache(maxsize=None)
+def _sets() -> dict[str, dict[str, int]]:
     system = first_order_system()
     homogeneous = [e.subs(S.B, 0) for e in system.rhs]
     if not is_linear_homogeneous(homogeneous, system.states):

@@ -23,7 +23,6 @@ PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", 
 """Names (in :mod:`rocket_sym.symbolic.quantities`) of the physical inputs the parameters depend on."""
 
 
-@lru_cache(maxsize=None)
 def parameter_definitions() -> dict[str, sp.Expr]:
     """λ, k, K, J, B, τ₁ and the θ̇₁ factor in terms of the primary physical quantities.
 
@@ -39,6 +38,11 @@ def parameter_definitions() -> dict[str, sp.Expr]:
     >>> parameter_definitions()["B"]
     sqrt(2)*L*M*epsilon/(sqrt(A)*sqrt(C_M_alpha)*sqrt(D)*sqrt(I)*sqrt(rho_a))
     """
+    return dict(_definitions())
+
+
+@lru_cache(maxsize=None)
+def _definitions() -> dict[str, sp.Expr]:
     scaling = derive_scaling()
     initial = derive_initial()
     lam = yaw_wavelength()
