@@ -32,6 +32,7 @@ __all__ = [
     "RocketC99Printer",
     "CArgument",
     "CResult",
+    "CValue",
     "CRoutine",
     "emit_prototype",
     "emit_definition",
@@ -71,15 +72,15 @@ class RocketC99Printer(C99CodePrinter):
 
 
 @dataclass(frozen=True)
-class CArgument:
-    """One argument of a generated C function.
+class CValue:
+    """A value a generated C function takes or returns.
 
     Parameters
     ----------
     name : str
-        The C parameter name (the quantity's name in :mod:`rocket_sym.symbolic.quantities`).
+        The C name (the quantity's name in :mod:`rocket_sym.symbolic.quantities`).
     unit : str
-        SI unit of the value expected (``"1"`` for a pure number, angles in radians).
+        SI unit of the value (``"1"`` for a pure number, angles in radians).
     description : str
         What the value is.
     """
@@ -89,23 +90,11 @@ class CArgument:
     description: str
 
 
-@dataclass(frozen=True)
-class CResult:
-    """What a generated C function returns.
+CArgument = CValue
+"""An argument of a generated C function."""
 
-    Parameters
-    ----------
-    name : str
-        The quantity's name.
-    unit : str
-        SI unit of the value returned.
-    description : str
-        What the value is.
-    """
-
-    name: str
-    unit: str
-    description: str
+CResult = CValue
+"""What a generated C function returns."""
 
 
 @dataclass(frozen=True)
