@@ -316,9 +316,8 @@ def _peak_angles(rocket, p: Parameters, errors) -> dict:
                                  theta_F=inputs["theta_F"]))
         sizes["cross flow"] = ("yaw_rate", thetadot1)
     if "gust_dispersion" in by_id:
-        # (43) over 1000 y/x is the gust's θ̇₁.
-        gust = by_id["gust_dispersion"]
-        sizes["gust"] = ("yaw_rate", gust.mils / (1000 * gust.inputs["y_over_x"]))
+        inputs = {k: v for k, v in by_id["gust_dispersion"].inputs.items() if k != "y_over_x"}
+        sizes["gust"] = ("yaw_rate", float(f.gust_yaw_rate(**inputs)))
     if d.initial_yaw_rate is not None:
         sizes["yaw rate at firing"] = ("yaw_rate", p.thetadot_factor_s * d.initial_yaw_rate)
     if rocket.thrust_offset:

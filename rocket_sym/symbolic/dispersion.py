@@ -47,7 +47,7 @@ MILS_PER_RADIAN = 1000
 DISPERSION_ORDER = (
     "off_axis_thrust_error", "roll_angular_impulse", "roll_reduction", "off_axis_thrust_rolled", "yaw_frequency_in_flight", "flight_time",
     "31", "32", "33", "34", "35",
-    "36", "37", "38", "39", "40", "41", "cross_flow_dispersion_general", "42", "43",
+    "36", "37", "38", "39", "40", "41", "cross_flow_dispersion_general", "42", "gust_yaw_rate", "43",
     "yaw_rate_deviation",
 )
 """Ids of :func:`derive_dispersion`, in the report's order."""
@@ -309,6 +309,13 @@ def _yaw_rate() -> dict[str, Derived]:
     gust = {S.theta_F: S.v / S.V_1, S.Delta_t: S.G / S.V_1}
     gust_rate = sp.simplify(eq37.rhs.subs(gust) * gust[S.Delta_t])
     gust_theta = sp.simplify(factor * gust_rate)
+    out["gust_yaw_rate"] = Derived(
+        "gust_yaw_rate", "Initial yaw rate from an atmospheric gust", sp.Eq(S.thetadot1, gust_theta),
+        S.thetadot1,
+        (Step("flow inclination θ_F = v/V₁ for the crossing time G/V₁: (37) × G/V₁ (V₁ cancels)",
+              sp.Eq(S.thetadot_t1, gust_rate)),
+         Step("(25)", sp.Eq(S.thetadot1, gust_theta))),
+        YAW_RATE)
     eq43 = sp.Eq(S.m_mils, MILS_PER_RADIAN * S.y_over_x * gust_theta)
     out["43"] = Derived(
         "43", "Dispersion due to an atmospheric gust", eq43, S.m_mils,
