@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from rocket_sym.codegen.c_formulas import formula_routine, formula_target
 from rocket_sym.codegen.c_target import CContext, TargetCode
+from rocket_sym.codegen.names import function_name
 
 __all__ = ["emit", "NAME", "EQUATIONS"]
 
@@ -28,10 +29,6 @@ NAME = "dispersion"
 EQUATIONS = ("31", "32", "33", "34", "35", "36", "37", "38", "39", "40", "41",
              "cross_flow_dispersion_general", "42", "43")
 """Ids of the :func:`~rocket_sym.symbolic.dispersion.derive_dispersion` records generated, in order."""
-
-
-def _c_name(equation_id: str) -> str:
-    return f"eq{equation_id}" if equation_id.isdigit() else equation_id
 
 
 def emit(context: CContext) -> TargetCode:
@@ -56,7 +53,7 @@ def emit(context: CContext) -> TargetCode:
     for key in EQUATIONS:
         record = records[key]
         equation = f"eq. ({key})" if key.isdigit() else "the variation of eq. (41) with V_1, before (42)"
-        routines.append(formula_routine(_c_name(key), record.solved(), order, record.solve_for.name,
+        routines.append(formula_routine(function_name(key), record.solved(), order, record.solve_for.name,
                                         record.title, equation))
     intro = ("Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of "
              "the report's interpretation of results. `y_over_x` is the drift ratio y/x of the case "

@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from rocket_sym.codegen.names import function_name
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
 __all__ = [
@@ -52,17 +53,6 @@ ONE_YAW_CYCLE = 2 * math.pi
 
 REPORT_ROLL_TIME_S = 1.0
 """The time implied by the report's "factor of 50 to 100 at 50 to 100 rad/s": R_Ω = Ω × 1 s."""
-
-
-def function_name(eq_id: str) -> str:
-    """Name of the generated function of a derived formula: ``"31"`` -> ``"eq31"``, ids unchanged.
-
-    Examples
-    --------
-    >>> function_name("43"), function_name("roll_reduction")
-    ('eq43', 'roll_reduction')
-    """
-    return f"eq{eq_id}" if eq_id[0].isdigit() else eq_id
 
 
 def _build():
