@@ -124,10 +124,8 @@ class _Walker:
 
     def walk(self, node):
         # Shared subexpressions of a SymPy tree are the same object: translate them once.
-        try:
+        if node in self.memo:
             return self.memo[node]
-        except KeyError:
-            pass
         result = self._translate(node)
         self.memo[node] = result
         return result
