@@ -1,0 +1,358 @@
+"""The Taylor-series integrator of a linear first-order system, derived by SymPy from its right-hand side.
+
+The planar model (20)-(22) is linear in its states with coefficients polynomial in τ::
+
+    dz/dτ = A(τ) z + g(τ),      A, g polynomials in τ of degree ≤ D (here D = 2, g = (0, 0, 0, B)).
+
+Around a point τ₀ write z(τ₀ + t) = Σ_k c_k t^k and A(τ₀ + t) = Σ_j A_j(τ₀) t^j (exact: a polynomial).
+Equating the coefficients of t^k on both sides (a Cauchy product) gives
+
+    (k + 1) c_{k+1} = Σ_{j=0..D} A_j c_{k-j} + g_k,
+
+and with the coefficients scaled by the step, d_k = c_k h^k,
+
+    d_{k+1} = [Σ_j (A_j h^{j+1}) d_{k-j} + g_k h^{k+1}] / (k + 1),      z(τ₀ + h) = Σ_{k=0..N} d_k.
+
+:func:`taylor_recurrence` derives this from ``first_order_system().rhs``: it checks linearity
+(the Jacobian is free of the states), expands ``A`` and ``g`` in ``t`` after ``τ = τ₀ + t`` with
+:class:`sympy.Poly` (refusing a right-hand side that is not polynomial in τ), and returns the
+step coefficients ``A_j h^{j+1}`` and the recurrence as SymPy expressions.  Nothing of the model is
+typed here.  :mod:`rocket_sym.codegen.taylor_c` prints it as C with the case index innermost
+(structure of arrays) and :mod:`rocket_sym.codegen.taylor_numpy` as NumPy, vectorised over cases.
+
+**Step rule** (:data:`ORDER`, :data:`XI_PER_STEP`, :data:`MIN_STEPS`): the flight is cut into
+``n = max(MIN_STEPS, ceil((ξ_end − ξ₁) / XI_PER_STEP))`` steps equal in the blended variable
+``ξ = x + 2τ`` of :mod:`rocket_sym.codegen.rhs` (the yaw phase advances by at most about one radian
+per unit of ξ), mapped to τ through the inverse solved by SymPy; each step is one Taylor series
+of order ``ORDER`` in τ.  Chosen by ``benchmarks/taylor_convergence.py`` (``docs/numerics.md``).
+
+Examples
+--------
+>>> r = taylor_recurrence()
+>>> r.states, r.degree
+(('y', 'ydot', 'theta', 'thetadot'), 2)
+>>> r.next_expr(0)  # (k + 1) d_{k+1} of y = a d_k of ydot, where a = h
+a_y_ydot_0*d_ydot_0
+>>> dict(r.coefficients)[sp.Symbol("a_y_ydot_0")]
+h
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+__all__ = ["ORDER", "XI_PER_STEP", "MIN_STEPS", "MAX_STEPS", "TaylorRecurrence", "taylor_recurrence",
+           "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence",
+           "StepGrid", "step_grid"]
+
+ORDER = 32
+"""Order of the Taylor series of each step (highest power of the step kept)."""
+
+XI_PER_STEP = 5.0
+"""Span of the blended variable ξ covered by one step."""
+
+MIN_STEPS = 2
+"""Fewest steps of any flight."""
+
+MAX_STEPS = 2**22 // 8
+"""Most steps of any flight (the same longest flight as the RK8's ``MAX_STEPS``: about 2.6e6 units of ξ)."""
+
+tau0, h = sp.symbols("tau0 h", real=True)
+"""The start of a step in τ and its length."""
+
+
+@dataclass(frozen=True)
+class TaylorRecurrence:
+    """The recurrence of the scaled Taylor coefficients of a linear system, one step ``τ₀ → τ₀ + h``.
+
+    Attributes
+    ----------
+    states : tuple of str
+        The state names, in the system's order.
+    parameters : tuple of str
+        The parameter names, in the system's order.
+    degree : int
+        D, the largest degree in τ of the coefficients of the states.
+    coefficients : tuple of (sympy.Symbol, sympy.Expr)
+        The step coefficients ``a_<i>_<s>_<j> = A_j[i, s](τ₀) h^{j+1}`` that are not zero, as
+        expressions of ``tau0``, ``h`` and the parameters.
+    forcing : tuple of (int, int, sympy.Symbol, sympy.Expr)
+        ``(i, k, f_<state>_<k>, g_k[i] h^{k+1})``: the state-free terms, entering ``(k + 1) d_{k+1}``
+        of state ``i``.
+    terms : tuple of tuple of (sympy.Symbol, str, int)
+        For each state, ``(k + 1) d_{k+1}`` without the forcing as the terms ``(a, s, j)`` of
+        ``Σ a · d_{k-j}[s]``, oldest lag first and the most recent (``j = 0``) last: the values
+        known earliest are summed first, so a chain of fused multiply-adds can start early.
+    lags : dict of str to int
+        For each state, the largest ``j`` such that ``d_{k-j}`` of it appears (-1: never).
+    """
+
+    states: tuple
+    parameters: tuple
+    degree: int
+    coefficients: tuple
+    forcing: tuple
+    terms: tuple
+    lags: dict
+
+    def next_expr(self, i: int) -> sp.Expr:
+        """``(k + 1) d_{k+1}`` of state ``i`` as a SymPy sum, ``d_<s>_<j>`` standing for ``d_{k-j}[s]``.
+
+        Examples
+        --------
+        >>> taylor_recurrence().next_expr(0)
+        a_y_ydot_0*d_ydot_0
+        """
+        return sp.Add(*[a * sp.Symbol(f"d_{s}_{j}") for a, s, j in self.terms[i]])
+
+
+def _polynomial_in_t(expr, tau, t, what):
+    """Coefficients of ``expr(τ₀ + t)`` in ascending powers of ``t``; ValueError unless a polynomial."""
+    shifted = sp.expand(sp.sympify(expr).subs(tau, tau0 + t))
+    try:
+        poly = sp.Poly(shifted, t)
+    except sp.PolynomialError:
+        raise ValueError(f"{what} = {expr} is not a polynomial in the independent variable") from None
+    if any(t in c.free_symbols for c in poly.coeffs()):
+        raise ValueError(f"{what} = {expr} is not a polynomial in the independent variable")
+    return [sp.expand(c) for c in reversed(poly.all_coeffs())]  # ascending powers of t
+
+
+def derive_recurrence(system) -> TaylorRecurrence:
+    """Derive the Taylor-coefficient recurrence of a linear system with coefficients polynomial in τ.
+
+    Parameters
+    ----------
+    system : FirstOrderSystem
+        ``independent``, ``states``, ``parameters`` and ``rhs`` (d/dτ of each state).
+
+    Returns
+    -------
+    TaylorRecurrence
+
+    Raises
+    ------
+    ValueError
+        When the right-hand side is not linear in the states or not polynomial in τ.
+
+    Examples
+    --------
+    >>> from rocket_sym.codegen.rhs import model_system
+    >>> derive_recurrence(model_system()).lags
+    {'y': -1, 'ydot': 1, 'theta': 2, 'thetadot': 0}
+    """
+    tau, t = system.independent, sp.Symbol("t", real=True)
+    states = [s.name for s in system.states]
+    coefficients, forcing, nexts = [], [], []
+    lags = {s: -1 for s in states}
+    degree = 0
+    zero = {s: 0 for s in system.states}
+    for i, (name, f) in enumerate(zip(states, system.rhs)):
+        f = sp.expand(f)
+        terms = []
+        for s_sym, s_name in zip(system.states, states):
+            a = sp.diff(f, s_sym)
+            if a.free_symbols & set(system.states):
+                raise ValueError(f"d{name}/dτ = {f} is not linear in the states ({s_name})")
+            for j, a_j in enumerate(_polynomial_in_t(a, tau, t, f"∂(d{name}/dτ)/∂{s_name}")):
+                if a_j == 0:
+                    continue
+                symbol = sp.Symbol(f"a_{name}_{s_name}_{j}")
+                coefficients.append((symbol, sp.expand(a_j * h ** (j + 1))))
+                terms.append((symbol, s_name, j))
+                lags[s_name] = max(lags[s_name], j)
+                degree = max(degree, j)
+        for k, g_k in enumerate(_polynomial_in_t(f.subs(zero), tau, t, f"d{name}/dτ at zero state")):
+            if g_k != 0:
+                forcing.append((i, k, sp.Symbol(f"f_{name}_{k}"), sp.expand(g_k * h ** (k + 1))))
+        # Oldest lags first, the most recent (j = 0) last: their values are known earliest.
+        terms.sort(key=lambda term: -term[2])
+        nexts.append(tuple(terms))
+    return TaylorRecurrence(tuple(states), tuple(p.name for p in system.parameters), degree,
+                            tuple(coefficients), tuple(forcing), tuple(nexts), lags)
+
+
+@lru_cache(maxsize=None)
+def taylor_recurrence() -> TaylorRecurrence:
+    """The recurrence of the planar model's ``first_order_system()`` (cached).
+
+    Returns
+    -------
+    TaylorRecurrence
+
+    Examples
+    --------
+    >>> [str(c) for c, _ in taylor_recurrence().coefficients][:2]
+    ['a_y_ydot_0', 'a_ydot_ydot_0']
+    """
+    from rocket_sym.codegen.rhs import model_system
+
+    return derive_recurrence(model_system())
+
+
+@dataclass(frozen=True)
+class StepGrid:
+    """The change of variable of the step grid, SymPy expressions (solved at generation time).
+
+    Attributes
+    ----------
+    tau : sympy.Symbol
+        The independent variable τ.
+    x_of_tau, xi_of_tau : sympy.Expr
+        x(τ) (20) and ξ = x + BLEND τ.
+    tau_of_x, tau_of_xi : sympy.Expr
+        Their positive inverses, in the symbol ``value``.
+    value : sympy.Symbol
+        The argument of the inverses.
+    """
+
+    tau: sp.Symbol
+    x_of_tau: sp.Expr
+    xi_of_tau: sp.Expr
+    tau_of_x: sp.Expr
+    tau_of_xi: sp.Expr
+    value: sp.Symbol
+
+
+@lru_cache(maxsize=None)
+def step_grid() -> StepGrid:
+    """The model's x(τ), the blended ξ(τ) and their inverses (the RK8's change of variable).
+
+    Returns
+    -------
+    StepGrid
+
+    Examples
+    --------
+    >>> g = step_grid()
+    >>> g.xi_of_tau
+    tau**2/2 + 2*tau
+    >>> g.tau_of_xi
+    sqrt(2*value + 4) - 2
+    """
+    from rocket_sym.codegen.rhs import BLEND, _positive_root, model_system
+
+    system = model_system()
+    tau = system.independent
+    x_expr = sp.sympify(system.x)
+    xi_expr = x_expr + BLEND * tau
+    value = sp.Symbol("value", positive=True)
+    return StepGrid(tau, x_expr, xi_expr, _positive_root(sp.Eq(x_expr, value), tau, value),
+                    _positive_root(sp.Eq(xi_expr, value), tau, value), value)
+
+
+@dataclass(frozen=True)
+class Recurrence:
+    """One unrolled assignment of the recurrence: ``target = scale * (Σ coefficient * operand)``.
+
+    Attributes
+    ----------
+    target : str
+        ``<state>_<k>``, the scaled Taylor coefficient of order ``k``, or ``<state>_new``.
+    scale : float or None
+        ``1/k`` (``None``: no factor).
+    terms : tuple of (str, str or None)
+        ``(coefficient, operand)`` products in the order of evaluation (left to right);
+        ``(name, None)`` adds ``name`` alone (a forcing term, or a coefficient of the sum of the series).
+    """
+
+    target: str
+    scale: object
+    terms: tuple
+
+
+@dataclass(frozen=True)
+class StepProgram:
+    """One Taylor step as straight-line assignments, for every printer (C, NumPy) to print alike.
+
+    Attributes
+    ----------
+    inputs : tuple of str
+        Names the assignments read: ``tau0``, ``h``, the parameters and ``z_<state>`` (the state at
+        ``tau0``).
+    coefficients : tuple of (sympy.Symbol, sympy.Expr)
+        Common subexpressions of the step coefficients, then the coefficients ``a_*`` and forcing
+        ``f_*`` of :class:`TaylorRecurrence`, as expressions of ``tau0``, ``h`` and the parameters.
+    recurrence : tuple of Recurrence
+        The scaled Taylor coefficients ``<state>_<k>`` for ``k = 1..order`` and the new states,
+        in order of evaluation.
+    outputs : dict of str to str
+        The name of the new value of each state, at ``tau0 + h``.
+    order : int
+        The order of the series.
+    """
+
+    inputs: tuple
+    coefficients: tuple
+    recurrence: tuple
+    outputs: dict
+    order: int
+
+
+def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
+    """Unroll the recurrence into one step of a Taylor series of order ``order``.
+
+    ``<state>_0 = z_<state>``; for ``k = 0..order-1``,
+    ``<state>_{k+1} = (1/(k+1)) (Σ a · <s>_{k-j} + forcing of order k)`` with the terms whose order
+    ``k - j`` is negative dropped (the series starts at 0) and a coefficient that stays zero never
+    computed; the new state is ``z_<state> + <state>_1 + ... + <state>_order`` (ascending).
+
+    Parameters
+    ----------
+    recurrence : TaylorRecurrence
+    order : int
+        The highest power of the step kept, >= 1.
+
+    Returns
+    -------
+    StepProgram
+
+    Examples
+    --------
+    >>> p = step_program(taylor_recurrence(), 3)
+    >>> p.outputs["y"]
+    'y_new'
+    >>> [(r.target, r.scale, r.terms) for r in p.recurrence][4]
+    ('y_2', 0.5, (('a_y_ydot_0', 'ydot_1'),))
+    """
+    if order < 1:
+        raise ValueError(f"order must be >= 1, got {order}")
+    coefficient_exprs = [e for _, e in recurrence.coefficients] + [e for *_, e in recurrence.forcing]
+    names = [c for c, _ in recurrence.coefficients] + [f for _, _, f, _ in recurrence.forcing]
+    common, reduced = sp.cse(coefficient_exprs, symbols=sp.numbered_symbols("t_"), optimizations=None)
+    coefficients = tuple(common) + tuple(zip(names, reduced))
+    forcing = {(i, k): f.name for i, k, f, _ in recurrence.forcing}
+    known = {(s, 0): f"z_{s}" for s in recurrence.states}  # (state, k) -> name, coefficients not zero
+    steps = []
+    for k in range(order):
+        new = {}
+        for i, state in enumerate(recurrence.states):
+            terms = [(a.name, known[(s, k - j)]) for a, s, j in recurrence.terms[i] if (s, k - j) in known]
+            if (i, k) in forcing:
+                terms.insert(0, (forcing[(i, k)], None))
+            if terms:
+                new[(state, k + 1)] = f"{state}_{k + 1}"
+                steps.append(Recurrence(new[(state, k + 1)], 1.0 / (k + 1) if k else None, tuple(terms)))
+        known.update(new)
+    outputs = {}
+    for state in recurrence.states:
+        parts = [(known[(state, k)], None) for k in range(order + 1) if (state, k) in known]
+        outputs[state] = f"{state}_new"
+        steps.append(Recurrence(outputs[state], None, tuple(parts)))
+    inputs = ("tau0", "h", *recurrence.parameters, *(f"z_{s}" for s in recurrence.states))
+    return StepProgram(inputs, coefficients, tuple(steps), outputs, order)
+
+
+def print_recurrence(r: Recurrence) -> str:
+    """The right-hand side of one :class:`Recurrence` as C and Python both read it.
+
+    Examples
+    --------
+    >>> print_recurrence(Recurrence("y_2", 0.5, (("a", "b"), ("c", None))))
+    '0.5*(a*b + c)'
+    """
+    total = " + ".join(f"{a}*{b}" if b is not None else a for a, b in r.terms)
+    return total if r.scale is None else f"{float(r.scale)!r}*({total})"

@@ -1,0 +1,157 @@
+"""The Taylor kernel: accuracy against SciPy and the RK8, the builds per instruction-set level, the fallback."""
+
+import math
+
+import numpy as np
+import pytest
+from numeric_reference import reference_drift_ratio
+
+from rocket_sym.codegen import cache as disk
+from rocket_sym.numeric import integrator as rk
+from rocket_sym.numeric import taylor
+from rocket_sym.numeric.api import drift_ratio as rk8_drift_ratio
+from rocket_sym.report.grid import case_arrays, report_cases
+
+NAMES = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
+
+
+def columns(cases):
+    return [np.ascontiguousarray([c[i] for c in cases], dtype=float) for i in range(7)]
+
+
+def run(cases, level=None, **options):
+    return taylor.evaluate(taylor.kernel(level), columns(cases), **options)
+
+
+def unit_cases(tau1s, corners, lengths):
+    return [(K, J, B, tau1, th, thd, L) for tau1 in tau1s for K, J in corners for L in lengths
+            for B, th, thd in ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0))]
+
+
+def test_extreme_cases_within_1e_9_of_solve_ivp():
+    # The corners of the accepted range: tau1 = 0.1 and 10, K and J at 0 and 2, one yaw cycle and
+    # 200 units of x (32 cycles); the study (benchmarks/taylor_convergence.py) goes to 100 cycles.
+    cases = unit_cases((0.1, 10.0), ((0.0, 0.0), (2.0, 2.0), (2.0, 0.0), (0.0, 2.0)), (2 * math.pi, 200.0))
+    computed = run(cases)
+    reference = np.array([reference_drift_ratio(*c) for c in cases])
+    relative = np.abs(computed - reference) / np.abs(reference)
+    worst = int(np.argmax(relative))
+    assert relative.max() <= 1e-9, (cases[worst], computed[worst], reference[worst])
+
+
+def test_random_cases_over_the_accepted_range_within_1e_9_of_solve_ivp():
+    rng = np.random.default_rng(1414)
+    cases = []
+    for _ in range(8):
+        K, J = rng.uniform(0, 2, 2)
+        cases.append((K, J, *rng.uniform(-1, 1, 1), 10 ** rng.uniform(-1, 1), *rng.uniform(-1, 1, 2),
+                      2 * math.pi * 10 ** rng.uniform(0, 1.2)))
+    computed = run(cases)
+    units = [[dict(B=1.0), dict(theta1=1.0), dict(thetadot1=1.0)] for _ in cases]
+    scale = np.zeros(len(cases))
+    reference = np.zeros(len(cases))
+    for i, c in enumerate(cases):
+        base = dict(zip(NAMES, c), B=0.0, theta1=0.0, thetadot1=0.0)
+        for name, unit in zip(("B", "theta1", "thetadot1"), units[i]):
+            r = reference_drift_ratio(**{**base, **unit})
+            weight = dict(zip(NAMES, c))[name]
+            reference[i] += weight * r
+            scale[i] += abs(weight * r)
+    assert np.max(np.abs(computed - reference) / scale) <= 1e-9
+
+
+def test_agrees_with_the_rk8_on_the_report_and_random_cases():
+    # The RK8 (CasADi, a different method and step grid) is the independent second integrator.
+    arrays = case_arrays(report_cases())
+    cases = list(zip(*(np.broadcast_to(arrays.get(n, 36.0), arrays["K"].shape) for n in NAMES)))
+    relative = np.abs(run(cases) - rk8_drift_ratio(**arrays)) / np.abs(rk8_drift_ratio(**arrays))
+    assert relative.max() <= 1e-9
+    rng = np.random.default_rng(7)
+    n = 2000
+    random = {"K": rng.uniform(0, 2, n), "J": rng.uniform(0, 2, n), "B": rng.uniform(-1, 1, n),
+              "tau1": 10 ** rng.uniform(-1, 1, n), "theta1": rng.uniform(-1, 1, n),
+              "thetadot1": rng.uniform(-1, 1, n), "length": rng.uniform(1, 100, n)}
+    ours = taylor.evaluate(taylor.kernel(), [random[k] for k in NAMES])
+    theirs = rk8_drift_ratio(**random)
+    scale = sum(np.abs(random[k]) * np.abs(rk8_drift_ratio(**{**random, "B": 0.0, "theta1": 0.0,
+                                                                "thetadot1": 0.0, k: 1.0}))
+                for k in ("B", "theta1", "thetadot1"))
+    assert np.max(np.abs(ours - theirs) / scale) <= 1e-9
+
+
+def test_every_level_this_cpu_runs_and_numpy_agree():
+    rng = np.random.default_rng(3)
+    n = 301  # not a multiple of any block size
+    cols = [rng.uniform(0, 2, n), rng.uniform(0, 2, n), rng.uniform(-1, 1, n), rng.uniform(0.1, 10, n),
+            rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(1, 300, n)]
+    best = taylor.cpu_level()
+    levels = taylor.LEVELS[taylor.LEVELS.index(best):]
+    values = {level: taylor.evaluate(taylor.kernel(level), cols) for level in levels}
+    values["numpy"] = taylor.evaluate(taylor.kernel("numpy"), cols)
+    base = values["numpy"]
+    for level, v in values.items():
+        assert taylor.kernel(level).level == level
+        np.testing.assert_allclose(v, base, rtol=1e-12, atol=1e-14, err_msg=level)
+    if best != "x86-64-v4":  # a library above the CPU's level is refused, not loaded (it would crash)
+        with pytest.raises(ValueError, match="at best"):
+            taylor.kernel(taylor.LEVELS[taylor.LEVELS.index(best) - 1])
+
+
+def test_a_case_does_not_depend_on_its_neighbours():
+    # Lanes of a block take their own step counts (a done lane takes steps of length zero).
+    k = taylor.kernel()
+    case = (0.2, 0.5, 0.3, 0.7, -0.4, 0.9, 36.0)
+    alone = run([case])[0]
+    mixed = [(0.1, 0.1, 1.0, 5.0, 0.0, 0.0, 3000.0)] * 5 + [case] + [(2.0, 2.0, 0.0, 0.1, 1.0, 0.0, 1.0)] * 30
+    assert run(mixed)[5] == alone
+    big = [case] * (taylor.PARALLEL_MIN_CASES + 3 * k.lanes + 1)
+    assert np.all(run(big) == alone) and np.all(run(big, parallel=False) == alone)
+
+
+def test_inputs_of_length_one_are_read_with_stride_zero():
+    n = 50
+    tau1 = np.linspace(0.2, 8, n)
+    shared = [np.array([0.1]), np.array([0.3]), np.array([1.0]), tau1, np.array([0.0]), np.array([0.0]),
+              np.array([36.0])]
+    full = [np.broadcast_to(a, (n,)).copy() for a in shared]
+    k = taylor.kernel()
+    assert np.array_equal(taylor.evaluate(k, shared), taylor.evaluate(k, full))
+    assert taylor.evaluate(k, [np.zeros(0)] * 7).shape == (0,)
+
+
+def test_too_long_a_flight_is_reported_with_its_index():
+    for level in (None, "numpy"):
+        cases = [(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 36.0)] * 3 + [(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1e8)]
+        with pytest.raises(taylor.TooLong) as info:
+            run(cases, level)
+        assert info.value.index == 3
+    k = taylor.kernel()
+    assert k.step_count(1.0, 36.0) == math.ceil(float(rk.span_of(1.0, 36.0)) / 5.0)
+    assert k.step_count(1.0, 1e8) == -1
+
+
+def test_cpu_level_from_flags():
+    v2 = {"cx16", "lahf_lm", "popcnt", "sse4_1", "sse4_2", "ssse3"}
+    v3 = v2 | {"avx", "avx2", "bmi1", "bmi2", "f16c", "fma", "abm", "movbe", "xsave"}
+    assert taylor.cpu_level(set()) == "generic"
+    assert taylor.cpu_level(v2) == "x86-64-v2"
+    assert taylor.cpu_level(v3) == "x86-64-v3"
+    assert taylor.cpu_level(v3 - {"fma"}) == "x86-64-v2"
+    assert taylor.cpu_level(v3 | {"avx512f", "avx512bw", "avx512cd", "avx512dq", "avx512vl"}) == "x86-64-v4"
+    with pytest.raises(ValueError, match="unknown"):
+        taylor.kernel("avx9000")
+
+
+def test_without_a_compiler_the_numpy_kernel_runs_with_a_notice(monkeypatch, tmp_path, capsys):
+    monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(disk, "find_compiler", lambda: None)
+    taylor.kernel.cache_clear()
+    taylor._notice.cache_clear()
+    try:
+        k = taylor.kernel()
+        assert k.level == "numpy" and not k.compiled
+        assert "NumPy Taylor integrator" in capsys.readouterr().err
+        value = run([(0.05, 0.0, 0.0, 1.0, 1.0, 0.0, 36.0)])
+        assert round(float(value[0]), 3) == 0.332  # Table 2
+    finally:
+        taylor.kernel.cache_clear()
