@@ -298,7 +298,9 @@ def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
     ``<state>_0 = z_<state>``; for ``k = 0..order-1``,
     ``<state>_{k+1} = (1/(k+1)) (Σ a · <s>_{k-j} + forcing of order k)`` with the terms whose order
     ``k - j`` is negative dropped (the series starts at 0) and a coefficient that stays zero never
-    computed; the new state is ``z_<state> + <state>_1 + ... + <state>_order`` (ascending).
+    computed; the new state is ``z_<state> + <state>_1 + ... + <state>_order`` (ascending).  A state
+    that no recurrence reads and whose derivative is ``a`` times another state ``s`` (here y, with
+    y' = ẏ) is summed directly: ``z + a (s_0 + s_1/2 + ... + s_{order-1}/order)``.
 
     Parameters
     ----------
@@ -315,8 +317,10 @@ def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
     >>> p = step_program(taylor_recurrence(), 3)
     >>> p.outputs["y"]
     'y_new'
-    >>> [(r.target, r.scale, r.terms) for r in p.recurrence][4]
-    ('y_2', 0.5, (('a_y_ydot_0', 'ydot_1'),))
+    >>> [(r.target, r.scale, r.terms) for r in p.recurrence][3]
+    ('ydot_2', 0.5, (('a_ydot_ydot_1', 'z_ydot'), ('a_ydot_theta_1', 'z_theta'), ('a_ydot_ydot_0', 'ydot_1'), ('a_ydot_theta_0', 'theta_1')))
+    >>> [(r.target, r.terms) for r in p.recurrence if r.target.startswith("y_")]
+    [('y_sum', (('z_ydot', None), ('0.5', 'ydot_1'), ('0.3333333333333333', 'ydot_2'))), ('y_new', (('z_y', None), ('a_y_ydot_0', 'y_sum')))]
     """
     if order < 1:
         raise ValueError(f"order must be >= 1, got {order}")
@@ -325,11 +329,18 @@ def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
     common, reduced = sp.cse(coefficient_exprs, symbols=sp.numbered_symbols("t_"), optimizations=None)
     coefficients = tuple(common) + tuple(zip(names, reduced))
     forcing = {(i, k): f.name for i, k, f, _ in recurrence.forcing}
+    # A state that no recurrence reads and whose derivative is one coefficient times another state
+    # (y' = ydot) needs no series of its own: z + a Σ_k operand_k / (k + 1), one multiply-add per order.
+    integrals = {state: recurrence.terms[i][0] for i, state in enumerate(recurrence.states)
+                 if recurrence.lags[state] < 0 and len(recurrence.terms[i]) == 1
+                 and recurrence.terms[i][0][2] == 0 and not any(f[0] == i for f in recurrence.forcing)}
     known = {(s, 0): f"z_{s}" for s in recurrence.states}  # (state, k) -> name, coefficients not zero
     steps = []
     for k in range(order):
         new = {}
         for i, state in enumerate(recurrence.states):
+            if state in integrals:
+                continue
             terms = [(a.name, known[(s, k - j)]) for a, s, j in recurrence.terms[i] if (s, k - j) in known]
             if (i, k) in forcing:
                 terms.insert(0, (forcing[(i, k)], None))
@@ -339,8 +350,15 @@ def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
         known.update(new)
     outputs = {}
     for state in recurrence.states:
-        parts = [(known[(state, k)], None) for k in range(order + 1) if (state, k) in known]
         outputs[state] = f"{state}_new"
+        if state in integrals:
+            a, operand, _ = integrals[state]
+            parts = [(repr(1.0 / (k + 1)), known[(operand, k)]) if k else (known[(operand, k)], None)
+                     for k in range(order) if (operand, k) in known]
+            steps.append(Recurrence(f"{state}_sum", None, tuple(parts)))
+            steps.append(Recurrence(outputs[state], None, ((f"z_{state}", None), (a.name, f"{state}_sum"))))
+            continue
+        parts = [(known[(state, k)], None) for k in range(order + 1) if (state, k) in known]
         steps.append(Recurrence(outputs[state], None, tuple(parts)))
     inputs = ("tau0", "h", *recurrence.parameters, *(f"z_{s}" for s in recurrence.states))
     return StepProgram(inputs, coefficients, tuple(steps), outputs, order)
