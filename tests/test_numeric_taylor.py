@@ -155,3 +155,28 @@ def test_without_a_compiler_the_numpy_kernel_runs_with_a_notice(monkeypatch, tmp
         assert round(float(value[0]), 3) == 0.332  # Table 2
     finally:
         taylor.kernel.cache_clear()
+
+
+def test_sensitivities_agree_with_finite_differences_and_the_casadi_ad():
+    from rocket_sym.numeric.api import sensitivities as rk8_sensitivities
+
+    rng = np.random.default_rng(11)
+    n = 40
+    cols = [rng.uniform(0.05, 1.9, n), rng.uniform(0.05, 1.9, n), rng.uniform(-1, 1, n),
+            10 ** rng.uniform(-0.9, 0.9, n), rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(2, 60, n)]
+    k = taylor.kernel()
+    s = taylor.evaluate(k, cols, kind="sensitivities")
+    assert np.array_equal(s[0], taylor.evaluate(k, cols))  # the value is the drift_ratio kernel's, exactly
+    for row, name in zip(s[1:], ("tau1", "K", "J", "B")):
+        i = NAMES.index(name)
+        step = 1e-5 * np.maximum(1.0, np.abs(cols[i]))
+        plus, minus = list(cols), list(cols)
+        plus[i], minus[i] = cols[i] + step, cols[i] - step
+        fd = (taylor.evaluate(k, plus) - taylor.evaluate(k, minus)) / (2 * step)
+        scale = np.abs(row) + 1e-3
+        assert np.max(np.abs(row - fd) / scale) < 1e-6, name
+    ad = rk8_sensitivities(*cols)  # CasADi's forward AD through the RK8
+    for row, other in zip(s, (ad.y_over_x, ad.d_tau1, ad.d_K, ad.d_J, ad.d_B)):
+        assert np.max(np.abs(row - other) / (np.abs(other) + 1e-2)) < 1e-8
+    numpy_rows = taylor.evaluate(taylor.kernel("numpy"), cols, kind="sensitivities")
+    np.testing.assert_allclose(numpy_rows, s, rtol=1e-12, atol=1e-13)

@@ -46,6 +46,7 @@ import sympy as sp
 
 __all__ = ["ORDER", "XI_PER_STEP", "MIN_STEPS", "MAX_STEPS", "TaylorRecurrence", "taylor_recurrence",
            "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence",
+           "CASE_INPUTS", "KernelSpec", "drift_ratio_spec", "sensitivity_spec", "SENSITIVITY_INPUTS",
            "StepGrid", "step_grid"]
 
 ORDER = 32
@@ -374,3 +375,127 @@ def print_recurrence(r: Recurrence) -> str:
     """
     total = " + ".join(f"{a}*{b}" if b is not None else a for a, b in r.terms)
     return total if r.scale is None else f"{float(r.scale)!r}*({total})"
+
+
+CASE_INPUTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
+"""Inputs of one case of a generated kernel, in order (those of ``rocket_sym.drift_ratio``)."""
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    """What a generated Taylor kernel computes: the system, its initial state and its outputs.
+
+    Attributes
+    ----------
+    name : str
+        ``"drift_ratio"`` or ``"sensitivities"``.
+    recurrence : TaylorRecurrence
+        Of the (possibly augmented) linear system.
+    inputs : tuple of sympy.Symbol
+        The case inputs, named as :data:`CASE_INPUTS` (the model's own K, J, B).
+    initial : tuple of sympy.Expr
+        The state at τ = τ1, one expression of the inputs per state of ``recurrence``.
+    outputs : tuple of (str, sympy.Expr)
+        Each output as an expression of the inputs and of the final state ``z_<state>``.
+    """
+
+    name: str
+    recurrence: TaylorRecurrence
+    inputs: tuple
+    initial: tuple
+    outputs: tuple
+
+
+def _case_symbols(system):
+    params = {p.name: p for p in system.parameters}
+    return tuple(params.get(n, sp.Symbol(n, real=True)) for n in CASE_INPUTS)
+
+
+def _initial_state(system, inputs):
+    names = dict(zip(CASE_INPUTS, inputs))
+    # The report's launch: y = ydot = 0 (its choice of axes), theta = theta1, thetadot = thetadot1.
+    values = {"y": 0, "ydot": 0, "theta": names["theta1"], "thetadot": names["thetadot1"]}
+    if tuple(s.name for s in system.states) != tuple(values):
+        raise ValueError(f"the launch state is defined for (y, ydot, theta, thetadot), not {system.states}")
+    return tuple(sp.sympify(values[s.name]) for s in system.states)
+
+
+@lru_cache(maxsize=None)
+def drift_ratio_spec() -> KernelSpec:
+    """The kernel of ``y / (x - x1)`` at ``x - x1 = length``.
+
+    Returns
+    -------
+    KernelSpec
+
+    Examples
+    --------
+    >>> drift_ratio_spec().outputs
+    (('y_over_x', z_y/length),)
+    """
+    from rocket_sym.codegen.rhs import model_system
+
+    system = model_system()
+    inputs = _case_symbols(system)
+    length = inputs[CASE_INPUTS.index("length")]
+    return KernelSpec("drift_ratio", derive_recurrence(system), inputs, _initial_state(system, inputs),
+                      (("y_over_x", sp.Symbol("z_y") / length),))
+
+
+SENSITIVITY_INPUTS = ("tau1", "K", "J", "B")
+"""The inputs :func:`sensitivity_spec` differentiates ``y_over_x`` with respect to, in output order."""
+
+
+@lru_cache(maxsize=None)
+def sensitivity_spec() -> KernelSpec:
+    """The kernel of ``y_over_x`` and its derivatives with respect to τ1, K, J and B.
+
+    Forward-mode differentiation of the exact equations (the variational equations), integrated by the
+    same Taylor series: for a parameter p, w_p = ∂z/∂p obeys w_p' = A w_p + ∂f/∂p with w_p(τ1) = 0;
+    for the launch time, w = ∂z/∂τ1 (the state at τ1 held fixed) obeys w' = A w with
+    w(τ1) = −f(τ1, z1), and the end of the flight moves too: d(y/x)/dτ1 = (w_y + ẏ dτ_end/dτ1)/length,
+    with τ_end from (20).  The augmented system is still linear in its states with coefficients
+    polynomial in τ, so :func:`derive_recurrence` applies as it is.
+
+    Returns
+    -------
+    KernelSpec
+
+    Examples
+    --------
+    >>> spec = sensitivity_spec()
+    >>> [name for name, _ in spec.outputs]
+    ['y_over_x', 'd_tau1', 'd_K', 'd_J', 'd_B']
+    >>> len(spec.recurrence.states)
+    20
+    """
+    from rocket_sym.codegen.rhs import model_system
+    from rocket_sym.symbolic.dimensionless import FirstOrderSystem
+
+    system = model_system()
+    inputs = _case_symbols(system)
+    named = dict(zip(CASE_INPUTS, inputs))
+    z0 = _initial_state(system, inputs)
+    states, rhs, initial = list(system.states), list(system.rhs), list(z0)
+    for wrt in SENSITIVITY_INPUTS:
+        w = [sp.Symbol(f"{s.name}_{wrt}", real=True) for s in system.states]
+        tangent = [sum(sp.diff(f, s) * w_s for s, w_s in zip(system.states, w)) for f in system.rhs]
+        if wrt == "tau1":
+            start = [-f.subs(dict(zip(system.states, z0))).subs(system.independent, named["tau1"])
+                     for f in system.rhs]
+        else:
+            p = named[wrt]
+            tangent = [t + sp.diff(f, p) for t, f in zip(tangent, system.rhs)]
+            start = [sp.diff(v, p) for v in z0]
+        states += w
+        rhs += [sp.expand(t) for t in tangent]
+        initial += start
+    augmented = FirstOrderSystem(system.independent, tuple(states), system.parameters, tuple(rhs), system.x)
+    grid = step_grid()
+    tau1, length = named["tau1"], named["length"]
+    tau_end = grid.tau_of_x.subs(grid.value, grid.x_of_tau.subs(grid.tau, tau1) + length)
+    z = {s.name: sp.Symbol(f"z_{s.name}") for s in states}
+    outputs = [("y_over_x", z["y"] / length),
+               ("d_tau1", (z["y_tau1"] + z["ydot"] * sp.diff(tau_end, tau1)) / length)]
+    outputs += [(f"d_{p}", z[f"y_{p}"] / length) for p in SENSITIVITY_INPUTS[1:]]
+    return KernelSpec("sensitivities", derive_recurrence(augmented), inputs, tuple(initial), tuple(outputs))

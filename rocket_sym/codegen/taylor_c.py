@@ -4,9 +4,12 @@
 step grid, a C99 file with no dependency but ``<math.h>``:
 
 * ``<prefix>steps(tau1, length)``: the step count of a flight (the rule of :mod:`~rocket_sym.codegen.taylor`);
-* ``<prefix>drift_ratio(first, n, in, stride, y_over_x)``: y/(x − x₁) of the cases ``first`` to
+* ``<prefix>drift_ratio(first, n, in, stride, out)``: y/(x − x₁) of the cases ``first`` to
   ``first + n - 1``; ``in`` holds one array per input (``K, J, B, tau1, theta1, thetadot1, length``),
-  read with a stride (0 for a value shared by all cases), so nothing is broadcast in memory.
+  read with a stride (0 for a value shared by all cases), so nothing is broadcast in memory;
+* ``<prefix>sensitivities(first, n, in, stride, out)``: the same with the derivatives of y/(x − x₁)
+  with respect to τ₁, K, J and B, from the variational equations integrated alongside
+  (:func:`~rocket_sym.codegen.taylor.sensitivity_spec`).
 
 The cases are taken in blocks of ``RS_LANES`` (a macro, set per instruction-set level when the file is
 compiled).  Inside a block, the step loop is outside and the loop over the lanes inside it: its body
@@ -28,16 +31,14 @@ from __future__ import annotations
 import sympy as sp
 
 from rocket_sym.codegen.c_printer import RocketC99Printer, emit_comment
-from rocket_sym.codegen.taylor import (MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, print_recurrence,
-                                       step_grid, step_program, taylor_recurrence)
+from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP,
+                                       drift_ratio_spec, print_recurrence, sensitivity_spec, step_grid,
+                                       step_program)
 
-__all__ = ["TaylorC99Printer", "kernel_source", "DEFAULT_LANES", "CASE_INPUTS"]
+__all__ = ["TaylorC99Printer", "kernel_source", "DEFAULT_LANES"]
 
 DEFAULT_LANES = 8
 """Cases per block when ``RS_LANES`` is not defined at compile time."""
-
-CASE_INPUTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
-"""The arrays ``<prefix>drift_ratio`` takes, in order (those of ``rocket_sym.drift_ratio``)."""
 
 
 class TaylorC99Printer(RocketC99Printer):
@@ -72,9 +73,91 @@ def _kinematics(printer, prefix):
     ])
 
 
+def _kernel_c(spec, prefix, order, max_steps, printer) -> str:
+    """The block function and the exported batch function of one :class:`KernelSpec`."""
+    recurrence = spec.recurrence
+    program = step_program(recurrence, order)
+    states, params = recurrence.states, recurrence.parameters
+    name = spec.name
+    body = [f"            const double {s} = {printer.doprint(e)};" for s, e in program.coefficients]
+    body += [f"            const double {r.target} = {print_recurrence(r)};" for r in program.recurrence]
+    lane_in = [f"            const double {p} = {p}_[i];" for p in params]
+    lane_in += [f"            const double z_{s} = Z_{s}[i];" for s in states]
+    commit = [f"            Z_{s}[i] = {program.outputs[s]};" for s in states]
+    used = {str(v) for _, e in spec.outputs for v in e.free_symbols}  # what the outputs read
+    kept = [n for n in CASE_INPUTS if n in used]
+    arrays = ", ".join([f"{p}_[RS_LANES]" for p in params] + [f"Z_{s}[RS_LANES]" for s in states]
+                       + [f"In_{n}[RS_LANES]" for n in kept])
+    loads = [f"        const double {n} = in[{k}][c * stride[{k}]];" for k, n in enumerate(CASE_INPUTS)]
+    keep = [f"        In_{n}[i] = {n};" for n in kept] + [f"        {p}_[i] = {p};" for p in params]
+    start = [f"        Z_{s}[i] = {printer.doprint(e)};" for s, e in zip(states, spec.initial)]
+    final = [f"        const double {n} = In_{n}[i];" for n in kept]
+    final += [f"        const double z_{s} = Z_{s}[i];" for s in states if f"z_{s}" in used]
+    final += [f"        out[{j}][first + i] = {printer.doprint(e)};" for j, (_, e) in enumerate(spec.outputs)]
+    outputs = ", ".join(n for n, _ in spec.outputs)
+    return f"""/* {name}: one block of m <= RS_LANES cases starting at index first (see {prefix}{name}). */
+static long long block_{name}(long long first, int m, const double *const *in, const long long *stride,
+                            double *const *out)
+{{
+    double {arrays};
+    double Xi1[RS_LANES], Hxi[RS_LANES], Tau0[RS_LANES], Xi_end[RS_LANES], Steps[RS_LANES];
+    double n_max = 0.0, step;
+    int i;
+    for (i = 0; i < RS_LANES; ++i) {{
+        const long long c = first + (i < m ? i : m - 1);  /* spare lanes repeat the last case */
+{chr(10).join(loads)}
+        const long long n = {prefix}steps(tau1, length);
+        if (n < 0) return c + 1;
+{chr(10).join(keep)}
+{chr(10).join(start)}
+        Xi1[i] = xi_of_tau(tau1);
+        Tau0[i] = tau1;
+        Xi_end[i] = xi_of_tau(tau_of_x(x_of_tau(tau1) + length));
+        Steps[i] = (double)n;
+        Hxi[i] = (Xi_end[i] - Xi1[i]) / Steps[i];
+        if (Steps[i] > n_max) n_max = Steps[i];
+    }}
+    for (step = 0.0; step < n_max; step += 1.0) {{
+        for (i = 0; i < RS_LANES; ++i) {{
+            const double tau0 = Tau0[i];
+            /* No branch in the vectorised loop: a lane past its last step has xi_next = xi_end, so
+               tau0 = tau_next, h = 0 and the step leaves its state exactly as it is. */
+            const double xi_next = step + 1.0 < Steps[i] ? Xi1[i] + (step + 1.0) * Hxi[i] : Xi_end[i];
+            const double tau_next = tau_of_xi(xi_next);
+            const double h = tau_next - tau0;
+{chr(10).join(lane_in)}
+{chr(10).join(body)}
+{chr(10).join(commit)}
+            Tau0[i] = tau_next;
+        }}
+    }}
+    for (i = 0; i < m; ++i) {{
+{chr(10).join(final)}
+    }}
+    return 0;
+}}
+
+/* {name} ({outputs}) of the cases first .. first + n - 1.  in[k] holds input k
+   ({", ".join(CASE_INPUTS)}), case c at in[k][c * stride[k]] (stride 0: one value for all
+   cases); output j of case c goes to out[j][c].  Returns 0, or 1 + the index of a case whose flight
+   is invalid or needs more than {max_steps} steps (the blocks before it are written). */
+long long {prefix}{name}(long long first, long long n, const double *const *in, const long long *stride,
+                         double *const *out)
+{{
+    long long start;
+    for (start = first; start < first + n; start += RS_LANES) {{
+        const int m = first + n - start < RS_LANES ? (int)(first + n - start) : RS_LANES;
+        const long long bad = block_{name}(start, m, in, stride, out);
+        if (bad) return bad;
+    }}
+    return 0;
+}}
+"""
+
+
 def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: float = XI_PER_STEP,
-                  min_steps: int = MIN_STEPS, max_steps: int = MAX_STEPS) -> str:
-    """The C source of the structure-of-arrays Taylor kernel.
+                  min_steps: int = MIN_STEPS, max_steps: int = MAX_STEPS, specs=None) -> str:
+    """The C source of the structure-of-arrays Taylor kernels.
 
     Parameters
     ----------
@@ -86,36 +169,25 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
         Span of ξ per step (the step rule).
     min_steps, max_steps : int
         Fewest steps of a flight; most steps (beyond, the case is refused).
+    specs : sequence of KernelSpec, optional
+        The kernels to print; :func:`~rocket_sym.codegen.taylor.drift_ratio_spec` and
+        :func:`~rocket_sym.codegen.taylor.sensitivity_spec` by default.
 
     Returns
     -------
     str
         C99 source; ``RS_LANES`` (cases per block) may be defined by the compiler's command line.
     """
-    recurrence = taylor_recurrence()
-    program = step_program(recurrence, order)
+    specs = (drift_ratio_spec(), sensitivity_spec()) if specs is None else tuple(specs)
     printer = TaylorC99Printer({"order": "none"})
-    states = recurrence.states
-    params = recurrence.parameters
-    if states != ("y", "ydot", "theta", "thetadot"):
-        raise ValueError(f"the kernel's initial state is written for (y, ydot, theta, thetadot), not {states}")
-    body = [f"            const double {s} = {printer.doprint(e)};" for s, e in program.coefficients]
-    body += [f"            const double {r.target} = {print_recurrence(r)};" for r in program.recurrence]
-    lane_in = [f"            const double {p} = {p}_[i];" for p in params]
-    lane_in += [f"            const double z_{s} = Z_{s}[i];" for s in states]
-    commit = [f"            Z_{s}[i] = {program.outputs[s]};" for s in states]
-    arrays = ", ".join(f"{n}_[RS_LANES]" for n in params) + ", " + \
-        ", ".join(f"Z_{s}[RS_LANES]" for s in states)
-    y_state, theta_state, thetadot_state = states[0], states[2], states[3]
-    loads = [f"        const double {n} = in[{k}][c * stride[{k}]];" for k, n in enumerate(CASE_INPUTS)]
-    length_index = CASE_INPUTS.index("length")
     header = emit_comment([
         f"Taylor-series integrator of equations (20)-(22), order {order}, structure of arrays.",
         "Generated by rocket_sym.codegen.taylor_c from the SymPy model (first_order_system());",
         "the recurrence of the Taylor coefficients is derived by rocket_sym.codegen.taylor.",
         f"Step rule: n = max({min_steps}, ceil((xi_end - xi1) / {xi_per_step!r})) steps equal in",
-        "xi = x + 2 tau, each one series in tau.",
+        "xi = x + 2 tau, each one series in tau.  Kernels: " + ", ".join(s.name for s in specs) + ".",
     ])
+    kernels = "\n".join(_kernel_c(spec, prefix, order, max_steps, printer) for spec in specs)
     return f"""{header}
 
 #include <math.h>
@@ -138,61 +210,7 @@ long long {prefix}steps(double tau1, double length)
     return n <= {max_steps}.0 ? (long long)n : -1;
 }}
 
-/* One block of m <= RS_LANES cases starting at index first: input k of case c is in[k][c * stride[k]]. */
-static long long block(long long first, int m, const double *const *in, const long long *stride, double *y_over_x)
-{{
-    double {arrays};
-    double Xi1[RS_LANES], Hxi[RS_LANES], Tau0[RS_LANES], Xi_end[RS_LANES], Steps[RS_LANES];
-    double n_max = 0.0, step;
-    int i;
-    for (i = 0; i < RS_LANES; ++i) {{
-        const long long c = first + (i < m ? i : m - 1);  /* spare lanes repeat the last case */
-{chr(10).join(loads)}
-        const long long n = {prefix}steps(tau1, length);
-        if (n < 0) return c + 1;
-        K_[i] = K; J_[i] = J; B_[i] = B;
-        Z_{y_state}[i] = 0.0; Z_{states[1]}[i] = 0.0; Z_{theta_state}[i] = theta1; Z_{thetadot_state}[i] = thetadot1;
-        Xi1[i] = xi_of_tau(tau1);
-        Tau0[i] = tau1;
-        Xi_end[i] = xi_of_tau(tau_of_x(x_of_tau(tau1) + length));
-        Steps[i] = (double)n;
-        Hxi[i] = (Xi_end[i] - Xi1[i]) / Steps[i];
-        if (Steps[i] > n_max) n_max = Steps[i];
-    }}
-    for (step = 0.0; step < n_max; step += 1.0) {{
-        for (i = 0; i < RS_LANES; ++i) {{
-            const double tau0 = Tau0[i];
-            /* No branch in the vectorised loop: a lane past its last step has xi_next = xi_end, so
-               tau0 = tau_next, h = 0 and the step leaves its state exactly as it is. */
-            const double xi_next = step + 1.0 < Steps[i] ? Xi1[i] + (step + 1.0) * Hxi[i] : Xi_end[i];
-            const double tau_next = tau_of_xi(xi_next);
-            const double h = tau_next - tau0;
-{chr(10).join(lane_in)}
-{chr(10).join(body)}
-{chr(10).join(commit)}
-            Tau0[i] = tau_next;
-        }}
-    }}
-    for (i = 0; i < m; ++i) y_over_x[first + i] = Z_{y_state}[i] / in[{length_index}][(first + i) * stride[{length_index}]];
-    return 0;
-}}
-
-/* y/(x - x1) at x - x1 = length of cases first .. first + n - 1.  in[k] holds input k ({", ".join(CASE_INPUTS)}),
-   case c at in[k][c * stride[k]] (stride 0: one value for all cases); the result of case c goes to
-   y_over_x[c].  Returns 0, or 1 + the index of a case whose flight is invalid or needs more than
-   {max_steps} steps (the cases of the blocks before it are written). */
-long long {prefix}drift_ratio(long long first, long long n, const double *const *in, const long long *stride,
-                         double *y_over_x)
-{{
-    long long start;
-    for (start = first; start < first + n; start += RS_LANES) {{
-        const int m = first + n - start < RS_LANES ? (int)(first + n - start) : RS_LANES;
-        const long long bad = block(start, m, in, stride, y_over_x);
-        if (bad) return bad;
-    }}
-    return 0;
-}}
-
+{kernels}
 /* Cases per block this library was compiled with. */
 int {prefix}lanes(void) {{ return RS_LANES; }}
 

@@ -48,7 +48,7 @@ import numpy as np
 from rocket_sym.codegen import cache as disk
 from rocket_sym.numeric.batch import threads
 
-__all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "cpu_level", "Kernel", "kernel", "evaluate",
+__all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "cpu_level", "Kernel", "kernel", "evaluate",
            "TooLong"]
 
 PREFIX = "rs_taylor_"
@@ -79,8 +79,11 @@ _REQUIRES = {
 PARALLEL_MIN_CASES = 4096
 """Batches from this size on are shared out among threads; below, one thread is faster."""
 
-_FORMAT = 1
+_FORMAT = 2
 """Version of the cache entry's layout (part of its key)."""
+
+OUTPUTS = {"drift_ratio": ("y_over_x",), "sensitivities": ("y_over_x", "d_tau1", "d_K", "d_J", "d_B")}
+"""The kernels of a library and their outputs, in order."""
 
 
 class TooLong(Exception):
@@ -145,7 +148,8 @@ class Kernel:
     order : int
         Order of the series of each step.
     function : object
-        The ctypes function ``drift_ratio(first, n, in, stride, out)``, or the generated NumPy module.
+        The ctypes functions ``{kind: f(first, n, in, stride, out)}`` of :data:`OUTPUTS`, or the
+        generated NumPy module.
     steps : object
         The ctypes function ``steps(tau1, length)``, or the NumPy module's ``steps``.
     """
@@ -185,15 +189,18 @@ def _source(directory: Path) -> Path:
 
 def _load_library(path: Path, level: str) -> Kernel:
     lib = ctypes.CDLL(str(path))
-    function = getattr(lib, f"{PREFIX}drift_ratio")
-    function.restype = ctypes.c_longlong
-    function.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
-                         ctypes.c_void_p]
+    functions = {}
+    for kind in OUTPUTS:
+        function = getattr(lib, f"{PREFIX}{kind}")
+        function.restype = ctypes.c_longlong
+        function.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
+                             ctypes.c_void_p]
+        functions[kind] = function
     steps = getattr(lib, f"{PREFIX}steps")
     steps.restype = ctypes.c_longlong
     steps.argtypes = [ctypes.c_double, ctypes.c_double]
     lanes, order = getattr(lib, f"{PREFIX}lanes"), getattr(lib, f"{PREFIX}order")
-    return Kernel(level, int(lanes()), int(order()), function, steps)
+    return Kernel(level, int(lanes()), int(order()), functions, steps)
 
 
 def _numpy_kernel(directory: Path) -> Kernel:
@@ -208,7 +215,7 @@ def _numpy_kernel(directory: Path) -> Kernel:
             spec = importlib.util.spec_from_file_location(name, path)
             module = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(module)
-            if hasattr(module, "drift_ratio") and hasattr(module, "steps"):
+            if all(hasattr(module, f) for f in (*OUTPUTS, "steps")):
                 return Kernel("numpy", 1, int(module.ORDER), module, module.steps)
         except (SyntaxError, ImportError, NameError, AttributeError, OSError):
             pass  # a damaged entry: regenerate once
@@ -269,12 +276,13 @@ def _notice(reason: str) -> None:
           file=sys.stderr)
 
 
-def _run(k: Kernel, pointers, strides, out: np.ndarray, start: int, stop: int) -> int:
-    return int(k.function(start, stop - start, pointers, strides, out.ctypes.data))
+def _run(function, pointers, strides, outputs, start: int, stop: int) -> int:
+    return int(function(start, stop - start, pointers, strides, outputs))
 
 
-def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True) -> np.ndarray:
-    """y/(x − x₁) of a batch of cases.
+def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
+             kind: str = "drift_ratio") -> np.ndarray:
+    """y/(x − x₁) (or it and its derivatives) of a batch of cases.
 
     Parameters
     ----------
@@ -287,11 +295,14 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True) -> 
         The batch size (the longest input's length by default).
     parallel : bool
         Share batches of ``PARALLEL_MIN_CASES`` cases or more out among :func:`threads` threads.
+    kind : {"drift_ratio", "sensitivities"}
+        Which kernel (:data:`OUTPUTS`).
 
     Returns
     -------
     numpy.ndarray
-        ``n`` values.
+        ``n`` values of ``y_over_x`` for ``"drift_ratio"``; ``(5, n)`` (``y_over_x, d_tau1, d_K, d_J,
+        d_B``) for ``"sensitivities"``.
 
     Raises
     ------
@@ -299,9 +310,10 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True) -> 
         With the index of a case whose flight needs more steps than the kernel takes.
     """
     n = max(a.size for a in inputs) if n is None else n
-    out = np.empty(n)
+    out = np.empty((len(OUTPUTS[kind]), n))
+    result = out[0] if kind == "drift_ratio" else out
     if n == 0:
-        return out
+        return result
     if not k.compiled:
         columns = [np.broadcast_to(a, (n,)) for a in inputs]
         counts = k.steps(columns[3], columns[6])
@@ -310,22 +322,24 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True) -> 
             raise TooLong(int(bad[0]))
         for start in range(0, n, 4096):
             stop = min(n, start + 4096)
-            out[start:stop] = k.function.drift_ratio(*(c[start:stop] for c in columns))
-        return out
+            out[:, start:stop] = getattr(k.function, kind)(*(c[start:stop] for c in columns))
+        return result
     for a in inputs:
         if a.dtype != np.float64 or a.ndim != 1 or not a.flags.c_contiguous or a.size not in (1, n):
             raise ValueError("inputs must be contiguous 1-D float64 arrays of length n or 1")
     pointers = (ctypes.c_void_p * len(inputs))(*(a.ctypes.data for a in inputs))
     strides = (ctypes.c_longlong * len(inputs))(*(0 if a.size == 1 and n != 1 else 1 for a in inputs))
+    outputs = (ctypes.c_void_p * len(out))(*(row.ctypes.data for row in out))
+    function = k.function[kind]
     parts = threads() if parallel and n >= PARALLEL_MIN_CASES else 1
     if parts == 1:
-        status = [_run(k, pointers, strides, out, 0, n)]
+        status = [_run(function, pointers, strides, outputs, 0, n)]
     else:
         size = -(-n // parts // k.lanes) * k.lanes
         bounds = [(start, min(n, start + size)) for start in range(0, n, size)]
         with ThreadPoolExecutor(max_workers=len(bounds)) as pool:
-            status = list(pool.map(lambda b: _run(k, pointers, strides, out, *b), bounds))
+            status = list(pool.map(lambda b: _run(function, pointers, strides, outputs, *b), bounds))
     bad = [s for s in status if s]
     if bad:
         raise TooLong(min(bad) - 1)
-    return out
+    return result
