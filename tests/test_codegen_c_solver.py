@@ -4,7 +4,8 @@
 builds the library and ``drift_ratio`` with the system compiler at the Makefile's default flags
 (``-O2 -std=c99``, no ``-march=native``), and the values are compared with
 
-* ``rocket_sym.drift_ratio`` (one scalar case per call, so each uses its own step count): 1e-12
+* ``rocket_sym.numeric.api.rk8_drift_ratio``, the RK8 whose CasADi graph the C is generated from (one
+  scalar case per call, so each uses its own step count): 1e-12
   relative, and bit for bit on x86-64;
 * CasADi's virtual machine evaluating ``compose(generated(), n)`` (the same graph, not compiled).
 """
@@ -20,7 +21,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from codegen_c_support import compile_program, make, run_lines
 
-import rocket_sym
+from rocket_sym.numeric.api import rk8_drift_ratio  # the C solver is the RK8's C
 from rocket_sym.cli import main
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator
@@ -89,7 +90,7 @@ def compared(built):
     _, harness = built
     cases = _cases()
     c_values = _run_cases(harness, cases)
-    python = np.array([rocket_sym.drift_ratio(*c) for c in cases])
+    python = np.array([rk8_drift_ratio(*c) for c in cases])
     return cases, c_values, python
 
 
@@ -99,7 +100,7 @@ def test_report_grid_and_random_cases_agree_with_drift_ratio_to_1e_12(compared):
     worst = int(np.argmax(relative))
     assert relative.max() <= RTOL, (
         f"max relative difference {relative.max():.2e} at {cases[worst]}: C {c_values[worst]!r}, "
-        f"rocket_sym.drift_ratio {python[worst]!r}")
+        f"rk8_drift_ratio {python[worst]!r}")
 
 
 @pytest.mark.skipif(not X86_64, reason="bit identity measured on x86-64 only (other ISAs may contract "
@@ -147,7 +148,7 @@ def test_library_refuses_bad_input_with_a_status(built):
 def test_too_long_a_flight_is_refused_as_python_refuses_it(built):
     out, _ = built
     with pytest.raises(InputError, match="too long a flight"):
-        rocket_sym.drift_ratio(0.05, 0.0, 0.0, 1.0, 1.0, 0.0, 1e9)
+        rk8_drift_ratio(0.05, 0.0, 0.0, 1.0, 1.0, 0.0, 1e9)
     done = subprocess.run([str(out / "drift_ratio"), "0.05", "0", "0", "1", "1", "0", "1e9"],
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 2 and "too long" in done.stderr and done.stdout == ""
@@ -160,7 +161,7 @@ def test_K_and_J_beyond_the_accurate_range_are_refused_as_python_refuses_them(bu
     status, value = run_lines(harness, [f"d {K!r} {J!r} 0 0.1 1 0 36"])
     assert status == "1" and value == "-12345"  # RS_BAD_INPUT, y_over_x untouched
     with pytest.raises(InputError, match="must be <= 2"):
-        rocket_sym.drift_ratio(K, J, 0.0, 0.1, 1.0, 0.0, 36.0)
+        rk8_drift_ratio(K, J, 0.0, 0.1, 1.0, 0.0, 36.0)
     done = subprocess.run([str(out / "drift_ratio"), repr(K), repr(J), "0", "0.1", "1", "0", "36"],
                           capture_output=True, text=True)
     assert done.returncode == 2 and "accuracy is not established" in done.stderr and done.stdout == ""
@@ -171,7 +172,7 @@ def test_largest_accepted_K_and_J_are_integrated(built):
     args = ["2", "2", "1", "1", "1", "1", "36"]
     done = subprocess.run([str(out / "drift_ratio"), *args], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*map(float, args)), rel=RTOL)
+    assert float(done.stdout) == pytest.approx(rk8_drift_ratio(*map(float, args)), rel=RTOL)
 
 
 def _accepted(text: str) -> float | None:
@@ -206,7 +207,7 @@ def test_program_accepts_exactly_the_finite_numbers_with_positive_tau1_and_lengt
              and values[6] > 0)
     if valid:
         assert done.returncode == 0, (args, done.stderr)
-        assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*values), rel=RTOL, abs=1e-300)
+        assert float(done.stdout) == pytest.approx(rk8_drift_ratio(*values), rel=RTOL, abs=1e-300)
     else:
         assert done.returncode == 2, (args, done.stdout, done.stderr)
         assert "usage: drift_ratio" in done.stderr
@@ -219,7 +220,7 @@ def test_program_prints_y_over_x_with_17_digits(built):
     assert done.returncode == 0, done.stderr
     value = float(done.stdout)
     assert round(value, 3) == 0.332  # Table 2, K = .05, J = 0, tau1 = 1, theta1 = 1
-    assert value == pytest.approx(rocket_sym.drift_ratio(*map(float, args)), rel=RTOL)
+    assert value == pytest.approx(rk8_drift_ratio(*map(float, args)), rel=RTOL)
 
 
 @pytest.mark.parametrize("args, message", [

@@ -127,7 +127,7 @@ def test_too_long_a_flight_is_reported_with_its_index():
         assert info.value.index == 3
     k = taylor.kernel()
     assert k.step_count(1.0, 36.0) == math.ceil(float(rk.span_of(1.0, 36.0)) / 5.0)
-    assert k.step_count(1.0, 1e8) == -1
+    assert k.step_count(1.0, 1e8) > k.max_steps and k.step_count(-1.0, 36.0) == -1
 
 
 def test_cpu_level_from_flags():

@@ -107,7 +107,7 @@ static long long block_{name}(long long first, int m, const double *const *in, c
         const long long c = first + (i < m ? i : m - 1);  /* spare lanes repeat the last case */
 {chr(10).join(loads)}
         const long long n = {prefix}steps(tau1, length);
-        if (n < 0) return c + 1;
+        if (n < 0 || n > {max_steps}) return c + 1;
 {chr(10).join(keep)}
 {chr(10).join(start)}
         Xi1[i] = xi_of_tau(tau1);
@@ -198,7 +198,8 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
 
 {_kinematics(printer, prefix)}
 
-/* Steps of a flight from tau1 over x - x1 = length; -1 beyond {max_steps}, or for bad input. */
+/* Steps of a flight from tau1 over x - x1 = length (the kernels refuse more than {max_steps});
+   -1 for bad input or a count beyond 2^53. */
 long long {prefix}steps(double tau1, double length)
 {{
     double xi1, span, n;
@@ -207,7 +208,7 @@ long long {prefix}steps(double tau1, double length)
     span = xi_of_tau(tau_of_x(x_of_tau(tau1) + length)) - xi1;
     n = ceil(span / {xi_per_step!r});
     if (n < {min_steps}.0) n = {min_steps}.0;
-    return n <= {max_steps}.0 ? (long long)n : -1;
+    return n < 9007199254740992.0 ? (long long)n : -1;
 }}
 
 {kernels}
@@ -216,4 +217,7 @@ int {prefix}lanes(void) {{ return RS_LANES; }}
 
 /* Order of the series of each step. */
 int {prefix}order(void) {{ return {order}; }}
+
+/* Most steps of a flight the kernels take. */
+long long {prefix}max_steps(void) {{ return {max_steps}; }}
 """

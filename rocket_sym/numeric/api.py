@@ -23,16 +23,18 @@ import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
+from rocket_sym.numeric import taylor
 from rocket_sym.numeric.batch import evaluate
 
-__all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case"]
+__all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case",
+           "rk8_drift_ratio", "rk8_sensitivities"]
 
 _ARGUMENTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
 
 
 @dataclass(frozen=True)
 class Case:
-    """Validated, broadcast inputs: one float array per argument, all of ``shape``."""
+    """Validated, broadcast inputs: one float array per argument, all of ``shape`` (read-only views)."""
 
     K: np.ndarray
     J: np.ndarray
@@ -54,6 +56,20 @@ class Case:
         """The seven inputs as contiguous 1-D float arrays (all cases, or those selected by ``index``)."""
         arrays = [getattr(self, n).reshape(-1) for n in _ARGUMENTS]
         return arrays if index is None else [a[index] for a in arrays]
+
+    def kernel_inputs(self):
+        """The seven inputs for the Taylor kernel: a value shared by every case as one element (the
+        kernel reads it with stride 0), else a contiguous 1-D array of all cases (copied only when the
+        caller's array was not already one)."""
+        n = math.prod(self.shape)
+        out = []
+        for name in _ARGUMENTS:
+            a = getattr(self, name)
+            if n > 1 and a.size and not any(a.strides):
+                out.append(np.ascontiguousarray(a.reshape(-1)[:1]))
+            else:
+                out.append(np.ascontiguousarray(a).reshape(-1))
+        return out
 
 
 def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
@@ -86,39 +102,43 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     rocket_sym.errors.InputError: tau1 must be > 0 (the launch time of (24)), got -1.0
     """
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
-    arrays = {}
+    arrays, low, high = {}, {}, {}
     for name, value in values.items():
         try:
             array = np.asarray(value, dtype=float)
         except (TypeError, ValueError):
             raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
-        bad = ~np.isfinite(array)
-        if bad.any():
+        # One pass each for the smallest and largest value (NaN propagates to both), not a mask per check.
+        low[name], high[name] = (float(array.min()), float(array.max())) if array.size else (math.inf, -math.inf)
+        if array.size and not (math.isfinite(low[name]) and math.isfinite(high[name])):
+            bad = ~np.isfinite(array)
             raise InputError(f"{name} must be finite, got {float(array[bad].flat[0])!r}")
         arrays[name] = array
+
+    def first(name, bad):
+        return float(arrays[name][bad(arrays[name])].flat[0])
+
     for name, meaning in (("tau1", "the launch time of (24)"), ("length", "the distance x - x1 flown")):
-        bad = arrays[name] <= 0
-        if bad.any():
-            raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
+        if low[name] <= 0:
+            raise InputError(f"{name} must be > 0 ({meaning}), got {first(name, lambda a: a <= 0)!r}")
     # K < 0 (C_Nα < 0) or J < 0 (jet "anti-damping") make the motion grow without bound: outside the model.
     for name, meaning in (("K", "K of (17) is proportional to the lift slope C_Nα > 0"),
                           ("J", "J of (18) is proportional to μ r_e² >= 0")):
-        bad = arrays[name] < 0
-        if bad.any():
-            raise InputError(f"{name} must be >= 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
-    # Above these the fixed-step integrator's 1e-9 is not established (rk.K_MAX, rk.J_MAX): say so.
+        if low[name] < 0:
+            raise InputError(f"{name} must be >= 0 ({meaning}), got {first(name, lambda a: a < 0)!r}")
+    # Above these the integrator's 1e-9 is not established (rk.K_MAX, rk.J_MAX): say so.
     for name, largest in (("K", rk.K_MAX), ("J", rk.J_MAX)):
-        bad = arrays[name] > largest
-        if bad.any():
+        if high[name] > largest:
             raise InputError(f"{name} must be <= {largest:g}: beyond it the integrator's accuracy is not "
                              f"established (the report's grid reaches K = .20, J = .50), got "
-                             f"{float(arrays[name][bad].flat[0])!r}")
+                             f"{first(name, lambda a: a > largest)!r}")
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in arrays.items() if a.shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
-    broadcast = {n: np.array(np.broadcast_to(a, shape)) for n, a in arrays.items()}
+    # Read-only views: broadcasting copies nothing (the Taylor kernel reads a shared value with stride 0).
+    broadcast = {n: np.broadcast_to(a, shape) for n, a in arrays.items()}
     return Case(**broadcast, shape=shape)
 
 
@@ -149,9 +169,11 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
 
     Integrates (21)-(22) from ``tau = tau1`` (``y = ydot = 0``, ``theta = theta1``,
     ``thetadot = thetadot1``) to ``tau_end = sqrt(tau1**2 + 2 length)`` (from (20)) with the generated
-    fixed-step RK8 integrator (:mod:`rocket_sym.numeric.integrator`): relative error about 1e-11 on the
-    report's cases and within 1e-9 over the tested range (tau1 0.1 to 10, up to 100 yaw cycles); where
-    disturbances cancel, within 1e-9 of the size of their separate effects (``docs/numerics.md``).
+    Taylor-series kernel (:mod:`rocket_sym.numeric.taylor`, order 32, one step per 5 units of the
+    blended variable): relative error within 3.3e-11 over the accepted range (tau1 0.1 to 10, K and J
+    0 to 2, up to 100 yaw cycles); where disturbances cancel, within 1e-9 of the size of their separate
+    effects (``docs/numerics.md``).  Batches from ``taylor.PARALLEL_MIN_CASES`` cases are shared out
+    among the CPUs.
 
     Parameters
     ----------
@@ -183,6 +205,43 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     Examples
     --------
     >>> round(drift_ratio(K=0.2, J=0.1, B=1.0, tau1=2.0), 3)  # Table 8, off-axis thrust
+    0.278
+    """
+    case = validate(K, J, B, tau1, theta1, thetadot1, length)
+    result = _taylor(case, "drift_ratio").reshape(case.shape)
+    return float(result) if result.ndim == 0 else result
+
+
+def _taylor(case: Case, kind: str) -> np.ndarray:
+    """Evaluate the Taylor kernel ``kind`` on validated cases (flat outputs)."""
+    k = taylor.kernel()
+    try:
+        return taylor.evaluate(k, case.kernel_inputs(), n=math.prod(case.shape), kind=kind)
+    except taylor.TooLong as err:
+        length = float(np.broadcast_to(case.length, case.shape).flat[err.index])
+        steps = k.step_count(float(np.broadcast_to(case.tau1, case.shape).flat[err.index]), length)
+        raise InputError(f"length = {length!r} is too long a flight: it needs {steps} integration steps, "
+                         f"more than the limit of {k.max_steps} (about 4e5 yaw cycles)") from None
+
+
+def rk8_drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
+    """:func:`drift_ratio` by the previous kernel, the CasADi-generated fixed-step RK8.
+
+    The independent second integrator of the tests (a different method, variable and step grid) and
+    the "previous kernel" of ``benchmarks/bench_peers.py``; same inputs, checks and output.
+
+    Parameters
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : array_like
+        As for :func:`drift_ratio`.
+
+    Returns
+    -------
+    numpy.ndarray or float
+
+    Examples
+    --------
+    >>> round(rk8_drift_ratio(K=0.2, J=0.1, B=1.0, tau1=2.0), 3)  # Table 8, off-axis thrust
     0.278
     """
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
@@ -337,9 +396,10 @@ class Sensitivities:
 def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sensitivities:
     """Derivatives of the drift ratio with respect to ``tau1``, ``K``, ``J`` and ``B``.
 
-    Forward-mode automatic differentiation through the same RK8 integrator as :func:`drift_ratio`
-    (the derivative of the discrete solution, equal to the exact derivative to about the
-    integrator's accuracy).
+    Forward-mode Taylor integration of the variational equations alongside (20)-(22), by the same
+    recurrence and step grid as :func:`drift_ratio` (:func:`rocket_sym.codegen.taylor.sensitivity_spec`);
+    checked against finite differences and CasADi's forward AD through the RK8
+    (:func:`rk8_sensitivities`).
 
     Parameters
     ----------
@@ -361,6 +421,31 @@ def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sens
     >>> s = sensitivities(K=0.0, J=0.0, B=1.0, tau1=1.0)
     >>> round(s.y_over_x, 3), round(s.d_B, 3)  # linear in B: d(y/x)/dB = y/x at B = 1
     (0.234, 0.234)
+    """
+    case = validate(K, J, B, tau1, theta1, thetadot1, length)
+    values = [v.reshape(case.shape) for v in _taylor(case, "sensitivities")]
+    return Sensitivities(*[float(v) if v.ndim == 0 else v for v in values])
+
+
+def rk8_sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sensitivities:
+    """:func:`sensitivities` by CasADi's forward automatic differentiation through the RK8.
+
+    The derivative of the discrete RK8 solution (equal to the exact one to about the integrator's
+    accuracy): the independent check of :func:`sensitivities`.
+
+    Parameters
+    ----------
+    K, J, B, tau1, theta1, thetadot1, length : array_like
+        As for :func:`drift_ratio`.
+
+    Returns
+    -------
+    Sensitivities
+
+    Examples
+    --------
+    >>> round(rk8_sensitivities(K=0.0, J=0.0, B=1.0, tau1=1.0).d_B, 3)
+    0.234
     """
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
     n = math.prod(case.shape)

@@ -152,6 +152,8 @@ class Kernel:
         generated NumPy module.
     steps : object
         The ctypes function ``steps(tau1, length)``, or the NumPy module's ``steps``.
+    max_steps : int
+        The most steps of a flight the kernels take (longer flights are refused, :class:`TooLong`).
     """
 
     level: str
@@ -159,6 +161,7 @@ class Kernel:
     order: int
     function: object
     steps: object
+    max_steps: int
 
     @property
     def compiled(self) -> bool:
@@ -166,7 +169,7 @@ class Kernel:
         return self.level != "numpy"
 
     def step_count(self, tau1: float, length: float) -> int:
-        """The number of Taylor steps of one flight (-1 when it is invalid or too long)."""
+        """The number of Taylor steps of one flight (-1 when it is invalid)."""
         if self.compiled:
             return int(self.steps(float(tau1), float(length)))
         return int(self.steps(np.asarray(float(tau1)), np.asarray(float(length))))
@@ -200,7 +203,9 @@ def _load_library(path: Path, level: str) -> Kernel:
     steps.restype = ctypes.c_longlong
     steps.argtypes = [ctypes.c_double, ctypes.c_double]
     lanes, order = getattr(lib, f"{PREFIX}lanes"), getattr(lib, f"{PREFIX}order")
-    return Kernel(level, int(lanes()), int(order()), functions, steps)
+    max_steps = getattr(lib, f"{PREFIX}max_steps")
+    max_steps.restype = ctypes.c_longlong
+    return Kernel(level, int(lanes()), int(order()), functions, steps, int(max_steps()))
 
 
 def _numpy_kernel(directory: Path) -> Kernel:
@@ -216,7 +221,7 @@ def _numpy_kernel(directory: Path) -> Kernel:
             module = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(module)
             if all(hasattr(module, f) for f in (*OUTPUTS, "steps")):
-                return Kernel("numpy", 1, int(module.ORDER), module, module.steps)
+                return Kernel("numpy", 1, int(module.ORDER), module, module.steps, int(module.MAX_STEPS))
         except (SyntaxError, ImportError, NameError, AttributeError, OSError):
             pass  # a damaged entry: regenerate once
     raise RuntimeError(f"the generated NumPy Taylor module {path} cannot be loaded")
