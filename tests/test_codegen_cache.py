@@ -8,6 +8,8 @@ import textwrap
 import pytest
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen import kernels
+from rocket_sym.codegen.flight import FUNCTION_NAMES
 from rocket_sym.numeric import integrator as rk
 
 
@@ -63,24 +65,24 @@ def test_key_covers_model_sources_versions_and_options(tmp_path):
 
 def test_stale_entry_is_not_served(tmp_path, monkeypatch):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    rk.generated.__wrapped__()
+    kernels.generated.__wrapped__("planar")
     (old,) = list(tmp_path.iterdir())
     # A changed generation option (as a changed model source would) gives a new key, a new entry.
-    monkeypatch.setattr(rk, "_OPTIONS", {**rk._OPTIONS, "format": -1})
-    rk.generated.__wrapped__()
+    monkeypatch.setattr(kernels, "OPTIONS", {**kernels.OPTIONS, "format": -1})
+    kernels.generated.__wrapped__("planar")
     entries = sorted(tmp_path.iterdir())
     assert len(entries) == 2 and old in entries
     (new,) = [e for e in entries if e != old]
-    assert sorted(p.name for p in new.glob("*.casadi")) == [f"{n}.casadi" for n in sorted(rk._NAMES)]
+    assert sorted(p.name for p in new.glob("*.casadi")) == [f"{n}.casadi" for n in sorted(FUNCTION_NAMES)]
 
 
 def test_corrupted_files_are_regenerated(tmp_path, monkeypatch):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    good = rk.generated.__wrapped__()["span"](1.0, 36.0)
+    good = kernels.generated.__wrapped__("planar")["span"](1.0, 36.0)
     (entry,) = list(tmp_path.iterdir())
     (entry / "span.casadi").write_text("garbage")
     (entry / "chunk.casadi").write_bytes(b"\x00\xff" * 10)
-    functions = rk.generated.__wrapped__()
+    functions = kernels.generated.__wrapped__("planar")
     assert float(functions["span"](1.0, 36.0)) == float(good)
     assert disk.load_function(entry / "span.casadi") is not None
 
@@ -88,12 +90,12 @@ def test_corrupted_files_are_regenerated(tmp_path, monkeypatch):
 def test_empty_function_file_is_treated_as_missing(tmp_path, monkeypatch):
     # casadi.Function.deserialize("") returns a null Function instead of raising.
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    good = rk.generated.__wrapped__()["span"](1.0, 36.0)
+    good = kernels.generated.__wrapped__("planar")["span"](1.0, 36.0)
     (entry,) = list(tmp_path.iterdir())
     for name in ("span.casadi", "chunk.casadi"):
         (entry / name).write_text("")
     assert disk.load_function(entry / "span.casadi") is None
-    functions = rk.generated.__wrapped__()
+    functions = kernels.generated.__wrapped__("planar")
     assert float(functions["span"](1.0, 36.0)) == float(good)
     assert disk.load_function(entry / "span.casadi") is not None
 
@@ -119,8 +121,8 @@ def test_corrupted_library_is_rebuilt(tmp_path):
 def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr(disk, "find_compiler", lambda: None)
-    rk._notice.cache_clear()
-    result = rk.compiled_drift_ratio.__wrapped__(32)
+    kernels.notice.cache_clear()
+    result = kernels.compiled.__wrapped__("planar", "drift_ratio", 32)
     err = capsys.readouterr().err
     assert not result.compiled
     assert err.count("\n") == 1 and "virtual machine" in err and "no C compiler" in err
@@ -132,8 +134,8 @@ def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, m
 def test_broken_compiler_falls_back_too(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr(disk, "find_compiler", lambda: "/bin/false")
-    rk._notice.cache_clear()
-    result = rk.compiled_drift_ratio.__wrapped__(16)
+    kernels.notice.cache_clear()
+    result = kernels.compiled.__wrapped__("planar", "drift_ratio", 16)
     assert not result.compiled and "virtual machine" in capsys.readouterr().err
 
 

@@ -11,7 +11,7 @@ from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.rhs import kinematics_functions
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric.api import drift_ratio
-from rocket_sym.numeric.rk8 import dop853_tableau, rk8_step
+from rocket_sym.codegen.rk8 import dop853_tableau, rk8_step
 
 
 def test_tableau_is_consistent():

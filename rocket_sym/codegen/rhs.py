@@ -1,6 +1,7 @@
-"""The right-hand side of equations (21)-(22) as a CasADi function, generated from the SymPy model.
+"""A model's right-hand side and change of variable as CasADi functions, generated from its SymPy system.
 
-The only source of the equations is :func:`rocket_sym.symbolic.dimensionless.first_order_system`;
+The only source of the equations is the model's :class:`~rocket_sym.symbolic.system.FirstOrderSystem`
+(for the planar model (21)-(22), :func:`rocket_sym.symbolic.dimensionless.first_order_system`);
 this module translates its ``rhs`` with :func:`rocket_sym.codegen.casadi_walker.to_casadi` and
 names the inputs and outputs after the model's own symbols, in the model's order.
 
@@ -20,30 +21,28 @@ from dataclasses import dataclass
 import casadi
 
 from rocket_sym.codegen.casadi_walker import to_casadi
+from rocket_sym.codegen.scheme import BLEND
 
 __all__ = ["rhs_function", "model_system", "kinematics_functions", "Kinematics", "BLEND"]
 
-BLEND = 2
-"""The blended integration variable is xi = x(tau) + BLEND * tau (see :func:`kinematics_functions`)."""
 
 
 def model_system():
-    """Return the model's first-order system of equations (20)-(22).
+    """Return the planar model's first-order system of equations (20)-(22).
 
     Returns
     -------
     FirstOrderSystem
-        From :func:`rocket_sym.symbolic.dimensionless.first_order_system` (imported here, lazily,
-        because it imports SymPy).
+        :func:`rocket_sym.codegen.models.model_system` of ``"planar"`` (imported lazily: SymPy).
 
     Examples
     --------
     >>> [s.name for s in model_system().states]
     ['y', 'ydot', 'theta', 'thetadot']
     """
-    from rocket_sym.symbolic.dimensionless import first_order_system
+    from rocket_sym.codegen.models import model_system as registered
 
-    return first_order_system()
+    return registered("planar")
 
 
 def rhs_function(system=None) -> casadi.Function:
@@ -52,14 +51,15 @@ def rhs_function(system=None) -> casadi.Function:
     Parameters
     ----------
     system : FirstOrderSystem, optional
-        An object with ``independent``, ``states``, ``parameters`` and ``rhs`` (as returned by
-        :func:`rocket_sym.symbolic.dimensionless.first_order_system`); the model's own when omitted.
+        Any model's system (:class:`rocket_sym.symbolic.system.FirstOrderSystem`); the planar
+        model's when omitted.
 
     Returns
     -------
     casadi.Function
-        Inputs ``tau`` (1), ``z`` (the states, in ``system.states`` order: y, ẏ, θ, θ̇) and ``p`` (the
-        parameters in ``system.parameters`` order: K, J, B); output ``dz`` (d/dτ of each state).
+        Inputs ``tau`` (1), ``z`` (the states, in ``system.states`` order; planar: y, ẏ, θ, θ̇) and
+        ``p`` (the parameters in ``system.parameters`` order; planar: K, J, B); output ``dz`` (d/dτ of
+        each state).
 
     Examples
     --------

@@ -18,16 +18,16 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-import casadi
 import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
+from rocket_sym.numeric.advance import check_bounds, real_array, sample, step_groups
 from rocket_sym.numeric.batch import evaluate
 
 __all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case"]
 
-_ARGUMENTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
+_ARGUMENTS = rk.CASE_INPUTS
 
 
 @dataclass(frozen=True)
@@ -86,33 +86,12 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     rocket_sym.errors.InputError: tau1 must be > 0 (the launch time of (24)), got -1.0
     """
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
-    arrays = {}
-    for name, value in values.items():
-        try:
-            array = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
-        bad = ~np.isfinite(array)
-        if bad.any():
-            raise InputError(f"{name} must be finite, got {float(array[bad].flat[0])!r}")
-        arrays[name] = array
+    arrays = {name: real_array(name, value) for name, value in values.items()}
     for name, meaning in (("tau1", "the launch time of (24)"), ("length", "the distance x - x1 flown")):
         bad = arrays[name] <= 0
         if bad.any():
             raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
-    # K < 0 (C_Nα < 0) or J < 0 (jet "anti-damping") make the motion grow without bound: outside the model.
-    for name, meaning in (("K", "K of (17) is proportional to the lift slope C_Nα > 0"),
-                          ("J", "J of (18) is proportional to μ r_e² >= 0")):
-        bad = arrays[name] < 0
-        if bad.any():
-            raise InputError(f"{name} must be >= 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
-    # Above these the fixed-step integrator's 1e-9 is not established (rk.K_MAX, rk.J_MAX): say so.
-    for name, largest in (("K", rk.K_MAX), ("J", rk.J_MAX)):
-        bad = arrays[name] > largest
-        if bad.any():
-            raise InputError(f"{name} must be <= {largest:g}: beyond it the integrator's accuracy is not "
-                             f"established (the report's grid reaches K = .20, J = .50), got "
-                             f"{float(arrays[name][bad].flat[0])!r}")
+    check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's bounds)
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
@@ -123,25 +102,8 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
 
 
 def _groups(case: Case):
-    """Split the cases into groups sharing a step count, within a factor of two of each other.
-
-    Each group integrates at the largest step count of its members (:func:`rk.steps_for_span`, from
-    the span of each flight and its launch time), so few step counts, hence few compiled functions,
-    serve any batch.
-    """
-    tau1 = case.tau1.ravel()
-    steps = rk.steps_for_span(rk.span_of(tau1, case.length.ravel()), tau1).ravel()
-    if steps.max() > rk.MAX_STEPS:
-        worst = int(np.argmax(steps))
-        raise InputError(f"length = {float(case.length.ravel()[worst])!r} is too long a flight: it needs "
-                         f"{int(steps[worst])} "
-                         f"integration steps, more than the limit of {rk.MAX_STEPS} (about 4e5 yaw cycles)")
-    remaining = np.arange(steps.size)
-    while remaining.size:
-        top = int(steps[remaining].max())
-        take = steps[remaining] * 2 > top
-        yield top, remaining[take]
-        remaining = remaining[~take]
+    """Groups of cases sharing a step count (:func:`rocket_sym.numeric.advance.step_groups`)."""
+    return step_groups(rk.MODEL, case.tau1.ravel(), case.length.ravel(), distance_name="length")
 
 
 def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
@@ -149,7 +111,7 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
 
     Integrates (21)-(22) from ``tau = tau1`` (``y = ydot = 0``, ``theta = theta1``,
     ``thetadot = thetadot1``) to ``tau_end = sqrt(tau1**2 + 2 length)`` (from (20)) with the generated
-    fixed-step RK8 integrator (:mod:`rocket_sym.numeric.integrator`): relative error about 1e-11 on the
+    fixed-step RK8 integrator (the planar model of :mod:`rocket_sym.codegen.models`): relative error about 1e-11 on the
     report's cases and within 1e-9 over the tested range (tau1 0.1 to 10, up to 100 yaw cycles); where
     disturbances cancel, within 1e-9 of the size of their separate effects (``docs/numerics.md``).
 
@@ -294,16 +256,12 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
                          "use drift_ratio for batches")
     if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
         raise InputError(f"points must be an integer >= 2, got {points!r}")
-    functions = rk.generated()
+    next(_groups(case))  # refuses flights longer than the integrator's limit, naming length
     tau1_f, length_f = float(case.tau1), float(case.length)
-    next(_groups(case))  # refuses flights longer than the integrator's limit
-    chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f)), tau1_f) // rk.CHUNK
-    per_sample = -(-chunks // (points - 1))
-    n_chunks = per_sample * (points - 1)
-    w0 = functions["start"](*[getattr(case, n).item() for n in _ARGUMENTS], n_chunks * rk.CHUNK)
-    history = functions["chunk"].mapaccum(n_chunks)(w0)
-    samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
-    tau, x, distance, y, theta = (np.asarray(v, float).ravel() for v in functions["observe"](samples, tau1_f))
+    flight = sample(rk.MODEL, {n: float(getattr(case, n)) for n in ("K", "J", "B")}, tau1_f,
+                    {"y": 0.0, "ydot": 0.0, "theta": float(case.theta1), "thetadot": float(case.thetadot1)},
+                    length_f, points)
+    tau, x, distance, y, theta = (flight[n] for n in ("tau", "x", "distance", "y", "theta"))
     distance[0] = 0.0
     distance[-1] = length_f  # equal to rounding; the exact end of the flight
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -311,7 +269,7 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     return Trajectory(
         *(float(getattr(case, n)) for n in _ARGUMENTS),
         distance=distance, x=x, tau=tau, theta=theta, y=y, y_over_x=y_over_x,
-        final_y_over_x=float(y[-1] / length_f), n_steps=n_chunks * rk.CHUNK,
+        final_y_over_x=float(y[-1] / length_f), n_steps=flight["n_steps"],
     )
 
 

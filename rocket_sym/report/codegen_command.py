@@ -28,20 +28,20 @@ def solver_spec() -> SolverSpec:
     Returns
     -------
     SolverSpec
-        ``start``, ``chunk`` and ``span`` from :func:`rocket_sym.numeric.integrator.generated` and the
-        constants of :func:`rocket_sym.numeric.integrator.steps_for_span`.
+        ``start`` (the report's case, :func:`rocket_sym.codegen.planar.case_start`), ``chunk`` and
+        ``span`` of the planar model's generated functions and the constants of its step rule.
 
     Examples
     --------
     >>> solver_spec().chunk
     4
     """
+    from rocket_sym.codegen import flight, kernels, planar, scheme
     from rocket_sym.numeric import integrator
 
     functions = integrator.generated()
-    source = Path(integrator.__file__)
     return SolverSpec(
-        functions={name: functions[name] for name in ("start", "chunk", "span")},
+        functions={"start": planar.case_start(functions), "chunk": functions["chunk"], "span": functions["span"]},
         chunk=integrator.CHUNK,
         steps_per_xi=integrator.STEPS_PER_XI,
         min_steps=integrator.MIN_STEPS,
@@ -49,7 +49,7 @@ def solver_spec() -> SolverSpec:
         inputs=integrator.CASE_INPUTS,
         core_steps_per_xi=integrator.CORE_STEPS_PER_XI,
         core_tau1=(integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX),
-        source_files=(source, source.with_name("rk8.py")),
+        source_files=tuple(Path(m.__file__) for m in (flight, kernels, planar, scheme)),
         max_steps=integrator.MAX_STEPS,
         k_max=integrator.K_MAX,
         j_max=integrator.J_MAX,

@@ -8,7 +8,6 @@ which the CasADi integrator, the C code and the SciPy reference are generated.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
@@ -16,37 +15,14 @@ import sympy as sp
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.quantities import S, tau, theta_tau, x_tau, y_tau
 from rocket_sym.symbolic.scaling import derive_scaling
+from rocket_sym.symbolic.system import FirstOrderSystem
 
 __all__ = ["derive_dimensionless", "first_order_system", "FirstOrderSystem"]
 
 SECTION = "Transformations"
 
-
-@dataclass(frozen=True)
-class FirstOrderSystem:
-    """The equations of motion (20)-(22) in first-order form.
-
-    d/dτ (y, ẏ, θ, θ̇) = rhs(τ, state; K, J, B), with x = τ²/2 along the flight.
-
-    Attributes
-    ----------
-    independent : sympy.Symbol
-        τ.
-    states : tuple of sympy.Symbol
-        ``y, ydot, theta, thetadot`` (y and x in units of λ/2π, θ in radians, dots are d/dτ).
-    parameters : tuple of sympy.Symbol
-        ``K, J, B``.
-    rhs : tuple of sympy.Expr
-        d/dτ of each state.
-    x : sympy.Expr
-        x(τ) = τ²/2, equation (20).
-    """
-
-    independent: sp.Symbol
-    states: tuple[sp.Symbol, ...]
-    parameters: tuple[sp.Symbol, ...]
-    rhs: tuple[sp.Expr, ...]
-    x: sp.Expr
+MODEL_NAME = "planar"
+"""The registration name of the planar linear model (20)-(22) (:data:`rocket_sym.codegen.models.MODELS`)."""
 
 
 @lru_cache(maxsize=None)
@@ -81,7 +57,7 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     theta_acc = solve_unique(d21.equation, thddot)
     y_acc = solve_unique(d22.equation, yddot).subs(thddot, theta_acc)
     rhs = tuple(sp.expand(e.subs(as_states)) for e in (yd, y_acc, thd, theta_acc))
-    system = FirstOrderSystem(tau, (y, yd, th, thd), (S.K, S.J, S.B), rhs, x_solution.rhs)
+    system = FirstOrderSystem(MODEL_NAME, tau, (y, yd, th, thd), (S.K, S.J, S.B), rhs, x_solution.rhs)
     return {"20": d20, "21": d21, "22": d22}, system
 
 
@@ -100,9 +76,13 @@ def derive_dimensionless() -> dict[str, Derived]:
 def first_order_system() -> FirstOrderSystem:
     """The first-order system of (20)-(22) that all numeric backends integrate.
 
+    d/dτ (y, ẏ, θ, θ̇) = rhs(τ, state; K, J, B), with x = τ²/2 along the flight (20); y and x in units
+    of λ/2π, θ in radians, dots are d/dτ.
+
     Returns
     -------
     FirstOrderSystem
+        Named ``"planar"``: states ``y, ydot, theta, thetadot``, parameters ``K, J, B``.
 
     Examples
     --------

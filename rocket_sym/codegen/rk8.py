@@ -1,8 +1,9 @@
 """A fixed-step explicit Runge-Kutta method of order 8, as a CasADi graph.
 
 The tableau is the 12-stage, 8th-order solution of Dormand and Prince's DOP853 (Hairer, Nørsett and
-Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., section II.10), read from SciPy's
-``scipy.integrate._ivp.dop853_coefficients`` at generation time, so no coefficient is typed here.
+Wanner, *Solving Ordinary Differential Equations I*, 2nd ed., section II.10), read from the class
+attributes of SciPy's public :class:`scipy.integrate.DOP853` at generation time, so no coefficient is
+typed here.
 The embedded error estimators of DOP853 are not used: the step is fixed, and the error is known from
 the convergence study in ``docs/numerics.md`` and the tests against SciPy's adaptive ``solve_ivp``.
 
@@ -51,13 +52,13 @@ def dop853_tableau() -> Tableau:
     >>> len(tab.b), tab.order, round(sum(tab.b), 14)
     (12, 8, 1.0)
     """
-    from scipy.integrate._ivp import dop853_coefficients as dop
+    from scipy.integrate import DOP853
 
-    n = dop.N_STAGES
+    n = DOP853.n_stages
     return Tableau(
-        c=tuple(float(v) for v in dop.C[:n]),
-        a=tuple(tuple(float(v) for v in row[:n]) for row in dop.A[:n]),
-        b=tuple(float(v) for v in dop.B[:n]),
+        c=tuple(float(v) for v in DOP853.C[:n]),
+        a=tuple(tuple(float(v) for v in row[:n]) for row in DOP853.A[:n]),
+        b=tuple(float(v) for v in DOP853.B[:n]),
         order=8,
     )
 

@@ -1,0 +1,337 @@
+"""The primitive every registered model gets: its state after flying a given distance, from any state.
+
+``advance(model, parameters, tau_start, state, distance)`` integrates the model's first-order system
+(:data:`rocket_sym.codegen.models.MODELS`) from ``tau = tau_start`` and the given ``state`` until the
+range has grown by ``distance`` (``x - x(tau_start) = distance``, in units of λ/2π) and returns every
+state and ``tau`` there.  All states are inputs, so a flight can be chained in segments (a forcing
+window, then the free flight, each with its own parameters).  Inputs broadcast like NumPy's; each case
+takes the step count of the model's rule (:func:`rocket_sym.codegen.scheme.steps_for_span`), cases
+are grouped by step count and evaluated by compiled C on threads (:mod:`rocket_sym.numeric.batch`).
+:func:`sample` returns one flight at sample points.
+
+Examples
+--------
+>>> end = advance("planar", {"K": 0.05, "J": 0.0, "B": 0.0}, 1.0,
+...               {"y": 0.0, "ydot": 0.0, "theta": 1.0, "thetadot": 0.0}, 36.0)
+>>> round(end["y"] / 36.0, 3)  # Table 2, theta1 = 1, tau1 = 1
+0.332
+>>> round(end["tau"] ** 2 / 2 - 1.0 / 2, 12)  # x - x1 = 36
+36.0
+"""
+
+from __future__ import annotations
+
+import math
+
+import casadi
+import numpy as np
+
+from rocket_sym.codegen.kernels import compiled, generated
+from rocket_sym.codegen.models import model as registration
+from rocket_sym.codegen.scheme import steps_for_span
+from rocket_sym.errors import InputError
+from rocket_sym.numeric.batch import evaluate
+
+__all__ = ["advance", "sample", "names", "spans", "step_groups", "real_array", "check_bounds"]
+
+
+def names(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The parameter and state names of ``model``, in the order of its generated functions.
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+
+    Returns
+    -------
+    tuple
+        ``(parameters, states)``, each a tuple of str (read from the cached ``start``: no SymPy).
+
+    Examples
+    --------
+    >>> names("planar")
+    (('K', 'J', 'B'), ('y', 'ydot', 'theta', 'thetadot'))
+    """
+    inputs = generated(model)["start"].name_in()
+    i, j = inputs.index("tau_start"), inputs.index("distance")
+    return tuple(inputs[:i]), tuple(inputs[i + 1:j])
+
+
+def real_array(name: str, value) -> np.ndarray:
+    """``value`` as a float array, refused unless real and finite.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name (for the message).
+    value : array_like
+        The value.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    InputError
+        Naming the argument and the value.
+
+    Examples
+    --------
+    >>> real_array("K", "x")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: K must be a real number or an array of them, got 'x'
+    """
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
+    bad = ~np.isfinite(array)
+    if bad.any():
+        raise InputError(f"{name} must be finite, got {float(array[bad].flat[0])!r}")
+    return array
+
+
+def check_bounds(model: str, arrays) -> None:
+    """Refuse parameters outside the ranges the model registers (:class:`~rocket_sym.codegen.models.Bound`).
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    arrays : mapping of str to numpy.ndarray
+        Values by parameter name (names without a bound are not checked).
+
+    Raises
+    ------
+    InputError
+        Naming the parameter, the bound, why, and the first value outside.
+
+    Examples
+    --------
+    >>> check_bounds("planar", {"K": np.array([0.1, 3.0])})
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: K must be <= 2: beyond it the integrator's accuracy is not established (the report's grid reaches K = .20, J = .50), got 3.0
+    """
+    bounds = registration(model).bounds
+    for name, bound in bounds.items():
+        if name in arrays and (arrays[name] < bound.low).any():
+            bad = float(arrays[name][arrays[name] < bound.low].flat[0])
+            raise InputError(f"{name} must be >= {bound.low:g} ({bound.why_low}), got {bad!r}")
+    for name, bound in bounds.items():
+        if name in arrays and (arrays[name] > bound.high).any():
+            bad = float(arrays[name][arrays[name] > bound.high].flat[0])
+            raise InputError(f"{name} must be <= {bound.high:g}: {bound.why_high}, got {bad!r}")
+
+
+def spans(model: str, tau_start, distance) -> np.ndarray:
+    """``xi_end - xi_start`` of flights of ``model`` (the span its step rule is applied to).
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    tau_start, distance : array_like
+        Broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray
+        Of the broadcast shape.
+
+    Examples
+    --------
+    >>> round(float(spans("planar", 1.0, 36.0)), 6)
+    51.088007
+    """
+    tau_start, distance = np.broadcast_arrays(np.asarray(tau_start, float), np.asarray(distance, float))
+    if tau_start.size == 0:
+        return np.zeros(tau_start.shape)
+    # About 0.1 us per case, mostly CasADi's per-call overhead: two threads were slower than one (1e6 cases).
+    flat = evaluate(compiled(model, "span", 0).function, [tau_start, distance], threaded=False)
+    return flat.reshape(tau_start.shape)
+
+
+def step_groups(model: str, tau_start, distance, distance_name: str = "distance"):
+    """Split flights into groups sharing a step count, within a factor of two of each other.
+
+    Each group integrates at the largest step count of its members (from the span of each flight and
+    its launch time), so few step counts, hence few compiled functions, serve any batch.
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    tau_start, distance : numpy.ndarray
+        1-D, of equal length.
+    distance_name : str
+        The name of ``distance`` in the caller's API (for the message).
+
+    Yields
+    ------
+    tuple
+        ``(n_steps, index)``: a step count and the indices of the flights integrated with it.
+
+    Raises
+    ------
+    InputError
+        When a flight needs more steps than the rule's ``max_steps``.
+
+    Examples
+    --------
+    >>> [(n, i.tolist()) for n, i in step_groups("planar", np.array([1.0, 1.0]), np.array([36.0, 3600.0]))]
+    [(4608, [1]), (64, [0])]
+    """
+    rule = registration(model).steps
+    steps = np.atleast_1d(steps_for_span(spans(model, tau_start, distance), tau_start, rule))
+    if steps.max() > rule.max_steps:
+        worst = int(np.argmax(steps))
+        raise InputError(f"{distance_name} = {float(distance[worst])!r} is too long a flight: it needs "
+                         f"{int(steps[worst])} integration steps, more than the limit of {rule.max_steps} "
+                         f"(about 4e5 yaw cycles)")
+    remaining = np.arange(steps.size)
+    while remaining.size:
+        top = int(steps[remaining].max())
+        take = steps[remaining] * 2 > top
+        yield top, remaining[take]
+        remaining = remaining[~take]
+
+
+def _inputs(model, parameters, tau_start, state, distance):
+    """Validated, broadcast inputs in the order of the generated ``start`` (without ``n_steps``)."""
+    parameter_names, state_names = names(model)
+    arrays = {}
+    for what, given, expected in (("parameters", parameters, parameter_names), ("state", state, state_names)):
+        if not hasattr(given, "keys"):
+            raise InputError(f"{what} must be a mapping of name to value, got {given!r}")
+        missing = [n for n in expected if n not in given]
+        unknown = sorted(set(given) - set(expected))
+        if missing or unknown:
+            raise InputError(f"{what} of model {model} are {', '.join(expected)}"
+                             + (f"; missing {', '.join(missing)}" if missing else "")
+                             + (f"; unknown {', '.join(map(str, unknown))}" if unknown else ""))
+        arrays.update({n: real_array(n, given[n]) for n in expected})
+    arrays["tau_start"] = real_array("tau_start", tau_start)
+    arrays["distance"] = real_array("distance", distance)
+    if (arrays["tau_start"] <= 0).any():
+        raise InputError(f"tau_start must be > 0, got {float(arrays['tau_start'][arrays['tau_start'] <= 0].flat[0])!r}")
+    if (arrays["distance"] < 0).any():
+        raise InputError(f"distance must be >= 0, got {float(arrays['distance'][arrays['distance'] < 0].flat[0])!r}")
+    check_bounds(model, arrays)
+    order = [*parameter_names, "tau_start", *state_names, "distance"]
+    try:
+        shape = np.broadcast_shapes(*(arrays[n].shape for n in order))
+    except ValueError:
+        shapes = ", ".join(f"{n}: {arrays[n].shape}" for n in order if arrays[n].shape)
+        raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
+    return [np.broadcast_to(arrays[n], shape).reshape(-1) for n in order], shape, state_names
+
+
+def advance(model: str, parameters, tau_start, state, distance) -> dict:
+    """Every state and ``tau`` of ``model`` where the range has grown by ``distance``.
+
+    Parameters
+    ----------
+    model : str
+        A registered model (:data:`rocket_sym.codegen.models.MODELS`).
+    parameters : mapping of str to array_like
+        A value (or array) for each of the model's parameters (planar: ``K``, ``J``, ``B``).
+    tau_start : array_like
+        Dimensionless time (9) at the start, > 0.
+    state : mapping of str to array_like
+        The state at ``tau_start``, every state of the model (planar: ``y``, ``ydot``, ``theta``,
+        ``thetadot``).
+    distance : array_like
+        ``x - x(tau_start)`` at the end, in units of λ/2π, >= 0.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray or float
+        ``tau`` and each state at the end, of the broadcast shape of the inputs (floats for scalars).
+
+    Raises
+    ------
+    InputError
+        Naming the argument: a missing or unknown name, a value not real or not finite,
+        ``tau_start <= 0``, ``distance < 0``, a parameter outside its registered bounds, shapes that
+        do not broadcast, or a flight too long for the step rule.
+
+    Examples
+    --------
+    >>> window = advance("planar", {"K": 0.1, "J": 0.0, "B": 1.0}, 1.0,
+    ...                  {"y": 0.0, "ydot": 0.0, "theta": 0.0, "thetadot": 0.0}, 5.0)
+    >>> rest = advance("planar", {"K": 0.1, "J": 0.0, "B": 1.0}, window["tau"],
+    ...                {n: window[n] for n in ("y", "ydot", "theta", "thetadot")}, 31.0)
+    >>> whole = advance("planar", {"K": 0.1, "J": 0.0, "B": 1.0}, 1.0,
+    ...                 {"y": 0.0, "ydot": 0.0, "theta": 0.0, "thetadot": 0.0}, 36.0)
+    >>> abs(rest["y"] - whole["y"]) < 1e-9  # two segments, one flight
+    True
+    """
+    columns, shape, state_names = _inputs(model, parameters, tau_start, state, distance)
+    outputs = ("tau", *state_names)
+    n = math.prod(shape)
+    out = np.empty((len(outputs), n))
+    i_tau, i_distance = len(columns) - len(state_names) - 2, len(columns) - 1
+    for n_steps, index in step_groups(model, columns[i_tau], columns[i_distance]) if n else ():
+        f = compiled(model, "advance", n_steps).function
+        out[:, index] = evaluate(f, [c[index] for c in columns])
+    values = (v.reshape(shape) for v in out)
+    return {name: float(v) if v.ndim == 0 else v for name, v in zip(outputs, values)}
+
+
+def sample(model: str, parameters, tau_start, state, distance, points: int = 361) -> dict:
+    """One flight of ``model`` sampled at ``points`` points evenly spaced in the integration variable.
+
+    Each interval between samples holds the same whole number of RK8 steps, at least as many in total
+    as :func:`advance` takes for the flight.
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    parameters, tau_start, state, distance
+        As for :func:`advance`, scalars (one flight).
+    points : int
+        Number of samples, >= 2.
+
+    Returns
+    -------
+    dict
+        ``tau``, ``x``, ``distance`` (``x - x(tau_start)``) and each state, arrays of ``points``
+        values from the start to the end; ``n_steps``, the RK8 steps taken.
+
+    Raises
+    ------
+    InputError
+        As for :func:`advance`; also for arrays or ``points < 2``.
+
+    Examples
+    --------
+    >>> s = sample("planar", {"K": 0.05, "J": 0.0, "B": 0.0}, 1.0,
+    ...            {"y": 0.0, "ydot": 0.0, "theta": 1.0, "thetadot": 0.0}, 36.0, points=5)
+    >>> round(float(s["y"][-1] / 36.0), 3), s["n_steps"]
+    (0.332, 64)
+    """
+    columns, shape, state_names = _inputs(model, parameters, tau_start, state, distance)
+    if shape != ():
+        raise InputError(f"sample takes one flight (scalar arguments), got shape {shape}")
+    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
+        raise InputError(f"points must be an integer >= 2, got {points!r}")
+    values = [float(c[0]) for c in columns]
+    tau_s, length = values[-len(state_names) - 2], values[-1]
+    n_steps, _ = next(step_groups(model, np.array([tau_s]), np.array([length])))
+    rule = registration(model).steps
+    chunks = n_steps // rule.chunk
+    per_sample = -(-chunks // (points - 1))
+    n_chunks = per_sample * (points - 1)
+    functions = generated(model)
+    w0 = functions["start"](*values, n_chunks * rule.chunk)
+    history = functions["chunk"].mapaccum(n_chunks)(w0)
+    samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
+    observed = [np.asarray(v, float).ravel() for v in functions["observe"](samples, tau_s)]
+    out = dict(zip(("tau", "x", "distance", *state_names), observed))
+    out["n_steps"] = n_chunks * rule.chunk
+    return out
