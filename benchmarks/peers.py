@@ -14,7 +14,7 @@ import math
 import numpy as np
 import sympy as sp
 
-from rocket_sym.numeric.rk8 import dop853_tableau
+from rocket_sym.codegen.rk8 import dop853_tableau
 from rocket_sym.symbolic.dimensionless import first_order_system
 
 LENGTH = 36.0

@@ -8,7 +8,8 @@ from rocket_sym.codegen.taylor import (derive_recurrence, print_recurrence, step
                                        taylor_recurrence)
 from rocket_sym.codegen.taylor_c import kernel_source
 from rocket_sym.codegen.taylor_numpy import module_source
-from rocket_sym.symbolic.dimensionless import FirstOrderSystem, first_order_system
+from rocket_sym.symbolic.dimensionless import first_order_system
+from rocket_sym.symbolic.system import FirstOrderSystem
 
 
 def test_recurrence_reproduces_the_taylor_coefficients_of_the_right_hand_side():
@@ -45,13 +46,13 @@ def test_recurrence_terms_of_the_planar_model():
 def test_not_linear_or_not_polynomial_is_refused():
     tau, y, v = sp.symbols("tau y v")
     K = sp.Symbol("K")
-    nonlinear = FirstOrderSystem(tau, (y, v), (K,), (v, -y**2), tau**2 / 2)
+    nonlinear = FirstOrderSystem("nonlinear", tau, (y, v), (K,), (v, -y**2), tau**2 / 2)
     with pytest.raises(ValueError, match="not linear"):
         derive_recurrence(nonlinear)
-    not_polynomial = FirstOrderSystem(tau, (y, v), (K,), (v, -sp.sin(tau) * y), tau**2 / 2)
+    not_polynomial = FirstOrderSystem("trig", tau, (y, v), (K,), (v, -sp.sin(tau) * y), tau**2 / 2)
     with pytest.raises(ValueError, match="not a polynomial"):
         derive_recurrence(not_polynomial)
-    rational = FirstOrderSystem(tau, (y, v), (K,), (v, -y / tau), tau**2 / 2)
+    rational = FirstOrderSystem("rational", tau, (y, v), (K,), (v, -y / tau), tau**2 / 2)
     with pytest.raises(ValueError, match="not a polynomial"):
         derive_recurrence(rational)
 
@@ -60,7 +61,7 @@ def test_step_program_is_the_taylor_polynomial_of_a_simple_oscillator():
     # y'' = -y (K = 0 makes no difference to the form): one step of order N from (1, 0) is the
     # truncated series of cos and -sin.
     tau, y, v = sp.symbols("tau y v")
-    system = FirstOrderSystem(tau, (y, v), (), (v, -y), tau**2 / 2)
+    system = FirstOrderSystem("oscillator", tau, (y, v), (), (v, -y), tau**2 / 2)
     program = step_program(derive_recurrence(system), 12)
     env = {"h": 0.7, "tau0": 0.0, "z_y": 1.0, "z_v": 0.0}
     for symbol, expr in program.coefficients:

@@ -234,7 +234,8 @@ def step_grid() -> StepGrid:
     >>> g.tau_of_xi
     sqrt(2*value + 4) - 2
     """
-    from rocket_sym.codegen.rhs import BLEND, _positive_root, model_system
+    from rocket_sym.codegen.rhs import _positive_root, model_system
+    from rocket_sym.codegen.scheme import BLEND
 
     system = model_system()
     tau = system.independent
@@ -470,7 +471,7 @@ def sensitivity_spec() -> KernelSpec:
     20
     """
     from rocket_sym.codegen.rhs import model_system
-    from rocket_sym.symbolic.dimensionless import FirstOrderSystem
+    from rocket_sym.symbolic.system import FirstOrderSystem
 
     system = model_system()
     inputs = _case_symbols(system)
@@ -490,7 +491,8 @@ def sensitivity_spec() -> KernelSpec:
         states += w
         rhs += [sp.expand(t) for t in tangent]
         initial += start
-    augmented = FirstOrderSystem(system.independent, tuple(states), system.parameters, tuple(rhs), system.x)
+    augmented = FirstOrderSystem(f"{system.name}_variational", system.independent, tuple(states),
+                                 system.parameters, tuple(rhs), system.x)
     grid = step_grid()
     tau1, length = named["tau1"], named["length"]
     tau_end = grid.tau_of_x.subs(grid.value, grid.x_of_tau.subs(grid.tau, tau1) + length)

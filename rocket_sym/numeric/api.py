@@ -18,18 +18,18 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
-import casadi
 import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric import taylor
+from rocket_sym.numeric.advance import check_bounds, real_array, sample, step_groups
 from rocket_sym.numeric.batch import evaluate
 
 __all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case",
            "rk8_drift_ratio", "rk8_sensitivities"]
 
-_ARGUMENTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
+_ARGUMENTS = rk.CASE_INPUTS
 
 
 @dataclass(frozen=True)
@@ -102,36 +102,12 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     rocket_sym.errors.InputError: tau1 must be > 0 (the launch time of (24)), got -1.0
     """
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
-    arrays, low, high = {}, {}, {}
-    for name, value in values.items():
-        try:
-            array = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
-            raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
-        # One pass each for the smallest and largest value (NaN propagates to both), not a mask per check.
-        low[name], high[name] = (float(array.min()), float(array.max())) if array.size else (math.inf, -math.inf)
-        if array.size and not (math.isfinite(low[name]) and math.isfinite(high[name])):
-            bad = ~np.isfinite(array)
-            raise InputError(f"{name} must be finite, got {float(array[bad].flat[0])!r}")
-        arrays[name] = array
-
-    def first(name, bad):
-        return float(arrays[name][bad(arrays[name])].flat[0])
-
+    arrays = {name: real_array(name, value) for name, value in values.items()}
     for name, meaning in (("tau1", "the launch time of (24)"), ("length", "the distance x - x1 flown")):
-        if low[name] <= 0:
-            raise InputError(f"{name} must be > 0 ({meaning}), got {first(name, lambda a: a <= 0)!r}")
-    # K < 0 (C_Nα < 0) or J < 0 (jet "anti-damping") make the motion grow without bound: outside the model.
-    for name, meaning in (("K", "K of (17) is proportional to the lift slope C_Nα > 0"),
-                          ("J", "J of (18) is proportional to μ r_e² >= 0")):
-        if low[name] < 0:
-            raise InputError(f"{name} must be >= 0 ({meaning}), got {first(name, lambda a: a < 0)!r}")
-    # Above these the integrator's 1e-9 is not established (rk.K_MAX, rk.J_MAX): say so.
-    for name, largest in (("K", rk.K_MAX), ("J", rk.J_MAX)):
-        if high[name] > largest:
-            raise InputError(f"{name} must be <= {largest:g}: beyond it the integrator's accuracy is not "
-                             f"established (the report's grid reaches K = .20, J = .50), got "
-                             f"{first(name, lambda a: a > largest)!r}")
+        if arrays[name].size and arrays[name].min() <= 0:  # one pass; the mask only to name the value
+            bad = arrays[name] <= 0
+            raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
+    check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's bounds)
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
@@ -143,25 +119,8 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
 
 
 def _groups(case: Case):
-    """Split the cases into groups sharing a step count, within a factor of two of each other.
-
-    Each group integrates at the largest step count of its members (:func:`rk.steps_for_span`, from
-    the span of each flight and its launch time), so few step counts, hence few compiled functions,
-    serve any batch.
-    """
-    tau1 = case.tau1.ravel()
-    steps = rk.steps_for_span(rk.span_of(tau1, case.length.ravel()), tau1).ravel()
-    if steps.max() > rk.MAX_STEPS:
-        worst = int(np.argmax(steps))
-        raise InputError(f"length = {float(case.length.ravel()[worst])!r} is too long a flight: it needs "
-                         f"{int(steps[worst])} "
-                         f"integration steps, more than the limit of {rk.MAX_STEPS} (about 4e5 yaw cycles)")
-    remaining = np.arange(steps.size)
-    while remaining.size:
-        top = int(steps[remaining].max())
-        take = steps[remaining] * 2 > top
-        yield top, remaining[take]
-        remaining = remaining[~take]
+    """Groups of cases sharing a step count (:func:`rocket_sym.numeric.advance.step_groups`)."""
+    return step_groups(rk.MODEL, case.tau1.ravel(), case.length.ravel(), distance_name="length")
 
 
 def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
@@ -353,16 +312,12 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
                          "use drift_ratio for batches")
     if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
         raise InputError(f"points must be an integer >= 2, got {points!r}")
-    functions = rk.generated()
+    next(_groups(case))  # refuses flights longer than the integrator's limit, naming length
     tau1_f, length_f = float(case.tau1), float(case.length)
-    next(_groups(case))  # refuses flights longer than the integrator's limit
-    chunks = rk.steps_for_span(float(rk.span_of(tau1_f, length_f)), tau1_f) // rk.CHUNK
-    per_sample = -(-chunks // (points - 1))
-    n_chunks = per_sample * (points - 1)
-    w0 = functions["start"](*[getattr(case, n).item() for n in _ARGUMENTS], n_chunks * rk.CHUNK)
-    history = functions["chunk"].mapaccum(n_chunks)(w0)
-    samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
-    tau, x, distance, y, theta = (np.asarray(v, float).ravel() for v in functions["observe"](samples, tau1_f))
+    flight = sample(rk.MODEL, {n: float(getattr(case, n)) for n in ("K", "J", "B")}, tau1_f,
+                    {"y": 0.0, "ydot": 0.0, "theta": float(case.theta1), "thetadot": float(case.thetadot1)},
+                    length_f, points)
+    tau, x, distance, y, theta = (flight[n] for n in ("tau", "x", "distance", "y", "theta"))
     distance[0] = 0.0
     distance[-1] = length_f  # equal to rounding; the exact end of the flight
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -370,7 +325,7 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     return Trajectory(
         *(float(getattr(case, n)) for n in _ARGUMENTS),
         distance=distance, x=x, tau=tau, theta=theta, y=y, y_over_x=y_over_x,
-        final_y_over_x=float(y[-1] / length_f), n_steps=n_chunks * rk.CHUNK,
+        final_y_over_x=float(y[-1] / length_f), n_steps=flight["n_steps"],
     )
 
 
