@@ -107,9 +107,12 @@ def test_planar_flight_in_two_segments_equals_the_whole_flight():
 
 def test_planar_advance_equals_drift_ratio_bit_for_bit():
     from rocket_sym import drift_ratio
+    from rocket_sym.numeric.api import rk8_drift_ratio
 
     end = advance("planar", {"K": 0.2, "J": 0.1, "B": 1.0}, 2.0, dict.fromkeys(PLANAR_STATE, 0.0), 36.0)
-    assert end["y"] / 36.0 == drift_ratio(0.2, 0.1, 1.0, 2.0)
+    # advance is the RK8, bit for bit; drift_ratio is the Taylor kernel, within the integrators' errors.
+    assert end["y"] / 36.0 == rk8_drift_ratio(0.2, 0.1, 1.0, 2.0)
+    assert end["y"] / 36.0 == pytest.approx(drift_ratio(0.2, 0.1, 1.0, 2.0), rel=1e-9)
 
 
 def test_first_order_system_rules_are_checked():
