@@ -2,17 +2,10 @@
 
 :func:`assess` converts the rocket to K, J, B, τ₁ (:mod:`rocket_sym.numeric.parameters`), integrates the
 three unit cases at those exact values (θ₁ = 1, θ̇₁ = 1 with its τ₁-sensitivity, B = 1 at x − x₁ = 36 and
-at one yaw cycle), and evaluates every applicable formula of :mod:`rocket_sym.numeric.dispersion`:
-
-========================  ==========================================  ======================
-source                    formula                                     needs
-========================  ==========================================  ======================
-off-axis thrust           ``off_axis_thrust_error`` (rolled: /R_Ω)    ``rocket.thrust_offset``
-weathercocking            (35) dispersion, (31) with α_A deviation    α_A and its variations
-cross flow                (41) deviation, (42) and slope dispersion   θ_F, C (ΔV₁/V₁)
-gust                      (43)                                        v, G
-yaw rate at firing        ``yaw_rate_deviation``                      (dθ/dt)₁
-========================  ==========================================  ======================
+at one yaw cycle), and evaluates each error source of the table
+:data:`rocket_sym.numeric.error_sources.SOURCES` whose needs the rocket file meets (one record per
+source: what it needs, its inputs, its formula of :mod:`rocket_sym.numeric.dispersion`, its size, its
+warnings).
 
 Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and a peak
 angle of attack along the flight beyond :data:`LARGE_ANGLE` where the linearised model is at risk (each
@@ -27,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
+from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
@@ -186,12 +180,13 @@ class Assessment:
     peak_angle_of_attack: dict = field(default_factory=dict)
 
 
-def _evaluate(name, **inputs):
-    return float(getattr(formulas(), name)(**inputs))
-
-
 def assess(rocket) -> Assessment:
     """Predicted deviations and dispersions of a rocket, in mils.
+
+    Walks the table of error sources (:data:`rocket_sym.numeric.error_sources.SOURCES`): each source
+    whose needs the rocket meets is evaluated on the rocket's situation (parameters, unit-case drift
+    ratios, roll effect); then the peak angle of attack of each disturbance
+    (:data:`~rocket_sym.numeric.error_sources.DISTURBANCES`).
 
     Parameters
     ----------
@@ -226,108 +221,34 @@ def assess(rocket) -> Assessment:
                 f"{roll.yaw_frequency_launch / 2:.4g} or above {2 * roll.yaw_frequency_end:.4g} rad/s")
         warnings.extend(roll.notes)
 
-    if rocket.thrust_offset:
-        for eq_id, ratio, where in (("off_axis_thrust", drift.off_axis_thrust, "after 5.73 yaw cycles"),
-                                    ("off_axis_thrust_one_cycle", drift.off_axis_thrust_one_cycle,
-                                     "after one yaw cycle")):
-            inputs = {"B": p.B, "y_over_x": ratio}
-            errors.append(ErrorEstimate(eq_id, f"off-axis thrust without roll, {where}", "dispersion",
-                                        abs(_evaluate("off_axis_thrust_error", **inputs)),
-                                        "off_axis_thrust_error", inputs))
-        if roll is not None:
-            inputs = {"B": p.B, "y_over_x": drift.off_axis_thrust, "roll_reduction": roll.reduction}
-            label = "off-axis thrust with roll (most probable; t_r = first yaw cycle)"
-            if roll.resonance:
-                label += " — NOT VALID: the roll rate is in roll-yaw resonance (see the warnings)"
-            errors.append(ErrorEstimate(
-                "off_axis_thrust_rolled", label,
-                "dispersion", abs(_evaluate("off_axis_thrust_rolled", **inputs)), "off_axis_thrust_rolled",
-                inputs))
-
-    if d.aircraft_angle_of_attack is not None:
-        alpha = d.aircraft_angle_of_attack
-        inputs = {"y_over_x": drift.yaw_angle, "Delta_alpha_A": alpha}
-        errors.append(ErrorEstimate("weathercocking_deviation", "weathercocking by α_A (sight correction)",
-                                    "deviation", _evaluate("eq31", **inputs), "31", inputs))
-        variations = {"dW_over_W": d.weight_factor_variation, "drho_over_rho": d.air_density_variation,
-                      "dV_A_over_V_A": d.aircraft_speed_variation}
-        given = {k: v for k, v in variations.items() if v is not None}
-        if given:
-            # The file gives the size of each variation, not its sign: (35) is evaluated for each one alone
-            # and independent variations combine in quadrature (their signed sum could cancel).
-            each = {}
-            for name, size in given.items():
-                alone = {k: (size if k == name else 0.0) for k in variations}
-                each[name] = abs(_evaluate("eq35", alpha_A=alpha, y_over_x=drift.yaw_angle, **alone))
-            inputs = {"alpha_A": alpha, "y_over_x": drift.yaw_angle, **given,
-                      **{f"mils_from_{k}": v for k, v in each.items()}}
-            errors.append(ErrorEstimate("weathercocking_dispersion",
-                                        "weathercocking dispersion (each variation by (35), in quadrature)",
-                                        "dispersion", float(np.sqrt(sum(v**2 for v in each.values()))), "35",
-                                        inputs))
-
-    if d.cross_flow_angle is not None and d.cross_flow_distance is not None:
-        base = {"C": d.cross_flow_distance, "lambda_": p.lambda_m, "theta_F": d.cross_flow_angle,
-                "tau1": p.tau1, "y_over_x": drift.yaw_rate}
-        errors.append(ErrorEstimate("cross_flow_deviation", "cross flow (sight correction)", "deviation",
-                                    _evaluate("eq41", **base), "41", base))
-        if d.launch_speed_variation is not None:
-            inputs = {**base, "dV1_over_V1": d.launch_speed_variation}
-            errors.append(ErrorEstimate("cross_flow_dispersion", "cross flow dispersion (report's e_V = 1)",
-                                        "dispersion", _evaluate("eq42", **inputs), "42", inputs))
-            e_V = float(formulas().e_V(tau1=p.tau1, y_over_x=drift.yaw_rate,
-                                       dy_over_x_dtau1=drift.yaw_rate_slope))
-            inputs = {**inputs, "e_V": e_V}
-            errors.append(ErrorEstimate(
-                "cross_flow_dispersion_slope", "cross flow dispersion from the computed slope of figure 13",
-                "dispersion", abs(_evaluate("cross_flow_dispersion_general", **inputs)),
-                "cross_flow_dispersion_general", inputs))
-
-    if d.gust_speed is not None and d.gust_length is not None:
-        inputs = {"G": d.gust_length, "M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
-                  "v": d.gust_speed, "y_over_x": drift.yaw_rate}
-        errors.append(ErrorEstimate("gust_dispersion", "atmospheric gust", "dispersion",
-                                    _evaluate("eq43", **inputs), "43", inputs))
-
-    if d.initial_yaw_rate is not None:
-        inputs = {"M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m,
-                  "thetadot_t1": d.initial_yaw_rate, "y_over_x": drift.yaw_rate}
-        errors.append(ErrorEstimate("yaw_rate_deviation", "yaw rate at firing", "deviation",
-                                    _evaluate("yaw_rate_deviation", **inputs), "yaw_rate_deviation", inputs))
-    peaks = _peak_angles(rocket, p, errors)
-    for source, angle in peaks.items():
+    situation = Situation(rocket, p, drift, roll)
+    for source in SOURCES:
+        if not satisfied(source.needs, rocket):
+            continue
+        inputs = source.inputs(situation)
+        title = source.title(situation) if callable(source.title) else source.title
+        errors.append(ErrorEstimate(source.id, title, source.kind, float(source.size(situation, inputs)),
+                                    source.formula, inputs))
+        if source.warnings is not None:
+            warnings.extend(source.warnings(situation, inputs))
+    peaks = _peak_angles(situation)
+    for label, angle in peaks.items():
         if angle > LARGE_ANGLE:
-            warnings.append(f"{source}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
+            warnings.append(f"{label}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
                             "linearised forces (small angles) are at risk and the error is an estimate")
     return Assessment(p, drift, errors, roll, grid, warnings, peaks)
 
 
-def _peak_angles(rocket, p: Parameters, errors) -> dict:
-    """Largest |α| of each disturbance given: its size (θ₁, θ̇₁ or B) times the unit case's peak."""
-    d = rocket.disturbances
-    sizes = {}
-    if d.aircraft_angle_of_attack is not None:
-        sizes["weathercocking"] = ("yaw_angle", d.aircraft_angle_of_attack)
-    by_id = {e.id: e for e in errors}
-    f = formulas()
-    if "cross_flow_deviation" in by_id:
-        inputs = by_id["cross_flow_deviation"].inputs
-        thetadot1 = float(f.eq40(C=inputs["C"], lambda_=inputs["lambda_"], tau1=inputs["tau1"],
-                                 theta_F=inputs["theta_F"]))
-        sizes["cross flow"] = ("yaw_rate", thetadot1)
-    if "gust_dispersion" in by_id:
-        inputs = {k: v for k, v in by_id["gust_dispersion"].inputs.items() if k != "y_over_x"}
-        sizes["gust"] = ("yaw_rate", float(f.gust_yaw_rate(**inputs)))
-    if d.initial_yaw_rate is not None:
-        sizes["yaw rate at firing"] = ("yaw_rate", p.thetadot_factor_s * d.initial_yaw_rate)
-    if rocket.thrust_offset:
-        sizes["off-axis thrust"] = ("off_axis_thrust", abs(p.B))
-    if not sizes:
+def _peak_angles(situation: Situation) -> dict:
+    """Largest |α| of each disturbance given: its size (θ₁, θ̇₁ or B) times the unit case's peak, and at
+    least the disturbance's own inclination."""
+    rocket, p = situation.rocket, situation.parameters
+    sized = [(d, abs(d.size(situation))) for d in DISTURBANCES if satisfied(d.needs, rocket)]
+    if not sized:
         return {}
     unit = peak_angles(p.K, p.J, p.tau1)
-    peaks = {source: abs(size) * getattr(unit, case) for source, (case, size) in sizes.items()}
-    if d.cross_flow_angle is not None:
-        peaks["cross flow"] = max(peaks.get("cross flow", 0.0), d.cross_flow_angle)
-    if d.gust_speed is not None:
-        peaks["gust"] = max(peaks.get("gust", 0.0), d.gust_speed / rocket.launch.speed)
+    peaks = {d.label: size * getattr(unit, d.case) for d, size in sized}
+    for d in DISTURBANCES:
+        if d.own_angle is not None and satisfied(d.own_angle_needs, rocket):
+            peaks[d.label] = max(peaks.get(d.label, 0.0), d.own_angle(situation))
     return peaks
