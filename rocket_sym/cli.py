@@ -13,6 +13,7 @@ import importlib
 import sys
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import CASE_INPUTS
 
 __all__ = ["main", "build_parser", "COMMANDS"]
 
@@ -78,20 +79,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)",
                        description="One trajectory of the dimensionless equations (20)-(22), from launch "
                                    "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
-    meanings = {
-        "K": "coupling parameter K, eq. (17), 0 to 2 (report: 0 to .20)",
-        "J": "jet damping parameter J, eq. (18), 0 to 2 (report: 0 to .50)",
-        "B": "thrust moment bias parameter B, eq. (19) (report: 0 or 1)",
-        "tau1": "dimensionless launch time tau1, eq. (24), > 0 (report: .5 to 3)",
-    }
-    for name, meaning in meanings.items():
-        p.add_argument(f"--{name}", type=_number(f"--{name}"), required=True, help=meaning)
-    p.add_argument("--theta1", type=_number("--theta1"), default=0.0,
-                   help="initial yaw angle, radians (default 0; the weathercocking case is 1)")
-    p.add_argument("--thetadot1", type=_number("--thetadot1"), default=0.0,
-                   help="initial dimensionless yaw rate d theta/d tau, eq. (25) (default 0)")
-    p.add_argument("--length", type=_number("--length"), default=36.0,
-                   help="distance flown x - x1, units of lambda/2pi (default 36 = 5.73 yaw cycles)")
+    defaults = {"theta1": 0.0, "thetadot1": 0.0, "length": 36.0}  # those of rocket_sym.trajectory
+    for c in CASE_INPUTS:
+        text = f"{c.meaning}, unit {c.unit}" + (f", {c.range_text()}" if c.range_text() else "")
+        text += f" (report: {c.report_range}" + (f"; default {defaults[c.name]:g})" if c.name in defaults else ")")
+        p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), required=c.name not in defaults,
+                       default=defaults.get(c.name), help=text)
     p.add_argument("--points", type=int, default=361, help="number of output points (default 361)")
     p.add_argument("--format", choices=["csv", "json"], default="csv")
 

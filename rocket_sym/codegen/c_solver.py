@@ -27,6 +27,7 @@ from pathlib import Path
 
 from rocket_sym.codegen.c_printer import emit_comment
 from rocket_sym.codegen.c_target import CContext, CProgram, TargetCode
+from rocket_sym.notation import CASE_INPUTS
 
 __all__ = ["SolverSpec", "emit", "steps_rule_c", "NAME", "PROGRAM"]
 
@@ -35,15 +36,8 @@ PROGRAM = "drift_ratio"
 
 _CASADI_NAMES = ("start", "chunk", "span")
 
-_UNITS = {
-    "K": ("1", "coupling parameter, eq. (17)"),
-    "J": ("1", "jet damping parameter, eq. (18)"),
-    "B": ("1", "thrust moment bias parameter, eq. (19)"),
-    "tau1": ("1", "dimensionless launch time, eq. (24); > 0"),
-    "theta1": ("rad", "initial yaw angle"),
-    "thetadot1": ("1", "initial dimensionless yaw rate d theta/d tau, eq. (25)"),
-    "length": ("lambda/(2 pi)", "distance flown x - x1; > 0 (the report's tables: 36)"),
-}
+_UNITS = {c.name: (c.unit, c.describe()) for c in CASE_INPUTS}
+"""Unit and meaning of each case input, for the comments and the README (:mod:`rocket_sym.notation`)."""
 
 
 @dataclass(frozen=True)
@@ -97,7 +91,7 @@ def steps_rule_c(spec: SolverSpec) -> str:
     """C of the step-count rule: ``max(min_steps, ceil(density * span))`` rounded up to a bucket.
 
     ``density`` is ``core_steps_per_xi`` for ``tau1`` in ``core_tau1`` (closed), else ``steps_per_xi``;
-    the operations are those of :func:`rocket_sym.numeric.integrator.steps_for_span`, in the same
+    the operations are those of :func:`rocket_sym.codegen.scheme.steps_for_span`, in the same
     order, so the C count equals the Python one.
 
     Parameters
@@ -232,7 +226,7 @@ def emit(context: CContext) -> TargetCode:
 #define STATE_SIZE {n_state}
 #define CHUNK {spec.chunk}
 
-/* The step-count rule of rocket_sym.numeric.integrator.steps_for_span, on the span of xi. */
+/* The step-count rule of rocket_sym.codegen.scheme.steps_for_span, on the span of xi. */
 {steps_rule_c(spec)}
 
 static int finite_positive(double v) {{ return isfinite(v) && v > 0.0; }}

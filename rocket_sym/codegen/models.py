@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 from rocket_sym.codegen.scheme import STEP_RULE, StepRule
 from rocket_sym.errors import InputError
+from rocket_sym.notation import CASE_INPUTS
 
 __all__ = ["Bound", "Model", "MODELS", "model", "model_system", "resolve", "source_files"]
 
@@ -78,18 +79,12 @@ MODELS: dict[str, Model] = {
     "planar": Model(
         system="rocket_sym.symbolic.dimensionless:first_order_system",
         steps=STEP_RULE,
-        bounds={
-            # Above 2 the fixed step count's 1e-9 is not established (measured against solve_ivp, tau1 0.1
-            # to 10, the three disturbance cases): at K = 5 errors reach 5e-9, near K = 12 the explicit
-            # scheme goes unstable; J = 5 gives 1.3e-8 at tau1 = 0.3.  Below 0 the motion grows without
-            # bound: outside the model.
-            "K": Bound(0.0, 2.0, "K of (17) is proportional to the lift slope C_Nα > 0",
-                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
-                       "K = .20, J = .50)"),
-            "J": Bound(0.0, 2.0, "J of (18) is proportional to μ r_e² >= 0",
-                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
-                       "K = .20, J = .50)"),
-        },
+        # K and J (rocket_sym.notation): above 2 the fixed step count's 1e-9 is not established (measured
+        # against solve_ivp, tau1 0.1 to 10, the three disturbance cases): at K = 5 errors reach 5e-9, near
+        # K = 12 the explicit scheme goes unstable; J = 5 gives 1.3e-8 at tau1 = 0.3.  Below 0 the motion
+        # grows without bound: outside the model.
+        bounds={c.name: Bound(c.low, c.high, c.why_low, c.why_high) for c in CASE_INPUTS
+                if c.name in ("K", "J", "B") and c.low is not None},
         readouts={
             "drift_ratio": "rocket_sym.codegen.planar:drift_ratio_function",
             "sensitivities": "rocket_sym.codegen.planar:sensitivity_function",

@@ -18,12 +18,13 @@ from __future__ import annotations
 
 import casadi
 
+from rocket_sym.notation import CASE_INPUT_NAMES
 from rocket_sym.codegen.flight import end_state, forward_derivatives
 
 __all__ = ["CASE_INPUTS", "SENSITIVITY_INPUTS", "case_start", "drift_ratio_function", "sensitivity_function"]
 
-CASE_INPUTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")
-"""Inputs of one trajectory, in the order of the public API and of the generated C."""
+CASE_INPUTS = CASE_INPUT_NAMES
+"""Inputs of one trajectory, in the order of the public API and of the generated C (:mod:`rocket_sym.notation`)."""
 
 SENSITIVITY_INPUTS = ("tau1", "K", "J", "B")
 """The inputs :func:`sensitivity_function` differentiates with respect to, in its output order."""

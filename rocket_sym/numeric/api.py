@@ -21,6 +21,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import CASE_INPUTS
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric.advance import check_bounds, real_array, sample, step_groups
 from rocket_sym.numeric.batch import evaluate
@@ -87,11 +88,11 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     """
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
     arrays = {name: real_array(name, value) for name, value in values.items()}
-    for name, meaning in (("tau1", "the launch time of (24)"), ("length", "the distance x - x1 flown")):
-        bad = arrays[name] <= 0
+    for c in CASE_INPUTS:  # tau1 > 0, length > 0 (rocket_sym.notation)
+        bad = arrays[c.name] <= c.low if c.low_open else np.zeros(arrays[c.name].shape, bool)
         if bad.any():
-            raise InputError(f"{name} must be > 0 ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
-    check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's bounds)
+            raise InputError(f"{c.name} must be > {c.low:g} ({c.why_low}), got {float(arrays[c.name][bad].flat[0])!r}")
+    check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's, from rocket_sym.notation)
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:

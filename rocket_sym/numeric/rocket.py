@@ -39,6 +39,7 @@ from functools import cache
 from pathlib import Path
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, ROCKET_FIELDS, Field
 
 __all__ = [
     "Field",
@@ -84,105 +85,6 @@ def unit_registry():
     registry.define("rev = revolution")
     return registry
 
-
-@dataclass(frozen=True)
-class Field:
-    """One field of the rocket description.
-
-    Parameters
-    ----------
-    key : str
-        Name in the TOML table.
-    symbol : str
-        The report's notation.
-    dimension : str
-        pint dimensionality (``"[mass]"``; ``""`` for dimensionless).
-    si_unit : str
-        Unit of the SI float stored (``"kg"``, ``"1/rad"``, ``"rad"``, ``""``).
-    kind : str
-        What the quantity is, for messages ("a force").
-    example : str
-        A valid value, for messages.
-    required : bool
-        Whether the field must be present.
-    sign : str
-        ``"positive"``, ``"nonnegative"`` or ``"any"``.
-    why : str
-        Why the sign matters, added to the message when it is wrong.
-    """
-
-    key: str
-    symbol: str
-    dimension: str
-    si_unit: str
-    kind: str
-    example: str
-    required: bool = True
-    sign: str = "positive"
-    why: str = ""
-
-
-_ANGLE = dict(dimension="", si_unit="rad", kind="an angle (a bare number is radians)")
-_RATIO = dict(dimension="", si_unit="", kind="a dimensionless ratio")
-
-ROCKET_FIELDS = (
-    Field("mass", "M", "[mass]", "kg", "a mass", '"18.5 lb"'),
-    Field("transverse_inertia", "I", "[mass]*[length]**2", "kg*m**2",
-          "a moment of inertia (mass × length²)", '"0.75 slug*ft**2"'),
-    Field("length", "L", "[length]", "m", "a length", '"4.2 ft"'),
-    Field("reference_area", "A", "[length]**2", "m**2", "an area", '"0.04125 ft**2"'),
-    Field("reference_diameter", "D", "[length]", "m", "a length", '"2.75 in"'),
-    Field("thrust", "T", "[mass]*[length]/[time]**2", "N", "a force", '"1300 lbf"'),
-    Field("CN_alpha", "C_Nα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.14/deg\")",
-          "8.0", sign="nonnegative"),
-    Field("CM_alpha", "C_Mα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.1/deg\")",
-          "6.0", why="C_Mα <= 0 is statically unstable: there is no yaw wavelength (5) and the model does "
-                     "not apply"),
-    Field("mass_flow_rate", "μ", "[mass]/[time]", "kg/s", "a mass flow rate", '"5.5 lb/s"',
-          required=False, sign="nonnegative"),
-    Field("nozzle_flow_radius", "R_e", "[length]", "m", "a length", '"2.0 ft"', required=False,
-          sign="nonnegative"),
-    Field("burning_surface_radius", "R_B", "[length]", "m", "a length", '"0.8 ft"', required=False,
-          sign="nonnegative"),
-    Field("jet_damping_radius", "r_e", "[length]", "m", "a length", '"1.83 ft"', required=False,
-          sign="nonnegative"),
-    Field("thrust_offset", "ε", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
-          required=False, sign="any"),
-)
-"""Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
-
-LAUNCH_FIELDS = (
-    Field("speed", "V₁", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
-    Field("air_density", "ρ_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
-)
-"""Fields of ``[launch]``."""
-
-DISTURBANCE_FIELDS = (
-    Field("aircraft_angle_of_attack", "α_A", example='"0.04 rad"', required=False, sign="nonnegative",
-          **_ANGLE),
-    Field("weight_factor_variation", "ΔW′/W′", example="0.10", required=False, sign="nonnegative",
-          **_RATIO),
-    Field("air_density_variation", "Δρ_a/ρ_a", example="0.0", required=False, sign="nonnegative",
-          **_RATIO),
-    Field("aircraft_speed_variation", "ΔV_A/V_A", example="0.05", required=False, sign="nonnegative",
-          **_RATIO),
-    Field("cross_flow_angle", "θ_F", example='"0.1 rad"', required=False, sign="nonnegative", **_ANGLE),
-    Field("cross_flow_distance", "C", dimension="[length]", si_unit="m", kind="a length",
-          example='"12 ft"', required=False),
-    Field("launch_speed_variation", "ΔV₁/V₁", example="0.10", required=False, sign="nonnegative",
-          **_RATIO),
-    Field("gust_speed", "v", dimension="[length]/[time]", si_unit="m/s", kind="a speed",
-          example='"10 ft/s"', required=False, sign="nonnegative"),
-    Field("gust_length", "G", dimension="[length]", si_unit="m", kind="a length", example='"20 ft"',
-          required=False, sign="nonnegative"),
-    Field("roll_rate", "Ω", dimension="1/[time]", si_unit="rad/s", kind="an angular rate",
-          example='"12 rev/s"', required=False, sign="nonnegative"),
-    Field("initial_yaw_rate", "(dθ/dt)₁", dimension="1/[time]", si_unit="rad/s",
-          kind="an angular rate", example='"0.05 rad/s"', required=False, sign="nonnegative"),
-)
-"""Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
-
-_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
 
 _HINTS = {
     "[mass]*[length]/[time]**2": " (pint's lb is the pound-mass; the pound-force is lbf)",
@@ -410,7 +312,7 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
         return {}, {}
     if not isinstance(raw, dict):
         raise InputError(f"{name} must be a table [{name}], got {raw!r}")
-    known = {f.key: f for f in _TABLES[name]}
+    known = {f.key: f for f in FIELD_TABLES[name]}
     extra = ("name",) if name == "rocket" else ()
     for key in raw:
         if key not in known and key not in extra:
@@ -473,8 +375,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     if not isinstance(data, dict):
         raise InputError(f"a rocket description is a set of TOML tables, got {type(data).__name__}")
     for key in data:
-        if key not in _TABLES:
-            raise _unknown("table", "", key, list(_TABLES))
+        if key not in FIELD_TABLES:
+            raise _unknown("table", "", key, list(FIELD_TABLES))
     rocket, given = _table(data, "rocket", True)
     launch, given_launch = _table(data, "launch", True)
     disturbances, given_dist = _table(data, "disturbances", False)

@@ -1,0 +1,212 @@
+"""Names, order, units, meanings and bounds of the case inputs and of the rocket file's fields.
+
+One SymPy-free table read by every layer that shows or checks them: the API's validation
+(:mod:`rocket_sym.numeric.api`, the planar registration's bounds in :mod:`rocket_sym.codegen.models`),
+the command line's help (:mod:`rocket_sym.cli`), the generated C's comments and README
+(:mod:`rocket_sym.codegen.c_solver`) and the rocket-file reader (:mod:`rocket_sym.numeric.rocket`).
+Each entry names the SymPy quantity it stands for (:data:`rocket_sym.symbolic.quantities.Q`), and
+``tests/test_notation.py`` checks each rocket field's pint dimension against that quantity's dimension.
+Imports nothing but the standard library.
+
+Examples
+--------
+>>> [c.name for c in CASE_INPUTS]
+['K', 'J', 'B', 'tau1', 'theta1', 'thetadot1', 'length']
+>>> CASE["tau1"].describe()
+'dimensionless launch time, eq. (24); > 0'
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
+           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES"]
+
+
+@dataclass(frozen=True)
+class CaseInput:
+    """One input of the report's dimensionless case (an argument of ``drift_ratio`` and the C solver).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name.
+    quantity : str
+        Name of the SymPy quantity it is (:data:`rocket_sym.symbolic.quantities.Q`).
+    unit : str
+        Its unit in words (``"1"``, ``"rad"``, ``"lambda/(2 pi)"``).
+    meaning : str
+        What it is, with its equation (ASCII: it goes into C comments too).
+    report_range : str
+        The values the report's tables use ("" when it has no grid of them).
+    low, high : float or None
+        The accepted range (None: unbounded).
+    low_open : bool
+        True when ``low`` itself is refused (``tau1 > 0``).
+    why_low, why_high : str
+        Why values beyond each bound are refused (the message says it).
+    """
+
+    name: str
+    quantity: str
+    unit: str
+    meaning: str
+    report_range: str
+    low: float | None
+    high: float | None
+    low_open: bool
+    why_low: str
+    why_high: str
+
+    def describe(self) -> str:
+        """Meaning and accepted range in one line (the C comments and README).
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> CASE["K"].describe()
+        'coupling parameter, eq. (17); 0 to 2'
+        """
+        return self.meaning + (f"; {self.range_text()}" if self.range_text() else "")
+
+    def range_text(self) -> str:
+        """The accepted range in words (``"0 to 2"``, ``"> 0"``, ``""`` when unbounded).
+
+        Returns
+        -------
+        str
+        """
+        if self.low is not None and self.high is not None:
+            return f"{self.low:g} to {self.high:g}"
+        if self.low is not None:
+            return f"{'>' if self.low_open else '>='} {self.low:g}"
+        return ""
+
+
+_ACCURACY = "beyond it the integrator's accuracy is not established (the report's grid reaches K = .20, J = .50)"
+
+CASE_INPUTS = (
+    CaseInput("K", "K", "1", "coupling parameter, eq. (17)", "0 to .20", 0.0, 2.0, False,
+              "K of (17) is proportional to the lift slope C_Nα > 0", _ACCURACY),
+    CaseInput("J", "J", "1", "jet damping parameter, eq. (18)", "0 to .50", 0.0, 2.0, False,
+              "J of (18) is proportional to μ r_e² >= 0", _ACCURACY),
+    CaseInput("B", "B", "1", "thrust moment bias parameter, eq. (19)", "0 or 1", None, None, False, "", ""),
+    CaseInput("tau1", "tau1", "1", "dimensionless launch time, eq. (24)", ".5 to 3", 0.0, None, True,
+              "the launch time of (24)", ""),
+    CaseInput("theta1", "theta1", "rad", "initial yaw angle", "0 or 1", None, None, False, "", ""),
+    CaseInput("thetadot1", "thetadot1", "1", "initial dimensionless yaw rate d theta/d tau, eq. (25)", "0 or 1",
+              None, None, False, "", ""),
+    CaseInput("length", "ell", "lambda/(2 pi)", "distance flown x - x1", "36 (5.73 yaw cycles)", 0.0, None, True,
+              "the distance x - x1 flown", ""),
+)
+"""The case inputs, in the order of the public API and of the generated C."""
+
+CASE_INPUT_NAMES = tuple(c.name for c in CASE_INPUTS)
+"""Their names, in order."""
+
+CASE = {c.name: c for c in CASE_INPUTS}
+"""The case inputs by name."""
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of the rocket description file.
+
+    Parameters
+    ----------
+    key : str
+        Name in the TOML table.
+    symbol : str
+        The report's notation.
+    quantity : str
+        Name of the SymPy quantity it is (:data:`rocket_sym.symbolic.quantities.Q`).
+    dimension : str
+        pint dimensionality (``"[mass]"``; ``""`` for dimensionless).
+    si_unit : str
+        Unit of the SI float stored (``"kg"``, ``"1/rad"``, ``"rad"``, ``""``).
+    kind : str
+        What the quantity is, for messages ("a force").
+    example : str
+        A valid value, for messages.
+    required : bool
+        Whether the field must be present.
+    sign : str
+        ``"positive"``, ``"nonnegative"`` or ``"any"``.
+    why : str
+        Why the sign matters, added to the message when it is wrong.
+    """
+
+    key: str
+    symbol: str
+    quantity: str
+    dimension: str
+    si_unit: str
+    kind: str
+    example: str
+    required: bool
+    sign: str
+    why: str
+
+
+def _field(key, symbol, quantity, dimension, si_unit, kind, example, *, required=True, sign="positive", why=""):
+    return Field(key, symbol, quantity, dimension, si_unit, kind, example, required, sign, why)
+
+
+_ANGLE = dict(dimension="", si_unit="rad", kind="an angle (a bare number is radians)")
+_RATIO = dict(dimension="", si_unit="", kind="a dimensionless ratio")
+_OPTIONAL = dict(required=False, sign="nonnegative")
+
+ROCKET_FIELDS = (
+    _field("mass", "M", "M", "[mass]", "kg", "a mass", '"18.5 lb"'),
+    _field("transverse_inertia", "I", "I", "[mass]*[length]**2", "kg*m**2",
+           "a moment of inertia (mass × length²)", '"0.75 slug*ft**2"'),
+    _field("length", "L", "L", "[length]", "m", "a length", '"4.2 ft"'),
+    _field("reference_area", "A", "A", "[length]**2", "m**2", "an area", '"0.04125 ft**2"'),
+    _field("reference_diameter", "D", "D", "[length]", "m", "a length", '"2.75 in"'),
+    _field("thrust", "T", "T", "[mass]*[length]/[time]**2", "N", "a force", '"1300 lbf"'),
+    _field("CN_alpha", "C_Nα", "C_N_alpha", "", "1/rad",
+           "a coefficient per radian (bare number or e.g. \"0.14/deg\")", "8.0", sign="nonnegative"),
+    _field("CM_alpha", "C_Mα", "C_M_alpha", "", "1/rad",
+           "a coefficient per radian (bare number or e.g. \"0.1/deg\")", "6.0",
+           why="C_Mα <= 0 is statically unstable: there is no yaw wavelength (5) and the model does not apply"),
+    _field("mass_flow_rate", "μ", "mu", "[mass]/[time]", "kg/s", "a mass flow rate", '"5.5 lb/s"', **_OPTIONAL),
+    _field("nozzle_flow_radius", "R_e", "R_e", "[length]", "m", "a length", '"2.0 ft"', **_OPTIONAL),
+    _field("burning_surface_radius", "R_B", "R_B", "[length]", "m", "a length", '"0.8 ft"', **_OPTIONAL),
+    _field("jet_damping_radius", "r_e", "r_e", "[length]", "m", "a length", '"1.83 ft"', **_OPTIONAL),
+    _field("thrust_offset", "ε", "epsilon", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
+           required=False, sign="any"),
+)
+"""Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
+
+LAUNCH_FIELDS = (
+    _field("speed", "V₁", "V_1", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
+    _field("air_density", "ρ_a", "rho_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
+)
+"""Fields of ``[launch]``."""
+
+DISTURBANCE_FIELDS = (
+    _field("aircraft_angle_of_attack", "α_A", "alpha_A", example='"0.04 rad"', **_OPTIONAL, **_ANGLE),
+    _field("weight_factor_variation", "ΔW′/W′", "dW_over_W", example="0.10", **_OPTIONAL, **_RATIO),
+    _field("air_density_variation", "Δρ_a/ρ_a", "drho_over_rho", example="0.0", **_OPTIONAL, **_RATIO),
+    _field("aircraft_speed_variation", "ΔV_A/V_A", "dV_A_over_V_A", example="0.05", **_OPTIONAL, **_RATIO),
+    _field("cross_flow_angle", "θ_F", "theta_F", example='"0.1 rad"', **_OPTIONAL, **_ANGLE),
+    _field("cross_flow_distance", "C", "C", dimension="[length]", si_unit="m", kind="a length",
+           example='"12 ft"', required=False),
+    _field("launch_speed_variation", "ΔV₁/V₁", "dV1_over_V1", example="0.10", **_OPTIONAL, **_RATIO),
+    _field("gust_speed", "v", "v", dimension="[length]/[time]", si_unit="m/s", kind="a speed",
+           example='"10 ft/s"', **_OPTIONAL),
+    _field("gust_length", "G", "G", dimension="[length]", si_unit="m", kind="a length", example='"20 ft"',
+           **_OPTIONAL),
+    _field("roll_rate", "Ω", "Omega", dimension="1/[time]", si_unit="rad/s", kind="an angular rate",
+           example='"12 rev/s"', **_OPTIONAL),
+    _field("initial_yaw_rate", "(dθ/dt)₁", "thetadot_t1", dimension="1/[time]", si_unit="rad/s",
+           kind="an angular rate", example='"0.05 rad/s"', **_OPTIONAL),
+)
+"""Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
+
+FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+"""The rocket file's tables and their fields."""
