@@ -32,7 +32,7 @@ from rocket_sym.codegen.scheme import steps_for_span
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import evaluate
 
-__all__ = ["advance", "sample", "names", "spans", "step_groups", "real_array", "check_bounds"]
+__all__ = ["advance", "sample", "names", "spans", "step_groups", "real_array", "real_arrays", "check_bounds"]
 
 
 def names(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -95,7 +95,53 @@ def real_array(name: str, value) -> np.ndarray:
     return array
 
 
-def check_bounds(model: str, arrays) -> None:
+def real_arrays(values) -> tuple[dict, dict]:
+    """Several arguments as float arrays, refused unless real and finite, with their extremes.
+
+    The smallest and largest value of every argument come from one concatenation and two
+    ``reduceat`` calls (NaN propagates to both): for small batches the checks cost a few NumPy calls in
+    all, not a few per argument.
+
+    Parameters
+    ----------
+    values : mapping of str to array_like
+        Arguments by name.
+
+    Returns
+    -------
+    tuple of dict
+        ``(arrays, extremes)``: float arrays by name, and ``(min, max)`` of each non-empty one.
+
+    Raises
+    ------
+    InputError
+        As :func:`real_array`, for the first argument refused.
+
+    Examples
+    --------
+    >>> arrays, extremes = real_arrays({"a": [1.0, 3.0], "b": 2.0})
+    >>> extremes
+    {'a': (1.0, 3.0), 'b': (2.0, 2.0)}
+    """
+    arrays = {}
+    for name, value in values.items():
+        try:
+            arrays[name] = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            real_array(name, value)  # raises, naming the argument
+    sized = [n for n, a in arrays.items() if a.size]
+    if not sized:
+        return arrays, {}
+    flat = np.concatenate([arrays[n].reshape(-1) for n in sized])
+    starts = np.cumsum([0] + [arrays[n].size for n in sized[:-1]])
+    low, high = np.minimum.reduceat(flat, starts), np.maximum.reduceat(flat, starts)
+    if not (np.isfinite(low).all() and np.isfinite(high).all()):
+        for name, array in arrays.items():
+            real_array(name, array)  # raises for the first non-finite argument
+    return arrays, {n: (float(lo), float(hi)) for n, lo, hi in zip(sized, low, high)}
+
+
+def check_bounds(model: str, arrays, extremes=None) -> None:
     """Refuse parameters outside the ranges the model registers (:class:`~rocket_sym.codegen.models.Bound`).
 
     Parameters
@@ -104,6 +150,8 @@ def check_bounds(model: str, arrays) -> None:
         A registered model.
     arrays : mapping of str to numpy.ndarray
         Values by parameter name (names without a bound are not checked).
+    extremes : mapping of str to (float, float), optional
+        ``(min, max)`` of each non-empty array (from :func:`real_arrays`); computed when omitted.
 
     Raises
     ------
@@ -120,7 +168,8 @@ def check_bounds(model: str, arrays) -> None:
     bounds = registration(model).bounds
     # One min and one max per array (finite, checked before); a mask only to name the value refused.
     present = {name: a for name, a in arrays.items() if name in bounds and np.size(a)}
-    extremes = {name: (a.min(), a.max()) for name, a in present.items()}
+    if extremes is None:
+        extremes = {name: (a.min(), a.max()) for name, a in present.items()}
     for name, bound in bounds.items():
         if name in present and extremes[name][0] < bound.low:
             bad = float(arrays[name][arrays[name] < bound.low].flat[0])

@@ -24,7 +24,7 @@ from rocket_sym.errors import InputError
 from rocket_sym.notation import CASE_INPUTS
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric import taylor
-from rocket_sym.numeric.advance import check_bounds, real_array, sample, step_groups
+from rocket_sym.numeric.advance import check_bounds, real_arrays, sample, step_groups
 from rocket_sym.numeric.batch import evaluate
 
 __all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case",
@@ -103,21 +103,20 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     rocket_sym.errors.InputError: tau1 must be > 0 (the launch time of (24)), got -1.0
     """
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
-    arrays = {name: real_array(name, value) for name, value in values.items()}
+    arrays, extremes = real_arrays(values)  # every min and max in a few NumPy calls
     for c in CASE_INPUTS:  # tau1 > 0, length > 0 (rocket_sym.notation)
         a = arrays[c.name]
-        # One pass (min); the mask only to name the value refused.
-        if c.low_open and a.size and a.min() <= c.low:
+        if c.low_open and a.size and extremes[c.name][0] <= c.low:  # the mask only to name the value
             bad = a <= c.low
             raise InputError(f"{c.name} must be > {c.low:g} ({c.why_low}), got {float(a[bad].flat[0])!r}")
-    check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's, from rocket_sym.notation)
+    check_bounds(rk.MODEL, arrays, extremes)  # K and J in [0, 2] (the planar registration's, from rocket_sym.notation)
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in arrays.items() if a.shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
     # Read-only views: broadcasting copies nothing (the Taylor kernel reads a shared value with stride 0).
-    broadcast = {n: np.broadcast_to(a, shape) for n, a in arrays.items()}
+    broadcast = {n: a if a.shape == shape else np.broadcast_to(a, shape) for n, a in arrays.items()}
     return Case(**broadcast, shape=shape)
 
 
