@@ -13,7 +13,7 @@ Examples
 >>> [c.name for c in CASE_INPUTS]
 ['K', 'J', 'B', 'tau1', 'theta1', 'thetadot1', 'length']
 >>> CASE["tau1"].describe()
-'dimensionless launch time, eq. (24); > 0'
+'dimensionless launch time, eq. (24); 0.1 to 10'
 """
 
 from __future__ import annotations
@@ -40,10 +40,12 @@ class CaseInput:
         What it is, with its equation (ASCII: it goes into C comments too).
     report_range : str
         The values the report's tables use ("" when it has no grid of them).
+    positive : bool
+        True when the value must be > 0 (the model has no meaning otherwise).
+    why_positive : str
+        Why (the message says it).
     low, high : float or None
-        The accepted range (None: unbounded).
-    low_open : bool
-        True when ``low`` itself is refused (``tau1 > 0``).
+        The accepted closed range (None: unbounded).
     why_low, why_high : str
         Why values beyond each bound are refused (the message says it).
     """
@@ -53,9 +55,10 @@ class CaseInput:
     unit: str
     meaning: str
     report_range: str
+    positive: bool
+    why_positive: str
     low: float | None
     high: float | None
-    low_open: bool
     why_low: str
     why_high: str
 
@@ -82,26 +85,26 @@ class CaseInput:
         """
         if self.low is not None and self.high is not None:
             return f"{self.low:g} to {self.high:g}"
-        if self.low is not None:
-            return f"{'>' if self.low_open else '>='} {self.low:g}"
-        return ""
+        return "> 0" if self.positive else ""
 
 
 _ACCURACY = "beyond it the integrator's accuracy is not established (the report's grid reaches K = .20, J = .50)"
+_TAU1_ACCURACY = ("outside 0.1 to 10 the integrator's accuracy is not established (docs/numerics.md; the report's "
+                  "grid is .5 to 3)")
 
 CASE_INPUTS = (
-    CaseInput("K", "K", "1", "coupling parameter, eq. (17)", "0 to .20", 0.0, 2.0, False,
+    CaseInput("K", "K", "1", "coupling parameter, eq. (17)", "0 to .20", False, "", 0.0, 2.0,
               "K of (17) is proportional to the lift slope C_Nα > 0", _ACCURACY),
-    CaseInput("J", "J", "1", "jet damping parameter, eq. (18)", "0 to .50", 0.0, 2.0, False,
+    CaseInput("J", "J", "1", "jet damping parameter, eq. (18)", "0 to .50", False, "", 0.0, 2.0,
               "J of (18) is proportional to μ r_e² >= 0", _ACCURACY),
-    CaseInput("B", "B", "1", "thrust moment bias parameter, eq. (19)", "0 or 1", None, None, False, "", ""),
-    CaseInput("tau1", "tau1", "1", "dimensionless launch time, eq. (24)", ".5 to 3", 0.0, None, True,
-              "the launch time of (24)", ""),
-    CaseInput("theta1", "theta1", "rad", "initial yaw angle", "0 or 1", None, None, False, "", ""),
+    CaseInput("B", "B", "1", "thrust moment bias parameter, eq. (19)", "0 or 1", False, "", None, None, "", ""),
+    CaseInput("tau1", "tau1", "1", "dimensionless launch time, eq. (24)", ".5 to 3", True, "the launch time of (24)",
+              0.1, 10.0, _TAU1_ACCURACY, _TAU1_ACCURACY),
+    CaseInput("theta1", "theta1", "rad", "initial yaw angle", "0 or 1", False, "", None, None, "", ""),
     CaseInput("thetadot1", "thetadot1", "1", "initial dimensionless yaw rate d theta/d tau, eq. (25)", "0 or 1",
-              None, None, False, "", ""),
-    CaseInput("length", "ell", "lambda/(2 pi)", "distance flown x - x1", "36 (5.73 yaw cycles)", 0.0, None, True,
-              "the distance x - x1 flown", ""),
+              False, "", None, None, "", ""),
+    CaseInput("length", "ell", "lambda/(2 pi)", "distance flown x - x1", "36 (5.73 yaw cycles)", True,
+              "the distance x - x1 flown", None, None, "", ""),
 )
 """The case inputs, in the order of the public API and of the generated C."""
 

@@ -166,6 +166,18 @@ def test_K_and_J_beyond_the_accurate_range_are_refused_as_python_refuses_them(bu
     assert done.returncode == 2 and "accuracy is not established" in done.stderr and done.stdout == ""
 
 
+@pytest.mark.parametrize("tau1", [0.099, 10.5])
+def test_tau1_outside_the_established_range_is_refused_as_python_refuses_it(built, tau1):
+    out, harness = built
+    status, value = run_lines(harness, [f"d 0.05 0 0 {tau1!r} 1 0 36"])
+    assert status == "1" and value == "-12345"  # RS_BAD_INPUT, y_over_x untouched
+    with pytest.raises(InputError, match="tau1 must be >= 0.1 and <= 10"):
+        rocket_sym.drift_ratio(0.05, 0.0, 0.0, tau1, 1.0, 0.0, 36.0)
+    done = subprocess.run([str(out / "drift_ratio"), "0.05", "0", "0", repr(tau1), "1", "0", "36"],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "tau1 must be >= 0.1 and <= 10" in done.stderr and done.stdout == ""
+
+
 def test_largest_accepted_K_and_J_are_integrated(built):
     out, _ = built
     args = ["2", "2", "1", "1", "1", "1", "36"]
@@ -193,7 +205,7 @@ _ARGUMENT = st.one_of(
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(_ARGUMENT, min_size=7, max_size=7))
-def test_program_accepts_exactly_the_finite_numbers_with_positive_tau1_and_length(built, args):
+def test_program_accepts_exactly_the_finite_numbers_with_tau1_in_range_and_positive_length(built, args):
     out, _ = built
     # Bounded parameters: the property is about parsing, not about huge K or J.
     args = list(args)
@@ -202,8 +214,8 @@ def test_program_accepts_exactly_the_finite_numbers_with_positive_tau1_and_lengt
         if values[i] is not None and abs(values[i]) > 1:
             args[i], values[i] = "0.1", 0.1
     done = subprocess.run([str(out / "drift_ratio"), *args], capture_output=True, text=True, timeout=60)
-    valid = (all(v is not None for v in values) and values[0] >= 0 and values[1] >= 0 and values[3] > 0
-             and values[6] > 0)
+    valid = (all(v is not None for v in values) and values[0] >= 0 and values[1] >= 0
+             and 0.1 <= values[3] <= 10 and values[6] > 0)
     if valid:
         assert done.returncode == 0, (args, done.stderr)
         assert float(done.stdout) == pytest.approx(rocket_sym.drift_ratio(*values), rel=RTOL, abs=1e-300)

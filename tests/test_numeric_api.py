@@ -1,6 +1,7 @@
 """rocket_sym.drift_ratio / sensitivities: broadcasting, bad input, forward AD against finite differences."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -8,7 +9,7 @@ import pytest
 import rocket_sym
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
-from rocket_sym.numeric.api import drift_ratio, sensitivities
+from rocket_sym.numeric.api import drift_ratio, sensitivities, trajectory
 
 
 def test_lazy_top_level_names():
@@ -111,3 +112,20 @@ def test_one_hundred_yaw_cycles():
     length = 200 * math.pi
     value = drift_ratio(K=0.05, J=0.1, B=0.0, tau1=1.0, theta1=1.0, length=length)
     assert math.isfinite(value) and value > 0
+
+
+@pytest.mark.parametrize("tau1", [0.099, 10.01, 50.0])
+def test_tau1_outside_the_established_range_is_refused_like_K_and_J(tau1):
+    with pytest.raises(InputError, match=r"tau1 must be >= 0\.1 and <= 10: outside 0\.1 to 10 the integrator's "
+                                         rf"accuracy is not established .*got {tau1!r}"):
+        drift_ratio(K=0.0, J=0.0, B=1.0, tau1=[1.0, tau1])
+    assert np.isfinite(drift_ratio(K=0.0, J=0.0, B=1.0, tau1=[0.1, 10.0])).all()  # the ends are accepted
+
+
+@pytest.mark.parametrize("length", [1e13, 1e300, 1.7e308])
+def test_huge_lengths_are_an_input_error_not_an_integer_overflow(length):
+    for f in (drift_ratio, sensitivities):
+        with pytest.raises(InputError, match=re.escape(f"length = {length!r} is too long a flight: it needs")):
+            f(K=0.0, J=0.0, B=1.0, tau1=1.0, length=[36.0, length])
+    with pytest.raises(InputError, match="too long a flight"):
+        trajectory(K=0.0, J=0.0, B=1.0, tau1=1.0, length=length)

@@ -11,9 +11,8 @@ libraries can be linked into one program.
 
 Examples
 --------
->>> spec = SolverSpec(functions={}, chunk=4, steps_per_xi=1.6, min_steps=16, bucket=8,
-...                   inputs=("K", "J", "B", "tau1", "theta1", "thetadot1", "length"),
-...                   core_steps_per_xi=1.2, core_tau1=(0.3, 4.0))
+>>> spec = SolverSpec(functions={}, rule=STEP_RULE, inputs=("K", "J", "B", "tau1", "theta1", "thetadot1",
+...                   "length"), source_files=())
 >>> print(steps_rule_c(spec).splitlines()[0])
 static long long steps_for_span(double span, double tau1)
 """
@@ -22,12 +21,13 @@ from __future__ import annotations
 
 import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from rocket_sym.codegen.c_printer import emit_comment
 from rocket_sym.codegen.c_target import CContext, CProgram, TargetCode
-from rocket_sym.notation import CASE_INPUTS
+from rocket_sym.codegen.scheme import STEP_RULE, StepRule
+from rocket_sym.notation import CASE, CASE_INPUTS
 
 __all__ = ["SolverSpec", "emit", "steps_rule_c", "NAME", "PROGRAM"]
 
@@ -37,6 +37,7 @@ PROGRAM = "drift_ratio"
 _CASADI_NAMES = ("start", "chunk", "span")
 
 _UNITS = {c.name: (c.unit, c.describe()) for c in CASE_INPUTS}
+_K, _J, _TAU1 = CASE["K"], CASE["J"], CASE["tau1"]
 """Unit and meaning of each case input, for the comments and the README (:mod:`rocket_sym.notation`)."""
 
 
@@ -44,47 +45,26 @@ _UNITS = {c.name: (c.unit, c.describe()) for c in CASE_INPUTS}
 class SolverSpec:
     """The integrator to generate C for, as the Python API runs it.
 
+    The accepted ranges of the inputs are read from :mod:`rocket_sym.notation` (the table the Python
+    API validates with), the step rule is the model registration's :class:`~rocket_sym.codegen.scheme.StepRule`.
+
     Parameters
     ----------
     functions : dict of str to casadi.Function
         ``start(K, J, B, tau1, theta1, thetadot1, length, n_steps) -> w``, ``chunk(w) -> w``
-        (``chunk`` RK8 steps) and ``span(tau1, length) -> xi_end - xi1``, SX functions.
-    chunk : int
-        Steps per ``chunk`` call.
-    steps_per_xi : float
-        Steps per unit of the integration variable's span, for ``tau1`` outside ``core_tau1``.
-    min_steps : int
-        Fewest steps.
-    bucket : int
-        Step counts are rounded up to a multiple of ``chunk * 2**k``, the largest power of two with
-        ``2**k <= needed / (bucket * chunk)``.
+        (``rule.chunk`` RK8 steps) and ``span(tau_start, distance) -> xi_end - xi1``, SX functions.
+    rule : rocket_sym.codegen.scheme.StepRule
+        The step-count rule.
     inputs : tuple of str
         The case inputs in order (``K, J, B, tau1, theta1, thetadot1, length``).
-    core_steps_per_xi : float
-        Steps per unit of span for ``core_tau1[0] <= tau1 <= core_tau1[1]``.
-    core_tau1 : tuple of float
-        The closed range of ``tau1`` integrated at ``core_steps_per_xi``.
     source_files : tuple of path-like
         Source files that built ``functions`` (they enter the model hash).
-    k_max, j_max : float
-        The largest K and J accepted (:data:`rocket_sym.numeric.integrator.K_MAX`, ``J_MAX``).
-    max_steps : int
-        The largest step count accepted (:data:`rocket_sym.numeric.integrator.MAX_STEPS`); a longer
-        flight is refused, as the Python API refuses it.
     """
 
     functions: dict
-    chunk: int
-    steps_per_xi: float
-    min_steps: int
-    bucket: int
+    rule: StepRule
     inputs: tuple
-    core_steps_per_xi: float
-    core_tau1: tuple
-    source_files: tuple = field(default_factory=tuple)
-    max_steps: int = 2**53
-    k_max: float = float("inf")
-    j_max: float = float("inf")
+    source_files: tuple
 
 
 def steps_rule_c(spec: SolverSpec) -> str:
@@ -102,21 +82,21 @@ def steps_rule_c(spec: SolverSpec) -> str:
     Returns
     -------
     str
-        A ``static`` C function; -1 when the count exceeds ``spec.max_steps``.
+        A ``static`` C function; -1 when the count exceeds ``spec.rule.max_steps``.
     """
-    low, high = spec.core_tau1
+    low, high = spec.rule.core_tau1
     return f"""static long long steps_for_span(double span, double tau1)
 {{
-    double density = (tau1 >= {float(low)!r} && tau1 <= {float(high)!r}) ? {float(spec.core_steps_per_xi)!r} : {float(spec.steps_per_xi)!r};
+    double density = (tau1 >= {float(low)!r} && tau1 <= {float(high)!r}) ? {float(spec.rule.core_steps_per_xi)!r} : {float(spec.rule.steps_per_xi)!r};
     double needed = ceil(density * span), quantum;
     int k;
     if (!(needed < 9007199254740992.0)) return -1; /* 2^53: beyond any feasible flight */
-    if (needed < {spec.min_steps}.0) needed = {spec.min_steps}.0;
-    k = (int)floor(log2(needed / ({spec.bucket}.0 * {spec.chunk}.0)));
+    if (needed < {spec.rule.min_steps}.0) needed = {spec.rule.min_steps}.0;
+    k = (int)floor(log2(needed / ({spec.rule.bucket}.0 * {spec.rule.chunk}.0)));
     if (k < 0) k = 0;
-    quantum = {spec.chunk}.0 * ldexp(1.0, k);
+    quantum = {spec.rule.chunk}.0 * ldexp(1.0, k);
     needed = ceil(needed / quantum) * quantum;
-    return needed > {spec.max_steps}.0 ? -1 : (long long)needed;
+    return needed > {spec.rule.max_steps}.0 ? -1 : (long long)needed;
 }}"""
 
 
@@ -172,9 +152,9 @@ def emit(context: CContext) -> TargetCode:
     header = "\n".join([
         f"/* Status codes of {p}drift_ratio. */",
         f"#define {P}OK 0          /* success */",
-        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K or J outside [0, {spec.k_max:g}], "
-        f"tau1 <= 0 or length <= 0 */",
-        f"#define {P}TOO_LONG 2    /* the flight needs more than {spec.max_steps} steps */",
+        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K or J outside [0, {_K.high:g}], "
+        f"tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}] or length <= 0 */",
+        f"#define {P}TOO_LONG 2    /* the flight needs more than {spec.rule.max_steps} steps */",
         f"#define {P}FAILURE 3     /* a generated function reported an error */",
         f"#define {P}NOT_FINITE 4  /* the result overflowed: parameters far outside the model's range */",
         "",
@@ -193,7 +173,7 @@ def emit(context: CContext) -> TargetCode:
         "",
         emit_comment([f"{p}drift_ratio_steps: the RK8 step count {p}drift_ratio uses for this flight",
                       f"(tau1 > 0, length > 0, finite); -1 for invalid input or a count beyond "
-                      f"{spec.max_steps}."]),
+                      f"{spec.rule.max_steps}."]),
         f"long long {p}drift_ratio_steps(double tau1, double length);",
         "",
         emit_comment([f"{p}status_message: a static English description of a status code."]),
@@ -224,7 +204,7 @@ def emit(context: CContext) -> TargetCode:
 #include "{casadi_header}"
 
 #define STATE_SIZE {n_state}
-#define CHUNK {spec.chunk}
+#define CHUNK {spec.rule.chunk}
 
 /* The step-count rule of rocket_sym.codegen.scheme.steps_for_span, on the span of xi. */
 {steps_rule_c(spec)}
@@ -260,7 +240,8 @@ int {p}drift_ratio({args}, double *y_over_x)
     long long n_steps, i;
     int cur = 0;
     if (!isfinite(K) || !isfinite(J) || !isfinite(B) || !isfinite(theta1) || !isfinite(thetadot1)
-        || !(K >= 0.0 && K <= {float(spec.k_max)!r}) || !(J >= 0.0 && J <= {float(spec.j_max)!r})
+        || !(K >= 0.0 && K <= {float(_K.high)!r}) || !(J >= 0.0 && J <= {float(_J.high)!r})
+        || !(tau1 >= {float(_TAU1.low)!r} && tau1 <= {float(_TAU1.high)!r})
         || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
         return {P}BAD_INPUT;
     n_steps = {p}drift_ratio_steps(tau1, length);
@@ -279,8 +260,8 @@ const char *{p}status_message(int status)
 {{
     switch (status) {{
     case {P}OK: return "success";
-    case {P}BAD_INPUT: return "bad input: every argument must be finite, 0 <= K <= {spec.k_max:g}, 0 <= J <= {spec.j_max:g}, tau1 > 0 and length > 0";
-    case {P}TOO_LONG: return "the flight is too long: it needs more than {spec.max_steps} integration steps";
+    case {P}BAD_INPUT: return "bad input: every argument must be finite, 0 <= K <= {_K.high:g}, 0 <= J <= {_J.high:g}, {_TAU1.low:g} <= tau1 <= {_TAU1.high:g} and length > 0";
+    case {P}TOO_LONG: return "the flight is too long: it needs more than {spec.rule.max_steps} integration steps";
     case {P}FAILURE: return "a generated function reported an error";
     case {P}NOT_FINITE: return "the result is not finite: the parameters are far outside the model's range";
     default: return "unknown status";
@@ -338,13 +319,18 @@ int main(int argc, char **argv)
         usage(stderr);
         return 2;
     }}
-    if (!(v[0] <= {float(spec.k_max)!r}) || !(v[1] <= {float(spec.j_max)!r})) {{
-        fprintf(stderr, "{PROGRAM}: error: K must be <= {spec.k_max:g} and J <= {spec.j_max:g}: beyond, the integrator's accuracy is not established, got K = '%s', J = '%s'\\n", argv[1], argv[2]);
+    if (!(v[0] <= {float(_K.high)!r}) || !(v[1] <= {float(_J.high)!r})) {{
+        fprintf(stderr, "{PROGRAM}: error: K must be <= {_K.high:g} and J <= {_J.high:g}: beyond, the integrator's accuracy is not established, got K = '%s', J = '%s'\\n", argv[1], argv[2]);
         usage(stderr);
         return 2;
     }}
     if (!(v[3] > 0.0)) {{
         fprintf(stderr, "{PROGRAM}: error: tau1 must be > 0 (the launch time of (24)), got '%s'\\n", argv[4]);
+        usage(stderr);
+        return 2;
+    }}
+    if (!(v[3] >= {float(_TAU1.low)!r}) || !(v[3] <= {float(_TAU1.high)!r})) {{
+        fprintf(stderr, "{PROGRAM}: error: tau1 must be >= {_TAU1.low:g} and <= {_TAU1.high:g}: outside, the integrator's accuracy is not established, got '%s'\\n", argv[4]);
         usage(stderr);
         return 2;
     }}
@@ -366,12 +352,12 @@ int main(int argc, char **argv)
         "## Trajectory solver (eqs. (20)-(22))",
         "",
         "CasADi's C generation of the integrator that `rocket_sym.drift_ratio` evaluates (fixed-step "
-        f"RK8 in the blended variable xi = tau^2/2 + 2 tau, {spec.chunk} steps per `chunk` call), with "
-        f"the step count chosen as in Python: N = max({spec.min_steps}, ceil(d * span)) rounded up to a "
-        f"multiple of {spec.chunk}·2^k, 2^k the largest power of two not above N/({spec.bucket}·{spec.chunk}), "
+        f"RK8 in the blended variable xi = tau^2/2 + 2 tau, {spec.rule.chunk} steps per `chunk` call), with "
+        f"the step count chosen as in Python: N = max({spec.rule.min_steps}, ceil(d * span)) rounded up to a "
+        f"multiple of {spec.rule.chunk}·2^k, 2^k the largest power of two not above N/({spec.rule.bucket}·{spec.rule.chunk}), "
         f"where span is the growth of xi over the flight and the step density d is "
-        f"{float(spec.core_steps_per_xi)!r} for {float(spec.core_tau1[0])!r} <= tau1 <= "
-        f"{float(spec.core_tau1[1])!r}, {float(spec.steps_per_xi)!r} otherwise.",
+        f"{float(spec.rule.core_steps_per_xi)!r} for {float(spec.rule.core_tau1[0])!r} <= tau1 <= "
+        f"{float(spec.rule.core_tau1[1])!r}, {float(spec.rule.steps_per_xi)!r} otherwise.",
         "",
         f"### `int {p}drift_ratio({args}, double *y_over_x)`",
         "",
@@ -381,7 +367,7 @@ int main(int argc, char **argv)
         "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
         "",
         f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, K or J outside "
-        f"[0, {spec.k_max:g}], tau1 <= 0 or length <= 0), "
+        f"[0, {_K.high:g}], tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}] or length <= 0), "
         f"`{P}TOO_LONG` (2), `{P}FAILURE` (3) or `{P}NOT_FINITE` (4: the integration overflowed, e.g. "
         f"for a huge K; `y_over_x` then holds the inf or nan); "
         f"`{p}status_message(status)` describes each. Reentrant.",
@@ -394,7 +380,8 @@ int main(int argc, char **argv)
         "",
         "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
         "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
-        f"K or J outside [0, {spec.k_max:g}], tau1 <= 0, length <= 0 or a flight too long to integrate; "
+        f"K or J outside [0, {_K.high:g}], tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}], length <= 0 or a "
+        "flight too long to integrate; "
         "1 with a message when "
         "the result is not finite.",
         "",

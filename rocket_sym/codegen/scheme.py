@@ -31,7 +31,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-__all__ = ["StepRule", "STEP_RULE", "BLEND", "CHUNK", "steps_per_xi", "steps_for_span"]
+__all__ = ["StepRule", "STEP_RULE", "BLEND", "CHUNK", "steps_per_xi", "step_counts", "steps_for_span"]
 
 
 @dataclass(frozen=True)
@@ -134,6 +134,38 @@ def steps_per_xi(tau1=None, rule: StepRule = STEP_RULE):
     return np.where((tau1 >= low) & (tau1 <= high), rule.core_steps_per_xi, rule.steps_per_xi)
 
 
+def step_counts(span, tau1=None, rule: StepRule = STEP_RULE):
+    """The bucketed RK8 step counts of :func:`steps_for_span`, as floats (inf or nan where ``span`` is).
+
+    Computed and compared in floating point, so a flight too long for any integer count is caught
+    before a conversion to an integer could wrap around.
+
+    Parameters
+    ----------
+    span : float or array_like
+        ``ξ_e − ξ_s``.
+    tau1 : float or array_like, optional
+        The flights' launch times (see :func:`steps_for_span`).
+    rule : StepRule
+        The rule's constants.
+
+    Returns
+    -------
+    numpy.ndarray of float
+        Whole numbers, multiples of ``rule.chunk``.
+
+    Examples
+    --------
+    >>> float(step_counts(1e300, 1.0)) > STEP_RULE.max_steps
+    True
+    """
+    span = np.asarray(span, float)
+    needed = np.maximum(rule.min_steps, np.ceil(steps_per_xi(tau1, rule) * span))
+    with np.errstate(invalid="ignore", over="ignore"):
+        quantum = rule.chunk * 2.0 ** np.maximum(0, np.floor(np.log2(needed / (rule.bucket * rule.chunk))))
+        return np.ceil(needed / quantum) * quantum
+
+
 def steps_for_span(span, tau1=None, rule: StepRule = STEP_RULE):
     """Return the bucketed number of RK8 steps for flights whose ξ grows by ``span``.
 
@@ -155,13 +187,19 @@ def steps_for_span(span, tau1=None, rule: StepRule = STEP_RULE):
         ``needed / (bucket chunk)`` (so at most ``1/bucket`` more steps than needed, and few distinct
         counts).
 
+    Raises
+    ------
+    ValueError
+        When a count exceeds ``rule.max_steps`` or is not finite (check with :func:`step_counts` first
+        to refuse such a flight with a message of your own).
+
     Examples
     --------
     >>> steps_for_span(43.0, 0.5), steps_for_span(3840.0, 0.5)
     (52, 4608)
     """
-    span = np.asarray(span, float)
-    needed = np.maximum(rule.min_steps, np.ceil(steps_per_xi(tau1, rule) * span))
-    quantum = rule.chunk * 2.0 ** np.maximum(0, np.floor(np.log2(needed / (rule.bucket * rule.chunk))))
-    steps = (np.ceil(needed / quantum) * quantum).astype(np.int64)
+    counts = step_counts(span, tau1, rule)
+    if not (counts <= rule.max_steps).all():
+        raise ValueError(f"a flight needs {float(np.max(counts))!r} steps, more than the rule's {rule.max_steps}")
+    steps = counts.astype(np.int64)
     return int(steps) if steps.ndim == 0 else steps

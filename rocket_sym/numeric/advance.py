@@ -28,7 +28,7 @@ import numpy as np
 
 from rocket_sym.codegen.kernels import compiled, generated
 from rocket_sym.codegen.models import model as registration
-from rocket_sym.codegen.scheme import steps_for_span
+from rocket_sym.codegen.scheme import step_counts
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import evaluate
 
@@ -186,12 +186,14 @@ def step_groups(model: str, tau_start, distance, distance_name: str = "distance"
     [(4608, [1]), (64, [0])]
     """
     rule = registration(model).steps
-    steps = np.atleast_1d(steps_for_span(spans(model, tau_start, distance), tau_start, rule))
-    if steps.max() > rule.max_steps:
-        worst = int(np.argmax(steps))
-        raise InputError(f"{distance_name} = {float(distance[worst])!r} is too long a flight: it needs "
-                         f"{int(steps[worst])} integration steps, more than the limit of {rule.max_steps} "
-                         f"(about 4e5 yaw cycles)")
+    counts = np.atleast_1d(step_counts(spans(model, tau_start, distance), tau_start, rule))
+    too_long = ~(counts <= rule.max_steps)  # in floating point: no integer conversion can wrap around
+    if too_long.any():
+        worst = int(np.argmax(np.where(too_long, np.nan_to_num(counts, nan=np.inf), -1.0)))
+        needs = f"{counts[worst]:.4g}" if np.isfinite(counts[worst]) else "an unbounded number of"
+        raise InputError(f"{distance_name} = {float(distance[worst])!r} is too long a flight: it needs {needs} "
+                         f"integration steps, more than the limit of {rule.max_steps} (about 4e5 yaw cycles)")
+    steps = counts.astype(np.int64)
     remaining = np.arange(steps.size)
     while remaining.size:
         top = int(steps[remaining].max())

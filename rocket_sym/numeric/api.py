@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from rocket_sym.errors import InputError
-from rocket_sym.notation import CASE_INPUTS
+from rocket_sym.notation import CASE, CASE_INPUTS
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric.advance import check_bounds, real_array, sample, step_groups
 from rocket_sym.numeric.batch import evaluate
@@ -74,8 +74,8 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     ------
     InputError
         Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, ``K`` or
-        ``J`` outside ``[0, 2]`` (:data:`~rocket_sym.numeric.integrator.K_MAX`, ``J_MAX``), or shapes that
-        do not broadcast.
+        ``J`` outside ``[0, 2]``, ``tau1`` outside ``[0.1, 10]`` (the bounds of :mod:`rocket_sym.notation`),
+        or shapes that do not broadcast.
 
     Examples
     --------
@@ -89,10 +89,15 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     values = dict(zip(_ARGUMENTS, (K, J, B, tau1, theta1, thetadot1, length)))
     arrays = {name: real_array(name, value) for name, value in values.items()}
     for c in CASE_INPUTS:  # tau1 > 0, length > 0 (rocket_sym.notation)
-        bad = arrays[c.name] <= c.low if c.low_open else np.zeros(arrays[c.name].shape, bool)
+        bad = arrays[c.name] <= 0 if c.positive else np.zeros(arrays[c.name].shape, bool)
         if bad.any():
-            raise InputError(f"{c.name} must be > {c.low:g} ({c.why_low}), got {float(arrays[c.name][bad].flat[0])!r}")
+            raise InputError(f"{c.name} must be > 0 ({c.why_positive}), got {float(arrays[c.name][bad].flat[0])!r}")
     check_bounds(rk.MODEL, arrays)  # K and J in [0, 2] (the planar registration's, from rocket_sym.notation)
+    tau1_range = CASE["tau1"]  # where the step rule's accuracy is established
+    for bad in (arrays["tau1"] < tau1_range.low, arrays["tau1"] > tau1_range.high):
+        if bad.any():
+            raise InputError(f"tau1 must be >= {tau1_range.low:g} and <= {tau1_range.high:g}: {tau1_range.why_low}, "
+                             f"got {float(arrays['tau1'][bad].flat[0])!r}")
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
@@ -125,7 +130,7 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     B : array_like
         Thrust moment bias parameter (19).
     tau1 : array_like
-        Dimensionless launch time (24), > 0.
+        Dimensionless launch time (24), 0.1 to 10 (where the integrator's accuracy is established).
     theta1 : array_like, optional
         Initial yaw angle, radians.
     thetadot1 : array_like, optional
@@ -141,7 +146,8 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     Raises
     ------
     InputError
-        For non-finite values, ``tau1 <= 0``, ``length <= 0`` or shapes that do not broadcast.
+        For non-finite values, ``tau1`` outside ``[0.1, 10]``, ``K`` or ``J`` outside ``[0, 2]``,
+        ``length <= 0``, too long a flight or shapes that do not broadcast.
 
     Examples
     --------

@@ -29,30 +29,23 @@ def solver_spec() -> SolverSpec:
     -------
     SolverSpec
         ``start`` (the report's case, :func:`rocket_sym.codegen.planar.case_start`), ``chunk`` and
-        ``span`` of the planar model's generated functions and the constants of its step rule.
+        ``span`` of the planar model's generated functions and its registration's step rule.
 
     Examples
     --------
-    >>> solver_spec().chunk
+    >>> solver_spec().rule.chunk
     4
     """
     from rocket_sym.codegen import flight, kernels, planar, scheme
+    from rocket_sym.codegen.models import MODELS
     from rocket_sym.numeric import integrator
 
     functions = integrator.generated()
     return SolverSpec(
         functions={"start": planar.case_start(functions), "chunk": functions["chunk"], "span": functions["span"]},
-        chunk=integrator.CHUNK,
-        steps_per_xi=integrator.STEPS_PER_XI,
-        min_steps=integrator.MIN_STEPS,
-        bucket=integrator.BUCKET,
+        rule=MODELS[integrator.MODEL].steps,
         inputs=integrator.CASE_INPUTS,
-        core_steps_per_xi=integrator.CORE_STEPS_PER_XI,
-        core_tau1=(integrator.CORE_TAU1_MIN, integrator.CORE_TAU1_MAX),
         source_files=tuple(Path(m.__file__) for m in (flight, kernels, planar, scheme)),
-        max_steps=integrator.MAX_STEPS,
-        k_max=integrator.K_MAX,
-        j_max=integrator.J_MAX,
     )
 
 
