@@ -123,6 +123,27 @@ def _casadi_sources(spec: SolverSpec, context: CContext) -> tuple[str, str]:
     return banner + source, banner + header
 
 
+def _argument_checks(program: str) -> str:
+    """C of ``main()``'s checks of the parsed arguments, one block per rule of :mod:`rocket_sym.notation`."""
+    checks = (
+        ("!(v[0] >= 0.0)", "K must be >= 0 (K of (17) is proportional to the lift slope), got '%s'", "argv[1]"),
+        ("!(v[1] >= 0.0)", "J must be >= 0 (J of (18) is proportional to mu r_e^2), got '%s'", "argv[2]"),
+        (f"!(v[0] <= {float(_K.high)!r}) || !(v[1] <= {float(_J.high)!r})",
+         f"K must be <= {_K.high:g} and J <= {_J.high:g}: beyond, the integrator's accuracy is not established, "
+         "got K = '%s', J = '%s'", "argv[1], argv[2]"),
+        ("!(v[3] > 0.0)", "tau1 must be > 0 (the launch time of (24)), got '%s'", "argv[4]"),
+        (f"!(v[3] >= {float(_TAU1.low)!r}) || !(v[3] <= {float(_TAU1.high)!r})",
+         f"tau1 must be >= {_TAU1.low:g} and <= {_TAU1.high:g}: outside, the integrator's accuracy is not "
+         "established, got '%s'", "argv[4]"),
+        ("!(v[6] > 0.0)", "length must be > 0 (the distance x - x1 flown), got '%s'", "argv[7]"),
+    )
+    return "\n".join(f"""    if ({condition}) {{
+        fprintf(stderr, "{program}: error: {message}\\n", {args});
+        usage(stderr);
+        return 2;
+    }}""" for condition, message, args in checks)
+
+
 def emit(context: CContext) -> TargetCode:
     """Generate the solver's C: CasADi's code, the driver, the program and their documentation.
 
@@ -309,36 +330,7 @@ int main(int argc, char **argv)
             return 2;
         }}
     }}
-    if (!(v[0] >= 0.0)) {{
-        fprintf(stderr, "{PROGRAM}: error: K must be >= 0 (K of (17) is proportional to the lift slope), got '%s'\\n", argv[1]);
-        usage(stderr);
-        return 2;
-    }}
-    if (!(v[1] >= 0.0)) {{
-        fprintf(stderr, "{PROGRAM}: error: J must be >= 0 (J of (18) is proportional to mu r_e^2), got '%s'\\n", argv[2]);
-        usage(stderr);
-        return 2;
-    }}
-    if (!(v[0] <= {float(_K.high)!r}) || !(v[1] <= {float(_J.high)!r})) {{
-        fprintf(stderr, "{PROGRAM}: error: K must be <= {_K.high:g} and J <= {_J.high:g}: beyond, the integrator's accuracy is not established, got K = '%s', J = '%s'\\n", argv[1], argv[2]);
-        usage(stderr);
-        return 2;
-    }}
-    if (!(v[3] > 0.0)) {{
-        fprintf(stderr, "{PROGRAM}: error: tau1 must be > 0 (the launch time of (24)), got '%s'\\n", argv[4]);
-        usage(stderr);
-        return 2;
-    }}
-    if (!(v[3] >= {float(_TAU1.low)!r}) || !(v[3] <= {float(_TAU1.high)!r})) {{
-        fprintf(stderr, "{PROGRAM}: error: tau1 must be >= {_TAU1.low:g} and <= {_TAU1.high:g}: outside, the integrator's accuracy is not established, got '%s'\\n", argv[4]);
-        usage(stderr);
-        return 2;
-    }}
-    if (!(v[6] > 0.0)) {{
-        fprintf(stderr, "{PROGRAM}: error: length must be > 0 (the distance x - x1 flown), got '%s'\\n", argv[7]);
-        usage(stderr);
-        return 2;
-    }}
+{_argument_checks(PROGRAM)}
     status = {p}drift_ratio(v[0], v[1], v[2], v[3], v[4], v[5], v[6], &y_over_x);
     if (status != {P}OK) {{
         fprintf(stderr, "{PROGRAM}: error: %s\\n", {p}status_message(status));
