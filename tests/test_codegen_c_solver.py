@@ -173,7 +173,7 @@ def test_tau1_outside_the_established_range_is_refused_as_python_refuses_it(buil
     status, value = run_lines(harness, [f"d 0.05 0 0 {tau1!r} 1 0 36"])
     assert status == "1" and value == "-12345"  # RS_BAD_INPUT, y_over_x untouched
     with pytest.raises(InputError, match="tau1 must be >= 0.1 and <= 10"):
-        rocket_sym.drift_ratio(0.05, 0.0, 0.0, tau1, 1.0, 0.0, 36.0)
+        rk8_drift_ratio(0.05, 0.0, 0.0, tau1, 1.0, 0.0, 36.0)
     done = subprocess.run([str(out / "drift_ratio"), "0.05", "0", "0", repr(tau1), "1", "0", "36"],
                           capture_output=True, text=True)
     assert done.returncode == 2 and "tau1 must be >= 0.1 and <= 10" in done.stderr and done.stdout == ""
