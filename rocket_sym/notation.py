@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
-           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES"]
+           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS"]
 
 
 @dataclass(frozen=True)
@@ -213,3 +213,7 @@ DISTURBANCE_FIELDS = (
 
 FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
 """The rocket file's tables and their fields."""
+
+PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon", "rho_a", "V_1")
+"""Names (in :mod:`rocket_sym.symbolic.quantities`) of the physical inputs the parameters depend on, in the
+argument order of every generated parameter function (NumPy and C)."""

@@ -19,3 +19,10 @@ def test_import_linter_contracts_are_kept():
     result = subprocess.run([lint], cwd=ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "0 broken" in result.stdout
+
+
+def test_no_sympy_import_under_numeric():
+    package = Path(__file__).resolve().parents[1] / "rocket_sym" / "numeric"
+    offenders = [p.name for p in package.glob("*.py")
+                 if any(line.strip().startswith(("import sympy", "from sympy")) for line in p.read_text().splitlines())]
+    assert offenders == []

@@ -1,7 +1,7 @@
 """Evaluation of the dispersion formulas (31)-(43) and the roll argument through generated NumPy code.
 
-Every formula of :func:`rocket_sym.symbolic.dispersion.derive_dispersion` is printed once to NumPy source
-(cached on disk, see :mod:`rocket_sym.codegen.numpy_module`) as a function named ``eq31`` ... ``eq43``
+Every formula of :func:`rocket_sym.symbolic.formulas.dispersion_formulas` is printed once to NumPy source
+(cached on disk, see :mod:`rocket_sym.codegen.formula_modules`) as a function named ``eq31`` ... ``eq43``
 or by its descriptive id (``roll_reduction``, ``flight_time``, ...), with its arguments named after the
 report's symbols.  The drift ratios y/x come from the integrator at the rocket's exact K, J, τ₁
 (:func:`rocket_sym.drift_ratio`), and the slope d(y/x)/dτ₁ the report reads off its figure 13 from the
@@ -31,8 +31,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from rocket_sym.codegen.formula_modules import dispersion_module
 from rocket_sym.codegen.names import function_name
-from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
 __all__ = [
     "formulas",
@@ -55,65 +55,9 @@ REPORT_ROLL_TIME_S = 1.0
 """The time implied by the report's "factor of 50 to 100 at 50 to 100 rad/s": R_Ω = Ω × 1 s."""
 
 
-def _build():
-    import sympy as sp
-
-    from rocket_sym.symbolic.derived import solve_unique
-    from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
-    from rocket_sym.symbolic.quantities import S, latex, t, tau
-    from rocket_sym.symbolic.scaling import derive_scaling
-
-    out = []
-    for eq_id, d in derive_dispersion().items():
-        eq = d.equation
-        rhs = eq.rhs if eq.lhs == d.solve_for else solve_unique(eq, d.solve_for)
-        args = tuple(sorted(rhs.free_symbols, key=str))
-        out.append(Formula(function_name(eq_id), args, rhs, f"{d.title} ({eq_id}): {d.solve_for}.",
-                           latex(eq)))
-    # e_V = d ln(τ₁² Y)/d ln τ₁ as a function of y/x and its slope, from the derivation's own step.
-    general = derive_dispersion()["cross_flow_dispersion_general"]
-    (step,) = [s for s in general.steps if isinstance(s.expr, sp.Eq) and s.expr.lhs == S.e_V]
-    Y = next(iter(step.expr.rhs.atoms(sp.core.function.AppliedUndef)))
-    slope = sp.Symbol("dy_over_x_dtau1", real=True)
-    e_V = step.expr.rhs.subs(sp.Derivative(Y, S.tau1), slope).subs(Y, S.y_over_x)
-    out.append(Formula("e_V", (S.tau1, S.y_over_x, slope), e_V,
-                       "Elasticity of the cross-flow deviation with the launching speed (slope of fig. 13).",
-                       latex(sp.Eq(S.e_V, e_V.subs(slope, sp.Symbol(r"\frac{d(y/x)}{d\tau_1}"))))))
-    # The angle of attack α = θ − (1/V) dy/dt of "The forces acting", in the dimensionless variables.
-    from rocket_sym.symbolic.dimensionless import first_order_system
-    from rocket_sym.symbolic.forces import forces
-    from rocket_sym.symbolic.motion import speed
-    from rocket_sym.symbolic.quantities import theta_tau, y_tau
-    from rocket_sym.symbolic.scaling import to_dimensionless
-
-    states = {str(s): s for s in first_order_system().states}
-    alpha = to_dimensionless(forces().alpha.subs(S.V, speed())).subs(S.k, derive_scaling()["8"].equation.rhs)
-    alpha = sp.simplify(alpha.subs({sp.Derivative(y_tau, tau): states["ydot"], theta_tau: states["theta"]}))
-    out.append(Formula("angle_of_attack", (states["theta"], states["ydot"], tau), alpha,
-                       "Angle of attack α = θ − ẏ/τ in the dimensionless variables (forces, (9)-(13)).",
-                       latex(sp.Eq(S.alpha, alpha))))
-    nine = derive_scaling()["9"].equation
-    out.append(Formula("time_of_tau", (tau, S.k), solve_unique(nine, t), "Physical time t from τ (9)."))
-    if len(out) != len(DISPERSION_ORDER) + 3:
-        raise ArithmeticError("dispersion formulas out of step")
-    return out
-
-
-def formulas():
-    """The generated NumPy module of the dispersion formulas (from the disk cache when valid).
-
-    Returns
-    -------
-    types.ModuleType
-        One function per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
-        :func:`function_name`), plus ``e_V(tau1, y_over_x, dy_over_x_dtau1)``, ``time_of_tau(tau, k)`` and
-        ``angle_of_attack(theta, ydot, tau)``.
-        Each takes keyword arguments named after the report's symbols (SI, angles in radians, results in
-        mils where the formula gives mils).
-    """
-    return cached_numpy_module("dispersion", _build, extra_files=[__file__],
-                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau",
-                                         "angle_of_attack"))
+formulas = dispersion_module
+"""``formulas()``: the generated NumPy module of the dispersion formulas
+(:func:`rocket_sym.codegen.formula_modules.dispersion_module`)."""
 
 
 def elasticity(tau1: float, y_over_x: float, slope: float) -> float:

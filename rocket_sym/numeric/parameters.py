@@ -1,10 +1,10 @@
 """λ, k, K, J, B, τ₁ and the θ̇₁ factor of a rocket, evaluated through generated NumPy code.
 
-The formulas are :func:`rocket_sym.symbolic.parameters.parameter_definitions` ((5), (8), (17)-(19), τ₁
+The formulas are :func:`rocket_sym.symbolic.formulas.parameter_formulas` ((5), (8), (17)-(19), τ₁
 from (24), the factor of (25)), printed once to NumPy source by
-:func:`rocket_sym.codegen.numpy_module.cached_numpy_module` and cached on disk: a warm cache evaluates
-them without importing SymPy.  The two inverse questions a designer asks are solved in SymPy and
-generated the same way: the launching speed V₁ that gives a chosen τ₁, and the thrust offset ε that gives
+:func:`rocket_sym.codegen.formula_modules.parameters_module` and cached on disk: a warm cache evaluates
+them without importing SymPy.  The two inverse questions a designer asks are solved there in SymPy
+and generated the same way: the launching speed V₁ that gives a chosen τ₁, and the thrust offset ε that gives
 a chosen B.
 
 All values are SI: λ in m, k in s⁻⁴, the θ̇₁ factor in s (θ̇₁ = factor × (dθ/dt)₁ in rad/s).
@@ -22,61 +22,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.codegen.formula_modules import parameters_module
 from rocket_sym.errors import InputError
 
 __all__ = ["Parameters", "rocket_parameters", "launch_speed_for_tau1", "thrust_offset_for_B",
-           "generated", "PARAMETER_NAMES", "PRIMARY_INPUTS"]
+           "generated", "PARAMETER_NAMES"]
 
 PARAMETER_NAMES = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor")
-"""Keys of :func:`~rocket_sym.symbolic.parameters.parameter_definitions`, one generated function each."""
+"""The parameters, one generated function each (:data:`rocket_sym.symbolic.formulas.PARAMETER_NAMES`)."""
 
-PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon",
-                  "rho_a", "V_1")
-"""Argument order of every generated parameter function (checked against the symbolic model's)."""
-
-
-def _build():
-    import sympy as sp
-
-    from rocket_sym.symbolic import parameters as symbolic
-    from rocket_sym.symbolic.quantities import Q, S
-
-    if tuple(symbolic.PRIMARY_INPUTS) != PRIMARY_INPUTS:
-        raise ArithmeticError(f"primary inputs changed: {symbolic.PRIMARY_INPUTS}")
-    definitions = symbolic.parameter_definitions()
-    args = tuple(getattr(S, n) for n in PRIMARY_INPUTS)
-    notation = {name: getattr(Q, name).notation for name in PARAMETER_NAMES if hasattr(Q, name)}
-    formulas = [Formula(name, args, definitions[name],
-                        f"{notation.get(name, name)} from the rocket's data (rocket_sym.symbolic.parameters).")
-                for name in PARAMETER_NAMES]
-
-    def inverse(target, unknown, name, doc):
-        roots = sp.solve(sp.Eq(definitions[target], getattr(S, target)), getattr(S, unknown))
-        if len(roots) != 1:
-            raise ArithmeticError(f"{name}: expected one root, got {roots}")
-        inverse_args = tuple(getattr(S, target) if n == unknown else getattr(S, n) for n in PRIMARY_INPUTS)
-        return Formula(name, inverse_args, roots[0], doc)
-
-    formulas.append(inverse("tau1", "V_1", "V_1_for_tau1",
-                            "Launching speed V₁ (m/s) giving the dimensionless launch time τ₁ (24)."))
-    formulas.append(inverse("B", "epsilon", "epsilon_for_B",
-                            "Thrust offset ε (moment arm / L) giving the thrust bias parameter B (19)."))
-    return formulas
-
-
-def generated():
-    """The generated NumPy module of the parameter formulas (from the disk cache when valid).
-
-    Returns
-    -------
-    types.ModuleType
-        Functions ``lambda_``, ``k``, ``K``, ``J``, ``B``, ``tau1``, ``thetadot_factor`` of the
-        arguments :data:`PRIMARY_INPUTS` (SI), and ``V_1_for_tau1`` (``tau1`` in place of ``V_1``),
-        ``epsilon_for_B`` (``B`` in place of ``epsilon``).
-    """
-    return cached_numpy_module("parameters", _build, extra_files=[__file__],
-                               expected=(*PARAMETER_NAMES, "V_1_for_tau1", "epsilon_for_B"))
+generated = parameters_module
+"""``generated()``: the generated NumPy module of the parameter formulas
+(:func:`rocket_sym.codegen.formula_modules.parameters_module`)."""
 
 
 @dataclass(frozen=True)

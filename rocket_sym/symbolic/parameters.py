@@ -11,6 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.notation import PRIMARY_INPUTS
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.quantities import S
 from rocket_sym.symbolic.scaling import derive_scaling, k_definition
@@ -18,9 +19,6 @@ from rocket_sym.symbolic.yaw import yaw_wavelength
 
 __all__ = ["parameter_definitions", "PRIMARY_INPUTS"]
 
-PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon",
-                  "rho_a", "V_1")
-"""Names (in :mod:`rocket_sym.symbolic.quantities`) of the physical inputs the parameters depend on."""
 
 
 def parameter_definitions() -> dict[str, sp.Expr]:
