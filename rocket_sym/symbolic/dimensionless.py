@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.quantities import S, tau, theta_tau, x_tau, y_tau
 from rocket_sym.symbolic.scaling import derive_scaling
@@ -44,7 +45,7 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     substituted = sp.expand(eq15.rhs).subs(tau * ydot, tau_ydot)
     arranged = theta_tau - S.K * (thddot + S.J * thdot - S.B)
     if sp.expand(substituted - arranged) != 0:
-        raise ArithmeticError("(22): substitution of (16) in (15) did not give θ − K(θ̈ + Jθ̇ − B)")
+        raise DerivationError("(22): substitution of (16) in (15) did not give θ − K(θ̈ + Jθ̇ − B)")
     d22 = Derived("22", "y-equation", sp.Eq(yddot, arranged), yddot,
                   (Step("τ dy/dτ from (16)", sp.Eq(tau * ydot, tau_ydot)),
                    Step("substitute in (15)", sp.Eq(yddot, substituted)),

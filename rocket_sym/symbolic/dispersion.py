@@ -30,6 +30,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.forces import forces
@@ -61,7 +62,7 @@ def _positive_root(equation: sp.Eq, symbol: sp.Symbol) -> sp.Expr:
     """The one root of ``equation`` for a ``positive=True`` symbol (solve keeps only positive roots)."""
     roots = sp.solve(equation, symbol)
     if len(roots) != 1:
-        raise ArithmeticError(f"expected one positive root for {symbol}, got {roots}")
+        raise DerivationError(f"expected one positive root for {symbol}, got {roots}")
     return roots[0]
 
 
@@ -85,7 +86,7 @@ def _roll() -> dict[str, Derived]:
     smallest, largest = sp.simplify(bounded.subs(c, 1)), sp.simplify(bounded.subs(c, -1))
     mean = sp.simplify(sp.integrate(impulse, (t, 0, period)) / period)
     if mean != S.M_T / S.Omega or largest != 2 * S.M_T / S.Omega or smallest != 0:
-        raise ArithmeticError(f"roll impulse: mean {mean}, extremes {smallest}, {largest}")
+        raise DerivationError(f"roll impulse: mean {mean}, extremes {smallest}, {largest}")
     eq = sp.Eq(S.H_T, impulse)
     out["roll_angular_impulse"] = Derived(
         "roll_angular_impulse", "Angular impulse of a rolling thrust moment", eq, S.H_T,
@@ -114,7 +115,7 @@ def _roll() -> dict[str, Derived]:
     # The error is the drift the thrust moment's angular impulse produces, linear in that impulse.
     scaled_by_impulse = scaled.rhs * mean / unrolled
     if sp.simplify(scaled_by_impulse - scaled.rhs / reduction) != 0:
-        raise ArithmeticError("rolled off-axis error is not the unrolled one over R_Ω")
+        raise DerivationError("rolled off-axis error is not the unrolled one over R_Ω")
     rolled = sp.Eq(S.deviation_mils, scaled.rhs / S.roll_reduction)
     out["off_axis_thrust_rolled"] = Derived(
         "off_axis_thrust_rolled", "Error from off-axis thrust with roll (most probable)", rolled,
@@ -129,7 +130,7 @@ def _roll() -> dict[str, Derived]:
     in_flight = sp.simplify(omega.subs(S.V, speed))
     k_form = sp.simplify(sp.sqrt(S.k) * t)
     if sp.simplify(in_flight - k_form.subs(S.k, k_definition())) != 0:
-        raise ArithmeticError(f"yaw frequency in flight {in_flight} is not k^(1/2) t")
+        raise DerivationError(f"yaw frequency in flight {in_flight} is not k^(1/2) t")
     tau_form = sp.simplify((k_form / S.k ** sp.Rational(1, 4)).subs(t, tau / S.k ** sp.Rational(1, 4)))
     eq = sp.Eq(S.omega, k_form)
     out["yaw_frequency_in_flight"] = Derived(
@@ -161,7 +162,7 @@ def _weathercocking() -> dict[str, Derived]:
     variation = sp.diff(psi, S.alpha_A) * S.Delta_alpha_A
     m31 = sp.Mul(MILS_PER_RADIAN, 1 - S.y_over_x, S.Delta_alpha_A, evaluate=False)  # as printed
     if sp.expand(m31 + MILS_PER_RADIAN * variation) != 0:
-        raise ArithmeticError(f"(31): {m31} is not the derived -1000 × {variation}")
+        raise DerivationError(f"(31): {m31} is not the derived -1000 × {variation}")
     eq31 = sp.Eq(S.m_mils, m31)
     out["31"] = Derived(
         "31", "Weathercocking dispersion", eq31, S.m_mils,
@@ -283,11 +284,11 @@ def _yaw_rate() -> dict[str, Derived]:
     tau1_of_V1 = initial["tau1"].equation.rhs
     proportional = sp.simplify(sp.diff(tau1_of_V1, S.V_1) * S.V_1 / tau1_of_V1)
     if proportional != 1:
-        raise ArithmeticError(f"τ₁ is not proportional to V₁: elasticity {proportional}")
+        raise DerivationError(f"τ₁ is not proportional to V₁: elasticity {proportional}")
     variation = sp.diff(deviation, S.tau1) * S.tau1 * S.dV1_over_V1
     elasticity = sp.simplify(sp.diff(sp.log(S.tau1**2 * Y), S.tau1) * S.tau1)
     if sp.simplify(variation / (deviation * elasticity) - S.dV1_over_V1) != 0:
-        raise ArithmeticError("the variation of (41) is not deviation × e_V × ΔV₁/V₁")
+        raise DerivationError("the variation of (41) is not deviation × e_V × ΔV₁/V₁")
     general = deviation * S.e_V * S.dV1_over_V1
     general = general.subs(Y, S.y_over_x)
     eq_general = sp.Eq(S.m_mils, general)

@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step
 from rocket_sym.symbolic.linearise import linearise
 from rocket_sym.symbolic.quantities import S, t, theta_t, y_t
@@ -55,7 +56,7 @@ class Forces:
 def _check_same(derived, arranged, what):
     """Refuse a hand arrangement that is not the expression SymPy derived."""
     if sp.expand(derived - arranged) != 0:
-        raise ArithmeticError(f"{what}: arranged form {arranged} differs from derived {derived}")
+        raise DerivationError(f"{what}: arranged form {arranged} differs from derived {derived}")
 
 
 @lru_cache(maxsize=None)

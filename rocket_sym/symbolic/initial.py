@@ -14,6 +14,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.dimensionless import first_order_system
 from rocket_sym.symbolic.forces import forces
@@ -66,7 +67,7 @@ def _sets() -> dict[str, dict[str, int]]:
     system = first_order_system()
     homogeneous = [e.subs(S.B, 0) for e in system.rhs]
     if not is_linear_homogeneous(homogeneous, system.states):
-        raise ArithmeticError("(21)-(22) with B = 0 are not linear homogeneous: superposition fails")
+        raise DerivationError("(21)-(22) with B = 0 are not linear homogeneous: superposition fails")
     names = [str(s) for s in system.states]
     fixed_by_axes = {"y", "ydot"}
     free = [n for n in names if n not in fixed_by_axes]

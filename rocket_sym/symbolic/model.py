@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
@@ -39,7 +40,7 @@ def _collect() -> dict[str, Derived]:
     missing = set(REPORT_ORDER) - set(found)
     extra = set(found) - set(REPORT_ORDER)
     if missing or extra:
-        raise ArithmeticError(f"derivation ids out of step: missing {missing}, unlisted {extra}")
+        raise DerivationError(f"derivation ids out of step: missing {missing}, unlisted {extra}")
     return {key: found[key] for key in REPORT_ORDER}
 
 

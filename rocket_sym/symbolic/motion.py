@@ -12,6 +12,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.quantities import S, t, theta_t, x_t, y_t
@@ -52,7 +53,7 @@ def _derive() -> dict[str, Derived]:
     arranged = sp.Eq(I * sp.diff(theta_t, t, 2) - f.static_moment - f.jet_damping_moment,
                      f.thrust_offset_moment)
     if sp.expand((arranged.lhs - arranged.rhs) - (euler.lhs - euler.rhs)) != 0:
-        raise ArithmeticError("equation (3) rearrangement changed the equation")
+        raise DerivationError("equation (3) rearrangement changed the equation")
     eq3 = Derived(
         "3", "θ-equation", arranged, sp.diff(theta_t, t, 2),
         (Step("I d²θ/dt² = sum of the moments about the centre of mass",

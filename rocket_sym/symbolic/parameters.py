@@ -11,6 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.notation import PRIMARY_INPUTS
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.quantities import S
@@ -62,5 +63,5 @@ def _definitions() -> dict[str, sp.Expr]:
     for name, expr in definitions.items():
         stray = expr.free_symbols - allowed
         if stray:
-            raise ArithmeticError(f"{name} still depends on {stray}")
+            raise DerivationError(f"{name} still depends on {stray}")
     return definitions

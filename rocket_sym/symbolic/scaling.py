@@ -15,6 +15,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.motion import derive_motion, speed
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, x_t, x_tau, y_t, y_tau
@@ -152,10 +153,10 @@ def _derive() -> tuple[dict[str, Derived], sp.Expr]:
     K_ydot = -_coefficient(s15, tau * ydot)
     unit_theta = _coefficient(s15, theta_tau)
     if sp.simplify(K_theta - K_ydot) != 0 or unit_theta != 1:
-        raise ArithmeticError(f"(15): coefficients {K_theta}, {K_ydot}, {unit_theta} not of the form K")
+        raise DerivationError(f"(15): coefficients {K_theta}, {K_ydot}, {unit_theta} not of the form K")
     eq15 = sp.Eq(yddot, theta_tau + S.K * (tau**2 * theta_tau - tau * ydot))
     if sp.expand(s15 - eq15.rhs.subs(S.K, K_theta)) != 0:
-        raise ArithmeticError("(15) does not collect into θ + K(τ²θ − τ dy′/dτ)")
+        raise DerivationError("(15) does not collect into θ + K(τ²θ − τ dy′/dτ)")
     out["15"] = Derived(
         "15", "y-equation, dimensionless", eq15, yddot,
         (Step("change of variables in (6)", e6),
@@ -174,10 +175,10 @@ def _derive() -> tuple[dict[str, Derived], sp.Expr]:
     B_k = sp.expand(s16_k).subs({thdot: 0, theta_tau: 0, ydot: 0})
     checks = (_coefficient(s16, tau**2 * theta_tau), _coefficient(s16, tau * ydot))
     if checks != (-1, 1):
-        raise ArithmeticError(f"(16): coefficients of τ²θ and τ dy′/dτ are {checks}, not (−1, 1)")
+        raise DerivationError(f"(16): coefficients of τ²θ and τ dy′/dτ are {checks}, not (−1, 1)")
     eq16 = sp.Eq(thddot + S.J * thdot, -tau**2 * theta_tau + tau * ydot + S.B)
     if k_substituted(solve_unique(eq16, thddot).subs({S.J: J_k, S.B: B_k}) - s16_k) != 0:
-        raise ArithmeticError("(16) does not collect into the form with J and B")
+        raise DerivationError("(16) does not collect into the form with J and B")
     out["16"] = Derived(
         "16", "θ-equation, dimensionless", eq16, thddot,
         (Step("change of variables in (7)", e7),

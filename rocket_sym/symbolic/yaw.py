@@ -11,6 +11,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.quantities import S, t, theta_t, y_t
@@ -24,7 +25,7 @@ def _angular_frequency(solution: sp.Expr) -> sp.Expr:
     """The ω of a solution C1 sin(ωt) + C2 cos(ωt)."""
     arguments = {f.args[0] for f in solution.atoms(sp.sin, sp.cos)}
     if len(arguments) != 1:
-        raise ArithmeticError(f"expected one oscillation argument in {solution}")
+        raise DerivationError(f"expected one oscillation argument in {solution}")
     (argument,) = arguments
     return sp.simplify(argument / t)
 
