@@ -79,7 +79,13 @@ def markdown(report: DerivationReport) -> str:
         for c in group:
             out += _md_equation(c)
     if report.unprinted:
-        out += ["## Derived without a printed counterpart", "", ", ".join(report.unprinted), ""]
+        out += ["## Derived without a printed counterpart", "",
+                "Results rocket-sym derives that the report states in words or not at all, each with its "
+                "steps and unit check.", ""]
+        for title, group in report.derived_only:
+            out += [f"### {title}", ""]
+            for d, units in group:
+                out += _md_derived(d, units)
     out += ["## Errata", ""]
     if errata:
         out += ["The printed and derived forms of each are shown in the sections above.", "",
@@ -105,6 +111,17 @@ def _md_equation(c: EquationCheck) -> list[str]:
         lines += [f"*Transcription:* {c.printed.note}", ""]
     lines += [f"*Note:* {c.note}", ""]
     return lines
+
+
+def _md_derived(d, units) -> list[str]:
+    lines = [f"#### `{d.id}` {d.title}", "", f"$${step_latex(d.equation)}$$", ""]
+    if d.steps:
+        lines += ["Steps:", ""]
+        for i, step in enumerate(d.steps, 1):
+            lines += [f"{i}. {step.description}", "", f"   $${step_latex(step.expr)}$$", ""]
+    unit = (f"homogeneous, dimension `{units.dimension}`" if units.consistent
+            else f"**inconsistent**: {units.message}")
+    return lines + [f"**Units:** {unit}", ""]
 
 
 # --- LaTeX ---------------------------------------------------------------------------------------
@@ -211,6 +228,19 @@ def latex_document(report: DerivationReport) -> str:
         out.append(rf"\section*{{{latex_text(title)}}}")
         for c in group:
             out += _latex_equation(c)
+    if report.unprinted:
+        out.append(r"\section*{Derived without a printed counterpart}")
+        for title, group in report.derived_only:
+            out.append(rf"\subsection*{{{latex_text(title)}}}")
+            for d, units in group:
+                out += [rf"\subsubsection*{{{latex_text(d.id + ' ' + d.title)}}}", r"\[",
+                        step_latex(d.equation), r"\]"]
+                if d.steps:
+                    out.append(r"\begin{enumerate}")
+                    for step in d.steps:
+                        out += [rf"\item {latex_text(step.description)}", r"\[", step_latex(step.expr), r"\]"]
+                    out.append(r"\end{enumerate}")
+                out += [rf"\noindent\textbf{{Units:}} dimension {latex_text(units.dimension)}.", ""]
     out += [r"\section*{Errata}", r"\begin{longtable}{p{0.12\textwidth}p{0.12\textwidth}p{0.66\textwidth}}",
             r"equation & kind & reason \\ \hline"]
     for e in report.errata:

@@ -21,7 +21,9 @@ import sympy as sp
 
 from derivation.check import EquationCheck, Erratum, check_all
 from derivation.printed_symbols import printed_latex
-from rocket_sym.symbolic.dimensions import DefinedDimension, defined_dimensions, dimension_name
+from rocket_sym.symbolic.derived import Derived
+from rocket_sym.symbolic.dimensions import DefinedDimension, DimensionCheck, check_equation, defined_dimensions, \
+    dimension_name
 from rocket_sym.symbolic.model import derive_all
 
 __all__ = ["DerivationReport", "derivation_report", "step_latex"]
@@ -51,6 +53,19 @@ class DerivationReport:
     unprinted: tuple[str, ...]
 
     @property
+    def derived_only(self) -> list[tuple[str, list[tuple[Derived, DimensionCheck]]]]:
+        """The derived equations no section prints (the roll argument, the rolling rocket, ...), each with
+        its unit check, grouped by section in order."""
+        derived = derive_all()
+        groups: list[tuple[str, list]] = []
+        for key in self.unprinted:
+            d = derived[key]
+            if not groups or groups[-1][0] != d.section:
+                groups.append((d.section, []))
+            groups[-1][1].append((d, check_equation(d.equation)))
+        return groups
+
+    @property
     def errata(self) -> tuple[Erratum, ...]:
         """All errata, in the report's order."""
         return tuple(e for c in self.checks for e in c.errata)
@@ -76,7 +91,9 @@ class DerivationReport:
         Returns
         -------
         dict
-            ``{"equations": [...], "dimensions": {...}, "dimension_checks": {...}, "errata": [...]}``.
+            ``{"equations": [...], "dimensions": {...}, "dimension_checks": {...}, "errata": [...],
+            "derived_only": [...]}`` (``derived_only``: the derived equations no section prints, with
+            their steps and unit checks).
         """
         equations = []
         for c in self.checks:
@@ -106,6 +123,12 @@ class DerivationReport:
                        "agrees_with_declaration": d.agrees, "from": d.source, "expression": printed_latex(d.expression)}
                 for name, d in self.dimensions.items()},
             "errata": [e.as_dict() for e in self.errata],
+            "derived_only": [
+                {"id": d.id, "title": d.title, "section": section, "derived": printed_latex(d.equation),
+                 "dimensionally_consistent": units.consistent, "dimension": units.dimension,
+                 "dimension_message": units.message,
+                 "steps": [{"description": s.description, "latex": step_latex(s.expr)} for s in d.steps]}
+                for section, group in self.derived_only for d, units in group],
         }
 
 

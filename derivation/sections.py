@@ -12,8 +12,8 @@ Examples
 
 from __future__ import annotations
 
-from derivation import (computations, empirical, equations_of_motion, forces, interpretation, transformations,
-                        yaw_wavelength)
+from derivation import (computations, empirical, equations_of_motion, forces, interpretation, off_axis_thrust,
+                        transformations, yaw_wavelength)
 
 __all__ = ["SECTIONS"]
 
@@ -24,6 +24,7 @@ SECTIONS = (
     transformations,
     computations,
     empirical,
+    off_axis_thrust,
     interpretation,
 )
 """The section modules, in the report's order."""

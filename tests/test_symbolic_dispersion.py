@@ -28,8 +28,9 @@ def test_numbered_formulas_are_dimensionless_results(eq_id):
 
 def test_ids_join_the_model_in_the_report_order():
     ids = list(derive_all())
-    assert ids[-len(DISPERSION_ORDER):] == list(DISPERSION_ORDER)
-    assert tuple(REPORT_ORDER[-len(DISPERSION_ORDER):]) == DISPERSION_ORDER
+    start = ids.index(DISPERSION_ORDER[0])  # the rolling rocket's records follow (rocket_sym.symbolic.rolling)
+    assert ids[start:start + len(DISPERSION_ORDER)] == list(DISPERSION_ORDER)
+    assert tuple(REPORT_ORDER[start:start + len(DISPERSION_ORDER)]) == DISPERSION_ORDER
     numbered = [i for i in DISPERSION_ORDER if i.isdigit()]
     assert numbered == [str(n) for n in range(31, 44)]
 

@@ -370,7 +370,7 @@ def defined_dimensions() -> dict[str, DefinedDimension]:
     -------
     dict of str to DefinedDimension
         Keys ``"K"``, ``"J"``, ``"B"``, ``"tau"``, ``"tau1"``, ``"x'"``, ``"y'"``, ``"k"``, ``"lambda"``,
-        ``"thetadot_factor"``.
+        ``"thetadot_factor"``, and the rolling rocket's ``"omega_hat"``, ``"a_Omega"``, ``"sigma"``.
 
     Examples
     --------
@@ -398,6 +398,12 @@ def defined_dimensions() -> dict[str, DefinedDimension]:
          Q.lambda_.dimension),
         ("thetadot_factor", definitions["thetadot_factor"], "factor of (dθ/dt)₁ in eq. (25)",
          symbol_dimensions()[S.thetadot1] / symbol_dimensions()[S.thetadot_t1]),
+        ("omega_hat", derived["roll_rate_dimensionless"].equation.rhs,
+         "derive_all()['roll_rate_dimensionless'], ω̂ = Ω k^(-1/4)", Q.omega_hat.dimension),
+        ("a_Omega", derived["roll_acceleration_dimensionless"].equation.rhs,
+         "derive_all()['roll_acceleration_dimensionless'], â = Ω̇ k^(-1/2)", Q.a_Omega.dimension),
+        ("sigma", derived["inertia_ratio"].equation.rhs, "derive_all()['inertia_ratio'], σ = I_x/I",
+         Q.sigma.dimension),
     ]
     return {name: DefinedDimension(name, expr, source, dimension_of(expr), declared)
             for name, expr, source, declared in entries}

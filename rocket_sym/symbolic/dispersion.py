@@ -3,7 +3,9 @@
 Off-axis thrust and roll (unnumbered in the report):
 
 * ``roll_angular_impulse``: a thrust moment M_T rolling at Ω acts in the yaw plane as M_T sin Ωt; its
-  angular impulse H = M_T (1 − cos Ωt)/Ω lies between 0 and 2 M_T/Ω, with mean M_T/Ω over a random time;
+  angular impulse H = M_T (1 − cos Ωt)/Ω lies between 0 and 2 M_T/Ω, with mean M_T/Ω over a random time
+  (the report's "most probable value"; the arcsine law makes 0 and 2M_T/Ω the most probable,
+  :mod:`rocket_sym.symbolic.roll_impulse`);
 * ``roll_reduction``: the unrolled impulse M_T t_r over the most probable rolled one, R_Ω = Ω t_r (the
   report's "factor of 50 to 100 at 50 to 100 rad/s" is t_r = 1 s);
 * ``yaw_frequency_in_flight``: the yaw angular frequency of (4) with V = Tt/M (1) is ω = k^(1/2) t, that is
@@ -95,7 +97,8 @@ def _roll() -> dict[str, Derived]:
          Step("1 − cos Ωt ∈ [0, 2]: the impulse ranges from 0 to 2M_T/Ω",
               largest),
          Step("smallest value", smallest),
-         Step("mean over a random time (one roll period): the most probable value M_T/Ω",
+         Step("mean over a random time (one roll period): M_T/Ω (the report's \"most probable\" value; "
+              "it is the mean, see roll_impulse_distribution)",
               mean)),
         OFF_AXIS)
 

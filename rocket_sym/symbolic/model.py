@@ -2,7 +2,8 @@
 
 :func:`derive_all` collects every :class:`~rocket_sym.symbolic.derived.Derived` equation: the forces,
 (1)-(27) and the unnumbered results, keyed by id.  Later sections (the dispersion formulas (31)-(43))
-add themselves here.
+add themselves here, then the distribution of a rolling moment's impulse and the two-plane rolling rocket
+(:mod:`rocket_sym.symbolic.roll_impulse`, :mod:`rocket_sym.symbolic.rolling`).
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
 from rocket_sym.symbolic.forces import derive_forces
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.motion import derive_motion
+from rocket_sym.symbolic.roll_impulse import ROLL_IMPULSE_ORDER, derive_roll_impulse
+from rocket_sym.symbolic.rolling import ROLLING_ORDER, derive_rolling
 from rocket_sym.symbolic.scaling import derive_scaling
 from rocket_sym.symbolic.yaw import derive_yaw
 
@@ -25,7 +28,7 @@ REPORT_ORDER = (
     "thrust_offset_moment",
     "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12", "13", "14", "15", "16", "17", "18",
     "19", "20", "21", "22", "23", "24", "tau1", "25", "lateral_velocity", "26", "27", "standard_input",
-    *DISPERSION_ORDER,
+    *DISPERSION_ORDER, *ROLL_IMPULSE_ORDER, *ROLLING_ORDER,
 )
 """Ids of the derived equations in the order the report presents them."""
 
@@ -34,7 +37,7 @@ REPORT_ORDER = (
 def _collect() -> dict[str, Derived]:
     found: dict[str, Derived] = {}
     for part in (derive_forces, derive_motion, derive_yaw, derive_scaling, derive_dimensionless,
-                 derive_initial, derive_dispersion):
+                 derive_initial, derive_dispersion, derive_roll_impulse, derive_rolling):
         found.update(part())
     missing = set(REPORT_ORDER) - set(found)
     extra = set(found) - set(REPORT_ORDER)

@@ -44,6 +44,16 @@ __all__ = [
     "x_tau",
     "y_tau",
     "theta_tau",
+    "z_t",
+    "theta_z_t",
+    "phi_t",
+    "Omega_t",
+    "z_tau",
+    "theta_z_tau",
+    "phi_tau",
+    "omega_tau",
+    "zeta_tau",
+    "vartheta_tau",
     "FUNCTION_DIMENSIONS",
     "VARIABLE_DIMENSIONS",
     "symbol_dimensions",
@@ -104,6 +114,7 @@ def _q(name, notation, latex, dimension, description, introduced, *, sign="posit
 
 
 LOS = "List of symbols"
+ROLLING = "The rolling rocket (rocket_sym.symbolic.rolling)"
 
 _DECLARED = [
     # --- the rocket and its flight (list of symbols, p. iv-v) ---
@@ -217,6 +228,38 @@ _DECLARED = [
     _q("e_V", "d ln(τ₁² y/x)/d ln τ₁", r"\frac{d \ln(\tau_1^2 y/x)}{d \ln \tau_1}", DIMENSIONLESS,
        "elasticity of the cross-flow deviation with respect to the launching speed (slope of figure 13)",
        "eq. (42)", sign="real"),
+    # --- the rolling rocket: two planes, roll, gyroscopic coupling, trim (rocket_sym.symbolic.rolling) ---
+    _q("I_x", "I_x", "I_x", mass * length**2,
+       "moment of inertia about the longitudinal (roll) axis", ROLLING),
+    _q("Omega_dot", "Ω̇", r"\dot{\Omega}", time**-2,
+       "roll acceleration dΩ/dt, constant (rifled launcher, canted vanes)", ROLLING, sign="real"),
+    _q("Omega_1", "Ω₁", r"\Omega_1", time**-1, "roll rate at launch", ROLLING, sign="real"),
+    _q("phi", "φ", r"\phi", DIMENSIONLESS,
+       "roll angle: direction of the body-fixed thrust offset, from the +y plane toward +z, radians",
+       ROLLING, sign="real"),
+    _q("phi1", "φ₁", r"\phi_1", DIMENSIONLESS, "roll angle at launch (the roll phase), radians", ROLLING,
+       sign="real"),
+    _q("omega_hat", "ω̂", r"\hat{\omega}", DIMENSIONLESS, "dimensionless roll rate Ω k^(-1/4) = dφ/dτ",
+       ROLLING, sign="real"),
+    _q("omega_hat_1", "ω̂₁", r"\hat{\omega}_1", DIMENSIONLESS, "dimensionless roll rate at launch",
+       ROLLING, sign="real"),
+    _q("a_Omega", "â", r"\hat{a}", DIMENSIONLESS,
+       "dimensionless roll acceleration dω̂/dτ = Ω̇ k^(-1/2) (per unit τ²)", ROLLING, sign="real"),
+    _q("sigma", "σ", r"\sigma", DIMENSIONLESS, "axial-to-transverse inertia ratio I_x/I", ROLLING),
+    _q("delta_t", "δ_t", r"\delta_t", DIMENSIONLESS,
+       "trim angle (tilt of the aerodynamic axis from the thrust axis), component in the body direction "
+       "of the thrust offset, radians", ROLLING, sign="real"),
+    _q("delta_q", "δ_q", r"\delta_q", DIMENSIONLESS,
+       "trim angle component 90° ahead of the thrust offset in the direction of roll, radians", ROLLING,
+       sign="real"),
+    _q("M_y", "M_y", "M_y", force * length, "sum of the moments turning the nose toward +y", ROLLING,
+       sign="real"),
+    _q("M_z", "M_z", "M_z", force * length, "sum of the moments turning the nose toward +z", ROLLING,
+       sign="real"),
+    _q("X_roll", "X", "X", DIMENSIONLESS,
+       "angular impulse of a rolling moment in units of M_T/Ω (planar component or magnitude)", ROLLING),
+    _q("p_X", "p(X)", "p(X)", DIMENSIONLESS, "probability density of X over a random time", ROLLING),
+    _q("P_X", "P(X)", "P(X)", DIMENSIONLESS, "probability that the impulse is at most X", ROLLING),
 ]
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in _DECLARED}
@@ -244,6 +287,23 @@ y_tau = sp.Function("yp", real=True)(tau)
 theta_tau = sp.Function("Theta", real=True)(tau)
 """Dimensionless x′(τ) = 2πx/λ, y′(τ) = 2πy/λ (eqs. (12)-(13)) and θ as a function of τ."""
 
+z_t = sp.Function("z", real=True)(t)
+theta_z_t = sp.Function("theta_z", real=True)(t)
+phi_t = sp.Function("roll_angle", real=True)(t)
+Omega_t = sp.Function("roll_rate", real=True)(t)
+"""The rolling rocket's second plane: z(t) (length), yaw angle θ_z(t) toward +z, roll angle φ(t), roll
+rate Ω(t) (rad/s)."""
+
+z_tau = sp.Function("zp", real=True)(tau)
+theta_z_tau = sp.Function("Theta_z", real=True)(tau)
+phi_tau = sp.Function("Phi", real=True)(tau)
+omega_tau = sp.Function("omega_r", real=True)(tau)
+"""z′(τ) = 2πz/λ, θ_z(τ), φ(τ) and the dimensionless roll rate ω̂(τ) = Ω k^(-1/4)."""
+
+zeta_tau = sp.Function("zeta")(tau)
+vartheta_tau = sp.Function("vartheta")(tau)
+"""Complex lateral displacement ζ = y′ + i z′ and complex yaw angle θ̃ = θ + i θ_z (inertial frame)."""
+
 FUNCTION_DIMENSIONS: dict[sp.Expr, Dimension] = {
     x_t: length,
     y_t: length,
@@ -251,6 +311,16 @@ FUNCTION_DIMENSIONS: dict[sp.Expr, Dimension] = {
     x_tau: DIMENSIONLESS,
     y_tau: DIMENSIONLESS,
     theta_tau: DIMENSIONLESS,
+    z_t: length,
+    theta_z_t: DIMENSIONLESS,
+    phi_t: DIMENSIONLESS,
+    Omega_t: time**-1,
+    z_tau: DIMENSIONLESS,
+    theta_z_tau: DIMENSIONLESS,
+    phi_tau: DIMENSIONLESS,
+    omega_tau: DIMENSIONLESS,
+    zeta_tau: DIMENSIONLESS,
+    vartheta_tau: DIMENSIONLESS,
 }
 """Dimension of each unknown function (its derivatives divide by the variable's dimension)."""
 
@@ -260,7 +330,9 @@ LATEX_NAMES: dict[sp.Symbol, str] = {q.symbol: q.latex for q in _DECLARED}
 LATEX_NAMES[tau] = r"\tau"
 
 FUNCTION_LATEX: dict[str, str] = {"x": "x", "y": "y", "theta": r"\theta", "xp": "x'", "yp": "y'",
-                                  "Theta": r"\theta"}
+                                  "Theta": r"\theta", "z": "z", "theta_z": r"\theta_z", "roll_angle": r"\phi",
+                                  "roll_rate": r"\Omega", "zp": "z'", "Theta_z": r"\theta_z", "Phi": r"\phi",
+                                  "omega_r": r"\hat{\omega}", "zeta": r"\zeta", "vartheta": r"\tilde{\theta}"}
 """LaTeX of the unknown functions, by function name."""
 
 

@@ -29,7 +29,7 @@ def _time_scale() -> sp.Expr:
     return S.k ** sp.Rational(1, 4)
 
 
-def to_dimensionless(expr: sp.Basic) -> sp.Basic:
+def to_dimensionless(expr: sp.Basic, extra: dict | None = None) -> sp.Basic:
     """Apply τ = k^(1/4) t and (12)-(13) to an expression in x(t), y(t), θ(t) and their derivatives.
 
     The unknown functions are replaced by x(t) = (λ/2π) x′(τ(t)), y(t) = (λ/2π) y′(τ(t)),
@@ -39,6 +39,9 @@ def to_dimensionless(expr: sp.Basic) -> sp.Basic:
     ----------
     expr : sympy.Basic
         Expression or equation in the physical variables.
+    extra : dict, optional
+        Further unknown functions of t, ``{f(t): (g, scale)}``: f(t) is replaced by scale × g(τ(t)) (the
+        rolling rocket's z(t) = (λ/2π) z′(τ), Ω(t) = k^(1/4) ω̂(τ); :mod:`rocket_sym.symbolic.rolling`).
 
     Returns
     -------
@@ -54,11 +57,14 @@ def to_dimensionless(expr: sp.Basic) -> sp.Basic:
     """
     c = _time_scale()
     unit = S.lambda_ / (2 * sp.pi)
-    replaced = expr.subs({
+    mapping = {
         x_t: unit * x_tau.func(c * t),
         y_t: unit * y_tau.func(c * t),
         theta_t: theta_tau.func(c * t),
-    }, simultaneous=True).doit()
+    }
+    for function, (head, scale) in (extra or {}).items():
+        mapping[function] = scale * head(c * t)
+    replaced = expr.subs(mapping, simultaneous=True).doit()
     return replaced.subs(t, tau / c).doit()
 
 
