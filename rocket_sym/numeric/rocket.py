@@ -5,7 +5,10 @@ The file has three tables (schema in ``design.md`` section 2):
 * ``[rocket]``: mass M, transverse inertia I, length L, reference area A and diameter D, thrust T,
   C_Nα and C_Mα (per radian), optionally the mass flow rate μ with either the jet-damping radius r_e
   (``jet_damping_radius``) or R_e and R_B (``nozzle_flow_radius``, ``burning_surface_radius``; r_e² =
-  R_e² − R_B²), and the thrust offset ε (``thrust_offset``, moment arm / L);
+  R_e² − R_B²), the thrust offset ε (``thrust_offset``, moment arm / L), and for the rolling rocket the
+  trim angle δ_t (``trim_angle``: the aerodynamic axis tilted from the thrust axis by a fin misalignment
+  or a bent body; a property of the rocket as built, like ε, so it belongs here) and the roll inertia
+  I_x (``axial_inertia``, for the gyroscopic term);
 * ``[launch]``: launching speed V₁ and air density ρ_a;
 * ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω.
 
@@ -148,6 +151,9 @@ ROCKET_FIELDS = (
           sign="nonnegative"),
     Field("thrust_offset", "ε", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
           required=False, sign="any"),
+    Field("trim_angle", "δ_t", example='"0.002 rad"', required=False, sign="nonnegative", **_ANGLE),
+    Field("axial_inertia", "I_x", "[mass]*[length]**2", "kg*m**2",
+          "a moment of inertia (mass × length²)", '"0.015 slug*ft**2"', required=False, sign="nonnegative"),
 )
 """Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
 
@@ -227,6 +233,11 @@ class Rocket:
         ``{"rocket.mass": "18.5 lb", ...}``: each input as written, for the echo.
     nozzle_flow_radius, burning_surface_radius : float or None
         R_e and R_B, m, when given.
+    trim_angle : float
+        δ_t, rad: the tilt of the aerodynamic axis from the thrust axis (fin misalignment, a bent body),
+        fixed in the body; it rotates with roll (:mod:`rocket_sym.symbolic.rolling`).  0 when not given.
+    axial_inertia : float
+        I_x, kg m², about the roll axis (the gyroscopic term σ = I_x/I); 0 when not given.
     """
 
     name: str
@@ -246,6 +257,8 @@ class Rocket:
     given: dict
     nozzle_flow_radius: float | None = None
     burning_surface_radius: float | None = None
+    trim_angle: float = 0.0
+    axial_inertia: float = 0.0
 
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
@@ -496,6 +509,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         given=given,
         nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
         burning_surface_radius=rocket.get("burning_surface_radius"),
+        trim_angle=rocket.get("trim_angle", 0.0),
+        axial_inertia=rocket.get("axial_inertia", 0.0),
     )
 
 

@@ -59,7 +59,8 @@ from rocket_sym.symbolic.motion import speed
 from rocket_sym.symbolic.quantities import (Omega_t, S, omega_tau, phi_t, phi_tau, t, tau, theta_t, theta_tau,
                                             theta_z_t, theta_z_tau, vartheta_tau, y_t, y_tau, z_t, z_tau,
                                             zeta_tau)
-from rocket_sym.symbolic.scaling import derive_scaling, eliminate_C_M_alpha, to_dimensionless
+from rocket_sym.symbolic.scaling import derive_scaling, to_dimensionless
+from rocket_sym.symbolic.yaw import yaw_wavelength
 
 __all__ = ["derive_rolling", "rolling_system", "ROLLING_ORDER", "SECTION"]
 
@@ -90,6 +91,17 @@ def _linear_in_angles(expr):
     small = list(nodes.values())
     linear = linearise(expr.xreplace(nodes), small)
     return sp.expand(linear.xreplace({v: k for k, v in nodes.items()}))
+
+
+def _solve_linear(equation, target):
+    """Solve an equation linear in ``target`` (a derivative): no ``solve``, whose trigonometric
+    simplification of the roll terms costs tens of seconds."""
+    dummy = sp.Dummy("target")
+    residual = sp.expand((equation.lhs - equation.rhs).xreplace({target: dummy}))
+    slope = sp.diff(residual, dummy)
+    if slope == 0 or sp.diff(slope, dummy) != 0:
+        raise ArithmeticError(f"not linear in {target}: {equation}")
+    return sp.expand(-residual.subs(dummy, 0) / slope)
 
 
 def _check_zero(expr, what):
@@ -233,11 +245,13 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
         S.Omega_dot: solve_unique(a_definition, S.Omega_dot),
     }
 
+    C_M_alpha = solve_unique(sp.Eq(S.lambda_, yaw_wavelength()), S.C_M_alpha)
+
     def dimensionless(lhs, rhs, target):
         eq = to_dimensionless(sp.Eq(lhs, rhs.subs(S.V, V)), extra)
-        solved = solve_unique(eq, target)
-        solved = eliminate_C_M_alpha(sp.expand(solved.subs(by_parameter)).subs(S.k, k_lambda))
-        return sp.expand(sp.simplify(solved))
+        solved = _solve_linear(eq, target)
+        # With positive symbols the roots split and the products cancel on expansion (no simplify).
+        return sp.expand(sp.expand(solved.subs(by_parameter)).subs(S.k, k_lambda).subs(S.C_M_alpha, C_M_alpha))
 
     newton_y, newton_z = eqs["newton"]
     euler_y, euler_z = eqs["euler"]
@@ -292,7 +306,7 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     _check_zero(im21 - plane(second["theta_z"], theta_z_acc), "complex (21), θ_z plane")
     # (22) from (15) and (21), as for the planar equations: τ dζ/dτ from (21) into (15).
     zeta_dot = sp.diff(zeta_tau, tau)
-    from_21 = solve_unique(c21, zeta_dot)
+    from_21 = _solve_linear(c21, zeta_dot)
     substituted = sp.expand(c15.rhs.subs(zeta_dot, from_21))
     _check_zero(substituted - sp.expand(c22.rhs), "complex (22) from (15) and (21)")
     out["rolling_15"] = Derived(
