@@ -18,6 +18,8 @@ _LAZY = {
     "trajectory": "rocket_sym.numeric.api",
     "sensitivities": "rocket_sym.numeric.api",
     "load_rocket": "rocket_sym.numeric.rocket",
+    "rolling_drift": "rocket_sym.numeric.rolling",
+    "rolling_trajectory": "rocket_sym.numeric.rolling",
     "InputError": "rocket_sym.errors",
 }
 

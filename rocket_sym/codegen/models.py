@@ -12,7 +12,7 @@ to add one.
 Examples
 --------
 >>> sorted(MODELS)
-['planar']
+['planar', 'rolling']
 >>> model_system("planar").state_names
 ('y', 'ydot', 'theta', 'thetadot')
 """
@@ -49,12 +49,19 @@ class Model:
     readouts : mapping of str to str
         Model-specific compiled kinds besides the generic ``advance`` and ``span``: kind ->
         ``"module:builder"``, ``builder(functions, n_steps, name) -> casadi.Function``.
+    extra_span : str or None
+        For a model with a motion faster than the yaw that the step rule cannot see (a roll rate held in a
+        state): ``"module:function"``, ``function(values) -> numpy.ndarray``, where ``values`` maps every
+        parameter and state name and ``tau_start``, ``distance`` to 1-D float arrays (NumPy only, no
+        SymPy); the result, >= 0 per flight, is added to the span ξ_e − ξ_s the rule is applied to.
+        ``None``: the span alone.
     """
 
     system: str | Callable
     steps: StepRule
     bounds: Mapping[str, Bound]
     readouts: Mapping[str, str]
+    extra_span: str | None = None
 
 
 class Bound(NamedTuple):
@@ -94,6 +101,20 @@ MODELS: dict[str, Model] = {
             "drift_ratio": "rocket_sym.codegen.planar:drift_ratio_function",
             "sensitivities": "rocket_sym.codegen.planar:sensitivity_function",
         },
+    ),
+    "rolling": Model(
+        system="rocket_sym.symbolic.rolling:rolling_system",
+        steps=STEP_RULE,
+        bounds={
+            "K": Bound(0.0, 2.0, "K of (17) is proportional to the lift slope C_Nα > 0",
+                       "beyond it the integrator's accuracy is not established"),
+            "J": Bound(0.0, 2.0, "J of (18) is proportional to μ r_e² >= 0",
+                       "beyond it the integrator's accuracy is not established"),
+            "sigma": Bound(0.0, 2.0, "σ = I_x/I of an inertia ellipsoid is >= 0",
+                           "σ = I_x/I <= 2 for any rigid body of revolution (a thin disk)"),
+        },
+        readouts={},
+        extra_span="rocket_sym.codegen.rolling:roll_span",
     ),
 }
 """Model name -> registration.  A new model is one entry here and one module in ``symbolic/``."""
@@ -201,7 +222,7 @@ def source_files(name: str) -> list[Path]:
     """
     entry = model(name)
     files = []
-    for reference in (entry.system, *entry.readouts.values()):
+    for reference in (entry.system, *entry.readouts.values(), *filter(None, [entry.extra_span])):
         if isinstance(reference, str):
             module = reference.partition(":")[0]
             if module.startswith(_HASHED_ALWAYS):

@@ -107,6 +107,7 @@ STEP_RULE = StepRule(
 ``benchmarks/convergence.py`` (``docs/numerics.md``)."""
 
 
+
 def steps_per_xi(tau1=None, rule: StepRule = STEP_RULE):
     """Return the step density (RK8 steps per unit of ξ) for flights launched at ``tau1``.
 

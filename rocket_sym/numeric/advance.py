@@ -28,11 +28,12 @@ import numpy as np
 
 from rocket_sym.codegen.kernels import compiled, generated
 from rocket_sym.codegen.models import model as registration
+from rocket_sym.codegen.models import resolve
 from rocket_sym.codegen.scheme import steps_for_span
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import evaluate
 
-__all__ = ["advance", "sample", "names", "spans", "step_groups", "real_array", "check_bounds"]
+__all__ = ["advance", "sample", "names", "spans", "step_groups", "extra_spans", "real_array", "check_bounds"]
 
 
 def names(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -155,7 +156,7 @@ def spans(model: str, tau_start, distance) -> np.ndarray:
     return flat.reshape(tau_start.shape)
 
 
-def step_groups(model: str, tau_start, distance, distance_name: str = "distance"):
+def step_groups(model: str, tau_start, distance, distance_name: str = "distance", extra_span=None):
     """Split flights into groups sharing a step count, within a factor of two of each other.
 
     Each group integrates at the largest step count of its members (from the span of each flight and
@@ -169,6 +170,9 @@ def step_groups(model: str, tau_start, distance, distance_name: str = "distance"
         1-D, of equal length.
     distance_name : str
         The name of ``distance`` in the caller's API (for the message).
+    extra_span : numpy.ndarray, optional
+        Added to each flight's span before the rule is applied (the registration's ``extra_span``,
+        :func:`extra_spans`).
 
     Yields
     ------
@@ -186,7 +190,10 @@ def step_groups(model: str, tau_start, distance, distance_name: str = "distance"
     [(4608, [1]), (64, [0])]
     """
     rule = registration(model).steps
-    steps = np.atleast_1d(steps_for_span(spans(model, tau_start, distance), tau_start, rule))
+    span = spans(model, tau_start, distance)
+    if extra_span is not None:
+        span = span + extra_span
+    steps = np.atleast_1d(steps_for_span(span, tau_start, rule))
     if steps.max() > rule.max_steps:
         worst = int(np.argmax(steps))
         raise InputError(f"{distance_name} = {float(distance[worst])!r} is too long a flight: it needs "
@@ -198,6 +205,31 @@ def step_groups(model: str, tau_start, distance, distance_name: str = "distance"
         take = steps[remaining] * 2 > top
         yield top, remaining[take]
         remaining = remaining[~take]
+
+
+def extra_spans(model: str, columns, names_in_order) -> np.ndarray | None:
+    """The registration's ``extra_span`` of each flight (None when the model has none).
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    columns : sequence of numpy.ndarray
+        The flights' inputs, 1-D, in the order ``names_in_order``.
+    names_in_order : sequence of str
+        Parameter names, ``tau_start``, state names, ``distance``.
+
+    Returns
+    -------
+    numpy.ndarray or None
+    """
+    reference = registration(model).extra_span
+    if reference is None:
+        return None
+    extra = np.asarray(resolve(reference)(dict(zip(names_in_order, columns))), float)
+    if extra.shape != columns[0].shape or not np.all(np.isfinite(extra)) or (extra < 0).any():
+        raise ValueError(f"model {model}: extra_span must give a finite value >= 0 per flight")
+    return extra
 
 
 def _inputs(model, parameters, tau_start, state, distance):
@@ -227,7 +259,8 @@ def _inputs(model, parameters, tau_start, state, distance):
     except ValueError:
         shapes = ", ".join(f"{n}: {arrays[n].shape}" for n in order if arrays[n].shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
-    return [np.broadcast_to(arrays[n], shape).reshape(-1) for n in order], shape, state_names
+    columns = [np.broadcast_to(arrays[n], shape).reshape(-1) for n in order]
+    return columns, shape, state_names, extra_spans(model, columns, order)
 
 
 def advance(model: str, parameters, tau_start, state, distance) -> dict:
@@ -270,12 +303,12 @@ def advance(model: str, parameters, tau_start, state, distance) -> dict:
     >>> abs(rest["y"] - whole["y"]) < 1e-9  # two segments, one flight
     True
     """
-    columns, shape, state_names = _inputs(model, parameters, tau_start, state, distance)
+    columns, shape, state_names, extra = _inputs(model, parameters, tau_start, state, distance)
     outputs = ("tau", *state_names)
     n = math.prod(shape)
     out = np.empty((len(outputs), n))
     i_tau, i_distance = len(columns) - len(state_names) - 2, len(columns) - 1
-    for n_steps, index in step_groups(model, columns[i_tau], columns[i_distance]) if n else ():
+    for n_steps, index in step_groups(model, columns[i_tau], columns[i_distance], extra_span=extra) if n else ():
         f = compiled(model, "advance", n_steps).function
         out[:, index] = evaluate(f, [c[index] for c in columns])
     values = (v.reshape(shape) for v in out)
@@ -315,14 +348,14 @@ def sample(model: str, parameters, tau_start, state, distance, points: int = 361
     >>> round(float(s["y"][-1] / 36.0), 3), s["n_steps"]
     (0.332, 64)
     """
-    columns, shape, state_names = _inputs(model, parameters, tau_start, state, distance)
+    columns, shape, state_names, extra = _inputs(model, parameters, tau_start, state, distance)
     if shape != ():
         raise InputError(f"sample takes one flight (scalar arguments), got shape {shape}")
     if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
         raise InputError(f"points must be an integer >= 2, got {points!r}")
     values = [float(c[0]) for c in columns]
     tau_s, length = values[-len(state_names) - 2], values[-1]
-    n_steps, _ = next(step_groups(model, np.array([tau_s]), np.array([length])))
+    n_steps, _ = next(step_groups(model, np.array([tau_s]), np.array([length]), extra_span=extra))
     rule = registration(model).steps
     chunks = n_steps // rule.chunk
     per_sample = -(-chunks // (points - 1))

@@ -35,8 +35,11 @@ The steps, each checked by SymPy:
 6. ``rolling_reduction``: at Ω = 0 (any σ), no trim and φ₁ = 0 the real parts are (21)-(22) exactly and
    the z plane is homogeneous with zero initial values.
 
-:func:`rolling_system` is the real first-order system (states y, ẏ, θ, θ̇, z, ż, θ_z, θ̇_z, φ, ω̂;
-parameters K, J, B, â, σ, δ_t, δ_q): with φ and ω̂ as states its right side needs no launch time.
+:func:`rolling_system` is the real first-order system, registered as ``"rolling"`` in
+:data:`rocket_sym.codegen.models.MODELS` (states ``y, ydot, theta, thetadot`` = the real parts, as in the
+planar model, ``y_im, ydot_im, theta_im, thetadot_im`` = the imaginary parts z′, ż′, θ_z, θ̇_z, then
+``phi`` and ``omega_hat``; parameters K, J, B, â, σ, δ_t, δ_q): with φ and ω̂ as states its right side
+needs no launch time.
 
 Assumptions of the report kept: 2 (no drag, damping or Magnus force), 3 (linear aerodynamics), 4, 5, 6, 7;
 assumption 1 (planar yaw) is the one dropped.  The roll rate is prescribed (constant roll acceleration: the
@@ -51,7 +54,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
-from rocket_sym.symbolic.dimensionless import FirstOrderSystem, derive_dimensionless, first_order_system
+from rocket_sym.symbolic.dimensionless import derive_dimensionless, first_order_system
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.linearise import linearise
@@ -60,9 +63,13 @@ from rocket_sym.symbolic.quantities import (Omega_t, S, omega_tau, phi_t, phi_ta
                                             theta_z_t, theta_z_tau, vartheta_tau, y_t, y_tau, z_t, z_tau,
                                             zeta_tau)
 from rocket_sym.symbolic.scaling import derive_scaling, to_dimensionless
+from rocket_sym.symbolic.system import FirstOrderSystem
 from rocket_sym.symbolic.yaw import yaw_wavelength
 
-__all__ = ["derive_rolling", "rolling_system", "ROLLING_ORDER", "SECTION"]
+__all__ = ["derive_rolling", "rolling_system", "ROLLING_ORDER", "SECTION", "MODEL_NAME"]
+
+MODEL_NAME = "rolling"
+"""The model's registration name (:data:`rocket_sym.codegen.models.MODELS`)."""
 
 SECTION = "The rolling rocket (two planes)"
 
@@ -351,7 +358,8 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     # The real first-order system.
     planar_system = first_order_system()
     y, yd, th, thd = planar_system.states
-    z, zd, thz, thzd = sp.symbols("z zdot theta_z thetadot_z", real=True)
+    # The z plane is the imaginary part: y_im = Im ζ = z′ (the generator reserves the name z).
+    z, zd, thz, thzd = sp.symbols("y_im ydot_im theta_im thetadot_im", real=True)
     phi, omega = S.phi, S.omega_hat
     as_states = {sp.diff(y_tau, tau): yd, y_tau: y, sp.diff(z_tau, tau): zd, z_tau: z,
                  sp.diff(theta_tau, tau): thd, theta_tau: th, sp.diff(theta_z_tau, tau): thzd,
@@ -366,8 +374,8 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     for expr in rhs:
         if expr.atoms(AppliedUndef, sp.Derivative) or expr.has(S.k):
             raise ArithmeticError(f"rolling right-hand side not in the states: {expr}")
-    system = FirstOrderSystem(tau, states, (S.K, S.J, S.B, S.a_Omega, S.sigma, S.delta_t, S.delta_q),
-                              rhs, planar_system.x)
+    system = FirstOrderSystem(MODEL_NAME, tau, states,
+                              (S.K, S.J, S.B, S.a_Omega, S.sigma, S.delta_t, S.delta_q), rhs, planar_system.x)
 
     # Ω = 0: the real parts are (21)-(22) exactly.
     no_roll = {S.a_Omega: 0, S.delta_t: 0, S.delta_q: 0, omega: 0, phi: 0}
@@ -415,7 +423,8 @@ def rolling_system() -> FirstOrderSystem:
     Returns
     -------
     FirstOrderSystem
-        States ``y, ydot, theta, thetadot, z, zdot, theta_z, thetadot_z, phi, omega_hat``; parameters
+        Named ``"rolling"``; states ``y, ydot, theta, thetadot, y_im, ydot_im, theta_im, thetadot_im, phi,
+        omega_hat`` (real and imaginary parts of ζ, ζ′, θ̃, θ̃′, then φ and ω̂); parameters
         ``K, J, B, a_Omega, sigma, delta_t, delta_q``.
 
     Examples
