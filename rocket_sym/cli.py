@@ -85,6 +85,17 @@ def build_parser() -> argparse.ArgumentParser:
         text += f" (report: {c.report_range}" + (f"; default {defaults[c.name]:g})" if c.name in defaults else ")")
         p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), required=c.name not in defaults,
                        default=defaults.get(c.name), help=text)
+    p.add_argument("--roll-rate", dest="roll_rate", type=_number("--roll-rate"), default=None,
+                   help="roll rate at launch per unit tau, omega_hat = Omega k^(-1/4): integrate the rolling "
+                        "two-plane model (adds z, z_over_x, theta_z, phi; docs/rolling.md)")
+    p.add_argument("--roll-acceleration", dest="roll_acceleration", type=_number("--roll-acceleration"),
+                   default=0.0, help="roll acceleration per unit tau^2 (with --roll-rate; default 0)")
+    p.add_argument("--roll-phase", dest="roll_phase", type=_number("--roll-phase"), default=0.0,
+                   help="direction of the thrust offset at launch, rad from +y toward +z (with --roll-rate)")
+    p.add_argument("--inertia-ratio", dest="inertia_ratio", type=_number("--inertia-ratio"), default=0.0,
+                   help="I_x/I, the gyroscopic term (with --roll-rate; default 0)")
+    p.add_argument("--trim", type=_number("--trim"), default=0.0,
+                   help="body-fixed trim angle, rad, in the thrust offset's direction (with --roll-rate)")
     p.add_argument("--points", type=int, default=361, help="number of output points (default 361)")
     p.add_argument("--format", choices=["csv", "json"], default="csv")
 

@@ -110,9 +110,13 @@ def test_assess_json_reports_every_error_source(capsys):
     assert expected <= set(doc["errors"])
     assert {e["kind"] for e in doc["errors"].values()} == {"deviation", "dispersion"}
     assert all(e["mils"] >= 0 and math.isfinite(e["mils"]) for e in doc["errors"].values())
-    # 12 rev/s against a yaw frequency growing to about 38 rad/s: inside [omega/2, 2 omega] by x = 36.
-    assert doc["roll"]["resonance"] is True
-    assert any("resonance" in w for w in doc["warnings"])
+    # 12 rev/s against a yaw frequency growing to about 38 rad/s: inside the report's rule-of-thumb band
+    # [omega/2, 2 omega] by x = 36, but the two-plane model shows no resonance of a body-fixed thrust moment
+    # (and the file gives no trim angle): no warning (issue 10).
+    assert doc["roll"]["resonance_band"] is True
+    assert doc["roll"]["model"]["resonance"] is False
+    assert not any("resonance" in w for w in doc["warnings"])
+    assert abs(doc["errors"]["off_axis_thrust_rolled"]["mils"] - 1.862) < 0.001
     assert doc["grid"] == {"K": "inside", "J": "inside", "tau1": "inside"}
 
 

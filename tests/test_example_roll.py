@@ -21,11 +21,20 @@ def test_example_roll_reduction_factor_50_to_100(rev, factor):
 
 
 def test_example_roll_reduces_the_300_mils():
+    """The rolled example computed by the two-plane model at ω̂ = Ω k^(-1/4) (the generic rocket's time
+    unit): a reduction by about 1.05 ω̂ (the asymptote (y/x)_B=1 / (y/x)_θ̇₁=1 × ω̂), not the report's Ω × 1 s."""
+    import rocket_sym
+
     full = examples()["off_axis_thrust"]["value"]
+    yaw_rate = rocket_sym.drift_ratio(0.05, 0.0, 0.0, 1.0, thetadot1=1.0)
     for rev in (8, 16):
-        rolled = examples()[f"off_axis_thrust_rolled_{rev}_rev_s"]["value"]
-        assert rolled == pytest.approx(full / (2 * math.pi * rev), rel=1e-12)
-    assert examples()["off_axis_thrust_rolled_16_rev_s"]["value"] < 5  # a few mils: "tolerable"
+        e = examples()[f"off_axis_thrust_rolled_{rev}_rev_s"]
+        omega_hat = e["inputs"]["omega_hat"]
+        assert omega_hat == pytest.approx(2 * math.pi * rev * e["inputs"]["k_to_the_minus_quarter_s"], rel=1e-14)
+        assert e["value"] == pytest.approx(1000 * abs(rocket_sym.rolling_drift(0.05, 0, 1, 1, omega_hat)), rel=1e-12)
+        assert e["value"] == pytest.approx(1000 * yaw_rate / omega_hat, rel=0.01)
+        assert full / e["value"] < 2 * math.pi * rev / 2  # well short of the report's factor 50 to 100
+    assert examples()["off_axis_thrust_rolled_16_rev_s"]["value"] == pytest.approx(12.80, abs=0.01)
 
 
 def test_roll_resonance_band_is_half_to_twice_the_yaw_frequency():
@@ -34,10 +43,10 @@ def test_roll_resonance_band_is_half_to_twice_the_yaw_frequency():
     w1, w_end = low.yaw_frequency_launch, low.yaw_frequency_end
     assert w1 == pytest.approx(k**0.25 * tau1, rel=1e-14)  # omega = k^(1/4) tau
     assert w_end == pytest.approx(k**0.25 * math.sqrt(tau1**2 + 72), rel=1e-14)
-    assert not roll_effect(0.49 * w1, k, tau1).resonance
-    assert roll_effect(0.51 * w1, k, tau1).resonance
-    assert roll_effect(1.99 * w_end, k, tau1).resonance
-    assert not roll_effect(2.01 * w_end, k, tau1).resonance
+    assert not roll_effect(0.49 * w1, k, tau1).resonance_band
+    assert roll_effect(0.51 * w1, k, tau1).resonance_band
+    assert roll_effect(1.99 * w_end, k, tau1).resonance_band
+    assert not roll_effect(2.01 * w_end, k, tau1).resonance_band
 
 
 def test_roll_reference_times_are_the_model_times():

@@ -10,6 +10,7 @@ from rocket_sym.numeric import assessment
 from rocket_sym.numeric.dispersion import formulas
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, ErrorSource, field_value, satisfied
 from rocket_sym.numeric.rocket import load_rocket
+from rocket_sym.symbolic.rolling import ROLLING_ORDER
 
 GENERIC = files("rocket_sym.data") / "generic.toml"
 
@@ -25,7 +26,9 @@ def test_every_record_is_well_formed():
     available = set(dir(formulas()))
     for s in SOURCES:
         assert s.kind in {"deviation", "dispersion"}, s.id
-        assert function_name(s.formula) in available, f"{s.id}: no generated formula {s.formula}"
+        # A generated formula, or (the rolled sources) an equation of the rolling model it integrates.
+        assert function_name(s.formula) in available or s.formula in ROLLING_ORDER, \
+            f"{s.id}: no generated formula {s.formula}"
         for field in _fields(s.needs):
             field_value(rocket, field)  # raises AttributeError for a field the rocket does not have
     for d in DISTURBANCES:

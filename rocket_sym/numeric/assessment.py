@@ -7,7 +7,13 @@ at one yaw cycle), and evaluates each error source of the table
 source: what it needs, its inputs, its formula of :mod:`rocket_sym.numeric.dispersion`, its size, its
 warnings).
 
-Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and a peak
+Roll: with a roll rate the off-axis-thrust error is the two-plane model's at the rocket's ω̂ = Ω k^(−1/4)
+(:mod:`rocket_sym.numeric.roll_error`; the report's R_Ω = Ω t_r is reported beside it), and with a trim angle
+the trim's rolled drift and the amplification of its angle of attack by roll.
+
+Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance where the model
+computes a large amplification of the trim (:data:`~rocket_sym.numeric.roll_error.RESONANCE_AMPLIFICATION`),
+and a peak
 angle of attack along the flight beyond :data:`LARGE_ANGLE` where the linearised model is at risk (each
 disturbance's size times the largest |α| of its unit case, from the integrator's trajectories; the cross
 flow's and the gust's own inclinations θ_F and v/V₁ count too).
@@ -22,6 +28,7 @@ import numpy as np
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
+from rocket_sym.numeric.roll_error import rolled_error
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess"]
@@ -169,6 +176,8 @@ class Assessment:
     warnings : list of str
     peak_angle_of_attack : dict
         ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
+    rolled : RolledError or None
+        The two-plane model at the rocket's ω̂ (:mod:`rocket_sym.numeric.roll_error`).
     """
 
     parameters: Parameters
@@ -178,6 +187,7 @@ class Assessment:
     grid: dict
     warnings: list = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
+    rolled: object = None
 
 
 def assess(rocket) -> Assessment:
@@ -210,18 +220,15 @@ def assess(rocket) -> Assessment:
             warnings.append(f"{name} = {value:.4g} is outside the report's grid [{low}, {high}]: computed "
                             "all the same (the equations hold; the report's tables and fits do not cover it)")
 
-    roll = None
-    if d.roll_rate:
-        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1)
-        if roll.resonance:
-            warnings.append(
-                f"roll-yaw resonance: the roll rate {d.roll_rate:.4g} rad/s lies between half and twice the "
-                f"yaw frequency, which grows from {roll.yaw_frequency_launch:.4g} to "
-                f"{roll.yaw_frequency_end:.4g} rad/s from launch to x - x1 = 36; choose a roll rate below "
-                f"{roll.yaw_frequency_launch / 2:.4g} or above {2 * roll.yaw_frequency_end:.4g} rad/s")
-        warnings.extend(roll.notes)
+    roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1) if d.roll_rate else None
+    rolled = None
+    if d.roll_rate or rocket.trim_angle:
+        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
+        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
+                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
+                              trim_angle=rocket.trim_angle)
 
-    situation = Situation(rocket, p, drift, roll)
+    situation = Situation(rocket, p, drift, roll, rolled)
     for source in SOURCES:
         if not satisfied(source.needs, rocket):
             continue
@@ -236,7 +243,7 @@ def assess(rocket) -> Assessment:
         if angle > LARGE_ANGLE:
             warnings.append(f"{label}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
                             "linearised forces (small angles) are at risk and the error is an estimate")
-    return Assessment(p, drift, errors, roll, grid, warnings, peaks)
+    return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled)
 
 
 def _peak_angles(situation: Situation) -> dict:

@@ -16,8 +16,12 @@ and that y/x hardly changes after it, so that is the time the unrolled moment ha
 :func:`roll_effect` uses it, and gives the 1 s and the whole-flight (x − x₁ = 36) reductions beside it.
 
 **Roll-yaw resonance.**  The yaw angular frequency along the flight is ω = k^(1/2) t
-(``yaw_frequency_in_flight``; in units of k^(1/4) it is τ).  The roll rate is at risk when it lies between
-half and twice ω at some time from launch to x − x₁ = 36, i.e. when ω₁/2 ≤ Ω ≤ 2 ω_end.
+(``yaw_frequency_in_flight``; in units of k^(1/4) it is τ).  The report's rule of thumb puts a roll rate at
+risk when it lies between half and twice ω at some time from launch to x − x₁ = 36, i.e. when
+ω₁/2 ≤ Ω ≤ 2 ω_end (``resonance_band``).  This heuristic and R_Ω are kept for comparison only: ``assess``
+takes the rolled error and the resonance from the two-plane model (:mod:`rocket_sym.numeric.roll_error`),
+in which a body-fixed thrust moment shows no resonance and a trim is amplified where the roll meets the yaw
+frequency.
 
 Examples
 --------
@@ -29,7 +33,7 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from rocket_sym.codegen.names import function_name
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
@@ -152,10 +156,10 @@ class RollEffect:
         R_Ω with t_r = ``flight_time``.
     yaw_frequency_launch, yaw_frequency_end : float
         ω at launch and at x − x₁ = 36, rad/s.
-    resonance : bool
-        True when ω/2 ≤ Ω ≤ 2ω at some time of the flight.
-    notes : list of str
-        Remarks (spin-up through resonance).
+    resonance_band : bool
+        True when ω/2 ≤ Ω ≤ 2ω at some time of the flight: the report's rule of thumb ("a roll rate either
+        less than half or at least twice the resonance value"), not a computation; ``assess`` warns from
+        the two-plane model instead (:mod:`rocket_sym.numeric.roll_error`).
     """
 
     roll_rate: float
@@ -167,8 +171,7 @@ class RollEffect:
     reduction_flight: float
     yaw_frequency_launch: float
     yaw_frequency_end: float
-    resonance: bool
-    notes: list = field(default_factory=list)
+    resonance_band: bool
 
     def to_dict(self) -> dict:
         """Plain dict for JSON."""
@@ -196,7 +199,7 @@ def roll_effect(roll_rate: float, k: float, tau1: float, length: float = REFEREN
     Examples
     --------
     >>> r = roll_effect(2 * math.pi * 12, k=386.6, tau1=1.49)
-    >>> round(r.reduction_report, 1), round(r.reduction, 1), r.resonance  # ω reaches 38 rad/s by x = 36
+    >>> round(r.reduction_report, 1), round(r.reduction, 1), r.resonance_band  # ω reaches 38 rad/s by x = 36
     (75.4, 40.0, True)
     """
     f = formulas()
@@ -205,14 +208,10 @@ def roll_effect(roll_rate: float, k: float, tau1: float, length: float = REFEREN
     t1 = float(f.time_of_tau(tau=tau1, k=k))
     w1 = float(f.yaw_frequency_in_flight(k=k, t=t1))
     w_end = float(f.yaw_frequency_in_flight(k=k, t=t1 + flight))
-    resonance = w1 / 2 <= roll_rate <= 2 * w_end
-    notes = []
-    if not resonance and roll_rate > w1 / 2:
-        notes.append("a roll rate reached by spinning up after launch passes through resonance: "
-                     "the rocket should leave the launcher already rolling")
+    band = w1 / 2 <= roll_rate <= 2 * w_end
     return RollEffect(
         roll_rate=roll_rate, t_launch=t1, first_cycle_time=first, flight_time=flight,
         reduction=float(f.roll_reduction(Omega=roll_rate, t_ref=first)),
         reduction_report=float(f.roll_reduction(Omega=roll_rate, t_ref=REPORT_ROLL_TIME_S)),
         reduction_flight=float(f.roll_reduction(Omega=roll_rate, t_ref=flight)),
-        yaw_frequency_launch=w1, yaw_frequency_end=w_end, resonance=resonance, notes=notes)
+        yaw_frequency_launch=w1, yaw_frequency_end=w_end, resonance_band=band)

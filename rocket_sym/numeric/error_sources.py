@@ -11,7 +11,8 @@ record in each table that concerns it, no new branch.
 source                          formula                         needs
 ==============================  ==============================  ==========================================
 off-axis thrust (36, 2π)        ``off_axis_thrust_error``       ``thrust_offset`` (≠ 0)
-off-axis thrust, rolled         ``off_axis_thrust_rolled``      ``thrust_offset``, ``roll_rate`` (≠ 0)
+off-axis thrust, rolled         two-plane model (``rolling_22``) ``thrust_offset``, ``roll_rate`` (≠ 0)
+trim (resonance warning)        two-plane model (``rolling_16``) ``trim_angle`` (≠ 0)
 weathercocking deviation        (31)                            α_A
 weathercocking dispersion       (35), each variation alone,     α_A and a variation of W', ρ_a or V_A
                                 in quadrature
@@ -109,13 +110,17 @@ class Situation:
     drift : rocket_sym.numeric.assessment.DriftRatios
         y/x of the unit cases at the rocket's K, J, τ₁ (and the slope d(y/x)/dτ₁).
     roll : rocket_sym.numeric.dispersion.RollEffect or None
-        The roll effect when a roll rate is given.
+        The report's roll heuristic (R_Ω = Ω t_r) when a roll rate is given, kept for comparison.
+    rolled : rocket_sym.numeric.roll_error.RolledError or None
+        The two-plane model at the rocket's ω̂ (0 without a roll rate), when a roll rate or a trim angle
+        is given.
     """
 
     rocket: object
     parameters: object
     drift: object
     roll: object
+    rolled: object = None
 
     def formula(self, name: str, inputs: dict) -> float:
         """Evaluate the generated formula ``name`` (:func:`rocket_sym.numeric.dispersion.formulas`).
@@ -208,10 +213,38 @@ def _off_axis(ratio: str):
 
 
 def _rolled_title(s: Situation) -> str:
-    label = "off-axis thrust with roll (most probable; t_r = first yaw cycle)"
-    if s.roll.resonance:
-        label += " — NOT VALID: the roll rate is in roll-yaw resonance (see the warnings)"
-    return label
+    return (f"off-axis thrust with roll, computed by the two-plane model at ω̂ = {s.rolled.omega_hat:.3g} "
+            "(the roll phase turns it, not its size)")
+
+
+def _rolled_inputs(s: Situation) -> dict:
+    r, p = s.rolled, s.parameters
+    heuristic = s.formula("off_axis_thrust_rolled", {"B": p.B, "y_over_x": s.drift.off_axis_thrust,
+                                                     "roll_reduction": s.roll.reduction})
+    return {"K": p.K, "J": p.J, "B": p.B, "tau1": p.tau1, "omega_hat": r.omega_hat,
+            "inertia_ratio": r.inertia_ratio, "roll_phase_size_spread": r.phase_size_spread,
+            "asymptote_mils": r.asymptote_mils, "report_heuristic_roll_reduction": s.roll.reduction,
+            "report_heuristic_mils": abs(heuristic)}
+
+
+def _trim_inputs(s: Situation) -> dict:
+    r = s.rolled
+    return {"trim_angle": r.trim_angle, "omega_hat": r.omega_hat, "trim_mils_unrolled": r.trim_mils_unrolled,
+            "trim_peak_alpha": r.trim_peak_alpha, "trim_peak_alpha_unrolled": r.trim_peak_alpha_unrolled,
+            "trim_amplification": r.trim_amplification}
+
+
+def _resonance_warning(s: Situation, inputs: dict) -> list:
+    from rocket_sym.numeric.roll_error import RESONANCE_AMPLIFICATION
+
+    r = s.rolled
+    if not r.resonance:
+        return []
+    return [f"roll-yaw resonance (computed): rolling at ω̂ = {r.omega_hat:.3g} multiplies the trim's peak angle "
+            f"of attack by {r.trim_amplification:.3g} (> {RESONANCE_AMPLIFICATION:g}), to "
+            f"{r.trim_peak_alpha:.3g} rad against {r.trim_peak_alpha_unrolled:.3g} rad unrolled: the roll meets "
+            "the yaw frequency (τ, growing along the flight); the trim's drift is then "
+            f"{r.trim_mils:.3g} mils"]
 
 
 _VARIATIONS = {"dW_over_W": "weight_factor_variation", "drho_over_rho": "air_density_variation",
@@ -276,10 +309,13 @@ SOURCES: tuple[ErrorSource, ...] = (
     ErrorSource("off_axis_thrust_one_cycle", "off-axis thrust without roll, after one yaw cycle", "dispersion",
                 "off_axis_thrust_error", _THRUST, _off_axis("off_axis_thrust_one_cycle"),
                 _formula("off_axis_thrust_error", absolute=True), None),
-    ErrorSource("off_axis_thrust_rolled", _rolled_title, "dispersion", "off_axis_thrust_rolled",
-                (*_THRUST, "disturbances.roll_rate != 0"),
-                lambda s: {**_off_axis("off_axis_thrust")(s), "roll_reduction": s.roll.reduction},
-                _formula("off_axis_thrust_rolled", absolute=True), None),
+    ErrorSource("off_axis_thrust_rolled", _rolled_title, "dispersion", "rolling_22",
+                (*_THRUST, "disturbances.roll_rate != 0"), _rolled_inputs, lambda s, inputs: s.rolled.mils,
+                None),
+    ErrorSource("trim", lambda s: (f"trim asymmetry (body-fixed), rolled at ω̂ = {s.rolled.omega_hat:.3g}"
+                                   if s.rolled.omega_hat else "trim asymmetry (body-fixed), without roll"),
+                "dispersion", "rolling_16", ("trim_angle != 0",), _trim_inputs,
+                lambda s, inputs: s.rolled.trim_mils, _resonance_warning),
     ErrorSource("weathercocking_deviation", "weathercocking by α_A (sight correction)", "deviation", "31",
                 _ALPHA_A,
                 lambda s: {"y_over_x": s.drift.yaw_angle,

@@ -138,6 +138,7 @@ def rolled_error(K, J, B, tau1, omega_hat, inertia_ratio=0.0, trim_angle=0.0, le
         notes.append("no trim angle given ([rocket] trim_angle): a body-fixed thrust moment alone shows no "
                      "roll-yaw resonance in the linear model; the resonance needs an aerodynamic asymmetry")
     return RolledError(omega_hat=float(omega_hat), inertia_ratio=float(inertia_ratio), y_over_x=complex(d[0]),
-                       mils=MILS * float(size[0]), phase_size_spread=float(size.max() / size.min() - 1),
+                       mils=MILS * float(size[0]),
+                       phase_size_spread=float(size.max() / size.min() - 1) if size.min() > 0 else 0.0,
                        asymptote_mils=asymptote, trim_angle=float(trim_angle), resonance=resonance, notes=notes,
                        **trim)

@@ -37,7 +37,8 @@ def assess_document(rocket) -> dict:
         "grid": a.grid,
         "drift_ratios": asdict(a.drift),
         "errors": {e.id: {k: v for k, v in e.to_dict().items() if k != "id"} for e in a.errors},
-        "roll": a.roll.to_dict() if a.roll is not None else None,
+        "roll": ({**a.roll.to_dict(), "model": a.rolled.to_dict()} if a.roll is not None else
+                 ({"model": a.rolled.to_dict()} if a.rolled is not None else None)),
         "peak_angle_of_attack": dict(a.peak_angle_of_attack),
         "warnings": list(a.warnings),
         "inputs": rocket.to_dict(),
@@ -60,13 +61,15 @@ def render_markdown(doc: dict) -> str:
     if not doc["errors"]:
         lines.append("| (no disturbance given and no thrust offset) | | | |")
     roll = doc["roll"]
-    if roll is not None:
-        lines += ["", f"Roll Ω = {roll['roll_rate']:.4g} rad/s: the error from off-axis thrust is divided by "
-                  f"R_Ω = Ω t_r = {roll['reduction']:.3g} with t_r = the first yaw cycle "
-                  f"({roll['first_cycle_time']:.3g} s); with the report's 1 s, {roll['reduction_report']:.3g}; "
-                  f"over the whole flight to x − x₁ = 36 ({roll['flight_time']:.3g} s), "
-                  f"{roll['reduction_flight']:.3g}. Yaw frequency from {roll['yaw_frequency_launch']:.3g} to "
-                  f"{roll['yaw_frequency_end']:.3g} rad/s."]
+    if roll is not None and "roll_rate" in roll:
+        model = roll["model"]
+        lines += ["", f"Roll Ω = {roll['roll_rate']:.4g} rad/s, ω̂ = Ω k^(−1/4) = {model['omega_hat']:.4g}: the "
+                  f"two-plane model gives the rolled off-axis-thrust error {model['mils']:.3g} mils for every roll "
+                  f"phase (the phase turns it; its size varies by {model['phase_size_spread']:.1g}), against the "
+                  f"large-ω̂ asymptote 1000 B (y/x)_θ̇₁=1/ω̂ = {model['asymptote_mils']:.3g} mils. The report's "
+                  f"heuristic R_Ω = Ω t_r would divide the unrolled error by {roll['reduction']:.3g} (t_r = the "
+                  f"first yaw cycle, {roll['first_cycle_time']:.3g} s) or {roll['reduction_report']:.3g} (the report's 1 s)."]
+        lines += [f"- {note}" for note in model["notes"]]
     if doc["peak_angle_of_attack"]:
         lines += ["", "Largest angle of attack along the flight: " + ", ".join(
             f"{k} {v:.3g} rad" for k, v in doc["peak_angle_of_attack"].items())]

@@ -16,8 +16,11 @@ Ids:
   computed slope of figure 13): C = 12 ft, λ = 1200 ft, θ_F = .1, τ₁ = 2, K = .05, ΔV₁/V₁ = .10;
 * ``off_axis_thrust`` (x − x₁ = 36, 5.73 yaw cycles) and ``off_axis_thrust_one_cycle`` (x − x₁ = 2π):
   B = 1, τ₁ = 1, K = .05 (report: .30 of the range, 300 mils);
-* ``roll_reduction_8_rev_s``, ``roll_reduction_16_rev_s`` (unit "1": the factor R_Ω = Ω t_r with the
-  report's t_r = 1 s) and ``off_axis_thrust_rolled_8_rev_s``, ``off_axis_thrust_rolled_16_rev_s`` (mils).
+* ``roll_reduction_8_rev_s``, ``roll_reduction_16_rev_s`` (unit "1": the report's heuristic factor
+  R_Ω = Ω t_r with its implied t_r = 1 s) and ``off_axis_thrust_rolled_8_rev_s``,
+  ``off_axis_thrust_rolled_16_rev_s`` (mils): computed by the two-plane model (:func:`rocket_sym.rolling_drift`)
+  at ω̂ = Ω k^(−1/4), with the time unit k^(−1/4) of the generic rocket (``examples/generic.toml``) since the
+  example names none; the note gives the computed reduction beside R_Ω.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import json
 import math
 
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, REPORT_ROLL_TIME_S, formulas
+from rocket_sym.numeric.roll_error import MILS as MILS_PER_RADIAN
 from rocket_sym.numeric.rocket import unit_registry
 
 __all__ = ["compute_examples", "render_markdown", "run"]
@@ -51,8 +55,15 @@ def compute_examples() -> dict:
     dict
         ``{id: {"value", "unit", "report", "formula", "inputs", "note"}}``.
     """
+    from importlib.resources import files
+
     from rocket_sym.numeric.api import drift_ratio, sensitivities
+    from rocket_sym.numeric.parameters import rocket_parameters
+    from rocket_sym.numeric.rocket import load_rocket
+    from rocket_sym.numeric.rolling import rolling_drift
     from rocket_sym.report.empirical import PRINTED
+
+    time_unit = rocket_parameters(load_rocket(files("rocket_sym.data") / "generic.toml")).thetadot_factor_s
 
     f = formulas()
     out = {}
@@ -118,14 +129,29 @@ def compute_examples() -> dict:
         out[f"roll_reduction_{rev}_rev_s"] = _entry(
             f, "roll_reduction", inputs, unit="ratio",
             report="a reduction of the order of a factor of 50 to 100 (8 to 16 rev/s, 50 to 100 rad/s)",
-            note="R_Ω = Ω t_r: the rolled angular impulse is most probably 1/Ω (at most 2/Ω) times the "
-                 "moment, against t_r times it unrolled. The report states no t_r; its factor of 50 to 100 "
+            note="R_Ω = Ω t_r: the rolled angular impulse is on average 1/Ω (at most 2/Ω) times the "
+                 "moment (the report's \"most probable\" is the mean: erratum roll_most_probable), against t_r "
+                 "times it unrolled. The report states no t_r; its factor of 50 to 100 "
                  "at 50 to 100 rad/s means t_r = 1 s, which is therefore the report's assumption, not a "
-                 "result (`assess` uses a real rocket's time of the first yaw cycle)")
+                 "result; the two-plane model computes the reduction instead (off_axis_thrust_rolled_*)")
         reduction = out[f"roll_reduction_{rev}_rev_s"]["value"]
-        out[f"off_axis_thrust_rolled_{rev}_rev_s"] = _entry(
-            f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled_ratio, "roll_reduction": reduction},
-            report=None, note=f"the off-axis-thrust example rolled at {rev} rev/s ({omega:.4g} rad/s), t_r = 1 s")
+        heuristic = float(f.off_axis_thrust_rolled(B=1.0, y_over_x=unrolled_ratio, roll_reduction=reduction))
+        # The two-plane model at ω̂ = Ω k^(-1/4); the example names no rocket, so its time unit is the
+        # generic 2.75-inch rocket's (examples/generic.toml), the report's "rocket of the type considered".
+        omega_hat = omega * time_unit
+        rolled = rolling_drift(K_o, 0.0, 1.0, tau1_o, omega_hat, roll_phase=[0.0, 2.0])
+        size = float(abs(rolled[0]))
+        out[f"off_axis_thrust_rolled_{rev}_rev_s"] = {
+            "value": MILS_PER_RADIAN * size, "unit": "mil", "report": None,
+            "formula": "two-plane model rolling_22 (rocket-sym derive), rocket_sym.rolling_drift",
+            "inputs": {"K": K_o, "J": 0.0, "B": 1.0, "tau1": tau1_o, "omega_hat": omega_hat,
+                       "k_to_the_minus_quarter_s": time_unit, "Omega": omega},
+            "note": f"the off-axis-thrust example rolled at {rev} rev/s, computed by the two-plane model at "
+                    f"ω̂ = Ω k^(-1/4) = {omega_hat:.4g} (k^(-1/4) = {time_unit:.4g} s of examples/generic.toml): "
+                    f"a reduction by {unrolled_ratio / size:.3g} (the report's R_Ω = Ω × 1 s gives "
+                    f"{reduction:.3g}, i.e. {heuristic:.3g} mils); the roll phase turns the "
+                    f"error, not its size (phases 0 and 2: {MILS_PER_RADIAN * abs(rolled[0]):.6g} and "
+                    f"{MILS_PER_RADIAN * abs(rolled[1]):.6g} mils)"}
     if not all(math.isfinite(v["value"]) for v in out.values()):
         raise ArithmeticError("an example is not finite")
     return out

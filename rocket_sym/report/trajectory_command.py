@@ -1,7 +1,9 @@
 """``rocket-sym trajectory``: one trajectory of equations (20)-(22), as CSV or JSON.
 
 JSON keys (the contract): ``distance, x, tau, theta, y, y_over_x`` (lists) and ``final_y_over_x``;
-``distance`` is x - x1 in units of lambda/2pi.  CSV: a header line, then one row per sample.
+``distance`` is x - x1 in units of lambda/2pi.  CSV: a header line, then one row per sample.  With
+``--roll-rate`` (the rolling two-plane model, ``docs/rolling.md``) the same keys are the report's plane
+(y, θ) and :data:`ROLLING_KEYS` follow (``theta_z, z, z_over_x, phi, roll_rate``, and ``final_z_over_x``).
 
 Examples
 --------
@@ -27,20 +29,38 @@ KEYS = ("distance", "x", "tau", "theta", "y", "y_over_x")
 """The sampled quantities, in output order."""
 
 
-def compute(args) -> Trajectory:
+ROLLING_KEYS = ("theta_z", "z", "z_over_x", "phi", "roll_rate")
+"""Added by ``--roll-rate`` (the rolling two-plane model): the second plane, the roll angle and rate."""
+
+_ROLLING_OPTIONS = ("roll_acceleration", "roll_phase", "inertia_ratio", "trim")
+
+
+def compute(args):
     """Integrate the case given by the parsed arguments.
 
     Parameters
     ----------
     args : argparse.Namespace
-        ``K, J, B, tau1, theta1, thetadot1, length, points``.
+        ``K, J, B, tau1, theta1, thetadot1, length, points``; with ``roll_rate`` (not None) also
+        ``roll_acceleration, roll_phase, inertia_ratio, trim``: the rolling model
+        (:func:`rocket_sym.numeric.rolling.rolling_trajectory`).
 
     Returns
     -------
-    Trajectory
+    Trajectory or RollingTrajectory
     """
-    return trajectory(args.K, args.J, args.B, args.tau1, args.theta1, args.thetadot1, args.length,
-                      points=args.points)
+    roll_rate = getattr(args, "roll_rate", None)
+    if roll_rate is None:
+        given = [f"--{n.replace('_', '-')}" for n in _ROLLING_OPTIONS if getattr(args, n, 0.0)]
+        if given:
+            raise InputError(f"{', '.join(given)}: only with --roll-rate (the rolling model; 0 for no roll)")
+        return trajectory(args.K, args.J, args.B, args.tau1, args.theta1, args.thetadot1, args.length,
+                          points=args.points)
+    from rocket_sym.numeric.rolling import rolling_trajectory
+
+    return rolling_trajectory(args.K, args.J, args.B, args.tau1, roll_rate, args.theta1, args.thetadot1,
+                              args.length, roll_phase=args.roll_phase, roll_acceleration=args.roll_acceleration,
+                              inertia_ratio=args.inertia_ratio, trim=args.trim, points=args.points)
 
 
 def render(result: Trajectory, fmt: str) -> str:
@@ -52,15 +72,20 @@ def render(result: Trajectory, fmt: str) -> str:
     >>> sorted(json.loads(render(t, "json")))
     ['distance', 'final_y_over_x', 'tau', 'theta', 'x', 'y', 'y_over_x']
     """
+    rolling = not isinstance(result, Trajectory)
+    keys = KEYS + ROLLING_KEYS if rolling else KEYS
     if fmt == "json":
-        data = {k: getattr(result, k).tolist() for k in KEYS}
-        data["final_y_over_x"] = result.final_y_over_x
+        data = {k: getattr(result, k).tolist() for k in keys}
+        if rolling:
+            data["final_y_over_x"], data["final_z_over_x"] = result.final.real, result.final.imag
+        else:
+            data["final_y_over_x"] = result.final_y_over_x
         return json.dumps(data)
     if fmt == "csv":
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
-        writer.writerow(KEYS)
-        for row in zip(*(getattr(result, k) for k in KEYS)):
+        writer.writerow(keys)
+        for row in zip(*(getattr(result, k) for k in keys)):
             writer.writerow([repr(float(v)) for v in row])
         return buffer.getvalue()
     raise InputError(f"--format must be csv or json, got {fmt!r}")
