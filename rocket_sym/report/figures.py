@@ -413,10 +413,14 @@ def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
 
 
 def run(args) -> int:
-    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``."""
+    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``: figures 1-13, then the rolling rocket's."""
     import sys
 
+    from rocket_sym.report.rolling import write_rolling_figures
+
     for path in write_figures(args.out, args.format):
+        print(path)
+    for path in write_rolling_figures(args.out, args.format):  # the rolling rocket's findings (docs/rolling.md)
         print(path)
     sys.stdout.flush()
     return 0

@@ -67,8 +67,13 @@ def _figures(out: Path, progress):
     lines = ["Figures 1-13 drawn from computed trajectories (the originals did not survive the "
              "transcription; their captions and the report's text say what each shows):", ""]
     lines += [f"- [{FIGURES[n].caption}]({r})" for n, r in zip(sorted(FIGURES), rel)]
-    return PartResult("Figures 1-13", rel, "\n".join(lines), images=rel,
-                      status=f"{len(rel)} figures drawn")
+    from rocket_sym.report.rolling import write_rolling_figures
+
+    rolling = [str(p.relative_to(out)) for p in write_rolling_figures(directory, "png")]
+    lines += ["", "The rolling rocket (two planes, derived from the same forces; docs/rolling.md):", ""]
+    lines += [f"- [{Path(r).stem.replace('_', ' ')}]({r})" for r in rolling]
+    return PartResult("Figures 1-13", rel + rolling, "\n".join(lines), images=rel + rolling,
+                      status=f"{len(rel)} figures drawn, and {len(rolling)} of the rolling rocket")
 
 
 def _examples(out: Path, progress):
