@@ -68,3 +68,32 @@ def test_without_roll_a_trim_is_an_error_of_its_own(capsys, tmp_path):
     assert "off_axis_thrust_rolled" not in doc["errors"]
     assert doc["errors"]["trim"]["mils"] == pytest.approx(doc["errors"]["trim"]["inputs"]["trim_mils_unrolled"])
     assert doc["errors"]["trim"]["inputs"]["trim_amplification"] == pytest.approx(1.0)
+
+
+def test_trajectory_with_roll_gives_both_planes(capsys):
+    assert main(["trajectory", "--K", "0.05", "--J", "0", "--B", "1", "--tau1", "1", "--roll-rate", "5",
+                 "--points", "5", "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    for key in ("distance", "x", "tau", "theta", "y", "y_over_x", "final_y_over_x", "theta_z", "z", "z_over_x",
+                "phi", "roll_rate", "final_z_over_x"):
+        assert key in doc, key
+    import rocket_sym
+
+    d = rocket_sym.rolling_drift(0.05, 0.0, 1.0, 1.0, 5.0)
+    assert abs(doc["final_y_over_x"] + 1j * doc["final_z_over_x"] - d) < 1e-9
+    assert main(["trajectory", "--K", "0.05", "--J", "0", "--B", "1", "--tau1", "1", "--roll-rate", "0",
+                 "--points", "3"]) == 0
+    header = capsys.readouterr().out.splitlines()[0]
+    assert header == "distance,x,tau,theta,y,y_over_x,theta_z,z,z_over_x,phi,roll_rate"
+
+
+@pytest.mark.parametrize("args, name", [(["--roll-rate", "80"], "roll_rate"),
+                                        (["--roll-acceleration", "1"], "--roll-acceleration"),
+                                        (["--roll-rate", "x"], "--roll-rate")])
+def test_trajectory_roll_bad_input_exits_2(args, name, capsys):
+    try:
+        code = main(["trajectory", "--K", "0.05", "--J", "0", "--B", "1", "--tau1", "1", *args])
+    except SystemExit as exit_:  # argparse refuses a non-number itself
+        code = exit_.code
+    assert code == 2
+    assert name in capsys.readouterr().err
