@@ -7,8 +7,8 @@ Examples
 --------
 >>> import json
 >>> document = json.loads(render("json"))
->>> sorted(document)[:2]
-['dimension_checks', 'dimensions']
+>>> sorted(document)[:3]
+['derived_only', 'dimension_checks', 'dimensions']
 """
 
 from __future__ import annotations

@@ -214,13 +214,16 @@ def test_bad_input_is_refused_with_the_field_named(tmp_path):
         make_figure(0)
 
 
-def test_command_writes_13_png_figures(tmp_path):
+def test_command_writes_13_png_figures_and_the_rolling_rocket_s(tmp_path):
     out = tmp_path / "figs"
     result = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "figures", "--out", str(out)],
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     files = sorted(out.iterdir())
-    assert [f.name for f in files] == [f"fig{n:02d}.png" for n in range(1, 14)]
+    from rocket_sym.report.rolling import FIGURE_STEMS
+
+    assert [f.name for f in files] == sorted([f"fig{n:02d}.png" for n in range(1, 14)]
+                                             + [f"{stem}.png" for stem in FIGURE_STEMS])
     for f in files:
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f.stat().st_size > 10_000

@@ -33,7 +33,9 @@ def test_index_links_resolve_and_show_the_figures_inline(report_dir):
     assert targets
     missing = [t for t in targets if not (out / t).exists()]
     assert not missing
-    assert index.count("![") == 13
+    from rocket_sym.report.rolling import FIGURE_STEMS
+
+    assert index.count("![") == 13 + len(FIGURE_STEMS)  # figures 1-13 and the rolling rocket's
 
 
 def test_index_reports_what_matched_from_the_computation(report_dir):

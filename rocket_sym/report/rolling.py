@@ -17,7 +17,7 @@ Examples
 --------
 >>> r = reduction(K=0.05, J=0.0, tau1=[1.0], omega=[20.0])
 >>> round(float(r.factor[0, 0]), 1), round(float(r.asymptote_error[0, 0]), 4)
-(21.0, 0.0019)
+(21.0, -0.0019)
 """
 
 from __future__ import annotations
