@@ -21,7 +21,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
-           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS"]
+           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS",
+           "UnitCase", "UNIT_CASES"]
 
 
 @dataclass(frozen=True)
@@ -217,3 +218,43 @@ FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances"
 PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon", "rho_a", "V_1")
 """Names (in :mod:`rocket_sym.symbolic.quantities`) of the physical inputs the parameters depend on, in the
 argument order of every generated parameter function (NumPy and C)."""
+
+
+@dataclass(frozen=True)
+class UnitCase:
+    """One of the report's three unit disturbance cases (the ``case`` column of ``tables --format csv``).
+
+    Parameters
+    ----------
+    name : str
+        ``"yaw_angle"``, ``"yaw_rate"`` or ``"off_axis_thrust"``.
+    equation : str
+        The id of its initial-value set in :func:`rocket_sym.symbolic.initial.initial_condition_sets`
+        (``"26"``, ``"27"``, ``"off_axis_thrust"``); ``tests/test_notation.py`` checks the inputs
+        against that derived set.
+    inputs : dict
+        ``B``, ``theta1`` and ``thetadot1`` of the case (y₁ = ẏ₁ = 0 by the choice of axes).
+    words : str
+        The case in words.
+    title : str
+        The column title of the report's tables.
+    """
+
+    name: str
+    equation: str
+    inputs: dict
+    words: str
+    title: str
+
+
+UNIT_CASES = {
+    c.name: c for c in (
+        UnitCase("yaw_angle", "26", {"B": 0.0, "theta1": 1.0, "thetadot1": 0.0},
+                 "initial yaw angle θ₁ = 1 (weathercocking)", "B = 0, θ1 = 1.0"),
+        UnitCase("yaw_rate", "27", {"B": 0.0, "theta1": 0.0, "thetadot1": 1.0},
+                 "initial yaw rate θ̇₁ = 1", "B = 0, θ̇1 = 1.0"),
+        UnitCase("off_axis_thrust", "off_axis_thrust", {"B": 1.0, "theta1": 0.0, "thetadot1": 0.0},
+                 "off-axis thrust B = 1", "B = 1.0, θ1 = θ̇1 = 0"),
+    )
+}
+"""The three unit cases by name, in the order of the tables' columns."""

@@ -56,3 +56,16 @@ def test_bounds_read_by_the_api_are_the_table_s():
     with pytest.raises(InputError, match=f"K must be <= {k.high:g}"):
         drift_ratio(K=k.high * 1.01, J=0.0, B=0.0, tau1=1.0)
     assert drift_ratio(K=k.high, J=0.0, B=0.0, tau1=1.0) == drift_ratio(K=k.high, J=0.0, B=0.0, tau1=1.0)
+
+
+def test_unit_cases_are_the_derived_initial_condition_sets():
+    from rocket_sym.notation import UNIT_CASES
+    from rocket_sym.symbolic.initial import initial_condition_sets
+
+    derived = initial_condition_sets()
+    assert [c.equation for c in UNIT_CASES.values()] == list(derived)
+    for case in UNIT_CASES.values():
+        state = derived[case.equation]
+        assert state["y"] == state["ydot"] == 0  # the report's axes
+        assert (case.inputs["theta1"], case.inputs["thetadot1"]) == (state["theta"], state["thetadot"])
+        assert case.inputs["B"] == (1.0 if case.equation == "off_axis_thrust" else 0.0)  # superposition needs B = 0

@@ -15,10 +15,11 @@ flow's and the gust's own inclinations θ_F and v/V₁ count too).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
@@ -71,12 +72,15 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
     """
     from rocket_sym.numeric.api import drift_ratio, sensitivities
 
-    B = np.array([0.0, 0.0, 1.0, 1.0])
-    theta1 = np.array([1.0, 0.0, 0.0, 0.0])
+    # The three unit cases at x - x1 = 36, and the off-axis thrust at one yaw cycle.
+    cases = [UNIT_CASES[n] for n in ("yaw_angle", "yaw_rate", "off_axis_thrust", "off_axis_thrust")]
+    inputs = {k: np.array([c.inputs[k] for c in cases]) for k in ("B", "theta1", "thetadot1")}
     length = np.array([REFERENCE_LENGTH, REFERENCE_LENGTH, REFERENCE_LENGTH, ONE_YAW_CYCLE])
-    values = drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=np.array([0.0, 1.0, 0.0, 0.0]),
+    values = drift_ratio(K, J, inputs["B"], tau1, theta1=inputs["theta1"], thetadot1=inputs["thetadot1"],
                          length=length)
-    slope = sensitivities(K, J, 0.0, tau1, thetadot1=1.0, length=REFERENCE_LENGTH)
+    yaw_rate = UNIT_CASES["yaw_rate"].inputs
+    slope = sensitivities(K, J, yaw_rate["B"], tau1, theta1=yaw_rate["theta1"], thetadot1=yaw_rate["thetadot1"],
+                          length=REFERENCE_LENGTH)
     return DriftRatios(float(values[0]), float(values[1]), float(slope.d_tau1), float(values[2]),
                        float(values[3]))
 
@@ -115,9 +119,10 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
 
     alpha = formulas().angle_of_attack
     peaks = []
-    for B, theta1, thetadot1 in ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)):
-        t = trajectory(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1, length=REFERENCE_LENGTH,
-                       points=PEAK_SAMPLES)
+    for field_ in fields(PeakAngles):  # the unit cases, by name
+        case = UNIT_CASES[field_.name].inputs
+        t = trajectory(K, J, case["B"], tau1, theta1=case["theta1"], thetadot1=case["thetadot1"],
+                       length=REFERENCE_LENGTH, points=PEAK_SAMPLES)
         ydot = np.gradient(t.y, t.tau, edge_order=2)
         peaks.append(float(np.max(np.abs(alpha(theta=t.theta, ydot=ydot, tau=t.tau)))))
     return PeakAngles(*peaks)

@@ -19,13 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.notation import UNIT_CASES
+
 __all__ = ["PrintedFormula", "PRINTED", "evaluate_form", "CASE_WORDS"]
 
-CASE_WORDS = {
-    "yaw_angle": "initial yaw angle θ₁ = 1 (weathercocking)",
-    "yaw_rate": "initial yaw rate θ̇₁ = 1",
-    "off_axis_thrust": "off-axis thrust B = 1",
-}
+CASE_WORDS = {name: case.words for name, case in UNIT_CASES.items()}
 """The report's three cases (the ``case`` column of ``rocket-sym tables --format csv``), in words."""
 
 

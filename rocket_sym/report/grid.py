@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.notation import UNIT_CASES
+
 __all__ = ["K_VALUES", "J_VALUES", "TAU1_VALUES", "CASES", "LENGTH", "ReportCase", "report_cases",
            "table_of", "table_parameters", "case_arrays"]
 
@@ -30,12 +32,8 @@ TAU1_VALUES = (0.5, 1.0, 2.0, 3.0)
 LENGTH = 36.0
 """x - x1 at the end of every computed trajectory (5.73 yaw wavelengths)."""
 
-CASES = {
-    "yaw_angle": {"B": 0.0, "theta1": 1.0, "thetadot1": 0.0},      # (26)
-    "yaw_rate": {"B": 0.0, "theta1": 0.0, "thetadot1": 1.0},       # (27)
-    "off_axis_thrust": {"B": 1.0, "theta1": 0.0, "thetadot1": 0.0},
-}
-"""The three disturbance cases, in the order of the tables' columns."""
+CASES = {name: dict(case.inputs) for name, case in UNIT_CASES.items()}
+"""The three disturbance cases' inputs, in the order of the tables' columns (:data:`rocket_sym.notation.UNIT_CASES`)."""
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,7 @@ from importlib import resources
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.api import drift_ratio
 from rocket_sym.report.grid import CASES, LENGTH, TAU1_VALUES, case_arrays, report_cases, table_parameters
 
@@ -40,11 +41,8 @@ __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printe
 TIE_TOLERANCE = 1e-9
 """Relative distance from a half unit of the last printed place under which a value is a rounding tie."""
 
-COLUMN_TITLES = {
-    "yaw_angle": "B = 0, θ1 = 1.0",
-    "yaw_rate": "B = 0, θ̇1 = 1.0",
-    "off_axis_thrust": "B = 1.0, θ1 = θ̇1 = 0",
-}
+COLUMN_TITLES = {name: case.title for name, case in UNIT_CASES.items()}
+"""Column titles of the report's tables (:data:`rocket_sym.notation.UNIT_CASES`)."""
 
 
 @dataclass(frozen=True)
