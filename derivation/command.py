@@ -34,7 +34,7 @@ def render(fmt: str) -> str:
     Parameters
     ----------
     fmt : {"markdown", "json", "latex"}
-        ``markdown`` for a person, ``json`` for programs (design.md section 2), ``latex`` a standalone
+        ``markdown`` for a person, ``json`` for programs (docs/contracts.md), ``latex`` a standalone
         document.
 
     Returns

@@ -1,7 +1,7 @@
 """The record of one equation as the report prints it.
 
 A :class:`PrintedEquation` holds the printed LaTeX copied from the transcription
-(``../shared/reference/nol-brr-103.md``, misprints and OCR slips included) and a SymPy transcription
+(NOL Ballistics Research Report 103, 1965, as transcribed; misprints and OCR slips included) and a SymPy transcription
 of that printed form, built from the declared symbols of :mod:`rocket_sym.symbolic.quantities` and,
 for symbols that appear only in the printed text, from :mod:`derivation.printed_symbols`.
 

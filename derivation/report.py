@@ -2,7 +2,7 @@
 
 :func:`derivation_report` runs the check of every registered section (:mod:`derivation.sections`) and
 returns a :class:`DerivationReport`; :meth:`DerivationReport.as_json` gives the document of the
-``rocket-sym derive --format json`` contract (design.md section 2).  The renderers in
+``rocket-sym derive --format json`` contract (docs/contracts.md).  The renderers in
 :mod:`derivation.render` read the same object, so the three formats always say the same thing.
 
 Examples

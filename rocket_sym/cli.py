@@ -53,7 +53,7 @@ def _number(name):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """Build the argument parser of the contract in ``design.md`` section 2."""
+    """Build the argument parser of the contract in ``docs/contracts.md``."""
     parser = _Parser(prog="rocket-sym",
                      description="NOL Ballistics Research Report 103 (1965) as checked, executable "
                                  "mathematics: derivation with unit checks and errata, the 288 "
@@ -145,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     module = importlib.import_module(COMMANDS[args.command])
     extra = {}
     if args.command == "reproduce":
-        # rocket_sym may not import derivation/ (design.md section 1): the command line hands it over.
+        # rocket_sym may not import derivation/ (docs/architecture.md): the command line hands it over.
         from derivation.command import render
 
         extra["render_derivation"] = render

@@ -1,4 +1,4 @@
-"""The command line's own contract: exit codes and messages for bad invocations (design.md section 2)."""
+"""The command line's own contract: exit codes and messages for bad invocations (docs/contracts.md)."""
 
 import subprocess
 import sys

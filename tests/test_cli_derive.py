@@ -1,4 +1,4 @@
-"""`rocket-sym derive`: the JSON contract (design.md section 2), Markdown and LaTeX, and bad options."""
+"""`rocket-sym derive`: the JSON contract (docs/contracts.md), Markdown and LaTeX, and bad options."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The dependency layering of design.md section 1, enforced by the import-linter contracts in pyproject."""
+"""The dependency layering of docs/architecture.md, enforced by the import-linter contracts in pyproject."""
 
 import shutil
 import subprocess

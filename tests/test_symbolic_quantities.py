@@ -1,4 +1,4 @@
-"""Every quantity declared once, with the attributes design.md asks for."""
+"""Every quantity declared once, with its symbol, notation, LaTeX, dimension, description and source."""
 
 import sympy as sp
 from sympy.physics.units import Dimension, length, mass, time

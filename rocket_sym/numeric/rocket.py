@@ -1,6 +1,6 @@
 """The physical-data boundary: a rocket description file (TOML) read with pint into SI floats.
 
-The file has three tables (schema in ``design.md`` section 2):
+The file has three tables (schema in ``docs/contracts.md``):
 
 * ``[rocket]``: mass M, transverse inertia I, length L, reference area A and diameter D, thrust T,
   C_Nα and C_Mα (per radian), optionally the mass flow rate μ with either the jet-damping radius r_e

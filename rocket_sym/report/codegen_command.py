@@ -2,7 +2,7 @@
 
 The C generator lives in :mod:`rocket_sym.codegen.c_project`; the trajectory solver's C comes from the
 integrator's own CasADi functions (:func:`rocket_sym.numeric.integrator.generated`), which this module
-hands to it (``codegen`` may not import ``numeric``: the layering of ``design.md``).
+hands to it (``codegen`` may not import ``numeric``: the layering of ``docs/architecture.md``).
 
 Examples
 --------

@@ -342,7 +342,7 @@ class FitCheck:
         return " ".join(words)
 
     def to_json(self) -> dict:
-        """The contract's JSON record (design.md section 2, ``fits --format json``)."""
+        """The contract's JSON record (docs/contracts.md, ``fits --format json``)."""
         f = self.formula
         return {
             "printed_max_rel_error": self.printed.table_max_rel_error,

@@ -4,8 +4,8 @@ Each part of the reproduction is a :class:`Part`: a function that writes its fil
 directory and returns a :class:`PartResult` saying what it reproduced, what matched the report and what did
 not.  :func:`reproduce` runs them in order with progress on stderr and writes ``index.md`` from the results.
 
-The derivation report comes from :mod:`derivation`, which ``rocket_sym`` may not import (design.md,
-section 1); the command line passes its renderer in as ``render_derivation``.
+The derivation report comes from :mod:`derivation`, which ``rocket_sym`` may not import
+(docs/architecture.md); the command line passes its renderer in as ``render_derivation``.
 """
 
 from __future__ import annotations

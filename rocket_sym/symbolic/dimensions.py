@@ -5,7 +5,7 @@ Dimensions are ``sympy.physics.units`` :class:`~sympy.physics.units.Dimension` o
 the unknown functions x(t), y(t), θ(t), x′(τ), y′(τ), θ(τ) from
 :data:`~rocket_sym.symbolic.quantities.FUNCTION_DIMENSIONS`.
 
-Two traps are avoided on purpose (design.md section 5):
+Two traps are avoided on purpose:
 
 * substituting dimensions into a sum can cancel terms silently (``length - length`` is 0), so each term
   of each :class:`~sympy.Add` is given its own dimension and all of them are compared, recursively;
