@@ -21,7 +21,7 @@ Nothing here lists the expected errata: they come out of the comparison.
 
 Examples
 --------
->>> from derivation.check import check_all
+>>> from derivation.sections import check_all
 >>> checks = check_all()
 >>> {c.printed.id: c.status for c in checks}["15"]
 'ok'
@@ -50,7 +50,6 @@ from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, x_t, y
 from rocket_sym.symbolic.scaling import to_dimensionless
 
 __all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_numerical", "check_section",
-           "check_all",
            "canonical", "compare_forms"]
 
 
@@ -541,16 +540,3 @@ def check_section(module) -> tuple[EquationCheck, ...]:
             checks.append(check_numerical(printed, derived[printed.compare_with], module.TITLE,
                                           tuple(discrepancies), remark))
     return tuple(checks)
-
-
-@lru_cache(maxsize=None)
-def check_all() -> tuple[EquationCheck, ...]:
-    """Check every printed equation of every registered section, in the report's order.
-
-    Returns
-    -------
-    tuple of EquationCheck
-    """
-    from derivation.sections import SECTIONS
-
-    return tuple(c for module in SECTIONS for c in check_section(module))

@@ -19,7 +19,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derivation.check import EquationCheck, Erratum, check_all
+from derivation.check import EquationCheck, Erratum
+from derivation.sections import check_all
 from derivation.printed_symbols import printed_latex
 from rocket_sym.symbolic.dimensions import DefinedDimension, defined_dimensions, dimension_name
 from rocket_sym.symbolic.model import derive_all

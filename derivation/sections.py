@@ -12,10 +12,13 @@ Examples
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from derivation import (computations, empirical, equations_of_motion, forces, interpretation, transformations,
                         yaw_wavelength)
+from derivation.check import EquationCheck, check_section
 
-__all__ = ["SECTIONS"]
+__all__ = ["SECTIONS", "check_all"]
 
 SECTIONS = (
     forces,
@@ -27,3 +30,14 @@ SECTIONS = (
     interpretation,
 )
 """The section modules, in the report's order."""
+
+
+@lru_cache(maxsize=None)
+def check_all() -> tuple[EquationCheck, ...]:
+    """Check every printed equation of every registered section, in the report's order.
+
+    Returns
+    -------
+    tuple of EquationCheck
+    """
+    return tuple(c for module in SECTIONS for c in check_section(module))

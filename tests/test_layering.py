@@ -26,3 +26,15 @@ def test_no_sympy_import_under_numeric():
     offenders = [p.name for p in package.glob("*.py")
                  if any(line.strip().startswith(("import sympy", "from sympy")) for line in p.read_text().splitlines())]
     assert offenders == []
+
+
+@pytest.mark.parametrize("importer, imported", [
+    ("derivation.check", "derivation.sections"),
+    ("derivation.check", "derivation.empirical"),
+    ("rocket_sym.report.reproduce_parts", "rocket_sym.report.reproduce"),
+])
+def test_former_import_circles_stay_broken(importer, imported):
+    grimp = pytest.importorskip("grimp")  # import-linter's graph builder
+    graph = grimp.build_graph("rocket_sym", "derivation")
+    assert graph.find_shortest_chain(importer=importer, imported=imported) is None
+    assert graph.find_shortest_chain(importer=imported, imported=importer) is not None  # the one direction kept

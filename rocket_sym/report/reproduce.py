@@ -14,45 +14,12 @@ import json
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from rocket_sym.report.output import output_directory
+from rocket_sym.report.reproduce_parts import Part, PartResult
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
-
-
-@dataclass
-class PartResult:
-    """What one part of the reproduction wrote and found.
-
-    Attributes
-    ----------
-    title : str
-        Section title in ``index.md``.
-    files : list of str
-        Files written, relative to the output directory.
-    summary : str
-        Markdown paragraph(s): what was reproduced, what matched, what did not and why.
-    images : list of str
-        Images to show inline, relative to the output directory.
-    status : str
-        One line for the index's overview: what matched.
-    """
-
-    title: str
-    files: list[str] = field(default_factory=list)
-    summary: str = ""
-    images: list[str] = field(default_factory=list)
-    status: str = "reproduced"
-
-
-@dataclass(frozen=True)
-class Part:
-    """A named step of the reproduction: ``write(out_dir, progress) -> PartResult``."""
-
-    name: str
-    write: Callable[[Path, Callable[[str], None]], PartResult]
 
 
 def _progress(message: str) -> None:

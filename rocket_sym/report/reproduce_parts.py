@@ -1,19 +1,53 @@
 """The numeric parts of ``rocket-sym reproduce``: tables, figures, worked examples, empirical fits.
 
-Each function writes its files and returns a :class:`~rocket_sym.report.reproduce.PartResult` whose
+Each function writes its files and returns a :class:`PartResult` whose
 summary says, from the computed results themselves, what matched the report and what did not.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
-__all__ = ["parts"]
+__all__ = ["Part", "PartResult", "parts"]
+
+
+@dataclass
+class PartResult:
+    """What one part of the reproduction wrote and found.
+
+    Attributes
+    ----------
+    title : str
+        Section title in ``index.md``.
+    files : list of str
+        Files written, relative to the output directory.
+    summary : str
+        Markdown paragraph(s): what was reproduced, what matched, what did not and why.
+    images : list of str
+        Images to show inline, relative to the output directory.
+    status : str
+        One line for the index's overview: what matched.
+    """
+
+    title: str
+    files: list[str] = field(default_factory=list)
+    summary: str = ""
+    images: list[str] = field(default_factory=list)
+    status: str = "reproduced"
+
+
+@dataclass(frozen=True)
+class Part:
+    """A named step of the reproduction: ``write(out_dir, progress) -> PartResult``."""
+
+    name: str
+    write: Callable[[Path, Callable[[str], None]], PartResult]
 
 
 def _tables(out: Path, progress):
-    from rocket_sym.report.reproduce import PartResult
     from rocket_sym.report.tables import LENGTH, compute_tables, render
 
     cells = compute_tables(LENGTH)
@@ -59,7 +93,6 @@ def _tables(out: Path, progress):
 def _figures(out: Path, progress):
     from rocket_sym.report.figure_catalog import FIGURES
     from rocket_sym.report.figures import write_figures
-    from rocket_sym.report.reproduce import PartResult
 
     directory = out / "figures"
     paths = write_figures(directory, "png", progress=progress)
@@ -73,7 +106,6 @@ def _figures(out: Path, progress):
 
 def _examples(out: Path, progress):
     from rocket_sym.report.examples import compute_examples, render_markdown
-    from rocket_sym.report.reproduce import PartResult
 
     examples = compute_examples()
     (out / "examples.md").write_text(render_markdown(examples), encoding="utf-8")
@@ -89,7 +121,6 @@ def _examples(out: Path, progress):
 
 def _fits(out: Path, progress):
     from rocket_sym.report.fits import check_all, render_markdown
-    from rocket_sym.report.reproduce import PartResult
 
     checks = check_all()
     (out / "fits.md").write_text(render_markdown(checks), encoding="utf-8")
@@ -109,7 +140,6 @@ def _fits(out: Path, progress):
 
 def parts():
     """The numeric parts, in the order of the index."""
-    from rocket_sym.report.reproduce import Part
 
     return [Part("tables", _tables), Part("figures", _figures), Part("examples", _examples),
             Part("fits", _fits)]
