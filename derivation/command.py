@@ -7,8 +7,8 @@ Examples
 --------
 >>> import json
 >>> document = json.loads(render("json"))
->>> sorted(document)[:2]
-['dimension_checks', 'dimensions']
+>>> sorted(document)[:3]
+['derived_only', 'dimension_checks', 'dimensions']
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def render(fmt: str) -> str:
     Parameters
     ----------
     fmt : {"markdown", "json", "latex"}
-        ``markdown`` for a person, ``json`` for programs (design.md section 2), ``latex`` a standalone
+        ``markdown`` for a person, ``json`` for programs (docs/contracts.md), ``latex`` a standalone
         document.
 
     Returns

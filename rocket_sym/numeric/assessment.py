@@ -7,7 +7,13 @@ at one yaw cycle), and evaluates each error source of the table
 source: what it needs, its inputs, its formula of :mod:`rocket_sym.numeric.dispersion`, its size, its
 warnings).
 
-Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance, and a peak
+Roll: with a roll rate the off-axis-thrust error is the two-plane model's at the rocket's ω̂ = Ω k^(−1/4)
+(:mod:`rocket_sym.numeric.roll_error`; the report's R_Ω = Ω t_r is reported beside it), and with a trim angle
+the trim's rolled drift and the amplification of its angle of attack by roll.
+
+Warnings: parameters outside the report's grid (computed all the same), roll-yaw resonance where the model
+computes a large amplification of the trim (:data:`~rocket_sym.numeric.roll_error.RESONANCE_AMPLIFICATION`),
+and a peak
 angle of attack along the flight beyond :data:`LARGE_ANGLE` where the linearised model is at risk (each
 disturbance's size times the largest |α| of its unit case, from the integrator's trajectories; the cross
 flow's and the gust's own inclinations θ_F and v/V₁ count too).
@@ -15,13 +21,15 @@ flow's and the gust's own inclinations θ_F and v/V₁ count too).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
+from rocket_sym.numeric.roll_error import rolled_error
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess"]
@@ -71,12 +79,15 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
     """
     from rocket_sym.numeric.api import drift_ratio, sensitivities
 
-    B = np.array([0.0, 0.0, 1.0, 1.0])
-    theta1 = np.array([1.0, 0.0, 0.0, 0.0])
+    # The three unit cases at x - x1 = 36, and the off-axis thrust at one yaw cycle.
+    cases = [UNIT_CASES[n] for n in ("yaw_angle", "yaw_rate", "off_axis_thrust", "off_axis_thrust")]
+    inputs = {k: np.array([c.inputs[k] for c in cases]) for k in ("B", "theta1", "thetadot1")}
     length = np.array([REFERENCE_LENGTH, REFERENCE_LENGTH, REFERENCE_LENGTH, ONE_YAW_CYCLE])
-    values = drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=np.array([0.0, 1.0, 0.0, 0.0]),
+    values = drift_ratio(K, J, inputs["B"], tau1, theta1=inputs["theta1"], thetadot1=inputs["thetadot1"],
                          length=length)
-    slope = sensitivities(K, J, 0.0, tau1, thetadot1=1.0, length=REFERENCE_LENGTH)
+    yaw_rate = UNIT_CASES["yaw_rate"].inputs
+    slope = sensitivities(K, J, yaw_rate["B"], tau1, theta1=yaw_rate["theta1"], thetadot1=yaw_rate["thetadot1"],
+                          length=REFERENCE_LENGTH)
     return DriftRatios(float(values[0]), float(values[1]), float(slope.d_tau1), float(values[2]),
                        float(values[3]))
 
@@ -115,9 +126,10 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
 
     alpha = formulas().angle_of_attack
     peaks = []
-    for B, theta1, thetadot1 in ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)):
-        t = trajectory(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1, length=REFERENCE_LENGTH,
-                       points=PEAK_SAMPLES)
+    for field_ in fields(PeakAngles):  # the unit cases, by name
+        case = UNIT_CASES[field_.name].inputs
+        t = trajectory(K, J, case["B"], tau1, theta1=case["theta1"], thetadot1=case["thetadot1"],
+                       length=REFERENCE_LENGTH, points=PEAK_SAMPLES)
         ydot = np.gradient(t.y, t.tau, edge_order=2)
         peaks.append(float(np.max(np.abs(alpha(theta=t.theta, ydot=ydot, tau=t.tau)))))
     return PeakAngles(*peaks)
@@ -169,6 +181,8 @@ class Assessment:
     warnings : list of str
     peak_angle_of_attack : dict
         ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
+    rolled : RolledError or None
+        The two-plane model at the rocket's ω̂ (:mod:`rocket_sym.numeric.roll_error`).
     """
 
     parameters: Parameters
@@ -178,6 +192,7 @@ class Assessment:
     grid: dict
     warnings: list = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
+    rolled: object = None
 
 
 def assess(rocket) -> Assessment:
@@ -210,18 +225,15 @@ def assess(rocket) -> Assessment:
             warnings.append(f"{name} = {value:.4g} is outside the report's grid [{low}, {high}]: computed "
                             "all the same (the equations hold; the report's tables and fits do not cover it)")
 
-    roll = None
-    if d.roll_rate:
-        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1)
-        if roll.resonance:
-            warnings.append(
-                f"roll-yaw resonance: the roll rate {d.roll_rate:.4g} rad/s lies between half and twice the "
-                f"yaw frequency, which grows from {roll.yaw_frequency_launch:.4g} to "
-                f"{roll.yaw_frequency_end:.4g} rad/s from launch to x - x1 = 36; choose a roll rate below "
-                f"{roll.yaw_frequency_launch / 2:.4g} or above {2 * roll.yaw_frequency_end:.4g} rad/s")
-        warnings.extend(roll.notes)
+    roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1) if d.roll_rate else None
+    rolled = None
+    if d.roll_rate or rocket.trim_angle:
+        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
+        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
+                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
+                              trim_angle=rocket.trim_angle)
 
-    situation = Situation(rocket, p, drift, roll)
+    situation = Situation(rocket, p, drift, roll, rolled)
     for source in SOURCES:
         if not satisfied(source.needs, rocket):
             continue
@@ -236,7 +248,7 @@ def assess(rocket) -> Assessment:
         if angle > LARGE_ANGLE:
             warnings.append(f"{label}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
                             "linearised forces (small angles) are at risk and the error is an estimate")
-    return Assessment(p, drift, errors, roll, grid, warnings, peaks)
+    return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled)
 
 
 def _peak_angles(situation: Situation) -> dict:
