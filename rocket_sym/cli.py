@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "convert": "rocket_sym.report.convert",
     "assess": "rocket_sym.report.assess",
     "codegen": "rocket_sym.report.codegen_command",
+    "montecarlo": "rocket_sym.report.montecarlo",
 }
 """Sub-command name -> module providing ``run(args) -> int``."""
 
@@ -46,6 +47,17 @@ def _number(name):
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
         return value
+
+    convert.__name__ = name
+    return convert
+
+
+def _integer(name):
+    def convert(text):
+        try:
+            return int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
 
     convert.__name__ = name
     return convert
@@ -115,6 +127,29 @@ def build_parser() -> argparse.ArgumentParser:
                            help="a tau1 to find the launch speed for (repeatable; default .5 1 2 3)")
             p.add_argument("--B", type=_number("--B"), action="append", metavar="B",
                            help="a B to find the thrust offset for (repeatable; default 1)")
+
+    p = sub.add_parser("montecarlo", help="Monte Carlo dispersion beside the linear error budget",
+                       description="Monte Carlo over the [uncertainty] and [disturbances] of a rocket file: "
+                                   "mean deviation, dispersion, CEP and ellipses in mils, each source's share "
+                                   "of the variance, beside the linear budget from assess's sources. The same "
+                                   "seed gives the same numbers to the last bit, serially or on any number of "
+                                   "Dask workers.")
+    p.add_argument("rocket", metavar="ROCKET.toml")
+    p.add_argument("--samples", type=_integer("--samples"), default=100000,
+                   help="number of samples (default 100000)")
+    p.add_argument("--seed", type=_integer("--seed"), default=0, help="seed of the random streams (default 0)")
+    p.add_argument("--model", default="linear", metavar="linear|rolling|full",
+                   help="model integrated per sample (default linear: the report's planar model)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=_integer("--workers"), default=None, metavar="N",
+                       help="start a local Dask cluster of N worker processes")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="use an existing Dask scheduler (tcp://host:8786)")
+    p.add_argument("--sobol-samples", type=_integer("--sobol-samples"), default=None, metavar="M",
+                   help="base samples of the Sobol indices (default min(samples, 8192); 0 for none)")
+    p.add_argument("--format", choices=["markdown", "json"], default="markdown")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="also write montecarlo.json, montecarlo.md and the figures into DIR")
 
     p = sub.add_parser("codegen", help="standalone C99 sources with a Makefile")
     p.add_argument("--out", required=True, metavar="DIR")

@@ -14,7 +14,7 @@ def run_cli(*args):
 
 def test_every_contract_command_is_registered():
     contract = {"reproduce", "derive", "tables", "trajectory", "examples", "fits", "figures", "convert",
-                "assess", "codegen"}
+                "assess", "codegen", "montecarlo"}
     assert set(COMMANDS) == contract
     parser = build_parser()
     for name in contract:

@@ -49,6 +49,10 @@ THREAD_MIN_CASES = 64
 def threads() -> int:
     """Number of threads for batch evaluation: the CPUs this process may use.
 
+    The environment variable ``ROCKET_SYM_THREADS`` (a positive integer) sets it instead: a Monte Carlo
+    worker process of a Dask cluster runs with 1 (:mod:`rocket_sym.numeric.cluster`), so that N workers
+    use N cores.
+
     Returns
     -------
     int
@@ -59,6 +63,9 @@ def threads() -> int:
     >>> threads() >= 1
     True
     """
+    wanted = os.environ.get("ROCKET_SYM_THREADS", "")
+    if wanted.isdigit() and int(wanted) > 0:
+        return int(wanted)
     try:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:

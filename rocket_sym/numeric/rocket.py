@@ -7,7 +7,9 @@ The file has three tables (schema in ``design.md`` section 2):
   (``jet_damping_radius``) or R_e and R_B (``nozzle_flow_radius``, ``burning_surface_radius``; r_e² =
   R_e² − R_B²), and the thrust offset ε (``thrust_offset``, moment arm / L);
 * ``[launch]``: launching speed V₁ and air density ρ_a;
-* ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω.
+* ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω;
+* ``[uncertainty]`` (optional): one standard deviation of uncertain inputs, for ``rocket-sym montecarlo``
+  (checked here, read by :mod:`rocket_sym.numeric.uncertainty`).
 
 Every dimensional value is a string with its unit (``"18.5 lb"``, ``"1300 lbf"``, ``"450 knot"``),
 parsed by pint and converted once to SI; a bare number is accepted only for dimensionless values, and for
@@ -30,11 +32,12 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
 import tokenize
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
@@ -227,6 +230,9 @@ class Rocket:
         ``{"rocket.mass": "18.5 lb", ...}``: each input as written, for the echo.
     nozzle_flow_radius, burning_surface_radius : float or None
         R_e and R_B, m, when given.
+    uncertainty_table : dict
+        The ``[uncertainty]`` table as written (``{"rocket.mass": "1 %", ...}``, dotted keys flattened),
+        already checked; :func:`rocket_sym.numeric.uncertainty.uncertainty_of` reads it.
     """
 
     name: str
@@ -246,6 +252,7 @@ class Rocket:
     given: dict
     nozzle_flow_radius: float | None = None
     burning_surface_radius: float | None = None
+    uncertainty_table: dict = field(default_factory=dict)
 
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
@@ -473,8 +480,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     if not isinstance(data, dict):
         raise InputError(f"a rocket description is a set of TOML tables, got {type(data).__name__}")
     for key in data:
-        if key not in _TABLES:
-            raise _unknown("table", "", key, list(_TABLES))
+        if key not in _TABLES and key != "uncertainty":
+            raise _unknown("table", "", key, [*_TABLES, "uncertainty"])
     rocket, given = _table(data, "rocket", True)
     launch, given_launch = _table(data, "launch", True)
     disturbances, given_dist = _table(data, "disturbances", False)
@@ -484,7 +491,7 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
     r_e = _jet_damping_radius(rocket)
-    return Rocket(
+    built = Rocket(
         name=name,
         **{k: rocket[k] for k in ("mass", "transverse_inertia", "length", "reference_area",
                                   "reference_diameter", "thrust", "CN_alpha", "CM_alpha")},
@@ -497,6 +504,13 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
         burning_surface_radius=rocket.get("burning_surface_radius"),
     )
+    if "uncertainty" not in data:
+        return built
+    from rocket_sym.numeric.uncertainty import flatten_table, uncertainty_of
+
+    with_uncertainty = dataclasses.replace(built, uncertainty_table=flatten_table(data["uncertainty"]))
+    uncertainty_of(with_uncertainty)  # every entry checked now: a bad one is an error of the file
+    return with_uncertainty
 
 
 def load_rocket(path) -> Rocket:

@@ -1,0 +1,268 @@
+"""The linear error budget: the first-order prediction of a Monte Carlo's statistics from ``assess``'s sources.
+
+The mean deviation (sight correction) is the sum of ``assess``'s deviations, each in its direction:
+weathercocking (31) with Δα_A → α_A (vertical, below the pointing direction), the cross flow (41) and the
+yaw rate at firing, evaluated by the same generated formulas at the unit cases' y/x (θ₁ = 1, θ̇₁ = 1,
+B = 1, from the integrator at the rocket's K, J, τ₁).  That sum, as a function of every random input, is
+differentiated by central differences (step ``STEP`` standard deviations): each input's 1σ moves the
+mean by J σ, and independent inputs add their covariances,
+
+    Σ = Σ_j (J_j σ_j)(J_j σ_j)ᵀ + (m²/2) I + g² I,
+
+where the last two are the sources that point in a random direction: the off-axis thrust error m
+(``off_axis_thrust_error``, or ``off_axis_thrust_rolled`` with a roll rate) uniform in roll angle, a ring
+whose variance in each plane is m²/2 (its own σ adds (J_m σ)²/2), and the gust (43), whose two components
+are normal with 1σ g each.  The variations ΔW′/W′, Δρ_a/ρ_a, ΔV_A/V_A enter through (34), the linear form,
+where the Monte Carlo uses (32) itself; for them J σ is exactly ``assess``'s (35) per variation, for
+ΔV₁/V₁ it is ``assess``'s ``cross_flow_dispersion_slope`` plus what ``assess`` does not count (τ₁ ∝ V₁
+moves every y/x, the weathercocking's too).
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> from rocket_sym.numeric.sampling import build_model
+>>> b = linear_budget(build_model(load_rocket(files("rocket_sym.data") / "generic.toml")))
+>>> round(float(b.mean[1]), 1)  # weathercocking (31) below the pointing direction, cross flow (41) above it
+-14.5
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.parameters import generated
+
+__all__ = ["STEP", "Budget", "linear_budget", "deviations", "cep_of_normal", "ellipse"]
+
+STEP = 1e-3
+"""Central-difference step, in standard deviations of each input."""
+
+
+@dataclass(frozen=True)
+class Budget:
+    """The first-order prediction.
+
+    Attributes
+    ----------
+    mean : numpy.ndarray
+        (u, w), mils: the sum of ``assess``'s deviations.
+    covariance : numpy.ndarray
+        2 × 2, mils².
+    contributions : dict
+        ``{factor name: (u, w) mils moved by its 1σ}`` for the normal inputs; for the random-direction
+        sources the per-plane 1σ ``(s, s)``.
+    variance_shares : dict
+        ``{factor name: share of tr Σ}``.
+    off_axis_mils : float
+        Off-axis-thrust error m at the nominal inputs.
+    gust_mils : float
+        Gust dispersion g (43) at the nominal inputs.
+    """
+
+    mean: np.ndarray
+    covariance: np.ndarray
+    contributions: dict
+    variance_shares: dict
+    off_axis_mils: float
+    gust_mils: float
+
+    @property
+    def dispersion(self) -> float:
+        """In-plane 1σ averaged over the planes' orientation, sqrt(tr Σ / 2), mils."""
+        return math.sqrt(np.trace(self.covariance) / 2)
+
+
+def deviations(model, variates: np.ndarray):
+    """``assess``'s deviations summed, by direction, and the gust dispersion, for each column.
+
+    Parameters
+    ----------
+    model : Model
+        From :func:`~rocket_sym.numeric.sampling.build_model`.
+    variates : numpy.ndarray
+        Standard variates (columns), as :meth:`Model.draw` gives them.
+
+    Returns
+    -------
+    mean : numpy.ndarray
+        ``(2, n)``: u, w in mils, of the deviations in a fixed direction.
+    rings : dict
+        ``{"thrust_offset"|"cross_flow"|"initial_yaw_rate": size in mils}`` of the deviations whose
+        direction is uniform in roll angle (the off-axis thrust error by default).
+    gust : numpy.ndarray
+        g, mils (0 without a gust).
+    """
+    from rocket_sym.numeric.api import drift_ratio
+
+    x = model.inputs(variates)
+    vals, d, v = x["primary"], x["disturbances"], x["variations"]
+    p, f = generated(), formulas()
+    lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
+    K, J, B = p.K(**vals), p.J(**vals), p.B(**vals)
+    n = variates.shape[1]
+    ones, zeros = np.ones(n), np.zeros(n)
+    unit = drift_ratio(np.tile(K, 3), np.tile(J, 3), np.concatenate([zeros, zeros, ones]), np.tile(tau1, 3),
+                       theta1=np.concatenate([ones, zeros, zeros]),
+                       thetadot1=np.concatenate([zeros, ones, zeros]), length=REFERENCE_LENGTH).reshape(3, n)
+    y_theta, y_rate, y_B = unit
+    mean = np.zeros((2, n))
+    directed = {}
+    if d["aircraft_angle_of_attack"] is not None:
+        alpha = d["aircraft_angle_of_attack"]
+        alpha = alpha + f.eq34(alpha_A=alpha, dW_over_W=v["weight_factor_variation"],
+                               drho_over_rho=v["air_density_variation"],
+                               dV_A_over_V_A=v["aircraft_speed_variation"])
+        mean[1] -= f.eq31(Delta_alpha_A=alpha, y_over_x=y_theta)
+    if d["cross_flow_angle"] is not None and d["cross_flow_distance"] is not None:
+        directed["cross_flow"] = f.eq41(C=d["cross_flow_distance"], lambda_=lam, theta_F=d["cross_flow_angle"],
+                                        tau1=tau1, y_over_x=y_rate)
+    if d["initial_yaw_rate"] is not None:
+        directed["initial_yaw_rate"] = f.yaw_rate_deviation(M=vals["M"], T=vals["T"], lambda_=lam,
+                                                            thetadot_t1=d["initial_yaw_rate"], y_over_x=y_rate)
+    if np.any(vals["epsilon"] != 0):
+        if d["roll_rate"] is not None:
+            reduction = f.roll_reduction(Omega=d["roll_rate"],
+                                         t_ref=f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1))
+            directed["thrust_offset"] = f.off_axis_thrust_rolled(B=B, roll_reduction=reduction, y_over_x=y_B)
+        else:
+            directed["thrust_offset"] = f.off_axis_thrust_error(B=B, y_over_x=y_B)
+    rings = {}
+    for name, size in directed.items():
+        if model.directions[name] is None:
+            rings[name] = np.abs(size)
+        else:
+            mean += size * _unit(np.full(n, model.directions[name]))
+    gust = np.zeros(n)
+    if model.disturbances["gust_speed"] and d["gust_length"] is not None:
+        gust = np.abs(f.eq43(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam,
+                             v=model.disturbances["gust_speed"], y_over_x=y_rate))
+    return mean, rings, gust
+
+
+def _unit(angle):
+    return np.stack([np.sin(angle), np.cos(angle)])
+
+
+def linear_budget(model) -> Budget:
+    """First-order mean and covariance of the impact angle (see the module's docstring).
+
+    Parameters
+    ----------
+    model : Model
+
+    Returns
+    -------
+    Budget
+    """
+    slices = model.slices()
+    normal = [f for f in model.factors if f.kind == "normal" and f.name != "disturbances.gust_speed"]
+    columns = [np.zeros(model.columns)]
+    for f in normal:
+        for sign in (1.0, -1.0):
+            column = np.zeros(model.columns)
+            column[slices[f.name]] = sign * STEP
+            columns.append(column)
+    mean, rings, gust = deviations(model, np.stack(columns, axis=1))
+    covariance = np.zeros((2, 2))
+    contributions, shares = {}, {}
+    ring_variance = sum(float(m[0]) ** 2 for m in rings.values())
+    for i, f in enumerate(normal):
+        j = (mean[:, 1 + 2 * i] - mean[:, 2 + 2 * i]) / (2 * STEP)
+        radial = sum(((m[1 + 2 * i] - m[2 + 2 * i]) / (2 * STEP)) ** 2 for m in rings.values())
+        contributions[f.name] = j
+        covariance += np.outer(j, j)
+        ring_variance += radial
+        shares[f.name] = float(j @ j) + radial
+    covariance += np.eye(2) * (ring_variance / 2 + gust[0] ** 2)
+    for f in model.factors:
+        if f.name == "disturbances.gust_speed":
+            contributions[f.name] = np.array([gust[0], gust[0]])
+            shares[f.name] = 2 * gust[0] ** 2
+        elif f.kind == "angle":
+            size = float(rings[f.name.partition(".")[2]][0])
+            contributions[f.name] = np.full(2, size / math.sqrt(2))
+            shares[f.name] = size**2
+    total = float(np.trace(covariance))
+    shares = {name: (share / total if total > 0 else 0.0) for name, share in shares.items()}
+    off_axis = float(rings["thrust_offset"][0]) if "thrust_offset" in rings else 0.0
+    return Budget(mean[:, 0].copy(), covariance, contributions, shares, off_axis, float(gust[0]))
+
+
+def cep_of_normal(covariance: np.ndarray) -> float:
+    """Circular error probable of a two-dimensional normal distribution about its mean.
+
+    In polar co-ordinates about the mean, with the principal standard deviations σ₁, σ₂ and
+    q(φ) = cos²φ/σ₁² + sin²φ/σ₂², P(r < c) = (1/(2πσ₁σ₂)) ∫ (1 − exp(−c² q/2))/q dφ, solved for P = 1/2.
+
+    Parameters
+    ----------
+    covariance : numpy.ndarray
+        2 × 2.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(cep_of_normal(np.eye(2)), 4)  # sqrt(2 ln 2) for a circular one
+    1.1774
+    """
+    from scipy.integrate import quad
+    from scipy.optimize import brentq
+
+    s1, s2 = np.sqrt(np.clip(np.linalg.eigvalsh(covariance), 0.0, None))[::-1]
+    if s1 == 0:
+        return 0.0
+    if s2 < 1e-9 * s1:  # one-dimensional: the median of |x|
+        from scipy.stats import norm
+
+        return float(s1 * norm.ppf(0.75))
+
+    def q(phi):
+        return math.cos(phi) ** 2 / s1**2 + math.sin(phi) ** 2 / s2**2
+
+    def inside(c):
+        def integrand(phi):
+            return -math.expm1(-c**2 * q(phi) / 2) / q(phi)
+
+        return 2 / math.pi * quad(integrand, 0, math.pi / 2, epsabs=1e-14, epsrel=1e-12)[0] / (s1 * s2) - 0.5
+
+    return float(brentq(inside, 1e-12 * s1, 10 * s1, xtol=1e-14 * s1))
+
+
+def ellipse(covariance: np.ndarray, probability: float) -> dict:
+    """The ellipse holding ``probability`` of a two-dimensional normal distribution.
+
+    Parameters
+    ----------
+    covariance : numpy.ndarray
+        2 × 2, mils².
+    probability : float
+        0.5 or 0.95, say.
+
+    Returns
+    -------
+    dict
+        ``semi_major_mils``, ``semi_minor_mils``, ``angle_deg`` (of the major axis, from the horizontal
+        towards the vertical) and ``chi2`` (−2 ln(1 − p), the squared Mahalanobis radius).
+
+    Examples
+    --------
+    >>> e = ellipse(np.diag([4.0, 1.0]), 0.5)
+    >>> round(e["semi_major_mils"], 4), round(e["angle_deg"], 1)
+    (2.3548, 0.0)
+    """
+    chi2 = -2 * math.log(1 - probability)
+    values, vectors = np.linalg.eigh(covariance)
+    major = vectors[:, 1]
+    angle = math.degrees(math.atan2(major[1], major[0]))
+    if angle <= -90 or angle > 90:  # an axis, not a direction: (-90, 90]
+        angle = angle - 180 if angle > 90 else angle + 180
+    return {"semi_major_mils": math.sqrt(max(values[1], 0) * chi2),
+            "semi_minor_mils": math.sqrt(max(values[0], 0) * chi2), "angle_deg": angle, "chi2": chi2}

@@ -1,0 +1,421 @@
+"""Monte Carlo dispersion in chunks: reproducible to the last bit on one core, threads or a Dask cluster.
+
+**Chunks and random streams.**  The samples are cut into chunks of :data:`CHUNK` (fixed: it does not
+depend on the number of workers); chunk ``i`` draws its variates from its own stream,
+``numpy.random.SeedSequence(seed).spawn(...)[i]`` (built directly as ``SeedSequence(seed,
+spawn_key=(i,))``, the same object), so what a sample is depends only on the seed and its index.
+
+**Exact reduction.**  Each chunk returns sums (of u − c, w − c, their squares and product, c a fixed
+centre: the linear budget's mean), a 2-D histogram of integer counts and, for the first chunks, the sums
+of the Sobol estimators; nothing of size ``samples``.  The float sums are added as exact rationals
+(:class:`fractions.Fraction`: a float is a rational, their sum is exact), so the total is the same
+whatever order the chunks come back in, and rounded to float once at the end.  A run of 1e8 samples holds
+one chunk per worker and the running sums: memory does not grow with ``samples``.
+
+**Backends.**  ``serial`` (the default: chunks one after the other, each evaluated over the integrator's
+threads), ``threads`` (chunks shared out over Python threads) and ``dask`` (a ``dask.distributed`` client:
+a local cluster of processes or an existing scheduler).  Dask re-runs the chunks of a worker lost mid-run;
+since a chunk's result depends only on its index, the result is identical.  Bit-identity across machines
+needs the same NumPy build and CPU kind (the last bit of a vectorised ``sin`` may differ between them).
+
+**Statistics.**  Mean deviation (the sight correction), covariance, in-plane 1σ (per plane, and
+sqrt(tr Σ / 2), the 1σ in a plane of any orientation, equal to both when the dispersion is round), CEP
+(the median distance from the mean, from the 2-D histogram of ``BINS`` × ``BINS`` bins spanning ±8 budget
+σ about the budget's mean), the 50 % and 95 % normal ellipses with the fraction of samples inside each,
+and the first-order and total Sobol indices of each factor (Saltelli 2010 for the first order, Jansen 1999
+for the total; the output is the impact vector, so the variances are traces over both planes).
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> from rocket_sym.numeric.sampling import build_model
+>>> result = run(make_plan(build_model(load_rocket(files("rocket_sym.data") / "generic.toml")),
+...                        samples=2000, seed=1, sobol_samples=0))
+>>> result.samples, round(result.mean[1])
+(2000, -15)
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+
+from rocket_sym.numeric.linear_budget import Budget, linear_budget
+
+__all__ = ["CHUNK", "BINS", "SPAN", "Plan", "ChunkResult", "Result", "make_plan", "chunk_seed", "run_chunk",
+           "Reducer", "run", "SCATTER_POINTS"]
+
+CHUNK = 2**14
+"""Samples per chunk (fixed, independent of the workers: the random streams are per chunk)."""
+
+BINS = 256
+"""Bins per axis of the 2-D histogram (CEP, ellipse fractions, histograms)."""
+
+SPAN = 8.0
+"""Half-width of the histogram, in the linear budget's σ of each axis."""
+
+SCATTER_POINTS = 5000
+"""Samples kept (from the first chunk) for the scatter figure."""
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What every chunk needs (picklable).
+
+    Attributes
+    ----------
+    model : Model
+    samples, seed : int
+    sobol_samples : int
+        Base samples of the Sobol estimators (the first ones of the run).
+    centre : tuple
+        (u, w) the sums are taken about, mils (the budget's mean).
+    half_width : tuple
+        Histogram half-widths (u, w), mils.
+    """
+
+    model: object
+    samples: int
+    seed: int
+    sobol_samples: int
+    centre: tuple
+    half_width: tuple
+    chunk: int = CHUNK
+
+    @property
+    def chunks(self) -> int:
+        """Number of chunks."""
+        return -(-self.samples // self.chunk)
+
+
+def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
+              budget: Budget | None = None) -> Plan:
+    """A run's plan: the grid of the histogram from the linear budget.
+
+    Parameters
+    ----------
+    model : Model
+    samples : int
+        >= 1.
+    seed : int
+        >= 0.
+    sobol_samples : int, optional
+        Default ``min(samples, 8192)``; 0 for none.
+    budget : Budget, optional
+        :func:`~rocket_sym.numeric.linear_budget.linear_budget` of ``model`` when omitted.
+
+    Returns
+    -------
+    Plan
+    """
+    budget = linear_budget(model) if budget is None else budget
+    sigma = np.sqrt(np.clip(np.diag(budget.covariance), 0, None))
+    floor = max(1e-3, 0.25 * float(sigma.max()))
+    half = tuple(float(max(SPAN * s, floor)) for s in sigma)
+    sobol = min(samples, 8192) if sobol_samples is None else min(samples, sobol_samples)
+    return Plan(model, int(samples), int(seed), int(sobol), tuple(float(c) for c in budget.mean), half)
+
+
+def chunk_seed(seed: int, index: int) -> np.random.SeedSequence:
+    """The random stream of chunk ``index``: ``SeedSequence(seed).spawn(index + 1)[index]``.
+
+    Examples
+    --------
+    >>> a = chunk_seed(7, 3).generate_state(2)
+    >>> b = np.random.SeedSequence(7).spawn(4)[3].generate_state(2)
+    >>> bool((a == b).all())
+    True
+    """
+    return np.random.SeedSequence(seed, spawn_key=(index,))
+
+
+@dataclass
+class ChunkResult:
+    """Sums of one chunk (floats and integer counts; no per-sample arrays but the scatter of chunk 0)."""
+
+    index: int
+    n: int
+    sums: dict
+    histogram: np.ndarray
+    outside: int
+    sobol: dict = field(default_factory=dict)
+    scatter: np.ndarray | None = None
+
+
+def _sums(du: np.ndarray, dw: np.ndarray) -> dict:
+    return {"u": float(du.sum()), "w": float(dw.sum()), "uu": float((du * du).sum()),
+            "ww": float((dw * dw).sum()), "uw": float((du * dw).sum())}
+
+
+def run_chunk(plan: Plan, index: int) -> ChunkResult:
+    """Compute chunk ``index`` of a run.
+
+    Parameters
+    ----------
+    plan : Plan
+    index : int
+
+    Returns
+    -------
+    ChunkResult
+    """
+    start = index * plan.chunk
+    n = min(plan.chunk, plan.samples - start)
+    stream_a, stream_b = chunk_seed(plan.seed, index).spawn(2)
+    model = plan.model
+    variates = model.draw(np.random.default_rng(stream_a), n)
+    u, w = model.impact(variates, start)
+    du, dw = u - plan.centre[0], w - plan.centre[1]
+    edges = [np.linspace(c - h, c + h, BINS + 1) for c, h in zip(plan.centre, plan.half_width)]
+    histogram, _, _ = np.histogram2d(u, w, bins=edges)
+    counts = histogram.astype(np.int64)
+    result = ChunkResult(index, n, _sums(du, dw), counts, int(n - counts.sum()))
+    m = min(n, plan.sobol_samples - start)
+    if m > 0 and model.factors:
+        result.sobol = _sobol_sums(plan, variates[:, :m], du[:m], dw[:m], np.random.default_rng(stream_b), start)
+    if index == 0:
+        result.scatter = np.stack([u[:SCATTER_POINTS], w[:SCATTER_POINTS]])
+    return result
+
+
+def _sobol_sums(plan: Plan, a: np.ndarray, du: np.ndarray, dw: np.ndarray, rng, start: int) -> dict:
+    """Sums of the Saltelli (first-order) and Jansen (total) estimators over one chunk's base samples."""
+    model = plan.model
+    m = a.shape[1]
+    b = model.draw(rng, m)
+    blocks = [b]
+    slices = model.slices()
+    for f in model.factors:
+        ab = a.copy()
+        ab[slices[f.name]] = b[slices[f.name]]
+        blocks.append(ab)
+    u, w = model.impact(np.concatenate(blocks, axis=1), start)
+    u = (u - plan.centre[0]).reshape(len(blocks), m)
+    w = (w - plan.centre[1]).reshape(len(blocks), m)
+    out = {"n": m, "A": _sums(du, dw), "B": _sums(u[0], w[0])}
+    for i, f in enumerate(model.factors, start=1):
+        out[f.name] = {
+            "first": float((u[0] * (u[i] - du)).sum() + (w[0] * (w[i] - dw)).sum()),
+            "total": float(((du - u[i]) ** 2).sum() + ((dw - w[i]) ** 2).sum()),
+        }
+    return out
+
+
+class Reducer:
+    """Adds chunk results exactly, in any order (rational sums of the floats, integer counts).
+
+    Parameters
+    ----------
+    plan : Plan
+    """
+
+    def __init__(self, plan: Plan):
+        self.plan = plan
+        self.n = 0
+        self.sums = {k: Fraction(0) for k in ("u", "w", "uu", "ww", "uw")}
+        self.histogram = np.zeros((BINS, BINS), dtype=np.int64)
+        self.outside = 0
+        self.sobol_n = 0
+        self.sobol = {}
+        self.scatter = None
+        self.seen = set()
+
+    def add(self, r: ChunkResult) -> None:
+        """Add one chunk's result (each index once)."""
+        if r.index in self.seen:
+            raise ValueError(f"chunk {r.index} added twice")
+        self.seen.add(r.index)
+        self.n += r.n
+        for k, v in r.sums.items():
+            self.sums[k] += Fraction(v)
+        self.histogram += r.histogram
+        self.outside += r.outside
+        if r.sobol:
+            self.sobol_n += r.sobol["n"]
+            for name, part in r.sobol.items():
+                if name == "n":
+                    continue
+                into = self.sobol.setdefault(name, {k: Fraction(0) for k in part})
+                for k, v in part.items():
+                    into[k] += Fraction(v)
+        if r.scatter is not None:
+            self.scatter = r.scatter
+
+    def result(self, budget: Budget) -> "Result":
+        """The statistics, once every chunk is in."""
+        if len(self.seen) != self.plan.chunks:
+            raise ValueError(f"{len(self.seen)} of {self.plan.chunks} chunks reduced")
+        n = self.n
+        s = self.sums
+        mu = (s["u"] / n, s["w"] / n)
+        cov = [[s["uu"] / n - mu[0] ** 2, s["uw"] / n - mu[0] * mu[1]],
+               [s["uw"] / n - mu[0] * mu[1], s["ww"] / n - mu[1] ** 2]]
+        bessel = Fraction(n, n - 1) if n > 1 else Fraction(1)
+        covariance = np.array([[float(c * bessel) for c in row] for row in cov])
+        mean = np.array([float(self.plan.centre[0] + mu[0]), float(self.plan.centre[1] + mu[1])])
+        return Result(self.plan, mean, covariance, self.histogram, self.outside, self._indices(),
+                      self.sobol_n, self.scatter, budget)
+
+    def _indices(self) -> dict:
+        if not self.sobol:
+            return {}
+        m = self.sobol_n
+        a, b = self.sobol["A"], self.sobol["B"]
+        # Var of the output (trace over u and w) from both base matrices: 2m samples.
+        mean_u = (a["u"] + b["u"]) / (2 * m)
+        mean_w = (a["w"] + b["w"]) / (2 * m)
+        variance = (a["uu"] + b["uu"] + a["ww"] + b["ww"]) / (2 * m) - mean_u**2 - mean_w**2
+        out = {}
+        for f in self.plan.model.factors:
+            part = self.sobol[f.name]
+            first = part["first"] / m
+            total = part["total"] / (2 * m)
+            out[f.name] = {"first_order": float(first / variance) if variance else 0.0,
+                           "total": float(total / variance) if variance else 0.0}
+        return out
+
+
+@dataclass(frozen=True)
+class Result:
+    """A run's statistics (see the module's docstring); rendering is in ``rocket_sym.report.montecarlo``."""
+
+    plan: Plan
+    mean: np.ndarray
+    covariance: np.ndarray
+    histogram: np.ndarray
+    outside: int
+    sobol: dict
+    sobol_samples: int
+    scatter: np.ndarray | None
+    budget: Budget
+
+    @property
+    def samples(self) -> int:
+        """Number of samples."""
+        return self.plan.samples
+
+    @property
+    def sigma(self) -> np.ndarray:
+        """1σ of u and w, mils."""
+        return np.sqrt(np.diag(self.covariance))
+
+    @property
+    def dispersion(self) -> float:
+        """sqrt(tr Σ / 2): the in-plane 1σ in a plane of any orientation (each plane's when round)."""
+        return math.sqrt(np.trace(self.covariance) / 2)
+
+    def bin_centres(self):
+        """Centres of the histogram's bins, u and w (1-D each)."""
+        out = []
+        for c, h in zip(self.plan.centre, self.plan.half_width):
+            edges = np.linspace(c - h, c + h, BINS + 1)
+            out.append((edges[:-1] + edges[1:]) / 2)
+        return out
+
+    def cep(self) -> float | None:
+        """Median distance from the mean (from the histogram; None if over half the samples fall outside)."""
+        cu, cw = self.bin_centres()
+        r = np.hypot(cu[:, None] - self.mean[0], cw[None, :] - self.mean[1]).ravel()
+        counts = self.histogram.ravel()
+        order = np.argsort(r, kind="stable")
+        cumulative = np.cumsum(counts[order])
+        half = self.samples / 2
+        if cumulative[-1] < half:
+            return None
+        k = int(np.searchsorted(cumulative, half))
+        below = cumulative[k - 1] if k else 0
+        r_low = r[order][k - 1] if k else 0.0
+        fraction = (half - below) / counts[order][k]
+        return float(r_low + fraction * (r[order][k] - r_low))
+
+    def fraction_inside(self, probability: float) -> float:
+        """Fraction of the samples inside the normal ellipse of ``probability`` of this covariance."""
+        cu, cw = self.bin_centres()
+        du, dw = np.meshgrid(cu - self.mean[0], cw - self.mean[1], indexing="ij")
+        inverse = np.linalg.pinv(self.covariance)
+        d2 = inverse[0, 0] * du**2 + 2 * inverse[0, 1] * du * dw + inverse[1, 1] * dw**2
+        return float(self.histogram[d2 <= -2 * math.log(1 - probability)].sum() / self.samples)
+
+
+def _progress(done: int, total: int, stream) -> None:
+    width = 30
+    filled = width * done // total
+    stream.write(f"\rmontecarlo [{'#' * filled}{'.' * (width - filled)}] {done}/{total} chunks")
+    if done == total:
+        stream.write("\n")
+    stream.flush()
+
+
+def run(plan: Plan, backend: str = "serial", workers: int = 1, client=None, progress: bool | None = None,
+        on_result=None, budget: Budget | None = None) -> Result:
+    """Run every chunk of a plan and reduce the results as they come.
+
+    Parameters
+    ----------
+    plan : Plan
+    backend : str
+        ``"serial"``, ``"threads"`` or ``"dask"``.
+    workers : int
+        Threads for ``"threads"``; ignored otherwise.
+    client : distributed.Client, optional
+        For ``"dask"`` (see :mod:`rocket_sym.numeric.cluster`).
+    progress : bool, optional
+        A progress bar on stderr; default: when stderr is a terminal.
+    on_result : callable, optional
+        Called with each chunk index as its result is reduced (tests kill a worker from here).
+    budget : Budget, optional
+        The plan's linear budget (computed when omitted).
+
+    Returns
+    -------
+    Result
+    """
+    budget = linear_budget(plan.model) if budget is None else budget
+    show = sys.stderr.isatty() if progress is None else progress
+    reducer = Reducer(plan)
+    total = plan.chunks
+
+    def take(result):
+        reducer.add(result)
+        if show:
+            _progress(len(reducer.seen), total, sys.stderr)
+        if on_result is not None:
+            on_result(result.index)
+
+    if backend == "serial":
+        for i in range(total):
+            take(run_chunk(plan, i))
+    elif backend == "threads":
+        from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            pending, next_index = set(), 0
+            while next_index < total or pending:
+                while next_index < total and len(pending) < 2 * workers:
+                    pending.add(pool.submit(run_chunk, plan, next_index))
+                    next_index += 1
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in done:
+                    take(future.result())
+    elif backend == "dask":
+        from rocket_sym.numeric.cluster import map_chunks
+
+        for result in map_chunks(client, plan, total):
+            take(result)
+    else:
+        raise ValueError(f"unknown backend {backend!r}")
+    return reducer.result(budget)
+
+
+def default_threads() -> int:
+    """CPUs this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)

@@ -1,0 +1,394 @@
+"""One Monte Carlo sample of a rocket: random inputs in SI floats, then the generated integrator.
+
+**Conversion.**  The rocket file is converted once with pint (:func:`~rocket_sym.numeric.rocket.load_rocket`,
+:func:`~rocket_sym.numeric.uncertainty.uncertainty_of`): every nominal value and every σ becomes an SI
+float.  A sample is then ``nominal + σ z`` in SI (z standard normal), for a whole chunk of samples at
+once in NumPy; pint per sample would cost about 1 ms, a million samples 20 minutes.  Since pint's
+conversion of a quantity is a multiplication by a constant, the two are the same number to rounding:
+:func:`pint_sample` writes a sample back in the file's own units, reads it through the same pint-checked
+:func:`~rocket_sym.numeric.rocket.rocket_from_dict` as ``convert``, and the tests (and every run, on its
+first samples) check that the two agree to 1e-12.
+
+**Model (``linear``: the report's planar model, (20)-(22)).**  Per sample, the generated parameter
+functions give λ, k, K, J, B, τ₁ and the θ̇₁ factor of (25); the disturbances give the initial conditions
+of each of the two planes through the rocket's axis (vertical: the aircraft's plane of symmetry;
+horizontal), and the generated integrator gives y/(x − x₁) in each plane:
+
+* weathercocking: θ₁ = α_A in the vertical plane, α_A varied through (32) by the sampled ΔW′/W′,
+  Δρ_a/ρ_a, ΔV_A/V_A (exactly, not only to the first order of (34)); the velocity is α_A below the
+  pointing direction, so the impact is y/x − α_A from it (the reading of (31));
+* cross flow: θ̇₁ of (40) at the sample's C, λ, θ_F, τ₁, in its direction;
+* gust: θ̇₁ of (43)'s ``gust_yaw_rate`` for each component of a gust velocity, 1σ = v each;
+* yaw rate at firing: θ̇₁ = factor (25) × (dθ/dt)₁, in its direction;
+* off-axis thrust: B (19), in the misalignment's direction (uniform in roll angle by default); with a
+  roll rate Ω, divided by R_Ω = Ω t_r (t_r the first yaw cycle), as ``assess`` does: the planar model
+  has no roll (``--model rolling`` integrates it).
+
+The planar linear model is symmetric under rotation about the flight direction: a disturbance turned by
+an angle φ turns the deviation by φ, with the same size.  So the horizontal plane is the same model as the
+vertical one, with its own initial conditions, and each sample is two integrations.  The launch speed
+V₁ = V_A (1 + ΔV₁/V₁) changes τ₁ (24), so every y/x, not only the cross flow's.
+
+Examples
+--------
+>>> import numpy as np
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> model = build_model(load_rocket(files("rocket_sym.data") / "generic.toml"))
+>>> variates = model.draw(np.random.default_rng(1), 3)
+>>> u, w = model.impact(variates)
+>>> u.shape, bool(np.all(w < 0))  # the weathercocking deviation is below the pointing direction
+((3,), True)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocket_sym.errors import InputError
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.parameters import PRIMARY_INPUTS, generated
+from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
+
+__all__ = ["Factor", "Model", "build_model", "pint_sample", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
+
+MILS_PER_RADIAN = 1000.0
+"""The report's mil, 1/1000 radian (``rocket_sym.symbolic.dispersion.MILS_PER_RADIAN``)."""
+
+PLANES = ("horizontal", "vertical")
+"""The two planes through the flight direction: u (horizontal, positive to the right), w (vertical, up)."""
+
+FIELD_SYMBOLS = {
+    "rocket.mass": "M", "rocket.transverse_inertia": "I", "rocket.length": "L", "rocket.reference_area": "A",
+    "rocket.reference_diameter": "D", "rocket.thrust": "T", "rocket.CN_alpha": "C_N_alpha",
+    "rocket.CM_alpha": "C_M_alpha", "rocket.mass_flow_rate": "mu", "rocket.jet_damping_radius": "r_e",
+    "rocket.thrust_offset": "epsilon", "launch.air_density": "rho_a", "launch.speed": "V_1",
+}
+"""Field of the rocket file -> argument of the generated parameter functions (``Rocket.symbol_values``)."""
+
+_DISTURBANCE_VALUES = ("aircraft_angle_of_attack", "cross_flow_angle", "cross_flow_distance", "gust_length",
+                       "roll_rate", "initial_yaw_rate")
+
+_WEATHERCOCKING_VARIATIONS = {"weight_factor_variation": "W_prime", "air_density_variation": "rho_a",
+                              "aircraft_speed_variation": "V_A"}
+"""Variation -> argument of (32) it scales."""
+
+
+@dataclass(frozen=True)
+class Factor:
+    """One independent random source of a sample.
+
+    Attributes
+    ----------
+    name : str
+        ``"rocket.mass"`` (an ``[uncertainty]`` entry), ``"disturbances.launch_speed_variation"`` (a
+        variation), ``"disturbances.gust_speed"`` (the gust's two components), ``"direction.thrust_offset"``
+        (a roll angle, uniform).
+    kind : str
+        ``"normal"`` (standard normal variates, scaled by ``sigma``) or ``"angle"`` (uniform in [0, 2π)).
+    sigma : float
+        One standard deviation, SI (1 for angles).
+    columns : int
+        Variates per sample (2 for the gust).
+    """
+
+    name: str
+    kind: str
+    sigma: float
+    columns: int = 1
+
+
+@dataclass(frozen=True)
+class Model:
+    """Everything a worker needs to compute samples: SI floats only (picklable, no pint, no SymPy).
+
+    Attributes
+    ----------
+    name : str
+        The rocket's name.
+    primary : dict
+        Nominal values of :data:`~rocket_sym.numeric.parameters.PRIMARY_INPUTS`, SI.
+    radii : tuple or None
+        (R_e, R_B) when the file gives them (r_e² = R_e² − R_B²), else None.
+    disturbances : dict
+        Nominal α_A, θ_F, C, G, Ω, (dθ/dt)₁ (None where not given) and the gust speed v.
+    factors : tuple of Factor
+    directions : dict
+        Fixed directions (rad from the vertical) of the directed disturbances; None where uniform.
+    """
+
+    name: str
+    primary: dict
+    radii: tuple | None
+    disturbances: dict
+    factors: tuple
+    directions: dict
+
+    @property
+    def columns(self) -> int:
+        """Variates per sample."""
+        return sum(f.columns for f in self.factors)
+
+    def slices(self) -> dict:
+        """``{factor name: slice of its rows in the variates}``."""
+        out, start = {}, 0
+        for f in self.factors:
+            out[f.name] = slice(start, start + f.columns)
+            start += f.columns
+        return out
+
+    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        """Standard variates of ``n`` samples, ``(columns, n)``: factor by factor, in order.
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+        n : int
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        rows = []
+        for f in self.factors:
+            if f.kind == "angle":
+                rows.append(rng.uniform(0.0, 2 * math.pi, (1, n)))
+            else:
+                rows.append(rng.standard_normal((f.columns, n)))
+        return np.concatenate(rows) if rows else np.empty((0, n))
+
+    def inputs(self, variates: np.ndarray) -> dict:
+        """The vectorised conversion: SI values of every input of each sample.
+
+        Parameters
+        ----------
+        variates : numpy.ndarray
+            From :meth:`draw`.
+
+        Returns
+        -------
+        dict
+            ``{"primary": {symbol: array}, "disturbances": {name: array or None}, "variations": {name:
+            array}, "angles": {name: array}}``.
+        """
+        n = variates.shape[1]
+        s = self.slices()
+        by_name = {f.name: f for f in self.factors}
+
+        def value(key, nominal):
+            if key in by_name:
+                return nominal + by_name[key].sigma * variates[s[key]][0]
+            return np.full(n, nominal)
+
+        symbol_key = {v: k for k, v in FIELD_SYMBOLS.items()}
+        primary = {sym: value(symbol_key[sym], self.primary[sym]) for sym in PRIMARY_INPUTS}
+        if self.radii is not None:
+            R_e = value("rocket.nozzle_flow_radius", self.radii[0])
+            R_B = value("rocket.burning_surface_radius", self.radii[1])
+            bad = R_e < R_B
+            if bad.any():
+                raise InputError("uncertainty.rocket.nozzle_flow_radius/burning_surface_radius: a sample has "
+                                 "R_e < R_B (negative r_e²); reduce their σ")
+            primary["r_e"] = np.sqrt(R_e**2 - R_B**2)  # r_e² = R_e² − R_B², as rocket.py
+        variations = {}
+        for name in ("weight_factor_variation", "air_density_variation", "aircraft_speed_variation",
+                     "launch_speed_variation"):
+            key = f"disturbances.{name}"
+            variations[name] = (by_name[key].sigma * variates[s[key]][0]) if key in by_name else np.zeros(n)
+        primary["V_1"] = primary["V_1"] * (1.0 + variations["launch_speed_variation"])
+        disturbances = {}
+        for name in _DISTURBANCE_VALUES:
+            nominal = self.disturbances[name]
+            disturbances[name] = None if nominal is None else value(f"disturbances.{name}", nominal)
+        gust = "disturbances.gust_speed"
+        disturbances["gust_velocity"] = (by_name[gust].sigma * variates[s[gust]]) if gust in by_name else None
+        angles = {}
+        for name, fixed in self.directions.items():
+            key = f"direction.{name}"
+            angles[name] = variates[s[key]][0] if key in by_name else np.full(n, fixed if fixed else 0.0)
+        return {"primary": primary, "disturbances": disturbances, "variations": variations, "angles": angles}
+
+    def impact(self, variates: np.ndarray, first_index: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """Impact angles from the pointing direction, mils, horizontal u and vertical w.
+
+        Parameters
+        ----------
+        variates : numpy.ndarray
+            From :meth:`draw`.
+        first_index : int
+            Index of the first sample in the whole run, for messages.
+
+        Returns
+        -------
+        u, w : numpy.ndarray
+        """
+        from rocket_sym.numeric.api import drift_ratio
+
+        x = self.inputs(variates)
+        vals, d = x["primary"], x["disturbances"]
+        _check_positive(vals, first_index)
+        p, f = generated(), formulas()
+        lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
+        K, J, B = p.K(**vals), p.J(**vals), p.B(**vals)
+        n = variates.shape[1]
+        theta1 = np.zeros((2, n))
+        thetadot1 = np.zeros((2, n))
+        b = np.zeros((2, n))
+        alpha = np.zeros(n)
+        if d["aircraft_angle_of_attack"] is not None:
+            v = x["variations"]
+            ratio = (f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0 + v["weight_factor_variation"],
+                            rho_a=1.0 + v["air_density_variation"], V_A=1.0 + v["aircraft_speed_variation"])
+                     / f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0, rho_a=1.0, V_A=1.0))
+            alpha = d["aircraft_angle_of_attack"] * ratio
+            theta1[1] = alpha
+        if d["cross_flow_angle"] is not None and d["cross_flow_distance"] is not None:
+            rate = f.eq40(C=d["cross_flow_distance"], lambda_=lam, tau1=tau1, theta_F=d["cross_flow_angle"])
+            thetadot1 += rate * _unit(x["angles"]["cross_flow"])
+        if d["gust_velocity"] is not None and d["gust_length"] is not None:
+            per_speed = f.gust_yaw_rate(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam, v=1.0)
+            thetadot1 += per_speed * d["gust_velocity"]
+        if d["initial_yaw_rate"] is not None:
+            rate = p.thetadot_factor(**vals) * d["initial_yaw_rate"]
+            thetadot1 += rate * _unit(x["angles"]["initial_yaw_rate"])
+        if np.any(vals["epsilon"] != 0):
+            size = B
+            if d["roll_rate"] is not None:
+                t_ref = f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1)
+                size = B / f.roll_reduction(Omega=d["roll_rate"], t_ref=t_ref)
+            b += size * _unit(x["angles"]["thrust_offset"])
+        y_over_x = drift_ratio(np.concatenate([K, K]), np.concatenate([J, J]), b.ravel(),
+                               np.concatenate([tau1, tau1]), theta1=theta1.ravel(),
+                               thetadot1=thetadot1.ravel(), length=REFERENCE_LENGTH).reshape(2, n)
+        return MILS_PER_RADIAN * y_over_x[0], MILS_PER_RADIAN * (y_over_x[1] - alpha)
+
+
+def _unit(angle: np.ndarray) -> np.ndarray:
+    """(u, w) of the direction at roll angle φ from the vertical towards the horizontal."""
+    return np.stack([np.sin(angle), np.cos(angle)])
+
+
+_POSITIVE = ("M", "I", "L", "A", "D", "T", "C_M_alpha", "rho_a", "V_1")
+
+
+def _check_positive(vals: dict, first_index: int) -> None:
+    symbol_key = {v: k for k, v in FIELD_SYMBOLS.items()}
+    for sym in (*_POSITIVE, "C_N_alpha", "mu"):
+        array = vals[sym]
+        bad = array <= 0 if sym in _POSITIVE else array < 0
+        if bad.any():
+            i = int(np.argmax(bad))
+            key = symbol_key[sym]
+            cause = "launch.speed or disturbances.launch_speed_variation" if sym == "V_1" else key
+            raise InputError(f"uncertainty.{cause}: sample {first_index + i} gives {key} = {array[i]:.6g}, "
+                             f"outside its range; reduce its σ")
+
+
+def build_model(rocket, uncertainty=None) -> Model:
+    """The sampling model of a rocket and its ``[uncertainty]`` table.
+
+    Parameters
+    ----------
+    rocket : Rocket
+    uncertainty : Uncertainty, optional
+        :func:`~rocket_sym.numeric.uncertainty.uncertainty_of` of ``rocket`` when omitted.
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    InputError
+        A variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must stay positive).
+    """
+    u = uncertainty_of(rocket) if uncertainty is None else uncertainty
+    d = rocket.disturbances
+    factors = [Factor(e.key, "normal", e.sigma) for e in u.entries if e.sigma > 0]
+    # A variation whose disturbance is absent changes nothing: no factor.
+    acts = {name: d.aircraft_angle_of_attack is not None for name in _WEATHERCOCKING_VARIATIONS}
+    acts["launch_speed_variation"] = True
+    for name, active in acts.items():
+        size = getattr(d, name)
+        if not size or not active:
+            continue
+        if size > MAX_RELATIVE_SIGMA:
+            raise InputError(f"disturbances.{name} = {size!r} is too large to sample as one standard "
+                             f"deviation of a normal variation (at most {MAX_RELATIVE_SIGMA:.3g}: 1 + Δ must "
+                             "stay positive)")
+        factors.append(Factor(f"disturbances.{name}", "normal", size))
+    if d.gust_speed and d.gust_length is not None:
+        factors.append(Factor("disturbances.gust_speed", "normal", d.gust_speed, columns=2))
+    present = {"thrust_offset": rocket.thrust_offset != 0 or "rocket.thrust_offset" in
+               {e.key for e in u.entries},
+               "cross_flow": d.cross_flow_angle is not None and d.cross_flow_distance is not None,
+               "initial_yaw_rate": d.initial_yaw_rate is not None}
+    for name, direction in u.directions.items():
+        if direction is None and present[name]:
+            factors.append(Factor(f"direction.{name}", "angle", 1.0))
+    radii = None
+    if rocket.nozzle_flow_radius is not None:
+        radii = (rocket.nozzle_flow_radius, rocket.burning_surface_radius)
+    elif any(e.key in ("rocket.nozzle_flow_radius", "rocket.burning_surface_radius") for e in u.entries):
+        raise InputError("uncertainty.rocket.nozzle_flow_radius: the file gives r_e directly")
+    disturbances = {name: getattr(d, name) for name in _DISTURBANCE_VALUES}
+    disturbances["gust_speed"] = d.gust_speed
+    return Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
+                 dict(u.directions))
+
+
+def pint_sample(rocket, model: Model, variates: np.ndarray, j: int):
+    """Sample ``j`` drawn in the file's own units and read through pint, as ``convert`` reads a file.
+
+    Independent of :meth:`Model.inputs`: each varied field is ``value + σ z`` computed in the units the
+    file writes it in (``"18.5 lb"`` with σ ``"1 %"`` is 18.5 (1 + 0.01 z) lb; σ ``"0.2 kg"`` is converted to
+    lb by pint first), the launch speed times (1 + ΔV₁/V₁ z), written back as a string with its unit and
+    read by :func:`~rocket_sym.numeric.rocket.rocket_from_dict`.
+
+    Parameters
+    ----------
+    rocket : Rocket
+        The nominal rocket (its ``given`` strings carry the units).
+    model : Model
+    variates : numpy.ndarray
+    j : int
+        Column of ``variates``.
+
+    Returns
+    -------
+    Rocket
+        The sample as a rocket file would give it.
+    """
+    from rocket_sym.numeric.rocket import rocket_from_dict, unit_registry
+    from rocket_sym.numeric.uncertainty import field_tables
+
+    registry = unit_registry()
+    slices = model.slices()
+    z = {f.name: float(variates[slices[f.name], j][0]) for f in model.factors}
+    fields = {f"{t}.{f.key}": f for t, table in field_tables().items() for f in table}
+    sigma_given = {key: raw for key, raw in rocket.uncertainty_table.items()}
+    data: dict = {"rocket": {"name": rocket.name}, "launch": {}, "disturbances": {}}
+    for key, given in rocket.given.items():
+        table, _, name = key.partition(".")
+        try:
+            magnitude, units = float(given), None
+        except ValueError:
+            quantity = registry.Quantity(given)
+            magnitude, units = float(quantity.magnitude), quantity.units
+        if key in z and key in sigma_given:
+            raw = sigma_given[key]
+            sigma = registry.Quantity(raw) if isinstance(raw, str) else registry.Quantity(float(raw))
+            if sigma.units == registry.percent:
+                magnitude = magnitude + abs(magnitude) * float(sigma.m_as("dimensionless")) * z[key]
+            elif units is None:  # a bare number: SI (radians, per radian)
+                magnitude = magnitude + float(sigma.m_as(fields[key].si_unit or "dimensionless")) * z[key]
+            else:
+                magnitude = magnitude + float(sigma.m_as(units)) * z[key]
+        if key == "launch.speed" and "disturbances.launch_speed_variation" in z:
+            f = next(f for f in model.factors if f.name == "disturbances.launch_speed_variation")
+            magnitude = magnitude * (1 + f.sigma * z[f.name])
+        data[table][name] = magnitude if units is None else f"{magnitude!r} {units}"
+    return rocket_from_dict({k: v for k, v in data.items() if v or k != "disturbances"})

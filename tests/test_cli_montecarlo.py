@@ -1,0 +1,90 @@
+"""``rocket-sym montecarlo``: the JSON contract, the budget beside it, refused models, figures."""
+
+import json
+from importlib.resources import files
+
+import pytest
+
+from rocket_sym.cli import main
+
+DATA = files("rocket_sym.data")
+KEYS = ("samples", "seed", "mean_deviation_mils", "dispersion_mils", "cep_mils", "linear_budget_mils", "shares")
+
+
+def _json(capsys, *args):
+    assert main(["montecarlo", str(DATA / "generic.toml"), "--format", "json", *args]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+@pytest.fixture(scope="module")
+def doc():
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "20000", "--seed", "1",
+                     "--sobol-samples", "2000", "--format", "json"]) == 0
+    return json.loads(out.getvalue())
+
+
+def test_json_keys_of_the_contract(doc):
+    assert set(KEYS) <= set(doc)
+    assert doc["samples"] == 20000 and doc["seed"] == 1
+    assert set(doc["mean_deviation_mils"]) == {"horizontal", "vertical"}
+    assert isinstance(doc["dispersion_mils"], float) and isinstance(doc["linear_budget_mils"], float)
+    assert set(doc["shares"]) >= {"rocket.mass", "disturbances.weight_factor_variation", "direction.thrust_offset"}
+    assert all(set(v) == {"first_order", "total", "linear"} for v in doc["shares"].values())
+
+
+def test_the_example_is_within_two_percent_of_its_linear_budget(doc):
+    assert abs(doc["dispersion_mils"] / doc["linear_budget_mils"] - 1) < 0.02
+    assert doc["difference"]["dispersion_mils"] == pytest.approx(doc["dispersion_mils"] - doc["linear_budget_mils"])
+    assert abs(doc["cep_mils"] / doc["linear_budget"]["cep_mils"] - 1) < 0.03
+    # the budget's shares sum to one; Sobol first-order indices of a nearly linear model too
+    assert sum(v["linear"] for v in doc["shares"].values()) == pytest.approx(1, abs=1e-9)
+    assert sum(v["first_order"] for v in doc["shares"].values()) == pytest.approx(1, abs=0.1)
+
+
+def test_markdown_shows_the_budget_beside_the_monte_carlo(capsys):
+    assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "3000", "--sobol-samples", "0"]) == 0
+    text = capsys.readouterr().out
+    assert "| **dispersion, 1σ in-plane**" in text and "linear budget" in text
+    assert "`weathercocking_dispersion`" in text and "Rests on:" in text
+
+
+@pytest.mark.parametrize("model, words", [("rolling", "rolling two-plane model"), ("full", "fuller planar model"),
+                                          ("nonsense", "unknown model")])
+def test_models_not_available_are_refused_with_what_is_missing(model, words, capsys):
+    assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "10", "--model", model]) == 2
+    err = capsys.readouterr().err
+    assert words in err and "available: linear" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("args, words", [(["--samples", "1"], "--samples"), (["--seed", "-1"], "--seed"),
+                                         (["--workers", "0"], "--workers"),
+                                         (["--workers", "1", "--scheduler", "tcp://x"], "not allowed with")])
+def test_bad_arguments_exit_2(args, words, capsys):
+    try:
+        status = main(["montecarlo", str(DATA / "generic.toml"), *args])
+    except SystemExit as exit_:  # argparse's own refusals
+        status = exit_.code
+    assert status == 2
+    assert words in capsys.readouterr().err
+
+
+def test_out_writes_figures_and_the_documents(tmp_path, capsys):
+    assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "3000", "--sobol-samples", "0",
+                 "--out", str(tmp_path), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    for name in ("montecarlo_scatter.png", "montecarlo_histograms.png", "montecarlo.md"):
+        assert (tmp_path / name).stat().st_size > 1000, name
+    assert json.loads((tmp_path / "montecarlo.json").read_text()) == doc
+
+
+def test_two_local_workers_give_the_serial_bits(doc, capsys):
+    pytest.importorskip("distributed")
+    dask = _json(capsys, "--samples", "20000", "--seed", "1", "--sobol-samples", "2000", "--workers", "2")
+    for key in ("mean_deviation_mils", "dispersion_mils", "cep_mils", "shares", "linear_budget_mils"):
+        assert dask[key] == doc[key], key
+    assert dask["backend"] == "dask" and dask["workers"] == 2
