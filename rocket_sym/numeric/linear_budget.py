@@ -213,27 +213,34 @@ def cep_of_normal(covariance: np.ndarray) -> float:
     >>> round(cep_of_normal(np.eye(2)), 4)  # sqrt(2 ln 2) for a circular one
     1.1774
     """
-    from scipy.integrate import quad
-    from scipy.optimize import brentq
-
     s1, s2 = np.sqrt(np.clip(np.linalg.eigvalsh(covariance), 0.0, None))[::-1]
     if s1 == 0:
         return 0.0
-    if s2 < 1e-9 * s1:  # one-dimensional: the median of |x|
-        from scipy.stats import norm
-
-        return float(s1 * norm.ppf(0.75))
-
-    def q(phi):
-        return math.cos(phi) ** 2 / s1**2 + math.sin(phi) ** 2 / s2**2
+    if s2 < 1e-4 * s1:  # one-dimensional (to 1e-8): the median of |x|, σ₁ Φ⁻¹(3/4)
+        return float(s1 * _bisect(lambda x: math.erf(x / math.sqrt(2)) - 0.5, 0.0, 10.0))
+    # The integrand is smooth and periodic in φ: the midpoint rule converges geometrically; its peak near
+    # φ = π/2 is σ₂/σ₁ wide, hence the number of points.
+    n = int(min(1_000_000, max(4096, 64 * s1 / s2)))
+    phi = (np.arange(n) + 0.5) * (math.pi / 2 / n)
+    q = np.cos(phi) ** 2 / s1**2 + np.sin(phi) ** 2 / s2**2
 
     def inside(c):
-        def integrand(phi):
-            return -math.expm1(-c**2 * q(phi) / 2) / q(phi)
+        return float(np.mean(-np.expm1(-c**2 * q / 2) / q)) / (s1 * s2) - 0.5
 
-        return 2 / math.pi * quad(integrand, 0, math.pi / 2, epsabs=1e-14, epsrel=1e-12)[0] / (s1 * s2) - 0.5
+    return float(_bisect(inside, 0.0, 10 * s1))
 
-    return float(brentq(inside, 1e-12 * s1, 10 * s1, xtol=1e-14 * s1))
+
+def _bisect(f, low: float, high: float) -> float:
+    """The root of an increasing ``f`` in [low, high], to the last bits (bisection)."""
+    for _ in range(200):
+        middle = (low + high) / 2
+        if middle in (low, high):
+            break
+        if f(middle) < 0:
+            low = middle
+        else:
+            high = middle
+    return (low + high) / 2
 
 
 def ellipse(covariance: np.ndarray, probability: float) -> dict:

@@ -227,6 +227,27 @@ class Model:
         """
         from rocket_sym.numeric.api import drift_ratio
 
+        c = self.cases(variates, first_index)
+        y_over_x = drift_ratio(c["K"], c["J"], c["B"], c["tau1"], theta1=c["theta1"], thetadot1=c["thetadot1"],
+                               length=REFERENCE_LENGTH).reshape(2, -1)
+        return MILS_PER_RADIAN * y_over_x[0], MILS_PER_RADIAN * (y_over_x[1] - c["alpha"])
+
+    def cases(self, variates: np.ndarray, first_index: int = 0) -> dict:
+        """The integrator's cases of the samples: both planes (horizontal first), and α_A.
+
+        Parameters
+        ----------
+        variates : numpy.ndarray
+            From :meth:`draw`, ``n`` columns.
+        first_index : int
+            Index of the first sample in the whole run, for messages.
+
+        Returns
+        -------
+        dict
+            ``K, J, B, tau1, theta1, thetadot1`` of ``2n`` cases (the horizontal planes, then the
+            vertical ones) and ``alpha`` (α_A of each sample, rad).
+        """
         x = self.inputs(variates)
         vals, d = x["primary"], x["disturbances"]
         _check_positive(vals, first_index)
@@ -260,10 +281,9 @@ class Model:
                 t_ref = f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1)
                 size = B / f.roll_reduction(Omega=d["roll_rate"], t_ref=t_ref)
             b += size * _unit(x["angles"]["thrust_offset"])
-        y_over_x = drift_ratio(np.concatenate([K, K]), np.concatenate([J, J]), b.ravel(),
-                               np.concatenate([tau1, tau1]), theta1=theta1.ravel(),
-                               thetadot1=thetadot1.ravel(), length=REFERENCE_LENGTH).reshape(2, n)
-        return MILS_PER_RADIAN * y_over_x[0], MILS_PER_RADIAN * (y_over_x[1] - alpha)
+        return {"K": np.concatenate([K, K]), "J": np.concatenate([J, J]), "B": b.ravel(),
+                "tau1": np.concatenate([tau1, tau1]), "theta1": theta1.ravel(), "thetadot1": thetadot1.ravel(),
+                "alpha": alpha}
 
 
 def _unit(angle: np.ndarray) -> np.ndarray:
