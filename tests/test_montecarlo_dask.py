@@ -68,3 +68,20 @@ def test_a_worker_killed_mid_run_has_its_chunks_recomputed(client, plan, serial)
     _same(serial, result)
     client.wait_for_workers(2, timeout=60)  # the nanny restarts it
     assert killed[0] not in client.run(os.getpid).values()
+
+
+def test_scheduler_address_runs_on_an_existing_cluster(client, capsys):
+    import json
+
+    from rocket_sym.cli import main
+
+    args = ["montecarlo", str(DATA / "generic.toml"), "--samples", "3000", "--sobol-samples", "200",
+            "--format", "json"]
+    assert main(args) == 0
+    serial = json.loads(capsys.readouterr().out)
+    assert main([*args, "--scheduler", client.scheduler.address]) == 0
+    remote = json.loads(capsys.readouterr().out)
+    assert remote["backend"] == "dask" and remote["workers"] == 2
+    for key in ("mean_deviation_mils", "dispersion_mils", "cep_mils", "shares"):
+        assert remote[key] == serial[key], key
+    assert client.status == "running"  # the command closed its own client, not the cluster
