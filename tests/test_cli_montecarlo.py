@@ -88,3 +88,12 @@ def test_two_local_workers_give_the_serial_bits(doc, capsys):
     for key in ("mean_deviation_mils", "dispersion_mils", "cep_mils", "shares", "linear_budget_mils"):
         assert dask[key] == doc[key], key
     assert dask["backend"] == "dask" and dask["workers"] == 2
+
+
+@pytest.mark.parametrize("name", ["ffar-mk4.toml", "ffar-mk4-si.toml", "zuni.toml", "hvar.toml"])
+def test_runs_on_every_example(name, capsys):
+    # ffar-mk4 gives roll_rate = "0 rev/s": no roll (as assess), not a division by zero
+    assert main(["montecarlo", str(DATA / name), "--samples", "500", "--sobol-samples", "0",
+                 "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["dispersion_mils"] > 0 and abs(doc["dispersion_mils"] / doc["linear_budget_mils"] - 1) < 0.2

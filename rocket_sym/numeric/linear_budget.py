@@ -29,6 +29,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -62,6 +63,9 @@ class Budget:
         Off-axis-thrust error m at the nominal inputs.
     gust_mils : float
         Gust dispersion g (43) at the nominal inputs.
+    ring_radius : dict
+        ``{factor name: mils}``: how much its 1σ changes the size of the random-direction deviations
+        (their variance grows by its square over 2 in each plane).
     """
 
     mean: np.ndarray
@@ -70,6 +74,7 @@ class Budget:
     variance_shares: dict
     off_axis_mils: float
     gust_mils: float
+    ring_radius: dict = dataclasses.field(default_factory=dict)
 
     @property
     def dispersion(self) -> float:
@@ -169,12 +174,13 @@ def linear_budget(model) -> Budget:
             columns.append(column)
     mean, rings, gust = deviations(model, np.stack(columns, axis=1))
     covariance = np.zeros((2, 2))
-    contributions, shares = {}, {}
+    contributions, shares, ring_radius = {}, {}, {}
     ring_variance = sum(float(m[0]) ** 2 for m in rings.values())
     for i, f in enumerate(normal):
         j = (mean[:, 1 + 2 * i] - mean[:, 2 + 2 * i]) / (2 * STEP)
         radial = sum(((m[1 + 2 * i] - m[2 + 2 * i]) / (2 * STEP)) ** 2 for m in rings.values())
         contributions[f.name] = j
+        ring_radius[f.name] = math.sqrt(radial)
         covariance += np.outer(j, j)
         ring_variance += radial
         shares[f.name] = float(j @ j) + radial
@@ -190,7 +196,7 @@ def linear_budget(model) -> Budget:
     total = float(np.trace(covariance))
     shares = {name: (share / total if total > 0 else 0.0) for name, share in shares.items()}
     off_axis = float(rings["thrust_offset"][0]) if "thrust_offset" in rings else 0.0
-    return Budget(mean[:, 0].copy(), covariance, contributions, shares, off_axis, float(gust[0]))
+    return Budget(mean[:, 0].copy(), covariance, contributions, shares, off_axis, float(gust[0]), ring_radius)
 
 
 def cep_of_normal(covariance: np.ndarray) -> float:

@@ -355,6 +355,7 @@ def build_model(rocket, uncertainty=None) -> Model:
     elif any(e.key in ("rocket.nozzle_flow_radius", "rocket.burning_surface_radius") for e in u.entries):
         raise InputError("uncertainty.rocket.nozzle_flow_radius: the file gives r_e directly")
     disturbances = {name: getattr(d, name) for name in _DISTURBANCE_VALUES}
+    disturbances["roll_rate"] = d.roll_rate or None  # Ω = 0: no roll, as in assess
     disturbances["gust_speed"] = d.gust_speed
     return Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
                  dict(u.directions))

@@ -170,6 +170,7 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         contribution = budget.contributions.get(f.name)
         entry = {"factor": f.name, "sigma": f.sigma if f.kind == "normal" else None,
                  "mils_1sigma": _planes(contribution) if contribution is not None else None,
+                 "ring_radius_mils": budget.ring_radius.get(f.name, 0.0),
                  "share": budget.variance_shares.get(f.name, 0.0), "assess": None}
         if f.name in _ASSESS_SOURCES and _ASSESS_SOURCES[f.name][0] in errors:
             error_id, key = _ASSESS_SOURCES[f.name]
@@ -285,6 +286,8 @@ def render_markdown(doc: dict) -> str:
         share = doc["shares"][s["factor"]]
         one = s["mils_1sigma"]
         one = "—" if one is None else f"{one['horizontal']:.3g}, {one['vertical']:.3g}"
+        if s["ring_radius_mils"] > 0:
+            one += f" (size of the random-direction error ±{s['ring_radius_mils']:.3g})"
         alone = "—" if s["assess"] is None else f"{s['assess']['mils']:.3g} (`{s['assess']['id']}`)"
         lines.append(f"| `{s['factor']}` | {one} | {alone} | {share['linear']:.3f} | "
                      f"{_fmt(share['first_order'], '.3f')} | {_fmt(share['total'], '.3f')} |")
