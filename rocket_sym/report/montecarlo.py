@@ -36,6 +36,18 @@ _MISSING = {
     "full": "the fuller planar model (burnout, drag, damping) is not in this version of rocket-sym",
 }
 
+def _missing(model: str) -> str:
+    """Why ``--model`` cannot run ``model``: not registered with the generator, or no sampler for it yet."""
+    from rocket_sym.codegen.models import MODELS as REGISTERED
+
+    if model not in _MISSING:
+        return f"unknown model {model!r}"
+    if model in REGISTERED:
+        return (f"the {model} model is registered with the generator, but the Monte Carlo has no sampler for "
+                "its initial conditions yet")
+    return _MISSING[model]
+
+
 ASSUMPTIONS = (
     "the report's seven assumptions (planar yaw in each of two independent planes, lift and static moment "
     "only, linear forces, constant thrust, mass and inertia, jet damping, thrust throughout the flight)",
@@ -129,8 +141,7 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     result : Result
     """
     if model not in MODELS:
-        why = _MISSING.get(model, f"unknown model {model!r}")
-        raise InputError(f"--model {model}: {why}; available: {', '.join(MODELS)}")
+        raise InputError(f"--model {model}: {_missing(model)}; available: {', '.join(MODELS)}")
     if samples < 2:
         raise InputError(f"--samples must be >= 2, got {samples}")
     if seed < 0:
