@@ -162,3 +162,38 @@ def test_cep_of_normal_against_the_median_of_many_samples():
     for s1, s2 in ((1.0, 1.0), (4.6, 0.9), (2.0, 1e-12)):
         x, y = rng.normal(0, s1, 400_000), rng.normal(0, s2, 400_000)
         assert cep_of_normal(np.diag([s1**2, s2**2])) == pytest.approx(np.median(np.hypot(x, y)), rel=5e-3)
+
+
+@pytest.fixture(scope="module")
+def chunked():
+    plan = _plan(samples=6 * 2048 - 100, sobol=2500)
+    return plan, [mc.run_chunk(plan, i) for i in range(plan.chunks)], mc.run(plan)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=25, deadline=None)
+@given(order=st.permutations(range(6)))
+def test_any_order_of_the_chunks_gives_the_same_bits(chunked, order):
+    plan, chunks, serial = chunked
+    reducer = mc.Reducer(plan)
+    for i in order:
+        reducer.add(chunks[i])
+    _same(serial, reducer.result(serial.budget))
+
+
+def test_a_missing_chunk_is_refused(chunked):
+    plan, chunks, serial = chunked
+    reducer = mc.Reducer(plan)
+    for chunk in chunks[:-1]:
+        reducer.add(chunk)
+    with pytest.raises(ValueError, match="5 of 6 chunks"):
+        reducer.result(serial.budget)
+
+
+def test_progress_bar_on_stderr(capsys):
+    mc.run(_plan(samples=2 * 2048, sobol=0), progress=True)
+    err = capsys.readouterr().err
+    assert "2/2 chunks" in err and err.endswith("\n")
