@@ -44,6 +44,13 @@ def test_monte_carlo_sigma_matches_the_linear_budget_within_sampling_error():
     # CEP from the histogram against the normal CEP of the sample covariance (an independent quadrature).
     assert result.cep() == pytest.approx(cep_of_normal(result.covariance), rel=0.02)
     assert result.fraction_inside(0.95) == pytest.approx(0.95, abs=0.005)
+    # normal samples: skewness 0, kurtosis 3, and the error of the dispersion from the fourth moments equals
+    # the normal formula, Var(D) = (σ_u⁴ + σ_w⁴)/(8 N D²)
+    for plane in result.shape().values():
+        assert abs(plane["skewness"]) < 4 * math.sqrt(6 / n) and abs(plane["kurtosis"] - 3) < 4 * math.sqrt(24 / n)
+    s_u, s_w = expected
+    normal = math.sqrt((s_u**4 + s_w**4) / (8 * n * budget.dispersion**2))
+    assert result.error_of_dispersion() == pytest.approx(normal, rel=0.1)
 
 
 def test_budget_terms_equal_assess_for_each_source_alone():
@@ -191,6 +198,21 @@ def test_a_missing_chunk_is_refused(chunked):
         reducer.add(chunk)
     with pytest.raises(ValueError, match="5 of 6 chunks"):
         reducer.result(serial.budget)
+
+
+def test_moments_from_the_power_sums_equal_numpy(chunked):
+    plan, chunks, serial = chunked
+    u, w = plan.model.impact(np.concatenate([plan.model.draw(np.random.default_rng(
+        mc.chunk_seed(plan.seed, i).spawn(2)[0]), c.n) for i, c in enumerate(chunks)], axis=1))
+    assert np.allclose(serial.mean, [u.mean(), w.mean()], rtol=1e-12, atol=1e-12)
+    for plane, x in (("horizontal", u), ("vertical", w)):
+        d = x - x.mean()
+        m = serial.moments[plane]
+        assert m["m2"] == pytest.approx(np.mean(d**2), rel=1e-9)
+        assert m["m3"] == pytest.approx(np.mean(d**3), rel=1e-6, abs=1e-9 * np.mean(d**2) ** 1.5)
+        assert m["m4"] == pytest.approx(np.mean(d**4), rel=1e-9)
+    assert serial.moments["uuww"] == pytest.approx(np.mean((u - u.mean())**2 * (w - w.mean())**2), rel=1e-9)
+    assert serial.shape()["vertical"]["skewness"] < -0.1  # α_A ∝ 1/V_A²: a longer tail below
 
 
 def test_progress_bar_on_stderr(capsys):

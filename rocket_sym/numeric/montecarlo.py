@@ -148,9 +148,16 @@ class ChunkResult:
     scatter: np.ndarray | None = None
 
 
+SUMS = ("u", "w", "uu", "ww", "uw", "uuu", "www", "uuuu", "wwww", "uuw", "uww", "uuww")
+"""Power sums of u − c and w − c a chunk returns (for the moments up to the fourth)."""
+
+
 def _sums(du: np.ndarray, dw: np.ndarray) -> dict:
-    return {"u": float(du.sum()), "w": float(dw.sum()), "uu": float((du * du).sum()),
-            "ww": float((dw * dw).sum()), "uw": float((du * dw).sum())}
+    u2, w2 = du * du, dw * dw
+    return {"u": float(du.sum()), "w": float(dw.sum()), "uu": float(u2.sum()), "ww": float(w2.sum()),
+            "uw": float((du * dw).sum()), "uuu": float((u2 * du).sum()), "www": float((w2 * dw).sum()),
+            "uuuu": float((u2 * u2).sum()), "wwww": float((w2 * w2).sum()), "uuw": float((u2 * dw).sum()),
+            "uww": float((du * w2).sum()), "uuww": float((u2 * w2).sum())}
 
 
 def run_chunk(plan: Plan, index: int) -> ChunkResult:
@@ -218,7 +225,7 @@ class Reducer:
     def __init__(self, plan: Plan):
         self.plan = plan
         self.n = 0
-        self.sums = {k: Fraction(0) for k in ("u", "w", "uu", "ww", "uw")}
+        self.sums = {k: Fraction(0) for k in SUMS}
         self.histogram = np.zeros((BINS, BINS), dtype=np.int64)
         self.outside = 0
         self.sobol_n = 0
@@ -260,7 +267,24 @@ class Reducer:
         covariance = np.array([[float(c * bessel) for c in row] for row in cov])
         mean = np.array([float(self.plan.centre[0] + mu[0]), float(self.plan.centre[1] + mu[1])])
         return Result(self.plan, mean, covariance, self.histogram, self.outside, self._indices(),
-                      self.sobol_n, self.scatter, budget)
+                      self.sobol_n, self.scatter, budget, self._moments(mu))
+
+    def _moments(self, mu) -> dict:
+        """Central moments about the sample mean, exactly from the power sums (then rounded)."""
+        n, s = self.n, {k: v / self.n for k, v in self.sums.items()}
+        a, b = mu
+        out = {}
+        for plane, x, m in (("horizontal", "u", a), ("vertical", "w", b)):
+            m2 = s[x * 2] - m**2
+            m3 = s[x * 3] - 3 * m * s[x * 2] + 2 * m**3
+            m4 = s[x * 4] - 4 * m * s[x * 3] + 6 * m**2 * s[x * 2] - 3 * m**4
+            out[plane] = {"m2": float(m2), "m3": float(m3), "m4": float(m4)}
+        # E[(u − a)²(w − b)²], for the sampling error of tr Σ
+        uuww = (s["uuww"] - 2 * b * s["uuw"] - 2 * a * s["uww"] + b**2 * s["uu"] + a**2 * s["ww"]
+                + 4 * a * b * s["uw"] - 3 * a**2 * b**2)
+        out["uuww"] = float(uuww)
+        out["n"] = n
+        return out
 
     def _indices(self) -> dict:
         if not self.sobol:
@@ -294,6 +318,7 @@ class Result:
     sobol_samples: int
     scatter: np.ndarray | None
     budget: Budget
+    moments: dict = field(default_factory=dict)
 
     @property
     def samples(self) -> int:
@@ -309,6 +334,29 @@ class Result:
     def dispersion(self) -> float:
         """sqrt(tr Σ / 2): the in-plane 1σ in a plane of any orientation (each plane's when round)."""
         return math.sqrt(np.trace(self.covariance) / 2)
+
+    def shape(self) -> dict:
+        """Skewness m₃/m₂^(3/2) and kurtosis m₄/m₂² (3 for a normal, 1.5 for a ring's projection) per plane."""
+        out = {}
+        for plane in ("horizontal", "vertical"):
+            m = self.moments[plane]
+            out[plane] = ({"skewness": m["m3"] / m["m2"] ** 1.5, "kurtosis": m["m4"] / m["m2"] ** 2}
+                          if m["m2"] > 0 else {"skewness": 0.0, "kurtosis": 0.0})
+        return out
+
+    def error_of_dispersion(self) -> float:
+        """1σ of the estimate of :attr:`dispersion`, from the sample's own fourth moments.
+
+        D² = (s_u² + s_w²)/2; Var(s²) ≈ (m₄ − m₂²)/N for each plane and Cov(s_u², s_w²) ≈
+        (E[u²w²] − m₂ᵤ m₂ᵥ)/N (central moments), so Var(D) ≈ Var(D²)/(4D²).  For normal samples in one
+        plane this is the familiar σ/√(2N).
+        """
+        m, n = self.moments, self.samples
+        u, w = m["horizontal"], m["vertical"]
+        var_d2 = ((u["m4"] - u["m2"] ** 2) + (w["m4"] - w["m2"] ** 2)
+                  + 2 * (m["uuww"] - u["m2"] * w["m2"])) / (4 * n)
+        d = self.dispersion
+        return math.sqrt(max(var_d2, 0.0)) / (2 * d) if d > 0 else 0.0
 
     def bin_centres(self):
         """Centres of the histogram's bins, u and w (1-D each)."""

@@ -201,7 +201,13 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
     dispersion = result.dispersion
     notes = list(warnings)
     difference = dispersion - budget.dispersion
-    error_of_sigma = dispersion / math.sqrt(2 * n)
+    error_of_sigma = result.error_of_dispersion()
+    shape = result.shape()
+    for plane, values in shape.items():
+        if abs(values["skewness"]) > max(0.1, 4 * math.sqrt(6 / n)):
+            notes.append(f"the {plane} impact angle is skewed ({values['skewness']:+.2f}): its effects are not "
+                         "linear in the inputs (α_A ∝ W′/(ρ_a V_A²) in (32) for the vertical), so the mean "
+                         "moves from the budget's and a normal ellipse misplaces the tails")
     if abs(difference) > 4 * error_of_sigma:
         notes.append(f"the Monte Carlo dispersion differs from the linear budget by {difference:+.3g} mils "
                      f"({difference / budget.dispersion:+.2%}), beyond its sampling error "
@@ -227,6 +233,7 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         "dispersion_mils": dispersion,
         "dispersion_by_plane_mils": _planes(sigma),
         "correlation": correlation,
+        "shape": shape,
         "cep_mils": cep,
         "ellipses": _ellipses(result.covariance, result),
         "linear_budget_mils": budget.dispersion,
@@ -247,8 +254,8 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         },
         "sampling_error": {"mean_deviation_mils": _planes(sigma / math.sqrt(n)),
                            "dispersion_mils": error_of_sigma,
-                           "note": "1σ of the estimates: σ/√N for a mean, σ/√(2N) for a standard deviation "
-                                   "of normal samples"},
+                           "note": "1σ of the estimates: σ/√N for a mean; for the dispersion from the samples' "
+                                   "own fourth moments (σ/√(2N) for normal samples in one plane)"},
         "shares": shares,
         "sobol_samples": result.sobol_samples,
         "chunks": result.plan.chunks, "chunk_size": result.plan.chunk, "backend": backend,
@@ -282,6 +289,10 @@ def render_markdown(doc: dict) -> str:
     lines.append(f"| **dispersion, 1σ in-plane** (sqrt(tr Σ/2)) | **{doc['dispersion_mils']:.4g}** | "
                  f"**{doc['linear_budget_mils']:.4g}** | {doc['difference']['dispersion_mils']:+.3g} "
                  f"({_fmt(doc['difference']['dispersion_relative'], '+.2%')}) | {se['dispersion_mils']:.2g} |")
+    shape = doc["shape"]
+    lines.append("| skewness, kurtosis (normal: 0, 3), horizontal; vertical | "
+                 f"{shape['horizontal']['skewness']:+.2f}, {shape['horizontal']['kurtosis']:.2f}; "
+                 f"{shape['vertical']['skewness']:+.2f}, {shape['vertical']['kurtosis']:.2f} | 0, 3 | | |")
     lines.append(f"| CEP (about the mean) | {_fmt(doc['cep_mils'], '.4g')} | {b['cep_mils']:.4g} | "
                  f"{_fmt(doc['difference']['cep_mils'], '+.3g')} | |")
     for p in ("50", "95"):
