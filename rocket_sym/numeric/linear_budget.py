@@ -2,8 +2,9 @@
 
 The mean deviation (sight correction) is the sum of ``assess``'s deviations, each in its direction:
 weathercocking (31) with Δα_A → α_A (vertical, below the pointing direction), the cross flow (41) and the
-yaw rate at firing, evaluated by the same generated formulas at the unit cases' y/x (θ₁ = 1, θ̇₁ = 1,
-B = 1, from the integrator at the rocket's K, J, τ₁).  That sum, as a function of every random input, is
+yaw rate at firing, evaluated by ``assess``'s own records (:data:`rocket_sym.numeric.error_sources.SOURCES`,
+:data:`ROLES` says which and how each enters) at the unit cases' y/x (θ₁ = 1, θ̇₁ = 1, B = 1, from the
+integrator at the rocket's K, J, τ₁).  That sum, as a function of every random input, is
 differentiated by central differences (step ``STEP`` standard deviations): each input's 1σ moves the
 mean by J σ, and independent inputs add their covariances,
 
@@ -35,10 +36,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
-from rocket_sym.numeric.parameters import generated
+from rocket_sym.numeric.dispersion import formulas
 
-__all__ = ["STEP", "Budget", "linear_budget", "deviations", "cep_of_normal", "ellipse"]
+__all__ = ["STEP", "ROLES", "Budget", "linear_budget", "deviations", "source_sizes", "cep_of_normal", "ellipse"]
 
 STEP = 1e-3
 """Central-difference step, in standard deviations of each input."""
@@ -82,6 +82,79 @@ class Budget:
         return math.sqrt(np.trace(self.covariance) / 2)
 
 
+ROLES = {
+    "weathercocking_deviation": "vertical, below",
+    "cross_flow_deviation": "cross_flow",
+    "yaw_rate_deviation": "initial_yaw_rate",
+    "off_axis_thrust_rolled": "thrust_offset",
+    "off_axis_thrust": "thrust_offset",
+    "gust_dispersion": "gust",
+}
+"""``assess``'s sources the budget uses: a deviation in a direction (``direction.*`` of the ``[uncertainty]``
+table; uniform makes it a ring), or the gust's per-plane 1σ.  With a roll rate the rolled off-axis error
+replaces the unrolled one (as the Monte Carlo's model does); the other records (one yaw cycle, (42) with
+e_V = 1, the slope form) are alternative readings of the same sources, not more of them."""
+
+
+def _perturbed(model, x: dict, j: int):
+    """The nominal rocket with the inputs of column ``j`` of :meth:`Model.inputs` (α_A moved by (34))."""
+    from rocket_sym.numeric.sampling import FIELD_SYMBOLS, _DISTURBANCE_VALUES
+
+    rocket = model.rocket
+    top, launch, disturbances = {}, {}, {}
+    for key, symbol in FIELD_SYMBOLS.items():
+        table, _, name = key.partition(".")
+        (top if table == "rocket" else launch)[name] = float(x["primary"][symbol][j])
+    for name in _DISTURBANCE_VALUES:
+        if x["disturbances"][name] is not None:
+            disturbances[name] = float(x["disturbances"][name][j])
+    if "aircraft_angle_of_attack" in disturbances:
+        v = x["variations"]
+        alpha = disturbances["aircraft_angle_of_attack"]
+        disturbances["aircraft_angle_of_attack"] = alpha + float(formulas().eq34(
+            alpha_A=alpha, dW_over_W=v["weight_factor_variation"][j], drho_over_rho=v["air_density_variation"][j],
+            dV_A_over_V_A=v["aircraft_speed_variation"][j]))
+    return dataclasses.replace(rocket, **top, launch=dataclasses.replace(rocket.launch, **launch),
+                               disturbances=dataclasses.replace(rocket.disturbances, **disturbances))
+
+
+def source_sizes(rocket) -> dict:
+    """``{source id: mils}`` of the sources of :data:`ROLES` that apply to ``rocket``, by ``assess``'s records.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    dict
+    """
+    from rocket_sym.numeric.assessment import drift_ratios
+    from rocket_sym.numeric.dispersion import roll_effect
+    from rocket_sym.numeric.error_sources import SOURCES, Situation, satisfied
+    from rocket_sym.numeric.parameters import rocket_parameters
+
+    p = rocket_parameters(rocket)
+    roll_rate = rocket.disturbances.roll_rate
+    roll = roll_effect(roll_rate, p.k_per_s4, p.tau1) if roll_rate else None
+
+    class _Situation(Situation):
+        """The same evaluation, with the generated module looked up once (the budget evaluates ~20 rockets)."""
+
+        def formula(self, name: str, inputs: dict) -> float:
+            return float(getattr(module, name)(**inputs))
+
+    module = formulas()
+    situation = _Situation(rocket, p, drift_ratios(p.K, p.J, p.tau1), roll)
+    sizes = {}
+    for source in SOURCES:
+        if source.id in ROLES and satisfied(source.needs, rocket):
+            sizes[source.id] = float(source.size(situation, source.inputs(situation)))
+    if "off_axis_thrust_rolled" in sizes:
+        del sizes["off_axis_thrust"]
+    return sizes
+
+
 def deviations(model, variates: np.ndarray):
     """``assess``'s deviations summed, by direction, and the gust dispersion, for each column.
 
@@ -102,50 +175,21 @@ def deviations(model, variates: np.ndarray):
     gust : numpy.ndarray
         g, mils (0 without a gust).
     """
-    from rocket_sym.numeric.api import drift_ratio
-
     x = model.inputs(variates)
-    vals, d, v = x["primary"], x["disturbances"], x["variations"]
-    p, f = generated(), formulas()
-    lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
-    K, J, B = p.K(**vals), p.J(**vals), p.B(**vals)
     n = variates.shape[1]
-    ones, zeros = np.ones(n), np.zeros(n)
-    unit = drift_ratio(np.tile(K, 3), np.tile(J, 3), np.concatenate([zeros, zeros, ones]), np.tile(tau1, 3),
-                       theta1=np.concatenate([ones, zeros, zeros]),
-                       thetadot1=np.concatenate([zeros, ones, zeros]), length=REFERENCE_LENGTH).reshape(3, n)
-    y_theta, y_rate, y_B = unit
     mean = np.zeros((2, n))
-    directed = {}
-    if d["aircraft_angle_of_attack"] is not None:
-        alpha = d["aircraft_angle_of_attack"]
-        alpha = alpha + f.eq34(alpha_A=alpha, dW_over_W=v["weight_factor_variation"],
-                               drho_over_rho=v["air_density_variation"],
-                               dV_A_over_V_A=v["aircraft_speed_variation"])
-        mean[1] -= f.eq31(Delta_alpha_A=alpha, y_over_x=y_theta)
-    if d["cross_flow_angle"] is not None and d["cross_flow_distance"] is not None:
-        directed["cross_flow"] = f.eq41(C=d["cross_flow_distance"], lambda_=lam, theta_F=d["cross_flow_angle"],
-                                        tau1=tau1, y_over_x=y_rate)
-    if d["initial_yaw_rate"] is not None:
-        directed["initial_yaw_rate"] = f.yaw_rate_deviation(M=vals["M"], T=vals["T"], lambda_=lam,
-                                                            thetadot_t1=d["initial_yaw_rate"], y_over_x=y_rate)
-    if np.any(vals["epsilon"] != 0):
-        if d["roll_rate"] is not None:
-            reduction = f.roll_reduction(Omega=d["roll_rate"],
-                                         t_ref=f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1))
-            directed["thrust_offset"] = f.off_axis_thrust_rolled(B=B, roll_reduction=reduction, y_over_x=y_B)
-        else:
-            directed["thrust_offset"] = f.off_axis_thrust_error(B=B, y_over_x=y_B)
-    rings = {}
-    for name, size in directed.items():
-        if model.directions[name] is None:
-            rings[name] = np.abs(size)
-        else:
-            mean += size * _unit(np.full(n, model.directions[name]))
-    gust = np.zeros(n)
-    if model.disturbances["gust_speed"] and d["gust_length"] is not None:
-        gust = np.abs(f.eq43(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam,
-                             v=model.disturbances["gust_speed"], y_over_x=y_rate))
+    rings, gust = {}, np.zeros(n)
+    for j in range(n):
+        for source, size in source_sizes(_perturbed(model, x, j)).items():
+            role = ROLES[source]
+            if role == "vertical, below":
+                mean[1, j] -= size
+            elif role == "gust":
+                gust[j] = abs(size)
+            elif model.directions[role] is None:
+                rings.setdefault(role, np.zeros(n))[j] = abs(size)
+            else:
+                mean[:, j] += size * _unit(np.array(model.directions[role]))
     return mean, rings, gust
 
 

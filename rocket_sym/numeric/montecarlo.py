@@ -78,6 +78,10 @@ class Plan:
         (u, w) the sums are taken about, mils (the budget's mean).
     half_width : tuple
         Histogram half-widths (u, w), mils.
+    chunk : int
+        Samples per chunk (:data:`CHUNK`).
+    budget : Budget or None
+        The linear budget the centre and widths come from.
     """
 
     model: object
@@ -87,6 +91,7 @@ class Plan:
     centre: tuple
     half_width: tuple
     chunk: int = CHUNK
+    budget: Budget | None = None
 
     @property
     def chunks(self) -> int:
@@ -119,7 +124,8 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
     floor = max(1e-3, 0.25 * float(sigma.max()))
     half = tuple(float(max(SPAN * s, floor)) for s in sigma)
     sobol = min(samples, 8192) if sobol_samples is None else min(samples, sobol_samples)
-    return Plan(model, int(samples), int(seed), int(sobol), tuple(float(c) for c in budget.mean), half)
+    return Plan(model, int(samples), int(seed), int(sobol), tuple(float(c) for c in budget.mean), half,
+                budget=budget)
 
 
 def chunk_seed(seed: int, index: int) -> np.random.SeedSequence:
@@ -424,7 +430,8 @@ def run(plan: Plan, backend: str = "serial", workers: int = 1, client=None, prog
     -------
     Result
     """
-    budget = linear_budget(plan.model) if budget is None else budget
+    if budget is None:
+        budget = plan.budget if plan.budget is not None else linear_budget(plan.model)
     show = sys.stderr.isatty() if progress is None else progress
     reducer = Reducer(plan)
     total = plan.chunks

@@ -49,6 +49,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import FIELD_TABLES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
 from rocket_sym.numeric.parameters import PRIMARY_INPUTS, generated
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
@@ -61,13 +62,10 @@ MILS_PER_RADIAN = 1000.0
 PLANES = ("horizontal", "vertical")
 """The two planes through the flight direction: u (horizontal, positive to the right), w (vertical, up)."""
 
-FIELD_SYMBOLS = {
-    "rocket.mass": "M", "rocket.transverse_inertia": "I", "rocket.length": "L", "rocket.reference_area": "A",
-    "rocket.reference_diameter": "D", "rocket.thrust": "T", "rocket.CN_alpha": "C_N_alpha",
-    "rocket.CM_alpha": "C_M_alpha", "rocket.mass_flow_rate": "mu", "rocket.jet_damping_radius": "r_e",
-    "rocket.thrust_offset": "epsilon", "launch.air_density": "rho_a", "launch.speed": "V_1",
-}
-"""Field of the rocket file -> argument of the generated parameter functions (``Rocket.symbol_values``)."""
+FIELD_SYMBOLS = {f"{table}.{f.key}": f.quantity for table, fields in FIELD_TABLES.items() for f in fields
+                 if f.quantity in PRIMARY_INPUTS}
+"""Field of the rocket file -> argument of the generated parameter functions (``Rocket.symbol_values``), from
+the notation table (each field names its quantity)."""
 
 _DISTURBANCE_VALUES = ("aircraft_angle_of_attack", "cross_flow_angle", "cross_flow_distance", "gust_length",
                        "roll_rate", "initial_yaw_rate")
@@ -118,6 +116,8 @@ class Model:
     factors : tuple of Factor
     directions : dict
         Fixed directions (rad from the vertical) of the directed disturbances; None where uniform.
+    rocket : Rocket
+        The nominal rocket (SI floats; the linear budget evaluates ``assess``'s records on it).
     """
 
     name: str
@@ -126,6 +126,7 @@ class Model:
     disturbances: dict
     factors: tuple
     directions: dict
+    rocket: object = None
 
     @property
     def columns(self) -> int:
@@ -358,7 +359,7 @@ def build_model(rocket, uncertainty=None) -> Model:
     disturbances["roll_rate"] = d.roll_rate or None  # Ω = 0: no roll, as in assess
     disturbances["gust_speed"] = d.gust_speed
     return Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
-                 dict(u.directions))
+                 dict(u.directions), rocket)
 
 
 def pint_sample(rocket, model: Model, variates: np.ndarray, j: int):

@@ -44,8 +44,8 @@ import math
 from dataclasses import dataclass
 
 from rocket_sym.errors import InputError
-from rocket_sym.numeric.rocket import (DISTURBANCE_FIELDS, LAUNCH_FIELDS, ROCKET_FIELDS, _PARSE_ERRORS,
-                                       _unknown, unit_registry)
+from rocket_sym.notation import FIELD_TABLES
+from rocket_sym.numeric.rocket import _PARSE_ERRORS, _unknown, unit_registry
 
 __all__ = ["Entry", "Uncertainty", "uncertainty_of", "flatten_table", "VARIATIONS", "MAX_RELATIVE_SIGMA",
            "DIRECTIONS", "SIGNED_FIELDS", "DEFAULTED", "field_tables"]
@@ -69,8 +69,8 @@ SIGNED_FIELDS = ("rocket.thrust_offset", "disturbances.aircraft_angle_of_attack"
 
 
 def field_tables() -> dict:
-    """The tables an ``[uncertainty]`` key may name, with their fields."""
-    return {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+    """The tables an ``[uncertainty]`` key may name, with their fields (:data:`rocket_sym.notation.FIELD_TABLES`)."""
+    return dict(FIELD_TABLES)
 
 
 @dataclass(frozen=True)
