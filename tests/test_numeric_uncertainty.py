@@ -140,3 +140,16 @@ def test_the_example_has_an_uncertainty_table_and_assess_ignores_it():
     from rocket_sym.numeric.parameters import rocket_parameters
 
     assert rocket_parameters(rocket) == rocket_parameters(rocket_from_dict(plain))
+
+
+def test_every_argument_of_the_parameter_functions_has_its_field():
+    from rocket_sym.numeric.parameters import PRIMARY_INPUTS
+    from rocket_sym.numeric.sampling import FIELD_SYMBOLS
+
+    assert sorted(FIELD_SYMBOLS.values()) == sorted(PRIMARY_INPUTS)
+    rocket = load_rocket(DATA / "generic.toml")
+    values = rocket.symbol_values()
+    for key, symbol in FIELD_SYMBOLS.items():
+        table, _, name = key.partition(".")
+        holder = rocket if table == "rocket" else rocket.launch
+        assert getattr(holder, name) == values[symbol], key
