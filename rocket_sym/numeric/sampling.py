@@ -328,6 +328,12 @@ def build_model(rocket, uncertainty=None) -> Model:
     """
     u = uncertainty_of(rocket) if uncertainty is None else uncertainty
     d = rocket.disturbances
+    sampled = {*FIELD_SYMBOLS, "rocket.nozzle_flow_radius", "rocket.burning_surface_radius",
+               *(f"disturbances.{name}" for name in _DISTURBANCE_VALUES)}
+    for e in u.entries:
+        if e.key not in sampled:  # a field the file format knows but this model does not take
+            raise InputError(f"uncertainty.{e.key}: the Monte Carlo's model does not vary {e.key} (it varies "
+                             f"{', '.join(sorted(sampled))})")
     factors = [Factor(e.key, "normal", e.sigma) for e in u.entries if e.sigma > 0]
     # A variation whose disturbance is absent changes nothing: no factor.
     acts = {name: d.aircraft_angle_of_attack is not None for name in _WEATHERCOCKING_VARIATIONS}

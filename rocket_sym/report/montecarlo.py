@@ -2,13 +2,14 @@
 
 JSON keys (stable): ``samples``, ``seed``, ``model``, ``mean_deviation_mils`` (``{"horizontal", "vertical"}``:
 the sight correction), ``dispersion_mils`` (1σ in a plane through the flight direction, sqrt(tr Σ / 2):
-each plane's when the dispersion is round), ``dispersion_by_plane_mils``, ``correlation``, ``cep_mils``,
+each plane's when the dispersion is round), ``dispersion_by_plane_mils``, ``correlation``, ``shape``
+(skewness, kurtosis per plane), ``cep_mils``,
 ``ellipses`` (``"50"``, ``"95"``: semi-axes, angle, fraction of the samples inside), ``linear_budget_mils``
 (the first-order prediction of ``dispersion_mils``), ``linear_budget`` (the same statistics predicted, with
 the sources), ``difference`` (Monte Carlo − budget), ``sampling_error`` (1σ of the estimates), ``shares``
 (``{factor: {"first_order", "total", "linear"}}``: Sobol indices and the budget's share of the variance),
-``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``assumptions``, ``warnings``, ``uncertainty``,
-``rocket``.  The computation is :mod:`rocket_sym.numeric.montecarlo`.
+``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``workers``, ``assumptions``, ``warnings``,
+``uncertainty``, ``inputs`` (every input in SI, as ``assess``), ``rocket``.  The computation is :mod:`rocket_sym.numeric.montecarlo`.
 """
 
 from __future__ import annotations
@@ -263,6 +264,7 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         "assumptions": list(ASSUMPTIONS),
         "warnings": notes,
         "uncertainty": uncertainty_of(rocket).to_dict(),
+        "inputs": rocket.to_dict(),
     }
 
 
