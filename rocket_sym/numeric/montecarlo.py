@@ -39,7 +39,6 @@ Examples
 from __future__ import annotations
 
 import math
-import os
 import sys
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -467,10 +466,3 @@ def run(plan: Plan, backend: str = "serial", workers: int = 1, client=None, prog
         raise ValueError(f"unknown backend {backend!r}")
     return reducer.result(budget)
 
-
-def default_threads() -> int:
-    """CPUs this process may use."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:
-        return max(1, os.cpu_count() or 1)

@@ -3,9 +3,11 @@
 **Conversion.**  The rocket file is converted once with pint (:func:`~rocket_sym.numeric.rocket.load_rocket`,
 :func:`~rocket_sym.numeric.uncertainty.uncertainty_of`): every nominal value and every σ becomes an SI
 float.  A sample is then ``nominal + σ z`` in SI (z standard normal), for a whole chunk of samples at
-once in NumPy; pint per sample would cost about 1 ms, a million samples 20 minutes.  Since pint's
+once in NumPy; pint per sample (a rocket file's fields parsed and converted) measured 76 ms against 6 µs
+vectorised (on the loaded 2-core machine): a million samples would take 21 hours.  Since pint's
 conversion of a quantity is a multiplication by a constant, the two are the same number to rounding:
-:func:`pint_sample` writes a sample back in the file's own units, reads it through the same pint-checked
+:func:`pint_sample` draws a sample from the same variates in the file's own units (σ converted to them by
+pint), writes it as strings with their units and reads it through the same pint-checked
 :func:`~rocket_sym.numeric.rocket.rocket_from_dict` as ``convert``, and the tests (and every run, on its
 first samples) check that the two agree to 1e-12.
 
