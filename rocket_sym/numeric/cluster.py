@@ -35,6 +35,7 @@ def local_client(n_workers: int):
     distributed.Client
         Close it (``client.close(); client.cluster.close()``) or use it as a context manager.
     """
+    import logging
     import os
 
     from distributed import Client, LocalCluster
@@ -42,8 +43,10 @@ def local_client(n_workers: int):
     env = {**WORKER_ENV}
     if os.environ.get("ROCKET_SYM_CACHE_DIR"):
         env["ROCKET_SYM_CACHE_DIR"] = os.environ["ROCKET_SYM_CACHE_DIR"]
+    # silence_logs: the workers' heartbeat complaints while the cluster shuts down are not the user's concern;
+    # a failing chunk still raises in this process.
     cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                           env=env)
+                           env=env, silence_logs=logging.CRITICAL)
     return Client(cluster)
 
 
