@@ -219,3 +219,15 @@ def test_progress_bar_on_stderr(capsys):
     mc.run(_plan(samples=2 * 2048, sobol=0), progress=True)
     err = capsys.readouterr().err
     assert "2/2 chunks" in err and err.endswith("\n")
+
+
+def test_every_role_of_the_budget_is_a_source_of_assess():
+    # A renamed or removed record would silently drop out of the budget: refuse that here.
+    from rocket_sym.numeric.error_sources import SOURCES
+    from rocket_sym.numeric.linear_budget import ROLES
+
+    ids = {s.id for s in SOURCES}
+    assert set(ROLES) <= ids, set(ROLES) - ids
+    kinds = {s.id: s.kind for s in SOURCES}
+    assert {kinds[k] for k in ("weathercocking_deviation", "cross_flow_deviation", "yaw_rate_deviation")} \
+        == {"deviation"}
