@@ -153,3 +153,15 @@ def test_every_argument_of_the_parameter_functions_has_its_field():
         table, _, name = key.partition(".")
         holder = rocket if table == "rocket" else rocket.launch
         assert getattr(holder, name) == values[symbol], key
+
+
+def test_the_jet_damping_radii_vary_through_r_e_squared():
+    from rocket_sym.numeric.sampling import RADII
+
+    names = [key.partition(".")[2] for key in RADII]
+    rocket = rocket_from_dict(_with({"rocket": {names[0]: "3 %", names[1]: "0.01 ft"}}))
+    model = build_model(rocket)
+    variates = model.draw(np.random.default_rng(8), 4)
+    assert check_conversion(rocket, model, variates, count=4) <= 1e-12
+    r_e = model.inputs(variates)["primary"]["r_e"]
+    assert np.all(r_e != rocket.jet_damping_radius) and np.allclose(r_e, rocket.jet_damping_radius, rtol=0.2)

@@ -69,6 +69,10 @@ FIELD_SYMBOLS = {f"{table}.{f.key}": f.quantity for table, fields in FIELD_TABLE
 """Field of the rocket file -> argument of the generated parameter functions (``Rocket.symbol_values``), from
 the notation table (each field names its quantity)."""
 
+RADII = tuple(f"rocket.{f.key}" for quantity in ("R_e", "R_B") for f in FIELD_TABLES["rocket"]
+              if f.quantity == quantity)
+"""The fields of R_e and R_B (r_e² = R_e² − R_B²), from the notation table."""
+
 _DISTURBANCE_VALUES = ("aircraft_angle_of_attack", "cross_flow_angle", "cross_flow_distance", "gust_length",
                        "roll_rate", "initial_yaw_rate")
 
@@ -189,12 +193,12 @@ class Model:
         symbol_key = {v: k for k, v in FIELD_SYMBOLS.items()}
         primary = {sym: value(symbol_key[sym], self.primary[sym]) for sym in PRIMARY_INPUTS}
         if self.radii is not None:
-            R_e = value("rocket.nozzle_flow_radius", self.radii[0])
-            R_B = value("rocket.burning_surface_radius", self.radii[1])
+            R_e = value(RADII[0], self.radii[0])
+            R_B = value(RADII[1], self.radii[1])
             bad = R_e < R_B
             if bad.any():
-                raise InputError("uncertainty.rocket.nozzle_flow_radius/burning_surface_radius: a sample has "
-                                 "R_e < R_B (negative r_e²); reduce their σ")
+                raise InputError(f"uncertainty.{RADII[0]}/{RADII[1]}: a sample has R_e < R_B (negative r_e²); "
+                                 "reduce their σ")
             primary["r_e"] = np.sqrt(R_e**2 - R_B**2)  # r_e² = R_e² − R_B², as rocket.py
         variations = {}
         for name in ("weight_factor_variation", "air_density_variation", "aircraft_speed_variation",
@@ -330,7 +334,7 @@ def build_model(rocket, uncertainty=None) -> Model:
     """
     u = uncertainty_of(rocket) if uncertainty is None else uncertainty
     d = rocket.disturbances
-    sampled = {*FIELD_SYMBOLS, "rocket.nozzle_flow_radius", "rocket.burning_surface_radius",
+    sampled = {*FIELD_SYMBOLS, *RADII,
                *(f"disturbances.{name}" for name in _DISTURBANCE_VALUES)}
     for e in u.entries:
         if e.key not in sampled:  # a field the file format knows but this model does not take
@@ -359,10 +363,11 @@ def build_model(rocket, uncertainty=None) -> Model:
         if direction is None and present[name]:
             factors.append(Factor(f"direction.{name}", "angle", 1.0))
     radii = None
-    if rocket.nozzle_flow_radius is not None:
-        radii = (rocket.nozzle_flow_radius, rocket.burning_surface_radius)
-    elif any(e.key in ("rocket.nozzle_flow_radius", "rocket.burning_surface_radius") for e in u.entries):
-        raise InputError("uncertainty.rocket.nozzle_flow_radius: the file gives r_e directly")
+    R_e, R_B = (getattr(rocket, key.partition(".")[2]) for key in RADII)
+    if R_e is not None:
+        radii = (R_e, R_B)
+    elif any(e.key in RADII for e in u.entries):
+        raise InputError(f"uncertainty.{RADII[0]}: the file gives r_e directly (rocket.jet_damping_radius)")
     disturbances = {name: getattr(d, name) for name in _DISTURBANCE_VALUES}
     disturbances["roll_rate"] = d.roll_rate or None  # Ω = 0: no roll, as in assess
     disturbances["gust_speed"] = d.gust_speed
