@@ -143,7 +143,7 @@ def test_the_example_has_an_uncertainty_table_and_assess_ignores_it():
 
 
 def test_every_argument_of_the_parameter_functions_has_its_field():
-    from rocket_sym.numeric.parameters import PRIMARY_INPUTS
+    from rocket_sym.notation import PRIMARY_INPUTS
     from rocket_sym.numeric.sampling import FIELD_SYMBOLS
 
     assert sorted(FIELD_SYMBOLS.values()) == sorted(PRIMARY_INPUTS)

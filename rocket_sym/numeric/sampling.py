@@ -51,9 +51,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocket_sym.errors import InputError
-from rocket_sym.notation import FIELD_TABLES
+from rocket_sym.notation import FIELD_TABLES, PRIMARY_INPUTS
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
-from rocket_sym.numeric.parameters import PRIMARY_INPUTS, generated
+from rocket_sym.numeric.parameters import generated
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
 
 __all__ = ["Factor", "Model", "build_model", "pint_sample", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
@@ -114,7 +114,7 @@ class Model:
     name : str
         The rocket's name.
     primary : dict
-        Nominal values of :data:`~rocket_sym.numeric.parameters.PRIMARY_INPUTS`, SI.
+        Nominal values of :data:`~rocket_sym.notation.PRIMARY_INPUTS`, SI.
     radii : tuple or None
         (R_e, R_B) when the file gives them (r_e² = R_e² − R_B²), else None.
     disturbances : dict
