@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from derivation import (computations, empirical, equations_of_motion, forces, interpretation, transformations,
-                        yaw_wavelength)
+from derivation import (computations, empirical, equations_of_motion, forces, interpretation, off_axis_thrust,
+                        transformations, yaw_wavelength)
 from derivation.check import EquationCheck, check_section
 
 __all__ = ["SECTIONS", "check_all"]
@@ -27,6 +27,7 @@ SECTIONS = (
     transformations,
     computations,
     empirical,
+    off_axis_thrust,
     interpretation,
 )
 """The section modules, in the report's order."""

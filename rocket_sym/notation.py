@@ -183,6 +183,11 @@ ROCKET_FIELDS = (
     _field("jet_damping_radius", "r_e", "r_e", "[length]", "m", "a length", '"1.83 ft"', **_OPTIONAL),
     _field("thrust_offset", "ε", "epsilon", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
            required=False, sign="any"),
+    # The rolling rocket (rocket_sym.symbolic.rolling): the trim is a property of the rocket as built (a fin
+    # misalignment, a bent body), like the thrust offset, so it belongs in [rocket]; so does the roll inertia.
+    _field("trim_angle", "δ_t", "delta_t", example='"0.002 rad"', **_OPTIONAL, **_ANGLE),
+    _field("axial_inertia", "I_x", "I_x", "[mass]*[length]**2", "kg*m**2", "a moment of inertia (mass × length²)",
+           '"0.005 slug*ft**2"', **_OPTIONAL),
 )
 """Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
 

@@ -66,7 +66,8 @@ def test_budget_terms_equal_assess_for_each_source_alone():
     assert abs(got["disturbances.aircraft_speed_variation"][1]) == pytest.approx(
         wc["mils_from_dV_A_over_V_A"], rel=1e-6)
     assert got["disturbances.gust_speed"][0] == pytest.approx(errors["gust_dispersion"].mils, rel=1e-12)
-    assert budget.off_axis_mils == pytest.approx(errors["off_axis_thrust_rolled"].mils, rel=1e-12)
+    rolled = errors["off_axis_thrust_rolled"].inputs  # the report's heuristic, as the planar model applies it
+    assert budget.off_axis_mils == pytest.approx(rolled["report_heuristic_mils"], rel=1e-12)
     assert budget.mean[1] == pytest.approx(-errors["weathercocking_deviation"].mils
                                            + errors["cross_flow_deviation"].mils, rel=1e-12)
 

@@ -86,13 +86,14 @@ ROLES = {
     "weathercocking_deviation": "vertical, below",
     "cross_flow_deviation": "cross_flow",
     "yaw_rate_deviation": "initial_yaw_rate",
-    "off_axis_thrust_rolled": "thrust_offset",
     "off_axis_thrust": "thrust_offset",
     "gust_dispersion": "gust",
 }
 """``assess``'s sources the budget uses: a deviation in a direction (``direction.*`` of the ``[uncertainty]``
-table; uniform makes it a ring), or the gust's per-plane 1σ.  With a roll rate the rolled off-axis error
-replaces the unrolled one (as the Monte Carlo's model does); the other records (one yaw cycle, (42) with
+table; uniform makes it a ring), or the gust's per-plane 1σ.  With a roll rate the off-axis error is the
+report's heuristic ``off_axis_thrust_rolled`` (B y/x / R_Ω, R_Ω = Ω t_r), which the planar Monte Carlo
+model applies too; ``assess``'s rolled record now gives the two-plane rolling model's value (issue 10),
+the prediction for ``--model rolling``, not for this one.  The other records (one yaw cycle, (42) with
 e_V = 1, the slope form) are alternative readings of the same sources, not more of them."""
 
 
@@ -150,8 +151,10 @@ def source_sizes(rocket) -> dict:
     for source in SOURCES:
         if source.id in ROLES and satisfied(source.needs, rocket):
             sizes[source.id] = float(source.size(situation, source.inputs(situation)))
-    if "off_axis_thrust_rolled" in sizes:
-        del sizes["off_axis_thrust"]
+    if roll is not None and "off_axis_thrust" in sizes:  # the report's heuristic, as the planar model
+        sizes["off_axis_thrust"] = abs(situation.formula(
+            "off_axis_thrust_rolled", {"B": p.B, "y_over_x": situation.drift.off_axis_thrust,
+                                       "roll_reduction": roll.reduction}))
     return sizes
 
 

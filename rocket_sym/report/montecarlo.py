@@ -189,9 +189,16 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
             e = errors[error_id]
             entry["assess"] = {"id": error_id, "mils": e.inputs[key] if key else e.mils}
         if f.name == "direction.thrust_offset":
-            error_id = "off_axis_thrust_rolled" if "off_axis_thrust_rolled" in errors else "off_axis_thrust"
-            if error_id in errors:
-                entry["assess"] = {"id": error_id, "mils": errors[error_id].mils}
+            rolled = errors.get("off_axis_thrust_rolled")
+            if rolled is not None and "report_heuristic_mils" in rolled.inputs:
+                # the planar model's roll is the report's heuristic; assess gives it beside the two-plane value
+                entry["assess"] = {"id": "off_axis_thrust_rolled (report_heuristic_mils)",
+                                   "mils": rolled.inputs["report_heuristic_mils"],
+                                   "two_plane_model_mils": rolled.mils}
+            elif rolled is not None:
+                entry["assess"] = {"id": "off_axis_thrust_rolled", "mils": rolled.mils}
+            elif "off_axis_thrust" in errors:
+                entry["assess"] = {"id": "off_axis_thrust", "mils": errors["off_axis_thrust"].mils}
         sources.append(entry)
     mean_sources = {k: {"mils": errors[k].mils, "formula": errors[k].formula}
                     for k in ("weathercocking_deviation", "cross_flow_deviation", "yaw_rate_deviation")
@@ -214,6 +221,13 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
                      f"({difference / budget.dispersion:+.2%}), beyond its sampling error "
                      f"({error_of_sigma:.2g} mils): first-order propagation misses that much "
                      "(second-order terms of the inputs' effects)")
+    rolled = errors.get("off_axis_thrust_rolled")
+    if rolled is not None and "report_heuristic_mils" in rolled.inputs:
+        h = rolled.inputs["report_heuristic_mils"]
+        if abs(rolled.mils - h) > 0.1 * h:
+            notes.append(f"the rolled off-axis thrust error is the report's heuristic here, {h:.3g} mils "
+                         f"(B y/x / R_Ω); assess's two-plane rolling model gives {rolled.mils:.3g} mils: this "
+                         "linear planar Monte Carlo does not integrate the roll (--model rolling would)")
     shift = result.mean - budget.mean
     error_of_mean = sigma / math.sqrt(n)
     for plane, d, e in zip(PLANES, shift, error_of_mean):
