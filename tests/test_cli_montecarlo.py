@@ -56,6 +56,10 @@ def test_markdown_shows_the_budget_beside_the_monte_carlo(capsys):
 @pytest.mark.parametrize("model, words", [("rolling", "rolling two-plane model"), ("full", "fuller planar model"),
                                           ("nonsense", "unknown model")])
 def test_models_not_available_are_refused_with_what_is_missing(model, words, capsys):
+    from rocket_sym.codegen.models import MODELS as REGISTERED
+
+    if model in REGISTERED:  # the generator has it (issue 10's rolling model), the sampler not yet
+        words = "no sampler"
     assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "10", "--model", model]) == 2
     err = capsys.readouterr().err
     assert words in err and "available: linear" in err and "Traceback" not in err
