@@ -1,0 +1,328 @@
+"""The linear error budget: the first-order prediction of a Monte Carlo's statistics from ``assess``'s sources.
+
+The mean deviation (sight correction) is the sum of ``assess``'s deviations, each in its direction:
+weathercocking (31) with Δα_A → α_A (vertical, below the pointing direction), the cross flow (41) and the
+yaw rate at firing, evaluated by ``assess``'s own records (:data:`rocket_sym.numeric.error_sources.SOURCES`,
+:data:`ROLES` says which and how each enters) at the unit cases' y/x (θ₁ = 1, θ̇₁ = 1, B = 1, from the
+integrator at the rocket's K, J, τ₁).  That sum, as a function of every random input, is
+differentiated by central differences (step ``STEP`` standard deviations): each input's 1σ moves the
+mean by J σ, and independent inputs add their covariances,
+
+    Σ = Σ_j (J_j σ_j)(J_j σ_j)ᵀ + (m²/2) I + g² I,
+
+where the last two are the sources that point in a random direction: the off-axis thrust error m
+(``off_axis_thrust_error``, or ``off_axis_thrust_rolled`` with a roll rate) uniform in roll angle, a ring
+whose variance in each plane is m²/2 (its own σ adds (J_m σ)²/2), and the gust (43), whose two components
+are normal with 1σ g each.  The variations ΔW′/W′, Δρ_a/ρ_a, ΔV_A/V_A enter through (34), the linear form,
+where the Monte Carlo uses (32) itself; for them J σ is exactly ``assess``'s (35) per variation, for
+ΔV₁/V₁ it is ``assess``'s ``cross_flow_dispersion_slope`` plus what ``assess`` does not count (τ₁ ∝ V₁
+moves every y/x, the weathercocking's too).
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> from rocket_sym.numeric.sampling import build_model
+>>> b = linear_budget(build_model(load_rocket(files("rocket_sym.data") / "generic.toml")))
+>>> round(float(b.mean[1]), 1)  # weathercocking (31) below the pointing direction, cross flow (41) above it
+-14.5
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from rocket_sym.numeric.dispersion import formulas
+
+__all__ = ["STEP", "ROLES", "Budget", "linear_budget", "deviations", "source_sizes", "cep_of_normal", "ellipse"]
+
+STEP = 1e-3
+"""Central-difference step, in standard deviations of each input."""
+
+
+@dataclass(frozen=True)
+class Budget:
+    """The first-order prediction.
+
+    Attributes
+    ----------
+    mean : numpy.ndarray
+        (u, w), mils: the sum of ``assess``'s deviations.
+    covariance : numpy.ndarray
+        2 × 2, mils².
+    contributions : dict
+        ``{factor name: (u, w) mils moved by its 1σ}`` for the normal inputs; for the random-direction
+        sources the per-plane 1σ ``(s, s)``.
+    variance_shares : dict
+        ``{factor name: share of tr Σ}``.
+    off_axis_mils : float
+        Off-axis-thrust error m at the nominal inputs.
+    gust_mils : float
+        Gust dispersion g (43) at the nominal inputs.
+    ring_radius : dict
+        ``{factor name: mils}``: how much its 1σ changes the size of the random-direction deviations
+        (their variance grows by its square over 2 in each plane).
+    """
+
+    mean: np.ndarray
+    covariance: np.ndarray
+    contributions: dict
+    variance_shares: dict
+    off_axis_mils: float
+    gust_mils: float
+    ring_radius: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def dispersion(self) -> float:
+        """In-plane 1σ averaged over the planes' orientation, sqrt(tr Σ / 2), mils."""
+        return math.sqrt(np.trace(self.covariance) / 2)
+
+
+ROLES = {
+    "weathercocking_deviation": "vertical, below",
+    "cross_flow_deviation": "cross_flow",
+    "yaw_rate_deviation": "initial_yaw_rate",
+    "off_axis_thrust": "thrust_offset",
+    "gust_dispersion": "gust",
+}
+"""``assess``'s sources the budget uses: a deviation in a direction (``direction.*`` of the ``[uncertainty]``
+table; uniform makes it a ring), or the gust's per-plane 1σ.  With a roll rate the off-axis error is the
+report's heuristic ``off_axis_thrust_rolled`` (B y/x / R_Ω, R_Ω = Ω t_r), which the planar Monte Carlo
+model applies too; ``assess``'s rolled record now gives the two-plane rolling model's value (issue 10),
+the prediction for ``--model rolling``, not for this one.  The other records (one yaw cycle, (42) with
+e_V = 1, the slope form) are alternative readings of the same sources, not more of them."""
+
+
+def _perturbed(model, x: dict, j: int):
+    """The nominal rocket with the inputs of column ``j`` of :meth:`Model.inputs` (α_A moved by (34))."""
+    from rocket_sym.numeric.sampling import FIELD_SYMBOLS, _DISTURBANCE_VALUES
+
+    rocket = model.rocket
+    top, launch, disturbances = {}, {}, {}
+    for key, symbol in FIELD_SYMBOLS.items():
+        table, _, name = key.partition(".")
+        (top if table == "rocket" else launch)[name] = float(x["primary"][symbol][j])
+    for name in _DISTURBANCE_VALUES:
+        if x["disturbances"][name] is not None:
+            disturbances[name] = float(x["disturbances"][name][j])
+    if "aircraft_angle_of_attack" in disturbances:
+        v = x["variations"]
+        alpha = disturbances["aircraft_angle_of_attack"]
+        disturbances["aircraft_angle_of_attack"] = alpha + float(formulas().eq34(
+            alpha_A=alpha, dW_over_W=v["weight_factor_variation"][j], drho_over_rho=v["air_density_variation"][j],
+            dV_A_over_V_A=v["aircraft_speed_variation"][j]))
+    return dataclasses.replace(rocket, **top, launch=dataclasses.replace(rocket.launch, **launch),
+                               disturbances=dataclasses.replace(rocket.disturbances, **disturbances))
+
+
+def source_sizes(rocket) -> dict:
+    """``{source id: mils}`` of the sources of :data:`ROLES` that apply to ``rocket``, by ``assess``'s records.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    dict
+    """
+    from rocket_sym.numeric.assessment import drift_ratios
+    from rocket_sym.numeric.dispersion import roll_effect
+    from rocket_sym.numeric.error_sources import SOURCES, Situation, satisfied
+    from rocket_sym.numeric.parameters import rocket_parameters
+
+    p = rocket_parameters(rocket)
+    roll_rate = rocket.disturbances.roll_rate
+    roll = roll_effect(roll_rate, p.k_per_s4, p.tau1) if roll_rate else None
+
+    class _Situation(Situation):
+        """The same evaluation, with the generated module looked up once (the budget evaluates ~20 rockets)."""
+
+        def formula(self, name: str, inputs: dict) -> float:
+            return float(getattr(module, name)(**inputs))
+
+    module = formulas()
+    situation = _Situation(rocket, p, drift_ratios(p.K, p.J, p.tau1), roll)
+    sizes = {}
+    for source in SOURCES:
+        if source.id in ROLES and satisfied(source.needs, rocket):
+            sizes[source.id] = float(source.size(situation, source.inputs(situation)))
+    if roll is not None and "off_axis_thrust" in sizes:  # the report's heuristic, as the planar model
+        sizes["off_axis_thrust"] = abs(situation.formula(
+            "off_axis_thrust_rolled", {"B": p.B, "y_over_x": situation.drift.off_axis_thrust,
+                                       "roll_reduction": roll.reduction}))
+    return sizes
+
+
+def deviations(model, variates: np.ndarray):
+    """``assess``'s deviations summed, by direction, and the gust dispersion, for each column.
+
+    Parameters
+    ----------
+    model : Model
+        From :func:`~rocket_sym.numeric.sampling.build_model`.
+    variates : numpy.ndarray
+        Standard variates (columns), as :meth:`Model.draw` gives them.
+
+    Returns
+    -------
+    mean : numpy.ndarray
+        ``(2, n)``: u, w in mils, of the deviations in a fixed direction.
+    rings : dict
+        ``{"thrust_offset"|"cross_flow"|"initial_yaw_rate": size in mils}`` of the deviations whose
+        direction is uniform in roll angle (the off-axis thrust error by default).
+    gust : numpy.ndarray
+        g, mils (0 without a gust).
+    """
+    x = model.inputs(variates)
+    n = variates.shape[1]
+    mean = np.zeros((2, n))
+    rings, gust = {}, np.zeros(n)
+    for j in range(n):
+        for source, size in source_sizes(_perturbed(model, x, j)).items():
+            role = ROLES[source]
+            if role == "vertical, below":
+                mean[1, j] -= size
+            elif role == "gust":
+                gust[j] = abs(size)
+            elif model.directions[role] is None:
+                rings.setdefault(role, np.zeros(n))[j] = abs(size)
+            else:
+                mean[:, j] += size * _unit(np.array(model.directions[role]))
+    return mean, rings, gust
+
+
+def _unit(angle):
+    return np.stack([np.sin(angle), np.cos(angle)])
+
+
+def linear_budget(model) -> Budget:
+    """First-order mean and covariance of the impact angle (see the module's docstring).
+
+    Parameters
+    ----------
+    model : Model
+
+    Returns
+    -------
+    Budget
+    """
+    slices = model.slices()
+    normal = [f for f in model.factors if f.kind == "normal" and f.name != "disturbances.gust_speed"]
+    columns = [np.zeros(model.columns)]
+    for f in normal:
+        for sign in (1.0, -1.0):
+            column = np.zeros(model.columns)
+            column[slices[f.name]] = sign * STEP
+            columns.append(column)
+    mean, rings, gust = deviations(model, np.stack(columns, axis=1))
+    covariance = np.zeros((2, 2))
+    contributions, shares, ring_radius = {}, {}, {}
+    ring_variance = sum(float(m[0]) ** 2 for m in rings.values())
+    for i, f in enumerate(normal):
+        j = (mean[:, 1 + 2 * i] - mean[:, 2 + 2 * i]) / (2 * STEP)
+        radial = sum(((m[1 + 2 * i] - m[2 + 2 * i]) / (2 * STEP)) ** 2 for m in rings.values())
+        contributions[f.name] = j
+        ring_radius[f.name] = math.sqrt(radial)
+        covariance += np.outer(j, j)
+        ring_variance += radial
+        shares[f.name] = float(j @ j) + radial
+    covariance += np.eye(2) * (ring_variance / 2 + gust[0] ** 2)
+    for f in model.factors:
+        if f.name == "disturbances.gust_speed":
+            contributions[f.name] = np.array([gust[0], gust[0]])
+            shares[f.name] = 2 * gust[0] ** 2
+        elif f.kind == "angle":
+            size = float(rings[f.name.partition(".")[2]][0])
+            contributions[f.name] = np.full(2, size / math.sqrt(2))
+            shares[f.name] = size**2
+    total = float(np.trace(covariance))
+    shares = {name: (share / total if total > 0 else 0.0) for name, share in shares.items()}
+    off_axis = float(rings["thrust_offset"][0]) if "thrust_offset" in rings else 0.0
+    return Budget(mean[:, 0].copy(), covariance, contributions, shares, off_axis, float(gust[0]), ring_radius)
+
+
+def cep_of_normal(covariance: np.ndarray) -> float:
+    """Circular error probable of a two-dimensional normal distribution about its mean.
+
+    In polar co-ordinates about the mean, with the principal standard deviations σ₁, σ₂ and
+    q(φ) = cos²φ/σ₁² + sin²φ/σ₂², P(r < c) = (1/(2πσ₁σ₂)) ∫ (1 − exp(−c² q/2))/q dφ, solved for P = 1/2.
+
+    Parameters
+    ----------
+    covariance : numpy.ndarray
+        2 × 2.
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(cep_of_normal(np.eye(2)), 4)  # sqrt(2 ln 2) for a circular one
+    1.1774
+    """
+    s1, s2 = np.sqrt(np.clip(np.linalg.eigvalsh(covariance), 0.0, None))[::-1]
+    if s1 == 0:
+        return 0.0
+    if s2 < 1e-4 * s1:  # one-dimensional (to 1e-8): the median of |x|, σ₁ Φ⁻¹(3/4)
+        return float(s1 * _bisect(lambda x: math.erf(x / math.sqrt(2)) - 0.5, 0.0, 10.0))
+    # The integrand is smooth and periodic in φ: the midpoint rule converges geometrically; its peak near
+    # φ = π/2 is σ₂/σ₁ wide, hence the number of points.
+    n = int(min(1_000_000, max(4096, 64 * s1 / s2)))
+    phi = (np.arange(n) + 0.5) * (math.pi / 2 / n)
+    q = np.cos(phi) ** 2 / s1**2 + np.sin(phi) ** 2 / s2**2
+
+    def inside(c):
+        return float(np.mean(-np.expm1(-c**2 * q / 2) / q)) / (s1 * s2) - 0.5
+
+    return float(_bisect(inside, 0.0, 10 * s1))
+
+
+def _bisect(f, low: float, high: float) -> float:
+    """The root of an increasing ``f`` in [low, high], to the last bits (bisection)."""
+    for _ in range(200):
+        middle = (low + high) / 2
+        if middle in (low, high):
+            break
+        if f(middle) < 0:
+            low = middle
+        else:
+            high = middle
+    return (low + high) / 2
+
+
+def ellipse(covariance: np.ndarray, probability: float) -> dict:
+    """The ellipse holding ``probability`` of a two-dimensional normal distribution.
+
+    Parameters
+    ----------
+    covariance : numpy.ndarray
+        2 × 2, mils².
+    probability : float
+        0.5 or 0.95, say.
+
+    Returns
+    -------
+    dict
+        ``semi_major_mils``, ``semi_minor_mils``, ``angle_deg`` (of the major axis, from the horizontal
+        towards the vertical) and ``chi2`` (−2 ln(1 − p), the squared Mahalanobis radius).
+
+    Examples
+    --------
+    >>> e = ellipse(np.diag([4.0, 1.0]), 0.5)
+    >>> round(e["semi_major_mils"], 4), round(e["angle_deg"], 1)
+    (2.3548, 0.0)
+    """
+    chi2 = -2 * math.log(1 - probability)
+    values, vectors = np.linalg.eigh(covariance)
+    major = vectors[:, 1]
+    angle = math.degrees(math.atan2(major[1], major[0]))
+    if angle <= -90 or angle > 90:  # an axis, not a direction: (-90, 90]
+        angle = angle - 180 if angle > 90 else angle + 180
+    return {"semi_major_mils": math.sqrt(max(values[1], 0) * chi2),
+            "semi_minor_mils": math.sqrt(max(values[0], 0) * chi2), "angle_deg": angle, "chi2": chi2}
