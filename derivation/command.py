@@ -49,10 +49,12 @@ def render(fmt: str) -> str:
     if fmt not in FORMATS:
         raise InputError(f"--format: unknown format {fmt!r}; expected one of {', '.join(FORMATS)}")
     path = _cached_path(fmt)
-    try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
-        pass
+    cached = disk.read_bytes(path)
+    if cached is not None:
+        try:
+            return cached.decode("utf-8")
+        except UnicodeDecodeError:
+            pass
     report = derivation_report()
     if fmt == "json":
         text = json.dumps(report.as_json(), indent=2, ensure_ascii=False) + "\n"
@@ -60,7 +62,7 @@ def render(fmt: str) -> str:
         text = latex_document(report)
     else:
         text = markdown(report)
-    disk.atomic_write_bytes(path, text.encode("utf-8"))
+    disk.write_bytes(path, text.encode("utf-8"))
     return text
 
 

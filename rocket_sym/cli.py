@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "convert": "rocket_sym.report.convert",
     "assess": "rocket_sym.report.assess",
     "codegen": "rocket_sym.report.codegen_command",
+    "cache": "rocket_sym.report.cache_command",
 }
 """Sub-command name -> module providing ``run(args) -> int``."""
 
@@ -122,6 +123,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--targets", metavar="LIST", default=None,
                    help="comma-separated subset of parameters,dispersion,solver (default: all)")
     p.add_argument("--prefix", default="rs_", help="prefix of every exported C symbol (default rs_)")
+
+    p = sub.add_parser("cache", help="the on-disk cache of generated code: info, or clear it")
+    p.add_argument("action", choices=["info", "clear"])
+    p.add_argument("--format", choices=["markdown", "json"], default="markdown")
     return parser
 
 

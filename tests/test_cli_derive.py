@@ -104,17 +104,19 @@ def test_cli_derive_bad_input_exit_2(args, needle):
 def test_rendered_derivation_is_cached_by_a_key_of_the_source(tmp_path, monkeypatch):
     from derivation import command
     from rocket_sym.codegen import cache as disk
+    from rocket_sym.codegen import safe_store
 
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     text = command.render("markdown")
     path = command._cached_path("markdown")
-    assert path.read_text(encoding="utf-8") == text
-    path.write_text("served from the cache", encoding="utf-8")
+    assert disk.read_bytes(path).decode("utf-8") == text
+    disk.write_bytes(path, "served from the cache".encode("utf-8"))  # a valid entry (with its manifest)
     assert command.render("markdown") == "served from the cache"
     real_key = disk.model_key
     monkeypatch.setattr(disk, "model_key", lambda extra_files=(), options=None: real_key(
         extra_files=extra_files, options={**(options or {}), "changed": True}))
     assert command.render("markdown") == text  # another key (a changed source): recomputed
-    path.write_bytes(b"\xff\xfe")  # unreadable: recomputed
     monkeypatch.setattr(disk, "model_key", real_key)
+    payload = path.with_name(safe_store._manifest(path)["payload"])
+    payload.write_bytes(b"\xff\xfe")  # modified after it was written: refused, recomputed
     assert command.render("markdown") == text

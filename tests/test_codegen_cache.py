@@ -8,7 +8,13 @@ import textwrap
 import pytest
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen import safe_store
 from rocket_sym.numeric import integrator as rk
+
+
+def payload(artifact):
+    """The content-addressed file a cache artifact's manifest names."""
+    return artifact.with_name(safe_store._manifest(artifact)["payload"])
 
 
 def _run(code, cache_dir, **env):
@@ -71,16 +77,19 @@ def test_stale_entry_is_not_served(tmp_path, monkeypatch):
     entries = sorted(tmp_path.iterdir())
     assert len(entries) == 2 and old in entries
     (new,) = [e for e in entries if e != old]
-    assert sorted(p.name for p in new.glob("*.casadi")) == [f"{n}.casadi" for n in sorted(rk._NAMES)]
+    assert sorted(p.name for p in new.glob("*.casadi.manifest")) == [f"{n}.casadi.manifest"
+                                                                     for n in sorted(rk._NAMES)]
 
 
-def test_corrupted_files_are_regenerated(tmp_path, monkeypatch):
+def test_corrupted_files_are_regenerated(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     good = rk.generated.__wrapped__()["span"](1.0, 36.0)
-    (entry,) = list(tmp_path.iterdir())
-    (entry / "span.casadi").write_text("garbage")
-    (entry / "chunk.casadi").write_bytes(b"\x00\xff" * 10)
+    (entry,) = [p for p in tmp_path.iterdir() if p.name != "quarantine"]
+    payload(entry / "span.casadi").write_text("garbage")
+    payload(entry / "chunk.casadi").write_bytes(b"\x00\xff" * 10)
     functions = rk.generated.__wrapped__()
+    err = capsys.readouterr().err
+    assert err.count("refused") == 2 and ("SHA-256" in err or "bytes" in err), err
     assert float(functions["span"](1.0, 36.0)) == float(good)
     assert disk.load_function(entry / "span.casadi") is not None
 
@@ -91,7 +100,7 @@ def test_empty_function_file_is_treated_as_missing(tmp_path, monkeypatch):
     good = rk.generated.__wrapped__()["span"](1.0, 36.0)
     (entry,) = list(tmp_path.iterdir())
     for name in ("span.casadi", "chunk.casadi"):
-        (entry / name).write_text("")
+        payload(entry / name).write_text("")
     assert disk.load_function(entry / "span.casadi") is None
     functions = rk.generated.__wrapped__()
     assert float(functions["span"](1.0, 36.0)) == float(good)
@@ -107,13 +116,14 @@ def test_corrupted_library_is_rebuilt(tmp_path):
     """
     first = _run(code, tmp_path)
     assert first.returncode == 0 and first.stdout.startswith("True"), first.stderr
-    (library,) = list(tmp_path.rglob("drift_ratio_16.so"))
+    (library,) = list(tmp_path.rglob("drift_ratio_16.so.manifest"))
+    library = library.with_name("drift_ratio_16.so")
     # Replace (never overwrite in place: a loaded library is memory-mapped).
-    disk.atomic_write_bytes(library, b"not a library")
+    disk.atomic_write_bytes(payload(library), b"not a library")
     second = _run(code, tmp_path)
     assert second.returncode == 0, second.stderr
-    assert second.stdout == first.stdout
-    assert library.read_bytes()[:4] == b"\x7fELF"
+    assert second.stdout == first.stdout and "refused" in second.stderr
+    assert payload(library).read_bytes()[:4] == b"\x7fELF"
 
 
 def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, monkeypatch, capsys):

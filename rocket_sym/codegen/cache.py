@@ -11,9 +11,13 @@ The key is a SHA-256 of
 * the generation options (compiler flags, step chunk, ...), as canonical JSON.
 
 So a change to the model, the generator or a dependency gives a new key: a stale entry is never read,
-it is regenerated.  An entry that cannot be read (truncated, corrupted) is regenerated too.  Every file
-is written to a temporary name in its final directory and moved into place with :func:`os.replace`,
-which is atomic on POSIX, so processes sharing the cache never see half a file.
+it is regenerated.  Nothing read back is trusted unchecked (:mod:`rocket_sym.codegen.safe_store`, the
+rules in ``docs/cache.md``): directories are created 0700 and must be the user's own and not writable
+by group or others; every artifact is written as a content-addressed file plus a SHA-256 manifest
+(manifest last, both through a temporary file and :func:`os.replace`), and verified before it is
+deserialised, imported or loaded with ``dlopen``; a failing artifact is quarantined and regenerated,
+with a one-line notice.  Any :class:`OSError` from the cache (unwritable, read-only, a file in its place,
+a full disk) moves the process to a temporary cache, with one notice: the results are the same.
 
 The cache directory is ``$ROCKET_SYM_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/rocket-sym``, else
 ``~/.cache/rocket-sym``.
@@ -41,6 +45,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from rocket_sym.codegen import safe_store as store
+
 __all__ = [
     "cache_dir",
     "model_key",
@@ -51,23 +57,40 @@ __all__ = [
     "load_function",
     "find_compiler",
     "compile_shared_library",
+    "configured_dir",
+    "write_bytes",
+    "read_bytes",
+    "load_library",
+    "load_module",
+    "sealed_folder",
 ]
 
 _HASHED_PACKAGES = ("rocket_sym.symbolic", "rocket_sym.codegen")
 
 
 def cache_dir() -> Path:
-    """Return the cache directory (not created).
+    """Return the cache directory in use (not created).
 
     Returns
     -------
     pathlib.Path
-        ``$ROCKET_SYM_CACHE_DIR``, else ``$XDG_CACHE_HOME/rocket-sym``, else ``~/.cache/rocket-sym``.
+        :func:`configured_dir`, or the process's temporary cache once the configured one failed.
 
     Examples
     --------
     >>> cache_dir().name in {"rocket-sym"} or "ROCKET_SYM_CACHE_DIR" in os.environ
     True
+    """
+    return store.active_fallback() or configured_dir()
+
+
+def configured_dir() -> Path:
+    """The configured cache directory (not created).
+
+    Returns
+    -------
+    pathlib.Path
+        ``$ROCKET_SYM_CACHE_DIR``, else ``$XDG_CACHE_HOME/rocket-sym``, else ``~/.cache/rocket-sym``.
     """
     explicit = os.environ.get("ROCKET_SYM_CACHE_DIR")
     if explicit:
@@ -157,20 +180,99 @@ def entry_dir(key: str) -> Path:
     Returns
     -------
     pathlib.Path
-        ``cache_dir() / key[:32]``, created if missing.
+        ``cache_dir() / key[:32]``, created (mode 0700) if missing; an existing one that is not the
+        user's own or is writable by group or others is quarantined and created afresh.  When the cache
+        cannot be used the directory is in the process's temporary cache.
 
     Examples
     --------
     >>> entry_dir(model_key()).is_dir()
     True
     """
-    path = cache_dir() / key[:32]
-    path.mkdir(parents=True, exist_ok=True)
+    try:
+        return _entry_in(cache_dir(), key)
+    except OSError as err:
+        return _entry_in(_fall_back(err), key)
+
+
+def _fall_back(err: OSError) -> Path:
+    return store.fallback_root(configured_dir(), _reason(err))
+
+
+def _reason(err: OSError) -> str:
+    if err.filename and err.strerror:
+        return f"{err.strerror}: {err.filename}"
+    return str(err)
+
+
+def _entry_in(root: Path, key: str) -> Path:
+    from rocket_sym.codegen import cache_admin
+
+    store.secure_directory(root, follow=True)
+    path = root / key[:32]
+    fresh = not os.path.lexists(path)
+    try:
+        store.secure_directory(path)
+    except PermissionError as err:
+        if not os.path.lexists(path) or store.check_directory(root, follow=True):
+            raise
+        store.quarantine(path, str(err).removeprefix(f"{path} is "))
+        store.secure_directory(path)
+    if fresh:
+        cache_admin.sweep(root, keep=path)
+    else:
+        os.utime(path)  # last use, for the clean-up of old key directories
     return path
+
+
+def _guarded(operation, path):
+    """``operation(path)`` in the cache, or in the temporary cache after an OSError."""
+    try:
+        return operation(store.resolve(path))
+    except OSError as err:
+        _fall_back(err)
+        target = store.resolve(path)
+        store.secure_directory(target.parent)
+        return operation(target)
+
+
+def write_bytes(path, data: bytes) -> None:
+    """Store ``data`` as the cache artifact ``path`` (payload and SHA-256 manifest, atomically).
+
+    Parameters
+    ----------
+    path : path-like
+        ``entry_dir(key) / name``.
+    data : bytes
+
+    Examples
+    --------
+    >>> p = entry_dir(model_key(options={"doc": "write_bytes"})) / "note.txt"
+    >>> write_bytes(p, b"kept"); read_bytes(p)
+    b'kept'
+    """
+    _guarded(lambda target: store.write_artifact(target, data), path)
+
+
+def read_bytes(path) -> bytes | None:
+    """The verified content of the cache artifact ``path``, or ``None`` (missing or refused).
+
+    Parameters
+    ----------
+    path : path-like
+
+    Returns
+    -------
+    bytes or None
+    """
+    found = store.read_artifact(path)
+    return None if found is None else found[1]
 
 
 def atomic_write_bytes(path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same directory and ``os.replace``.
+
+    For files outside the cache; a cache artifact is written with :func:`write_bytes` (with its manifest).
 
     Parameters
     ----------
@@ -186,19 +288,11 @@ def atomic_write_bytes(path, data: bytes) -> None:
     >>> atomic_write_bytes(p, b"abc"); p.read_bytes()
     b'abc'
     """
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    store.atomic_write(path, data, mode=0o644)
 
 
 def save_function(function, path) -> None:
-    """Serialise a CasADi function to ``path`` atomically.
+    """Serialise a CasADi function to the cache artifact ``path`` (atomically, with its manifest).
 
     Parameters
     ----------
@@ -216,11 +310,11 @@ def save_function(function, path) -> None:
     >>> float(load_function(p)(3))
     6.0
     """
-    atomic_write_bytes(path, function.serialize().encode())
+    write_bytes(path, function.serialize().encode())
 
 
 def load_function(path):
-    """Load a function saved by :func:`save_function`; ``None`` if missing or unreadable.
+    """Load a function saved by :func:`save_function`, verified first; ``None`` if missing or refused.
 
     Parameters
     ----------
@@ -230,7 +324,8 @@ def load_function(path):
     Returns
     -------
     casadi.Function or None
-        ``None`` when the file is missing or corrupted (the caller regenerates).
+        ``None`` when the artifact is missing, or fails its checks (then quarantined with a notice);
+        the caller regenerates.
 
     Examples
     --------
@@ -239,11 +334,12 @@ def load_function(path):
     """
     import casadi
 
-    path = Path(path)
+    data = read_bytes(path)
+    if data is None:
+        return None
     try:
-        text = path.read_text()
-        function = casadi.Function.deserialize(text)
-    except (OSError, UnicodeDecodeError, RuntimeError, ValueError):
+        function = casadi.Function.deserialize(data.decode())
+    except (UnicodeDecodeError, RuntimeError, ValueError):
         return None
     # An empty file deserializes to a null Function rather than raising.
     return None if function.is_null() else function
@@ -295,10 +391,15 @@ def compile_shared_library(source, destination, compiler: str, flags=("-O2",)) -
     >>> d = pathlib.Path(tempfile.mkdtemp())
     >>> _ = (d / "a.c").write_text("double twice(double x) { return 2 * x; }\\n")
     >>> error = compile_shared_library(d / "a.c", d / "a.so", find_compiler() or "cc")
-    >>> (error is None and (d / "a.so").exists()) or find_compiler() is None
+    >>> error is None or find_compiler() is None
     True
+    >>> sorted(p.name.split(".")[-1] for p in d.iterdir())  # a.c, a.<sha256[:16]>.so, a.so.manifest
+    ['c', 'manifest', 'so']
     """
-    destination = Path(destination)
+    return _guarded(lambda target: _compile_into(source, target, compiler, flags), destination)
+
+
+def _compile_into(source, destination: Path, compiler: str, flags) -> str | None:
     fd, tmp = tempfile.mkstemp(dir=destination.parent, prefix=f".{destination.name}.", suffix=".tmp")
     os.close(fd)
     command = [compiler, *flags, "-fPIC", "-shared", str(source), "-o", tmp, "-lm"]
@@ -310,5 +411,101 @@ def compile_shared_library(source, destination, compiler: str, flags=("-O2",)) -
     if done.returncode != 0:
         Path(tmp).unlink(missing_ok=True)
         return (done.stderr or done.stdout or f"exit status {done.returncode}").strip()
-    os.replace(tmp, destination)
+    try:
+        data = Path(tmp).read_bytes()
+        digest = hashlib.sha256(data).hexdigest()
+        payload = store.payload_name(destination, digest)
+        os.chmod(tmp, 0o700)
+        os.replace(tmp, destination.with_name(payload))
+    finally:
+        Path(tmp).unlink(missing_ok=True)
+    store.write_manifest(destination, payload, digest, len(data))
     return None
+
+
+def load_library(name: str, path):
+    """``casadi.external(name, ...)`` of a library compiled by :func:`compile_shared_library`, verified first.
+
+    Parameters
+    ----------
+    name : str
+        The function's name in the library.
+    path : path-like
+        The library's artifact name (the ``destination`` given to :func:`compile_shared_library`).
+
+    Returns
+    -------
+    casadi.Function or None
+        ``None`` when the library is missing, fails its checks (quarantined, with a notice) or cannot be
+        loaded.
+
+    Examples
+    --------
+    >>> load_library("f", "/nonexistent/f.so") is None
+    True
+    """
+    import casadi
+
+    found = store.read_artifact(path)
+    if found is None:
+        return None
+    try:
+        return casadi.external(name, str(found[0]))
+    except RuntimeError as err:
+        store.quarantine(found[0], f"cannot be loaded: {str(err).strip().splitlines()[0]}")
+        return None
+
+
+def load_module(path, module_name: str):
+    """Import the generated Python module stored as the artifact ``path``, from its verified bytes.
+
+    Parameters
+    ----------
+    path : path-like
+        The artifact (``<entry>/numpy_parameters.py``).
+    module_name : str
+        Name of the module object.
+
+    Returns
+    -------
+    types.ModuleType or None
+        ``None`` when missing, refused (quarantined, with a notice) or not valid Python.
+    """
+    import types
+
+    found = store.read_artifact(path)
+    if found is None:
+        return None
+    module = types.ModuleType(module_name)
+    module.__file__ = str(found[0])
+    try:
+        exec(compile(found[1], str(found[0]), "exec"), module.__dict__)  # noqa: S102 - verified bytes
+    except (SyntaxError, ImportError, NameError, AttributeError, TypeError, ValueError) as err:
+        store.quarantine(found[0], f"does not run: {type(err).__name__}")
+        return None
+    return module
+
+
+def sealed_folder(name: str, build):
+    """``build(folder)`` on the cache's sealed folder ``name`` (pint's cache), verified or built afresh.
+
+    Parameters
+    ----------
+    name : str
+        Folder name under the cache root.
+    build : callable
+        ``build(path) -> object``.
+
+    Returns
+    -------
+    object
+        What ``build`` returned.
+    """
+    def run(root):
+        store.secure_directory(root, follow=True)
+        return store.sealed_directory(root / name, build)
+
+    try:
+        return run(cache_dir())
+    except OSError as err:
+        return run(_fall_back(err))

@@ -464,18 +464,16 @@ def compiled_drift_ratio(n_steps: int, kind: str = "drift_ratio") -> Compiled:
     name = f"{kind}_{n_steps}"
     directory = _entry()
     library = directory / f"{name}.so"
-    if library.exists():
-        try:
-            return Compiled(casadi.external(name, str(library)), n_steps, True)
-        except RuntimeError:
-            library.unlink(missing_ok=True)
+    loaded = disk.load_library(name, library)
+    if loaded is not None:
+        return Compiled(loaded, n_steps, True)
     function = _BUILDERS[kind](generated(), n_steps, name)
     error = _compile(function, directory, library)
     if error is None:
-        try:
-            return Compiled(casadi.external(name, str(library)), n_steps, True)
-        except RuntimeError as err:
-            error = str(err)
+        loaded = disk.load_library(name, library)
+        if loaded is not None:
+            return Compiled(loaded, n_steps, True)
+        error = "the compiled library could not be loaded"
     _notice(error.strip().splitlines()[0] if error.strip() else "unknown error")
     return Compiled(function, n_steps, False)
 

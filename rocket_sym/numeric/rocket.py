@@ -58,9 +58,10 @@ __all__ = [
 def unit_registry():
     """The one pint registry of rocket-sym (created on first use, never modified afterwards).
 
-    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).  pint's parsed definitions are
-    cached in ``<rocket-sym cache>/pint`` (building the registry from its text takes about 0.5 s); where
-    that directory cannot be written, the registry is built without a cache.
+    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).  pint's parsed definitions (pickles)
+    are cached in ``<rocket-sym cache>/pint-<version>``, a sealed folder (built privately, given a SHA-256
+    manifest, renamed into place, verified before pint reads it: :mod:`rocket_sym.codegen.safe_store`);
+    it saves about 0.2 s a run.  Where the cache cannot be used, the registry is built without one.
 
     Returns
     -------
@@ -73,12 +74,10 @@ def unit_registry():
     """
     import pint
 
-    from rocket_sym.codegen.cache import cache_dir
+    from rocket_sym.codegen.cache import sealed_folder
 
-    folder = cache_dir() / "pint"
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-        registry = pint.UnitRegistry(cache_folder=folder)
+        registry = sealed_folder(f"pint-{pint.__version__}", lambda folder: pint.UnitRegistry(cache_folder=folder))
     except OSError:
         registry = pint.UnitRegistry()
     registry.define("rev = revolution")

@@ -1,0 +1,40 @@
+"""``rocket-sym cache info|clear``: what the on-disk cache holds, and emptying it.
+
+The cache never needs clearing to give correct results (stale entries have other keys, damaged ones are
+refused and regenerated: ``docs/cache.md``); ``clear`` frees the space, ``info`` shows where it is and
+what it holds.
+"""
+
+from __future__ import annotations
+
+import json
+
+from rocket_sym.codegen import cache_admin
+from rocket_sym.codegen.cache import configured_dir
+
+__all__ = ["run", "render_markdown"]
+
+
+def render_markdown(doc: dict) -> str:
+    """A person's view of :func:`rocket_sym.codegen.cache_admin.info`."""
+    lines = [f"# rocket-sym cache: {doc['path']}", ""]
+    if not doc["exists"]:
+        return "\n".join(lines + ["(not created yet)"]) + "\n"
+    lines += ["| key directory | files | bytes | last used | stale files |", "|---|---|---|---|---|"]
+    lines += [f"| {e['key']} | {e['files']} | {e['bytes']} | {e['last_used']} | {e['stale']} |"
+              for e in doc["entries"]]
+    lines += ["", f"Quarantined items: {doc['quarantined']}.  Total: {doc['total_bytes']} bytes."]
+    return "\n".join(lines) + "\n"
+
+
+def run(args) -> int:
+    """Run ``rocket-sym cache info [--format markdown|json]`` or ``rocket-sym cache clear``."""
+    root = configured_dir()
+    if args.action == "clear":
+        count = cache_admin.clear(root)
+        print(f"removed {count} item(s) from {root}")
+        return 0
+    doc = cache_admin.info(root)
+    print(json.dumps(doc, indent=2) if args.format == "json" else render_markdown(doc), end="\n"
+          if args.format == "json" else "")
+    return 0
