@@ -13,7 +13,6 @@ Examples
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import rocket_sym
@@ -21,6 +20,7 @@ from derivation.render import latex_document, markdown
 from derivation.report import derivation_report
 from rocket_sym.codegen import cache as disk
 from rocket_sym.errors import InputError
+from rocket_sym.report.output import json_text
 
 __all__ = ["FORMATS", "render", "run"]
 
@@ -57,7 +57,7 @@ def render(fmt: str) -> str:
             pass
     report = derivation_report()
     if fmt == "json":
-        text = json.dumps(report.as_json(), indent=2, ensure_ascii=False) + "\n"
+        text = json_text(report.as_json(), indent=2, ensure_ascii=False) + "\n"
     elif fmt == "latex":
         text = latex_document(report)
     else:

@@ -168,6 +168,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as err:
+        # A file or directory the command had to read or write (a full disk, a read-only folder).
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"rocket-sym {args.command}: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

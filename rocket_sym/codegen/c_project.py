@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rocket_sym.codegen import c_dispersion, c_parameters, c_solver
+from rocket_sym.codegen.cache import atomic_write_bytes
 from rocket_sym.codegen.c_printer import check_prefix, emit_comment
 from rocket_sym.codegen.c_target import CContext
 from rocket_sym.errors import InputError
@@ -192,7 +193,7 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
     try:
         out.mkdir(parents=True, exist_ok=True)
         for name, text in project.files.items():
-            (out / name).write_text(text)
+            atomic_write_bytes(out / name, text.encode())  # replaces a symbolic link, never follows it
     except OSError as err:
         raise InputError(f"--out: cannot write to {str(out)!r}: {err.strerror or err}") from None
     return CProject(project.context, project.targets, project.files, out)

@@ -24,6 +24,7 @@ import numpy as np
 from rocket_sym.errors import InputError
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric.batch import evaluate
+from rocket_sym.numeric.input_limits import MAX_POINTS
 
 __all__ = ["drift_ratio", "trajectory", "sensitivities", "Trajectory", "Sensitivities", "Case"]
 
@@ -194,7 +195,20 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
         else:
             out[index] = evaluate(f, case.columns(index))[0]
     result = out.reshape(case.shape)
+    _refuse_non_finite("y/(x - x1)", result, case)
     return float(result) if result.ndim == 0 else result
+
+
+def _refuse_non_finite(what: str, values, case: Case) -> None:
+    """An overflow (e.g. theta1 = 1e308) gives inf or NaN: refuse it, naming the case's inputs."""
+    bad = ~np.isfinite(np.asarray(values, dtype=float))
+    if bad.any():
+        where = np.unravel_index(int(np.argmax(bad.ravel())), bad.shape) if bad.ndim else ()
+        flat = np.asarray(values, dtype=float)[where]
+        inputs = ", ".join(f"{n} = {float(getattr(case, n)[where] if case.shape else getattr(case, n))!r}"
+                           for n in _ARGUMENTS)
+        raise InputError(f"{what} is {float(flat)!r} (not finite: it overflowed floating point) for {inputs}; "
+                         "scale B, theta1 and thetadot1 down (the motion is linear in them)")
 
 
 @dataclass(frozen=True)
@@ -280,7 +294,8 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     Raises
     ------
     InputError
-        As for :func:`drift_ratio`; also for arrays (use :func:`drift_ratio` for batches) or ``points < 2``.
+        As for :func:`drift_ratio`; also for arrays (use :func:`drift_ratio` for batches), for ``points``
+        outside 2 to :data:`~rocket_sym.numeric.input_limits.MAX_POINTS`, or a result that overflows.
 
     Examples
     --------
@@ -292,8 +307,9 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     if case.shape != ():
         raise InputError(f"trajectory takes one case (scalar arguments), got shape {case.shape}; "
                          "use drift_ratio for batches")
-    if isinstance(points, bool) or not isinstance(points, (int, np.integer)) or points < 2:
-        raise InputError(f"points must be an integer >= 2, got {points!r}")
+    if (isinstance(points, bool) or not isinstance(points, (int, np.integer))
+            or not 2 <= points <= MAX_POINTS):
+        raise InputError(f"points must be an integer from 2 to {MAX_POINTS}, got {points!r}")
     functions = rk.generated()
     tau1_f, length_f = float(case.tau1), float(case.length)
     next(_groups(case))  # refuses flights longer than the integrator's limit
@@ -308,6 +324,8 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     distance[-1] = length_f  # equal to rounding; the exact end of the flight
     with np.errstate(divide="ignore", invalid="ignore"):
         y_over_x = np.where(distance > 0, y / np.where(distance > 0, distance, 1.0), 0.0)
+    for what, values in (("theta", theta), ("y", y), ("y/(x - x1)", y_over_x)):
+        _refuse_non_finite(what, values, case)
     return Trajectory(
         *(float(getattr(case, n)) for n in _ARGUMENTS),
         distance=distance, x=x, tau=tau, theta=theta, y=y, y_over_x=y_over_x,

@@ -20,7 +20,11 @@ Examples
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass
+
+import numpy as np
 
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 from rocket_sym.errors import InputError
@@ -124,10 +128,60 @@ def rocket_parameters(rocket) -> Parameters:
     Parameters
     """
     module = generated()
-    values = rocket.symbol_values()
-    got = {name: float(getattr(module, name)(**values)) for name in PARAMETER_NAMES}
+    values = {name: np.float64(v) for name, v in rocket.symbol_values().items()}
+    with np.errstate(all="ignore"):  # overflow gives inf (refused below, naming the fields), not an error
+        got = {name: float(getattr(module, name)(**values)) for name in PARAMETER_NAMES}
+    for name in PARAMETER_NAMES:
+        _check(name, got[name], rocket, module)
     return Parameters(got["lambda_"], got["k"], got["K"], got["J"], got["B"], got["tau1"],
                       got["thetadot_factor"])
+
+
+_SHOWN = {"lambda_": "λ", "k": "k", "thetadot_factor": "the θ̇₁ factor"}
+_POSITIVE = {"lambda_", "k", "tau1", "thetadot_factor"}
+
+
+def _origin(name: str, value: float, rocket, module) -> str:
+    """``"from rocket.mass = '18.5 lb', ..."``: the fields in the formula, the most influential first.
+
+    The fields are the symbols the generated formula's text names; the influence of each is the size of
+    its contribution to log|value| (its power times log10 of its SI value, the power measured on the
+    formula itself), so the field that made a value absurd comes first.
+    """
+    symbols = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", module.FORMULA_TEXT[name])) & set(PRIMARY_INPUTS)
+    values = rocket.symbol_values()
+    weight = {}
+    with np.errstate(all="ignore"):
+        base = abs(float(getattr(module, name)(**{k: np.float64(v) for k, v in values.items()})))
+        for symbol in symbols:
+            x = values[symbol]
+            bumped = {k: np.float64(v * (2.0 if k == symbol else 1.0)) for k, v in values.items()}
+            ratio = abs(float(getattr(module, name)(**bumped))) / base if base and math.isfinite(base) else 1.0
+            power = math.log2(ratio) if ratio > 0 and math.isfinite(ratio) else 1.0
+            weight[symbol] = abs(power * math.log10(abs(x))) if x else 0.0
+    fields = rocket.symbol_fields()
+    shown = []
+    for symbol in sorted(symbols, key=lambda s: -weight[s]):
+        for field in fields[symbol]:
+            shown.append(f"{field} = {rocket.given.get(field, f'{values[symbol]:.6g}')!r}")
+    return "from " + ", ".join(shown)
+
+
+def _check(name: str, value: float, rocket, module) -> None:
+    """Refuse a parameter the rest of rocket-sym cannot use, naming the rocket fields behind it."""
+    from rocket_sym.numeric import api
+
+    label = _SHOWN.get(name, name)
+    if not math.isfinite(value) or (name in _POSITIVE and not value > 0):
+        raise InputError(f"{label} = {value:.6g} {_origin(name, value, rocket, module)}: the rocket's data "
+                         f"give no finite positive {label}; check the fields' values and units")
+    if name in ("K", "J", "B", "tau1"):
+        case = dict(K=0.0, J=0.0, B=0.0, tau1=1.0)
+        case[name] = value
+        try:
+            api.validate(**case)
+        except InputError as err:
+            raise InputError(f"{name} = {value:.6g} {_origin(name, value, rocket, module)}: {err}") from None
 
 
 def launch_speed_for_tau1(rocket, tau1: float) -> float:

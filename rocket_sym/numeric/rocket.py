@@ -39,6 +39,7 @@ from functools import cache
 from pathlib import Path
 
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.input_limits import check_magnitude, check_quantity_text, read_rocket_text
 
 __all__ = [
     "Field",
@@ -262,6 +263,23 @@ class Rocket:
             "epsilon": self.thrust_offset, "rho_a": self.launch.air_density, "V_1": self.launch.speed,
         }
 
+    def symbol_fields(self) -> dict[str, tuple[str, ...]]:
+        """The fields of the description file behind each symbol of :meth:`symbol_values`.
+
+        Returns
+        -------
+        dict of str to tuple of str
+            ``{"M": ("rocket.mass",), ..., "r_e": ("rocket.nozzle_flow_radius",
+            "rocket.burning_surface_radius"), ...}`` (r_e from R_e and R_B when they were given).
+        """
+        radius = (("rocket.nozzle_flow_radius", "rocket.burning_surface_radius")
+                  if "rocket.nozzle_flow_radius" in self.given else ("rocket.jet_damping_radius",))
+        return {"M": ("rocket.mass",), "I": ("rocket.transverse_inertia",), "L": ("rocket.length",),
+                "A": ("rocket.reference_area",), "D": ("rocket.reference_diameter",),
+                "T": ("rocket.thrust",), "C_N_alpha": ("rocket.CN_alpha",), "C_M_alpha": ("rocket.CM_alpha",),
+                "mu": ("rocket.mass_flow_rate",), "r_e": radius, "epsilon": ("rocket.thrust_offset",),
+                "rho_a": ("launch.air_density",), "V_1": ("launch.speed",)}
+
     def to_dict(self) -> dict:
         """Every input in SI: ``{"rocket.mass": {"value": 8.39, "unit": "kg", "symbol": "M",
         "given": "18.5 lb"}, ...}``; fields not given are absent except the derived r_e.
@@ -377,6 +395,7 @@ def _parse(f: Field, where: str, raw):
             raise InputError(f"{where} = {raw!r} has no unit; {expected} (a string with its unit)")
         value = float(raw)
     else:
+        check_quantity_text(where, raw)
         registry = unit_registry()
         try:
             quantity = registry.Quantity(raw)
@@ -390,9 +409,13 @@ def _parse(f: Field, where: str, raw):
             raise InputError(f"{where} = {raw!r} has dimension {got}; {f.key} must be {f.kind} "
                              f"({f.dimension or 'dimensionless'}){_HINTS.get(f.dimension, '')}, "
                              f"e.g. {f.example}")
-        value = float(quantity.m_as(f.si_unit or "dimensionless"))
+        try:
+            value = float(quantity.m_as(f.si_unit or "dimensionless"))
+        except (ArithmeticError, TypeError, ValueError) as err:
+            raise InputError(f"{where} = {raw!r} is not a real quantity ({err}); {expected}") from None
     if not math.isfinite(value):
         raise InputError(f"{where} = {raw!r} is not finite; {expected}")
+    check_magnitude(where, raw, value, f.si_unit)
     if f.sign == "positive" and value <= 0:
         because = f" ({f.why})" if f.why else ""
         raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
@@ -524,12 +547,7 @@ def load_rocket(path) -> Rocket:
     'generic 2.75-inch class rocket (design example)'
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+    text = read_rocket_text(path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:

@@ -10,11 +10,11 @@ unit cases at the rocket's exact K, J, τ₁, and the slope d(y/x)/dτ₁), ``er
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict
 
 from rocket_sym.numeric.assessment import assess
 from rocket_sym.numeric.rocket import load_rocket
+from rocket_sym.report.output import json_text
 
 __all__ = ["assess_document", "render_markdown", "run"]
 
@@ -78,6 +78,6 @@ def render_markdown(doc: dict) -> str:
 def run(args) -> int:
     """``rocket-sym assess ROCKET.toml [--format markdown|json]``."""
     doc = assess_document(load_rocket(args.rocket))
-    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
     print(text, end="" if text.endswith("\n") else "\n")
     return 0

@@ -7,10 +7,9 @@ what it holds.
 
 from __future__ import annotations
 
-import json
-
 from rocket_sym.codegen import cache_admin
 from rocket_sym.codegen.cache import configured_dir
+from rocket_sym.report.output import json_text
 
 __all__ = ["run", "render_markdown"]
 
@@ -35,6 +34,6 @@ def run(args) -> int:
         print(f"removed {count} item(s) from {root}")
         return 0
     doc = cache_admin.info(root)
-    print(json.dumps(doc, indent=2) if args.format == "json" else render_markdown(doc), end="\n"
+    print(json_text(doc, indent=2) if args.format == "json" else render_markdown(doc), end="\n"
           if args.format == "json" else "")
     return 0

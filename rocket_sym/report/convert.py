@@ -12,12 +12,12 @@ cache no SymPy is imported.
 
 from __future__ import annotations
 
-import json
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.assessment import GRID
 from rocket_sym.numeric.parameters import launch_speed_for_tau1, rocket_parameters, thrust_offset_for_B
 from rocket_sym.numeric.rocket import load_rocket, unit_registry
+from rocket_sym.report.output import json_text
 
 __all__ = ["convert_document", "render_markdown", "run", "DEFAULT_TAU1", "DEFAULT_B"]
 
@@ -96,6 +96,6 @@ def run(args) -> int:
     rocket = load_rocket(args.rocket)
     doc = convert_document(rocket, getattr(args, "tau1", None) or DEFAULT_TAU1,
                            getattr(args, "B", None) or DEFAULT_B)
-    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
     print(text, end="" if text.endswith("\n") else "\n")
     return 0

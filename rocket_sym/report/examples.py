@@ -22,11 +22,11 @@ Ids:
 
 from __future__ import annotations
 
-import json
 import math
 
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, REPORT_ROLL_TIME_S, formulas
 from rocket_sym.numeric.rocket import unit_registry
+from rocket_sym.report.output import json_text
 
 __all__ = ["compute_examples", "render_markdown", "run"]
 
@@ -146,7 +146,7 @@ def render_markdown(examples: dict) -> str:
 def run(args) -> int:
     """``rocket-sym examples [--format markdown|json]``."""
     examples = compute_examples()
-    text = json.dumps(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
+    text = json_text(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
         render_markdown(examples)
     print(text, end="" if text.endswith("\n") else "\n")
     return 0

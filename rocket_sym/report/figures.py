@@ -11,6 +11,7 @@ crosses.  The figures are 6.5 x 4.5 in, readable on a printed page.
 
 from __future__ import annotations
 
+import io
 import math
 from collections.abc import Callable
 from pathlib import Path
@@ -21,7 +22,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import FixedLocator, NullFormatter
 
 from rocket_sym.errors import InputError
-from rocket_sym.report.output import output_directory
+from rocket_sym.report.output import output_directory, write_file
 from rocket_sym.report import grid
 from rocket_sym.report.figure_catalog import FIGURES, FLIGHT_K, FLIGHT_TAU1, FigureSpec
 
@@ -316,7 +317,7 @@ def write_figures(out_dir, fmt: str = "png", progress: Callable[[str], None] | N
     for number in numbers:
         path = out / f"{FIGURES[number].stem}.{fmt}"
         fig = make_figure(number)
-        fig.savefig(path, format=fmt, dpi=dpi)
+        _save(fig, path, fmt, dpi)
         written.append(path)
         if progress is not None:
             progress(f"figure {number} -> {path}")
@@ -407,9 +408,17 @@ def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
     written = []
     for key, check in check_all().items():
         path = out / f"fit{key}.{fmt}"
-        fit_figure(key, check).savefig(path, format=fmt, dpi=dpi)
+        _save(fit_figure(key, check), path, fmt, dpi)
         written.append(path)
     return written
+
+
+def _save(fig, path: Path, fmt: str, dpi) -> None:
+    """Draw into memory, then :func:`~rocket_sym.report.output.write_file` (a symbolic link there is
+    replaced, never written through)."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format=fmt, dpi=dpi)
+    write_file(path, buffer.getvalue())
 
 
 def run(args) -> int:

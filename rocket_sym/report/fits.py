@@ -19,7 +19,6 @@ The printed coefficients are read from :mod:`rocket_sym.report.empirical`, never
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -29,6 +28,7 @@ from rocket_sym.errors import InputError
 from rocket_sym.report.empirical import CASE_WORDS, PRINTED, PrintedFormula, evaluate_form
 from rocket_sym.report import grid
 from rocket_sym.report.figure_catalog import FIGURES
+from rocket_sym.report.output import json_text
 
 __all__ = [
     "TABLE_K",
@@ -470,7 +470,7 @@ def run(args) -> int:
         raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")
     checks = check_all()
     if fmt == "json":
-        print(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2, ensure_ascii=False))
+        print(json_text({k: c.to_json() for k, c in checks.items()}, indent=2, ensure_ascii=False))
     else:
         print(render_markdown(checks), end="")
     return 0

@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from rocket_sym.report.output import output_directory
+from rocket_sym.report.output import json_text, staged_directory, write_file
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
 
@@ -71,8 +71,8 @@ def _derivation_part(render: Callable[[str], str]) -> Part:
     def write(out: Path, progress) -> PartResult:
         markdown = render("markdown")
         document = json.loads(render("json"))
-        (out / "derivation.md").write_text(markdown, encoding="utf-8")
-        (out / "derivation.json").write_text(json.dumps(document, indent=2) + "\n", encoding="utf-8")
+        write_file(out / "derivation.md", markdown)
+        write_file(out / "derivation.json", json_text(document, indent=2, ensure_ascii=True) + "\n")
         equations = document["equations"]
         errata = [e for e in equations if e["status"] == "erratum"]
         substantive = [e for e in errata if _kinds(e) - SLIP_KINDS]
@@ -148,7 +148,8 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
     Parameters
     ----------
     out_dir : str or Path
-        Output directory; created if missing. Existing files of the same names are replaced.
+        Output directory; created if missing.  The report is built beside it and moved into place on
+        success (files of an older report are replaced; other files in it are kept).
     parts : list of Part
         The parts to run, in order.
     progress : callable, optional
@@ -158,16 +159,18 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
     -------
     list of PartResult
     """
-    out = output_directory(out_dir)
     start = time.perf_counter()
     results = []
-    for part in parts:
-        t0 = time.perf_counter()
-        progress(f"{part.name} ...")
-        results.append(part.write(out, progress))
-        progress(f"{part.name} done ({time.perf_counter() - t0:.1f} s)")
-    (out / "index.md").write_text(_index(results, time.perf_counter() - start), encoding="utf-8")
-    progress(f"wrote {out / 'index.md'}")
+    # Built in a directory beside the target, moved into place when every part is done: a failure (or
+    # an interruption) leaves the old report whole, never a mix of new files and an old index.md.
+    with staged_directory(out_dir) as out:
+        for part in parts:
+            t0 = time.perf_counter()
+            progress(f"{part.name} ...")
+            results.append(part.write(out, progress))
+            progress(f"{part.name} done ({time.perf_counter() - t0:.1f} s)")
+        write_file(out / "index.md", _index(results, time.perf_counter() - start))
+    progress(f"wrote {Path(out_dir) / 'index.md'}")
     return results
 
 

@@ -6,8 +6,9 @@ summary says, from the computed results themselves, what matched the report and 
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
+
+from rocket_sym.report.output import json_text, write_file
 
 __all__ = ["parts"]
 
@@ -19,7 +20,7 @@ def _tables(out: Path, progress):
     cells = compute_tables(LENGTH)
     files = {"tables.md": "markdown", "tables.csv": "csv", "tables.json": "json", "tables.tex": "latex"}
     for name, fmt in files.items():
-        (out / name).write_text(render(cells, fmt, LENGTH), encoding="utf-8")
+        write_file(out / name, render(cells, fmt, LENGTH))
     compared = [c for c in cells if c.agreement is not None]
     status = {s: [c for c in compared if c.agreement.status == s] for s in ("match", "tie", "mismatch")}
     lines = [
@@ -76,9 +77,8 @@ def _examples(out: Path, progress):
     from rocket_sym.report.reproduce import PartResult
 
     examples = compute_examples()
-    (out / "examples.md").write_text(render_markdown(examples), encoding="utf-8")
-    (out / "examples.json").write_text(json.dumps(examples, indent=2, ensure_ascii=False) + "\n",
-                                       encoding="utf-8")
+    write_file(out / "examples.md", render_markdown(examples))
+    write_file(out / "examples.json", json_text(examples, indent=2, ensure_ascii=False) + "\n")
     lines = ["| example | computed | report | note |", "|---|---|---|---|"]
     lines += [f"| `{key}` | {e['value']:.4g} {e['unit']} | {e['report'] or '— (not in this copy)'} | "
               f"{e['note']} |" for key, e in examples.items()]
@@ -92,9 +92,9 @@ def _fits(out: Path, progress):
     from rocket_sym.report.reproduce import PartResult
 
     checks = check_all()
-    (out / "fits.md").write_text(render_markdown(checks), encoding="utf-8")
-    (out / "fits.json").write_text(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2) + "\n",
-                                   encoding="utf-8")
+    write_file(out / "fits.md", render_markdown(checks))
+    write_file(out / "fits.json", json_text({k: c.to_json() for k, c in checks.items()}, indent=2,
+                                            ensure_ascii=True) + "\n")
     lines = []
     for key, c in checks.items():
         lines.append(f"- ({key}): worst error {c.printed.table_max_rel_error:.1%} over the 16 table points "

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import math
 from dataclasses import asdict, dataclass
 from importlib import resources
@@ -33,6 +32,7 @@ import numpy as np
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.api import drift_ratio
 from rocket_sym.report.grid import CASES, LENGTH, TAU1_VALUES, case_arrays, report_cases, table_parameters
+from rocket_sym.report.output import json_text
 
 __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printed_values", "compute_tables",
            "summary", "render", "run"]
@@ -273,7 +273,8 @@ def render_json(cells, length) -> str:
                              "agreement": asdict(c.agreement) if c.agreement else None}
             out_rows.append(row)
         tables.append({"table": table, "K": K, "J": J, "rows": out_rows})
-    return json.dumps({"length": length, "summary": summary(cells), "tables": tables}, indent=1)
+    return json_text({"length": length, "summary": summary(cells), "tables": tables}, indent=1,
+                     ensure_ascii=True)
 
 
 def render_latex(cells, length) -> str:

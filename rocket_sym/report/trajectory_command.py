@@ -20,6 +20,8 @@ import json
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.api import Trajectory, trajectory
+from rocket_sym.numeric.input_limits import MAX_POINTS
+from rocket_sym.report.output import json_text
 
 __all__ = ["KEYS", "compute", "render", "run"]
 
@@ -55,7 +57,7 @@ def render(result: Trajectory, fmt: str) -> str:
     if fmt == "json":
         data = {k: getattr(result, k).tolist() for k in KEYS}
         data["final_y_over_x"] = result.final_y_over_x
-        return json.dumps(data)
+        return json_text(data, indent=None)
     if fmt == "csv":
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
@@ -68,7 +70,7 @@ def render(result: Trajectory, fmt: str) -> str:
 
 def run(args) -> int:
     """Print the trajectory; exit status 0 (bad input raises InputError, exit 2)."""
-    if args.points < 2:
-        raise InputError(f"--points must be an integer >= 2, got {args.points}")
+    if not 2 <= args.points <= MAX_POINTS:
+        raise InputError(f"--points must be an integer from 2 to {MAX_POINTS}, got {args.points}")
     print(render(compute(args), args.format), end="")
     return 0

@@ -1,0 +1,197 @@
+"""Limits checked before any work: quantity strings before pint, magnitudes, rocket files, output sizes.
+
+pint parses a quantity string as an expression (exponents, parentheses, numbers of any length) in time
+that grows with its size and value: ``"10**10**10 lb"`` never ends, a 100 KB value takes minutes, a
+400-digit number or 1000 nested parentheses end in an exception deep inside pint.  So a string is
+checked first (:func:`check_quantity_text`): at most :data:`MAX_CHARS` characters, :data:`MAX_DEPTH`
+levels of parentheses, :data:`MAX_DIGITS` digits in one number, and every power a plain number of at
+most :data:`MAX_EXPONENT` in size, not itself raised to a power.  A converted value must lie within
+:data:`MAGNITUDE` (SI) or be zero, so that the parameter formulas, which take products and powers of
+the inputs, stay far from overflow and underflow (:func:`check_magnitude`).  A rocket file must be a
+regular file of at most :data:`MAX_FILE_BYTES` (a FIFO or a device is refused before it is opened for
+reading, so nothing blocks).  ``trajectory`` gives at most :data:`MAX_POINTS` points.
+
+Examples
+--------
+>>> check_quantity_text("rocket.thrust", "1300 lbf")
+>>> check_quantity_text("rocket.mass", "10**10**10 lb")
+Traceback (most recent call last):
+...
+rocket_sym.errors.InputError: rocket.mass = '10**10**10 lb' is not a quantity rocket-sym accepts: a power \
+raised to a power; write the value as a plain number with its unit, e.g. "1e10 lb"
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import stat
+from pathlib import Path
+
+from rocket_sym.errors import InputError
+
+__all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
+           "MAX_POINTS", "check_quantity_text", "check_magnitude", "read_rocket_text"]
+
+MAX_CHARS = 100
+"""Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
+
+MAX_DEPTH = 4
+"""Deepest nesting of parentheses in a quantity string."""
+
+MAX_DIGITS = 30
+"""Most digits in one number of a quantity string."""
+
+MAX_EXPONENT = 12
+"""Largest power in a quantity string (``ft**2``, ``s**-4``; ``10**12`` is allowed as a number)."""
+
+MAGNITUDE = (1e-100, 1e100)
+"""Smallest and largest absolute SI value of an input (zero is allowed where the field allows it)."""
+
+MAX_FILE_BYTES = 1_000_000
+"""Largest rocket description file."""
+
+MAX_POINTS = 100_000
+"""Most points of one ``trajectory`` (each point holds six floats; the integration adds a state per point)."""
+
+_POWER = re.compile(r"(\*\*|\^)\s*(\(\s*)?([-+]?\s*)(\d+(\.\d*)?|\.\d+)?")
+_DIGITS = re.compile(r"\d+")
+
+
+def _fail(where: str, raw: str, why: str) -> InputError:
+    shown = raw if len(raw) <= 40 else f"{raw[:37]}..."
+    return InputError(f"{where} = {shown!r} is not a quantity rocket-sym accepts: {why}")
+
+
+def check_quantity_text(where: str, raw: str) -> None:
+    """Refuse a quantity string that pint could take too long on, before pint sees it.
+
+    Parameters
+    ----------
+    where : str
+        The field (``"rocket.mass"``), for the message.
+    raw : str
+        The string as written.
+
+    Raises
+    ------
+    InputError
+        Naming the field and the limit.
+
+    Examples
+    --------
+    >>> check_quantity_text("rocket.transverse_inertia", "0.75 slug*ft**2")
+    >>> check_quantity_text("rocket.mass", "1" * 400 + " kg")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.mass = '1111111111111111111111111111111111111...' is not a quantity \
+rocket-sym accepts: 403 characters, more than the 100 a quantity may have
+    """
+    if len(raw) > MAX_CHARS:
+        raise _fail(where, raw, f"{len(raw)} characters, more than the {MAX_CHARS} a quantity may have")
+    if any(not (c.isprintable() or c == " ") for c in raw):
+        raise _fail(where, raw, "contains control characters")
+    depth = deepest = 0
+    for c in raw:
+        depth += (c == "(") - (c == ")")
+        deepest = max(deepest, depth)
+    if deepest > MAX_DEPTH:
+        raise _fail(where, raw, f"{deepest} nested parentheses, more than {MAX_DEPTH}")
+    longest = max((len(d) for d in _DIGITS.findall(raw)), default=0)
+    if longest > MAX_DIGITS:
+        raise _fail(where, raw, f"a number of {longest} digits, more than {MAX_DIGITS}")
+    for match in _POWER.finditer(raw):
+        number = match.group(4)
+        if number is None:
+            raise _fail(where, raw, "a power must be a plain number (e.g. ft**2, s**-1)")
+        if abs(float(number)) > MAX_EXPONENT:
+            raise _fail(where, raw, f"the power {number} is larger than {MAX_EXPONENT}")
+        rest = raw[match.end():].lstrip(" )")
+        if rest.startswith(("**", "^")):
+            raise _fail(where, raw, 'a power raised to a power; write the value as a plain number with its '
+                                    'unit, e.g. "1e10 lb"')
+
+
+def check_magnitude(where: str, raw, value: float, unit: str) -> None:
+    """Refuse a converted value outside :data:`MAGNITUDE` (zero is let through to the sign check).
+
+    Parameters
+    ----------
+    where : str
+        The field.
+    raw : object
+        As written, for the message.
+    value : float
+        In SI.
+    unit : str
+        The SI unit, for the message.
+
+    Raises
+    ------
+    InputError
+
+    Examples
+    --------
+    >>> check_magnitude("rocket.mass", "1e-300 kg", 1e-300, "kg")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.mass = '1e-300 kg' is 1e-300 kg: outside 1e-100 to 1e+100 kg \
+in size, the range rocket-sym computes with
+    """
+    low, high = MAGNITUDE
+    if value != 0 and not low <= abs(value) <= high:
+        raise InputError(f"{where} = {raw!r} is {value:.6g} {unit or ''}".rstrip() + f": outside {low:g} to "
+                         f"{high:g} {unit + ' ' if unit else ''}in size, the range rocket-sym computes with")
+
+
+def read_rocket_text(path) -> str:
+    """The text of a rocket file, refusing anything but a regular file of reasonable size.
+
+    Parameters
+    ----------
+    path : path-like
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        Missing, unreadable, a FIFO, a device or a directory, too large, or not UTF-8.
+
+    Examples
+    --------
+    >>> read_rocket_text("/dev/null")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket file '/dev/null' is a character device, not a regular file
+    """
+    path = Path(path)
+    try:
+        st = os.stat(path)
+    except OSError as err:
+        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
+                else "a block device" if stat.S_ISBLK(st.st_mode) else "a directory"
+                if stat.S_ISDIR(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode) else "special")
+        raise InputError(f"rocket file {str(path)!r} is {kind}, not a regular file")
+    if st.st_size > MAX_FILE_BYTES:
+        raise InputError(f"rocket file {str(path)!r} has {st.st_size} bytes, more than {MAX_FILE_BYTES}")
+    try:
+        # O_NONBLOCK: had the path been swapped for a FIFO since the stat, the open does not wait.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as handle:
+            if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+                raise InputError(f"rocket file {str(path)!r} is not a regular file")
+            data = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as err:
+        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise InputError(f"rocket file {str(path)!r} has more than {MAX_FILE_BYTES} bytes")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+
