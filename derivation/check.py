@@ -10,8 +10,9 @@ For every printed equation (a chain ``m0 = m1 = ...``) and its derived counterpa
    (14); V from (1); k from (8); λ from (5); R_e from r_e² = R_e² − R_B²;
 3. if the difference does not simplify to zero, the forms are split into terms (the coefficients of the
    unknown functions and their derivatives) and compared term by term.  The reason is generated from
-   that comparison: a symbol found only in the printed text that makes the terms agree when solved for
-   (kind ``notation`` or ``transcription``, as :mod:`derivation.printed_symbols` classes the symbol); a
+   that comparison: a symbol found only in the printed text, replaced by the quantity it is declared to
+   denote (kind ``notation`` or ``transcription``, as :mod:`derivation.printed_symbols` classes it; the
+   rest of the comparison is made with that meaning, so an error of substance is still reported); a
    term with the opposite sign (``sign``); a symbol in place of another (``symbol``); a missing or extra
    term (``term``); a wrong factor, printed/derived (``factor``);
 4. the printed form is checked for dimensions (:mod:`rocket_sym.symbolic.dimensions`); an inconsistent
@@ -38,6 +39,7 @@ from sympy.core.function import AppliedUndef
 from derivation.printed import PrintedEquation
 from derivation.printed_symbols import (
     PRINTED_SYMBOLS,
+    bindings,
     function_definitions,
     printed_dimensions,
     printed_function_dimensions,
@@ -61,8 +63,8 @@ class Discrepancy:
     Attributes
     ----------
     kind : str
-        ``"dimension"``, ``"sign"``, ``"notation"``, ``"transcription"``, ``"symbol"``, ``"term"`` or
-        ``"factor"``; from a numerical check (:func:`check_numerical`) also ``"label"`` (the text says
+        ``"dimension"``, ``"sign"``, ``"notation"``, ``"transcription"``, ``"symbol"``, ``"term"``,
+        ``"factor"`` or ``"derivation"`` (the derived equation itself evaluates to False); from a numerical check (:func:`check_numerical`) also ``"label"`` (the text says
         the formula is for one case, computation says another) or ``"accuracy"`` (a claimed accuracy
         the computed values refute).
     reason : str
@@ -194,7 +196,7 @@ def _solve_for(lhs, rhs, target: sp.Basic) -> sp.Expr:
     dθ/dt never touches d²θ/dt².
     """
     x = sp.Dummy("target")
-    expr = (sp.sympify(lhs) - sp.sympify(rhs)).xreplace({target: x})
+    expr = (sp.sympify(lhs, strict=True) - sp.sympify(rhs, strict=True)).xreplace({target: x})
     if not expr.has(x):
         raise ValueError(f"{target} does not occur in {lhs} = {rhs}")
     slope = sp.diff(expr, x)
@@ -246,7 +248,7 @@ def canonical(expr: sp.Basic) -> sp.Basic:
     ydot1/tau1
     """
     sub = _substitutions()
-    e = sp.sympify(expr).subs(sub["functions"])
+    e = sp.sympify(expr, strict=True).subs(sub["functions"])
     e = e.subs(sub["launch_physical"])
     e = e.replace(lambda n: isinstance(n, sp.Subs), _at_launch)
     e = e.subs(S.V, sub["V"]).subs(S.k, sub["k"]).subs(S.lambda_, sub["lambda"]).subs(S.R_e, sub["R_e"])
@@ -254,7 +256,7 @@ def canonical(expr: sp.Basic) -> sp.Basic:
 
 
 def _same(a, b) -> bool:
-    difference = sp.sympify(a) - sp.sympify(b)
+    difference = sp.sympify(a, strict=True) - sp.sympify(b, strict=True)
     if difference == 0 or sp.expand(difference) == 0:
         return True
     return sp.simplify(difference) == 0
@@ -310,27 +312,27 @@ def compare_forms(printed_value: sp.Expr, derived_value: sp.Expr) -> tuple[Discr
     basis = _basis(pc, dc)
     p_terms, d_terms = _terms(pc, basis), _terms(dc, basis)
 
-    readings = {}
-    for symbol in sorted((s for s in PRINTED_SYMBOLS if pc.has(s)), key=str):
-        candidates = []
-        for key, coeff in p_terms.items():
-            if coeff.has(symbol):
-                solutions = sp.solve(coeff - d_terms.get(key, 0), symbol)
-                candidates.append(sp.simplify(solutions[0]) if len(solutions) == 1 else None)
-        if candidates and None not in candidates and all(_same(c, candidates[0]) for c in candidates):
-            readings[symbol] = candidates[0]
-    for symbol, value in readings.items():
+    # Printed-only symbols are bound to what they denote (C_N ≡ C_Nα, T_e ≡ Tε), never solved for: a
+    # solved-for symbol would absorb a genuine error in the terms holding it.
+    meaning = {symbol: value for symbol, value in bindings().items() if pc.has(symbol)}
+    bound_terms = {key: coeff.xreplace(meaning) for key, coeff in p_terms.items()}
+    for symbol in sorted(meaning, key=str):
         info = PRINTED_SYMBOLS[symbol]
-        found.append(Discrepancy(
-            info.kind, f"printed {_tex(symbol)} is not a declared quantity; the forms agree in the terms "
-                       f"holding it if {_tex(sp.Eq(symbol, value))}"))
-    if readings:
-        pc = pc.subs(readings)
+        holding = [key for key, coeff in p_terms.items() if coeff.has(symbol)]
+        if all(_same(bound_terms[key], d_terms.get(key, 0)) for key in holding):
+            reason = (f"printed {_tex(symbol)} is not a declared quantity; the forms agree in the terms "
+                      f"holding it if {_tex(sp.Eq(symbol, meaning[symbol]))}")
+        else:
+            reason = (f"printed {_tex(symbol)} is not a declared quantity; it stands for "
+                      f"{_tex(meaning[symbol])} ({info.note}), and with it the forms still differ")
+        found.append(Discrepancy(info.kind, reason))
+    if meaning:
+        pc = pc.xreplace(meaning)
         if _same(pc, dc):
             return tuple(found)
         p_terms = _terms(pc, basis)
 
-    swap = _symbol_swap(printed_value.subs(readings), derived_value, dc)
+    swap = _symbol_swap(printed_value.xreplace(meaning), derived_value, dc)
     if swap is not None:
         found.append(Discrepancy("symbol", f"the printed form has {_tex(swap[0])} where the derivation "
                                            f"has {_tex(swap[1])}"))
@@ -382,7 +384,10 @@ def _coefficient_discrepancies(a, b, key) -> list[Discrepancy]:
 def _symbol_swap(printed_value, derived_value, derived_canonical):
     """(printed symbol, derived symbol) when swapping one symbol makes the forms agree, else None."""
     only_printed = sorted(printed_value.free_symbols - derived_value.free_symbols, key=str)
-    only_derived = sorted(derived_value.free_symbols - printed_value.free_symbols, key=str)
+    # Candidates also from the canonical forms: R_B, say, enters only through R_e² = r_e² + R_B².
+    reachable = (derived_value.free_symbols | derived_canonical.free_symbols
+                 | canonical(printed_value).free_symbols)
+    only_derived = sorted(reachable - printed_value.free_symbols, key=str)
     for old in only_printed:
         for new in only_derived:
             if _same(canonical(printed_value.subs(old, new)), derived_canonical):
@@ -414,8 +419,8 @@ _TERM_KINDS = ("sign", "factor", "term")
 def _scalar_discrepancies(members, target, derived_solution, label_members: bool) -> list[Discrepancy]:
     # Values at launch are evaluated first: solve() would otherwise rewrite the Subs nodes.
     printed_members = members
-    members = [sp.sympify(m).replace(lambda n: isinstance(n, sp.Subs), _at_launch) for m in members]
-    subjects = [i for i, m in enumerate(members) if sp.sympify(m).has(target)]
+    members = [sp.sympify(m, strict=True).replace(lambda n: isinstance(n, sp.Subs), _at_launch) for m in members]
+    subjects = [i for i, m in enumerate(members) if sp.sympify(m, strict=True).has(target)]
     if not subjects:
         return [Discrepancy("transcription", f"no member of the printed form contains {_tex(target)}")]
     subject = subjects[0]
@@ -453,6 +458,8 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
     """
     target = derived.solve_for
     found: list[Discrepancy] = []
+    if not isinstance(derived.equation, sp.Equality):
+        return _contradiction(printed, derived, section)
     if isinstance(target, sp.MatrixBase):
         for i, element in enumerate(target):
             solution = _solve_for(derived.equation.lhs[i], derived.equation.rhs[i], element)
@@ -471,6 +478,23 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
         found = [Discrepancy("dimension", reason)]
     return EquationCheck(printed, derived, section, dimensions, check_equation(derived.equation),
                          tuple(found))
+
+
+def _contradiction(printed: PrintedEquation, derived: Derived, section: str) -> EquationCheck:
+    """The derivation gave ``False`` (SymPy proved the two sides of the derived equation unequal).
+
+    That happens when the model contradicts the declared assumptions on its symbols, e.g. a moment of
+    the wrong sign makes J, declared positive, equal to a negative expression.  It is reported as a
+    discrepancy of kind ``derivation`` rather than compared.
+    """
+    reason = (f"the derivation of ({derived.id}) gives {derived.equation}: SymPy proves the two sides of "
+              f"the derived equation unequal under the declared signs of its symbols (e.g. a quantity "
+              f"declared positive set equal to a negative expression), so the model contradicts its "
+              f"assumptions; the printed form cannot be compared with it")
+    dimensions = _printed_dimensions(printed)
+    unusable = DimensionCheck(False, None, None, "the derived equation is not an equation")
+    return EquationCheck(printed, derived, section, dimensions, unusable,
+                         (Discrepancy("derivation", reason),))
 
 
 def check_numerical(printed: PrintedEquation, derived: Derived, section: str,

@@ -3,8 +3,10 @@
 The transcription writes some quantities with a different or garbled notation: (6) prints ``C_N``
 and (7) ``C_M`` where the list of symbols has C_Nα and C_Mα; the OCR turned "Tε" into ``T_e`` in (3)
 and (19) and "εL" into ``eL`` in "The forces acting".  Each is declared here as its own symbol with the
-dimension it would need for the printed equation to be homogeneous.  Which declared quantity it stands
-for is *not* declared: :mod:`derivation.check` finds it by solving the comparison with the derived form.
+dimension it would need for the printed equation to be homogeneous, and bound to the declared quantity
+it denotes (C_N ≡ C_Nα, T_e ≡ Tε, ...).  :mod:`derivation.check` substitutes that meaning before the
+comparison: solving the comparison for the printed-only symbol instead would absorb any genuine error in
+the terms holding it (a factor 2 on the right of (3) would read as "T_e = 2Tε", a transcription slip).
 
 Two printed expressions need functions of t that the derivation writes otherwise: τ(t) in the chain
 rule (10) and x′(t) in (23).  They are definitions, not readings: τ(t) is the right side of (9) and
@@ -26,10 +28,10 @@ from types import SimpleNamespace
 import sympy as sp
 from sympy.physics.units import Dimension, length, mass, time
 
-from rocket_sym.symbolic.quantities import DIMENSIONLESS, latex, t, tau, x_tau
+from rocket_sym.symbolic.quantities import DIMENSIONLESS, S, latex, t, tau, x_tau
 
 __all__ = ["PrintedSymbol", "PrintedFunction", "PRINTED_SYMBOLS", "PRINTED_FUNCTIONS", "P", "printed_latex",
-           "printed_dimensions", "printed_function_dimensions", "function_definitions"]
+           "bindings", "printed_dimensions", "printed_function_dimensions", "function_definitions"]
 
 
 @dataclass(frozen=True)
@@ -48,6 +50,8 @@ class PrintedSymbol:
     note : str
     latex : str
         LaTeX as the transcription writes it.
+    denotes : sympy.Expr
+        The declared quantity it stands for, in :data:`rocket_sym.symbolic.quantities.S`.
     """
 
     symbol: sp.Symbol
@@ -56,6 +60,7 @@ class PrintedSymbol:
     kind: str
     note: str
     latex: str
+    denotes: sp.Expr
 
 
 @dataclass(frozen=True)
@@ -85,22 +90,23 @@ force = mass * length / time**2
 
 _SYMBOLS = [
     PrintedSymbol(sp.Symbol("C_N", positive=True), "C_N", DIMENSIONLESS, "notation",
-                  "lift coefficient as (6) prints it (the list of symbols writes C_Nα)", "C_N"),
+                  "lift coefficient as (6) prints it (the list of symbols writes C_Nα)", "C_N", S.C_N_alpha),
     PrintedSymbol(sp.Symbol("C_M", positive=True), "C_M", DIMENSIONLESS, "notation",
-                  "moment coefficient as (7) prints it (the list of symbols writes C_Mα)", "C_M"),
+                  "moment coefficient as (7) prints it (the list of symbols writes C_Mα)", "C_M", S.C_M_alpha),
     PrintedSymbol(sp.Symbol("T_e", real=True), "T_e", force, "transcription",
-                  "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force", "T_e"),
+                  "the OCR's T_e in (3) and (19); T_e L must be a moment, so T_e is a force", "T_e",
+                  S.T * S.epsilon),
     PrintedSymbol(sp.Symbol("e", real=True), "e", DIMENSIONLESS, "transcription",
-                  "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length", "e"),
+                  "the OCR's e in the thrust offset eL of 'The forces acting'; eL is a length", "e", S.epsilon),
     # (34)-(36), "Interpretation of results" (derivation/interpretation.py)
     PrintedSymbol(sp.Symbol("dV_over_V", real=True), "ΔV/V", DIMENSIONLESS, "notation",
                   "(34) writes the airplane's speed V (the list of symbols: V is the flight speed of the "
-                  "rocket, or of the aircraft)", r"\Delta V/V"),
+                  "rocket, or of the aircraft)", r"\Delta V/V", S.dV_A_over_V_A),
     PrintedSymbol(sp.Symbol("drho_alpha_over_rho_alpha", real=True), "Δρα/ρα", DIMENSIONLESS,
                   "transcription", "the OCR's Δρα/ρα in (35); a ratio of like quantities",
-                  r"\Delta\rho\alpha/\rho\alpha"),
+                  r"\Delta\rho\alpha/\rho\alpha", S.drho_over_rho),
     PrintedSymbol(sp.Symbol("rho_alpha", positive=True), "ρ_α", mass / length**3, "transcription",
-                  "the OCR's ρ_α in (36); it multiplies V₁² A D like a density", r"\rho_\alpha"),
+                  "the OCR's ρ_α in (36); it multiplies V₁² A D like a density", r"\rho_\alpha", S.rho_a),
 ]
 
 PRINTED_SYMBOLS: dict[sp.Symbol, PrintedSymbol] = {p.symbol: p for p in _SYMBOLS}
@@ -128,6 +134,17 @@ def printed_latex(expr) -> str:
     '\\\\Delta V/V'
     """
     return latex(expr, {p.symbol: p.latex for p in _SYMBOLS})
+
+
+def bindings() -> dict[sp.Symbol, sp.Expr]:
+    """``{printed-only symbol: the declared quantity it denotes}``.
+
+    Examples
+    --------
+    >>> bindings()[P.T_e]
+    T*epsilon
+    """
+    return {p.symbol: p.denotes for p in _SYMBOLS}
 
 
 def printed_dimensions() -> dict[sp.Symbol, Dimension]:

@@ -101,7 +101,7 @@ def to_casadi(expr, symbols: Mapping[str, object], late=()):
     >>> float(f(3.0))
     9.5
     """
-    return _Walker(symbols, frozenset(late)).walk(sp.sympify(expr))
+    return _Walker(symbols, frozenset(late)).walk(sp.sympify(expr, strict=True))
 
 
 class _Walker:

@@ -134,7 +134,7 @@ def kinematics_functions(system=None) -> Kinematics:
     if system is None:
         system = model_system()
     tau = system.independent
-    x_expr = sp.sympify(system.x)
+    x_expr = sp.sympify(system.x, strict=True)
     xi_expr = x_expr + BLEND * tau
     value = sp.Symbol("value", positive=True)
     tau_of_x = _positive_root(sp.Eq(x_expr, value), tau, value)

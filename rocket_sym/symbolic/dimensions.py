@@ -167,7 +167,7 @@ def dimension_of(expr: sp.Basic, symbols: dict | None = None, functions: dict | 
     ...
     rocket_sym.symbolic.dimensions.DimensionError: terms of different dimensions in T + V: T has mass*length*time**-2; V has length*time**-1
     """
-    return _dim(sp.sympify(expr), _context(symbols, functions))
+    return _dim(sp.sympify(expr, strict=True), _context(symbols, functions))
 
 
 def _dim(expr, ctx: _Context) -> Dimension:  # noqa: C901 - one branch per node type
@@ -316,8 +316,8 @@ def check_equation(equation, symbols: dict | None = None, functions: dict | None
 
 def _check_sides(lhs, rhs, ctx) -> DimensionCheck:
     try:
-        lhs_dim = _dim(sp.sympify(lhs), ctx)
-        rhs_dim = _dim(sp.sympify(rhs), ctx)
+        lhs_dim = _dim(sp.sympify(lhs, strict=True), ctx)
+        rhs_dim = _dim(sp.sympify(rhs, strict=True), ctx)
     except DimensionError as err:
         return DimensionCheck(False, None, None, str(err))
     if _is_zero(lhs) or _is_zero(rhs) or same_dimension(lhs_dim, rhs_dim):
