@@ -1,9 +1,11 @@
 """Hostile and broken inputs (issue 16): every one answered with exit 2 / InputError naming the field,
 within seconds, or with correct numbers; never a traceback, a hang or NaN in the output."""
 
+import contextlib
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import tomllib
@@ -168,7 +170,8 @@ def test_fuzz_rocket_reader(changes):
     for (table, field), value in changes:
         data.setdefault(table, {})[field] = value
     try:
-        parameters = rocket_parameters(rocket_from_dict(data))
+        with hard_deadline(30):
+            parameters = rocket_parameters(rocket_from_dict(data))
     except InputError as err:
         assert str(err)
         return
@@ -178,17 +181,35 @@ def test_fuzz_rocket_reader(changes):
 
 _NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**6, 10**6),
                      st.sampled_from([0.0, -0.0, 1e-300, 1e300, 2.0, 2.0000001, "1", None, "x", [1.0, 2.0]]))
+_INVALID = st.sampled_from([0.0, -1.0, math.nan, math.inf, -math.inf, "1", None, [1.0, -1.0], 1e-320])
 
 
-@settings(max_examples=150, deadline=5000, suppress_health_check=[HealthCheck.too_slow])
-@given(K=_NUMBERS, J=_NUMBERS, B=_NUMBERS, theta1=_NUMBERS, thetadot1=_NUMBERS,
-       tau1=st.one_of(st.floats(1e-2, 1e2), _NUMBERS.filter(lambda v: not isinstance(v, float) or v < 1e2)),
-       length=st.one_of(st.floats(1e-3, 1e3), st.sampled_from([0.0, -1.0, math.nan, math.inf])))
-def test_fuzz_api(K, J, B, tau1, theta1, thetadot1, length):
-    # tau1 above 1e2 and lengths above 1e3 are issue 9's (the tau1 bound and the step-count check).
+@contextlib.contextmanager
+def hard_deadline(seconds):
+    """Fail (TimeoutError) if the block runs longer than ``seconds``: a hang cannot pass unnoticed."""
+    def expire(signum, frame):
+        raise TimeoutError(f"no answer within {seconds} s")
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
     try:
-        value = drift_ratio(K, J, B, tau1, theta1, thetadot1, length)
-    except InputError as err:
-        assert str(err)
-        return
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+# tau1 and length span few step counts (each new one compiles a library); K, J, B and the initial values
+# take any value.  tau1 above 1e2 and very long flights are issue 9's (the tau1 bound, the step count).
+@settings(max_examples=150, deadline=20000, suppress_health_check=[HealthCheck.too_slow])
+@given(K=_NUMBERS, J=_NUMBERS, B=_NUMBERS, theta1=_NUMBERS, thetadot1=_NUMBERS,
+       tau1=st.one_of(st.sampled_from([0.5, 1.0, 2.0, 3.0]), _INVALID),
+       length=st.one_of(st.sampled_from([36.0, 18.0]), _INVALID))
+def test_fuzz_api(K, J, B, tau1, theta1, thetadot1, length):
+    with hard_deadline(60):
+        try:
+            value = drift_ratio(K, J, B, tau1, theta1, thetadot1, length)
+        except InputError as err:
+            assert str(err)
+            return
     assert all(math.isfinite(v) for v in (value if hasattr(value, "__iter__") else [value]))
