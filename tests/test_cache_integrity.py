@@ -14,7 +14,7 @@ import time
 import pytest
 
 from rocket_sym.codegen import cache as disk
-from rocket_sym.codegen import cache_admin, safe_store
+from rocket_sym.codegen import cache_admin, kernels, safe_store
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric import parameters
 
@@ -171,12 +171,12 @@ def _make_foreign(path, monkeypatch):
 
 def test_entries_owned_by_someone_else_are_refused(tmp_path, monkeypatch, fresh_state, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    good = float(rk.generated.__wrapped__()["span"](1.0, 36.0))
+    good = float(kernels.generated.__wrapped__("planar")["span"](1.0, 36.0))
     (entry,) = _entries(tmp_path)
     _make_foreign(_payloads(tmp_path, "span.casadi")[0], monkeypatch)
     assert disk.load_function(entry / "span.casadi") is None
     assert "not by this user" in capsys.readouterr().err
-    assert float(rk.generated.__wrapped__()["span"](1.0, 36.0)) == good
+    assert float(kernels.generated.__wrapped__("planar")["span"](1.0, 36.0)) == good
     assert disk.load_function(entry / "span.casadi") is not None
 
 

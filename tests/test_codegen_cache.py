@@ -8,7 +8,8 @@ import textwrap
 import pytest
 
 from rocket_sym.codegen import cache as disk
-from rocket_sym.codegen import safe_store
+from rocket_sym.codegen import kernels, safe_store
+from rocket_sym.codegen.flight import FUNCTION_NAMES
 from rocket_sym.numeric import integrator as rk
 
 
@@ -69,25 +70,25 @@ def test_key_covers_model_sources_versions_and_options(tmp_path):
 
 def test_stale_entry_is_not_served(tmp_path, monkeypatch):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    rk.generated.__wrapped__()
+    kernels.generated.__wrapped__("planar")
     (old,) = list(tmp_path.iterdir())
     # A changed generation option (as a changed model source would) gives a new key, a new entry.
-    monkeypatch.setattr(rk, "_OPTIONS", {**rk._OPTIONS, "format": -1})
-    rk.generated.__wrapped__()
+    monkeypatch.setattr(kernels, "OPTIONS", {**kernels.OPTIONS, "format": -1})
+    kernels.generated.__wrapped__("planar")
     entries = sorted(tmp_path.iterdir())
     assert len(entries) == 2 and old in entries
     (new,) = [e for e in entries if e != old]
     assert sorted(p.name for p in new.glob("*.casadi.manifest")) == [f"{n}.casadi.manifest"
-                                                                     for n in sorted(rk._NAMES)]
+                                                                     for n in sorted(FUNCTION_NAMES)]
 
 
 def test_corrupted_files_are_regenerated(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    good = rk.generated.__wrapped__()["span"](1.0, 36.0)
+    good = kernels.generated.__wrapped__("planar")["span"](1.0, 36.0)
     (entry,) = [p for p in tmp_path.iterdir() if p.name != "quarantine"]
     payload(entry / "span.casadi").write_text("garbage")
     payload(entry / "chunk.casadi").write_bytes(b"\x00\xff" * 10)
-    functions = rk.generated.__wrapped__()
+    functions = kernels.generated.__wrapped__("planar")
     err = capsys.readouterr().err
     assert err.count("refused") == 2 and ("SHA-256" in err or "bytes" in err), err
     assert float(functions["span"](1.0, 36.0)) == float(good)
@@ -97,12 +98,12 @@ def test_corrupted_files_are_regenerated(tmp_path, monkeypatch, capsys):
 def test_empty_function_file_is_treated_as_missing(tmp_path, monkeypatch):
     # casadi.Function.deserialize("") returns a null Function instead of raising.
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
-    good = rk.generated.__wrapped__()["span"](1.0, 36.0)
+    good = kernels.generated.__wrapped__("planar")["span"](1.0, 36.0)
     (entry,) = list(tmp_path.iterdir())
     for name in ("span.casadi", "chunk.casadi"):
         payload(entry / name).write_text("")
     assert disk.load_function(entry / "span.casadi") is None
-    functions = rk.generated.__wrapped__()
+    functions = kernels.generated.__wrapped__("planar")
     assert float(functions["span"](1.0, 36.0)) == float(good)
     assert disk.load_function(entry / "span.casadi") is not None
 
@@ -129,8 +130,8 @@ def test_corrupted_library_is_rebuilt(tmp_path):
 def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr(disk, "find_compiler", lambda: None)
-    rk._notice.cache_clear()
-    result = rk.compiled_drift_ratio.__wrapped__(32)
+    kernels.notice.cache_clear()
+    result = kernels.compiled.__wrapped__("planar", "drift_ratio", 32)
     err = capsys.readouterr().err
     assert not result.compiled
     assert err.count("\n") == 1 and "virtual machine" in err and "no C compiler" in err
@@ -142,8 +143,8 @@ def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, m
 def test_broken_compiler_falls_back_too(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr(disk, "find_compiler", lambda: "/bin/false")
-    rk._notice.cache_clear()
-    result = rk.compiled_drift_ratio.__wrapped__(16)
+    kernels.notice.cache_clear()
+    result = kernels.compiled.__wrapped__("planar", "drift_ratio", 16)
     assert not result.compiled and "virtual machine" in capsys.readouterr().err
 
 
