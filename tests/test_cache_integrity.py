@@ -15,7 +15,6 @@ import pytest
 
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen import cache_admin, kernels, safe_store
-from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric import parameters
 
 EXAMPLE = "rocket_sym/data/generic.toml"
