@@ -101,14 +101,14 @@ class FirstOrderSystem:
             raise ValueError(f"{where}: {len(self.rhs)} right-hand sides for {len(self.states)} states (rule 3)")
         allowed = set(symbols)
         for state, expr in zip(self.states, self.rhs):
-            expr = sp.sympify(expr)
+            expr = sp.sympify(expr, strict=True)  # SymPy objects only: a string would be eval-ed
             stray = sorted(str(s) for s in expr.free_symbols - allowed)
             if stray:
                 raise ValueError(f"{where}: rhs of {state} uses {', '.join(stray)}, which is neither "
                                  f"{self.independent}, a state nor a parameter (rule 3)")
             if expr.atoms(sp.Derivative) or expr.atoms(sp.core.function.AppliedUndef):
                 raise ValueError(f"{where}: rhs of {state} holds a derivative or a function of tau (rule 3)")
-        if sp.sympify(self.x).free_symbols - {self.independent}:
+        if sp.sympify(self.x, strict=True).free_symbols - {self.independent}:
             raise ValueError(f"{where}: x must be a function of {self.independent} alone (rule 4)")
 
     @property
