@@ -11,6 +11,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
+from rocket_sym.notation import PRIMARY_INPUTS
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.quantities import S
 from rocket_sym.symbolic.scaling import derive_scaling, k_definition
@@ -18,9 +20,6 @@ from rocket_sym.symbolic.yaw import yaw_wavelength
 
 __all__ = ["parameter_definitions", "PRIMARY_INPUTS"]
 
-PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon",
-                  "rho_a", "V_1")
-"""Names (in :mod:`rocket_sym.symbolic.quantities`) of the physical inputs the parameters depend on."""
 
 
 def parameter_definitions() -> dict[str, sp.Expr]:
@@ -64,5 +63,5 @@ def _definitions() -> dict[str, sp.Expr]:
     for name, expr in definitions.items():
         stray = expr.free_symbols - allowed
         if stray:
-            raise ArithmeticError(f"{name} still depends on {stray}")
+            raise DerivationError(f"{name} still depends on {stray}")
     return definitions
