@@ -29,6 +29,7 @@ COMMANDS: dict[str, str] = {
     "assess": "rocket_sym.report.assess",
     "codegen": "rocket_sym.report.codegen_command",
     "montecarlo": "rocket_sym.report.montecarlo",
+    "cache": "rocket_sym.report.cache_command",
 }
 """Sub-command name -> module providing ``run(args) -> int``."""
 
@@ -161,6 +162,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--targets", metavar="LIST", default=None,
                    help="comma-separated subset of parameters,dispersion,solver (default: all)")
     p.add_argument("--prefix", default="rs_", help="prefix of every exported C symbol (default rs_)")
+
+    p = sub.add_parser("cache", help="the on-disk cache of generated code: info, or clear it")
+    p.add_argument("action", choices=["info", "clear"])
+    p.add_argument("--format", choices=["markdown", "json"], default="markdown")
     return parser
 
 
@@ -202,6 +207,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as err:
+        # A file or directory the command had to read or write (a full disk, a read-only folder).
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"rocket-sym {args.command}: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -160,18 +160,16 @@ def compiled(name: str, kind: str, n_steps: int) -> Compiled:
     function_name = f"{kind}_{n_steps}"
     directory = _entry(name)
     library = directory / f"{function_name}.so"
-    if library.exists():
-        try:
-            return Compiled(casadi.external(function_name, str(library)), n_steps, True)
-        except RuntimeError:
-            library.unlink(missing_ok=True)
+    loaded = disk.load_library(function_name, library)  # verified (owner, mode, SHA-256) before dlopen
+    if loaded is not None:
+        return Compiled(loaded, n_steps, True)
     function = builder(name, kind)(generated(name), n_steps, function_name)
     error = _compile(function, directory, library)
     if error is None:
-        try:
-            return Compiled(casadi.external(function_name, str(library)), n_steps, True)
-        except RuntimeError as err:
-            error = str(err)
+        loaded = disk.load_library(function_name, library)
+        if loaded is not None:
+            return Compiled(loaded, n_steps, True)
+        error = "the compiled library could not be loaded"
     notice(error.strip().splitlines()[0] if error.strip() else "unknown error")
     return Compiled(function, n_steps, False)
 

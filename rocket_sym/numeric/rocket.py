@@ -46,6 +46,7 @@ from pathlib import Path
 
 from rocket_sym.errors import InputError
 from rocket_sym.notation import DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, ROCKET_FIELDS, Field
+from rocket_sym.numeric.input_limits import check_magnitude, check_quantity_text, read_rocket_text
 
 __all__ = [
     "Field",
@@ -65,9 +66,10 @@ __all__ = [
 def unit_registry():
     """The one pint registry of rocket-sym (created on first use, never modified afterwards).
 
-    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).  pint's parsed definitions are
-    cached in ``<rocket-sym cache>/pint`` (building the registry from its text takes about 0.5 s); where
-    that directory cannot be written, the registry is built without a cache.
+    ``rev`` is defined as an alias of ``revolution`` (``"12 rev/s"``).  pint's parsed definitions (pickles)
+    are cached in ``<rocket-sym cache>/pint-<version>``, a sealed folder (built privately, given a SHA-256
+    manifest, renamed into place, verified before pint reads it: :mod:`rocket_sym.codegen.safe_store`);
+    it saves about 0.2 s a run.  Where the cache cannot be used, the registry is built without one.
 
     Returns
     -------
@@ -80,12 +82,10 @@ def unit_registry():
     """
     import pint
 
-    from rocket_sym.codegen.cache import cache_dir
+    from rocket_sym.codegen.cache import sealed_folder
 
-    folder = cache_dir() / "pint"
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-        registry = pint.UnitRegistry(cache_folder=folder)
+        registry = sealed_folder(f"pint-{pint.__version__}", lambda folder: pint.UnitRegistry(cache_folder=folder))
     except OSError:
         registry = pint.UnitRegistry()
     registry.define("rev = revolution")
@@ -181,6 +181,23 @@ class Rocket:
             "C_M_alpha": self.CM_alpha, "mu": self.mass_flow_rate, "r_e": self.jet_damping_radius,
             "epsilon": self.thrust_offset, "rho_a": self.launch.air_density, "V_1": self.launch.speed,
         }
+
+    def symbol_fields(self) -> dict[str, tuple[str, ...]]:
+        """The fields of the description file behind each symbol of :meth:`symbol_values`.
+
+        Returns
+        -------
+        dict of str to tuple of str
+            ``{"M": ("rocket.mass",), ..., "r_e": ("rocket.nozzle_flow_radius",
+            "rocket.burning_surface_radius"), ...}`` (r_e from R_e and R_B when they were given).
+        """
+        radius = (("rocket.nozzle_flow_radius", "rocket.burning_surface_radius")
+                  if "rocket.nozzle_flow_radius" in self.given else ("rocket.jet_damping_radius",))
+        return {"M": ("rocket.mass",), "I": ("rocket.transverse_inertia",), "L": ("rocket.length",),
+                "A": ("rocket.reference_area",), "D": ("rocket.reference_diameter",),
+                "T": ("rocket.thrust",), "C_N_alpha": ("rocket.CN_alpha",), "C_M_alpha": ("rocket.CM_alpha",),
+                "mu": ("rocket.mass_flow_rate",), "r_e": radius, "epsilon": ("rocket.thrust_offset",),
+                "rho_a": ("launch.air_density",), "V_1": ("launch.speed",)}
 
     def to_dict(self) -> dict:
         """Every input in SI: ``{"rocket.mass": {"value": 8.39, "unit": "kg", "symbol": "M",
@@ -297,6 +314,7 @@ def _parse(f: Field, where: str, raw):
             raise InputError(f"{where} = {raw!r} has no unit; {expected} (a string with its unit)")
         value = float(raw)
     else:
+        check_quantity_text(where, raw)
         registry = unit_registry()
         try:
             quantity = registry.Quantity(raw)
@@ -310,9 +328,13 @@ def _parse(f: Field, where: str, raw):
             raise InputError(f"{where} = {raw!r} has dimension {got}; {f.key} must be {f.kind} "
                              f"({f.dimension or 'dimensionless'}){_HINTS.get(f.dimension, '')}, "
                              f"e.g. {f.example}")
-        value = float(quantity.m_as(f.si_unit or "dimensionless"))
+        try:
+            value = float(quantity.m_as(f.si_unit or "dimensionless"))
+        except (ArithmeticError, TypeError, ValueError) as err:
+            raise InputError(f"{where} = {raw!r} is not a real quantity ({err}); {expected}") from None
     if not math.isfinite(value):
         raise InputError(f"{where} = {raw!r} is not finite; {expected}")
+    check_magnitude(where, raw, value, f.si_unit)
     if f.sign == "positive" and value <= 0:
         because = f" ({f.why})" if f.why else ""
         raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
@@ -453,12 +475,7 @@ def load_rocket(path) -> Rocket:
     'generic 2.75-inch class rocket (design example)'
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+    text = read_rocket_text(path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:

@@ -14,7 +14,6 @@ the sources), ``difference`` (Monte Carlo − budget), ``sampling_error`` (1σ o
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -26,6 +25,7 @@ from rocket_sym.numeric.montecarlo import make_plan, run as run_montecarlo
 from rocket_sym.numeric.rocket import load_rocket
 from rocket_sym.numeric.sampling import PLANES, build_model, pint_sample
 from rocket_sym.numeric.uncertainty import uncertainty_of
+from rocket_sym.report.output import json_text, output_directory, write_file
 
 __all__ = ["MODELS", "montecarlo_document", "render_markdown", "write_figures", "check_conversion", "run"]
 
@@ -348,6 +348,8 @@ def write_figures(result, out: Path) -> list[Path]:
     -------
     list of Path
     """
+    from rocket_sym.report.figures import _save
+
     import matplotlib
 
     matplotlib.use("Agg")
@@ -374,7 +376,7 @@ def write_figures(result, out: Path) -> list[Path]:
     ax.legend(fontsize=7)
     ax.set_title("Impact angles from the pointing direction")
     paths.append(out / "montecarlo_scatter.png")
-    fig.savefig(paths[-1], dpi=120)
+    _save(fig, paths[-1], "png", 120)
     plt.close(fig)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     centres = result.bin_centres()
@@ -394,7 +396,7 @@ def write_figures(result, out: Path) -> list[Path]:
         ax.legend(fontsize=8)
     paths.append(out / "montecarlo_histograms.png")
     fig.tight_layout()
-    fig.savefig(paths[-1], dpi=120)
+    _save(fig, paths[-1], "png", 120)
     plt.close(fig)
     return paths
 
@@ -423,12 +425,11 @@ def run(args) -> int:
             client.close()
             if cluster is not None:
                 cluster.close()
-    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
     if args.out:
-        out = Path(args.out)
+        out = output_directory(args.out)
         write_figures(result, out)
-        (out / "montecarlo.json").write_text(json.dumps(doc, indent=2, ensure_ascii=False) + "\n",
-                                             encoding="utf-8")
-        (out / "montecarlo.md").write_text(render_markdown(doc), encoding="utf-8")
+        write_file(out / "montecarlo.json", json_text(doc, indent=2, ensure_ascii=False) + "\n")
+        write_file(out / "montecarlo.md", render_markdown(doc))
     print(text, end="" if text.endswith("\n") else "\n")
     return 0

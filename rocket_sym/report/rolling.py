@@ -262,12 +262,13 @@ def rolling_figures(K=0.05, J=0.0, tau1=1.0):
 
 def write_rolling_figures(out_dir, fmt: str = "png", dpi: int = 110) -> list:
     """Write :func:`rolling_figures` as ``<stem>.<fmt>`` into ``out_dir``; returns the paths."""
+    from rocket_sym.report.figures import _save
     from rocket_sym.report.output import output_directory
 
     out = output_directory(out_dir)
     written = []
     for stem, fig in rolling_figures().items():
         path = out / f"{stem}.{fmt}"
-        fig.savefig(path, format=fmt, dpi=dpi)
+        _save(fig, path, fmt, dpi)
         written.append(path)
     return written
