@@ -141,7 +141,15 @@ class CRoutine:
 
 
 def emit_comment(lines, indent: str = "") -> str:
-    """A C block comment of the given lines (``*/`` inside a line is defused)."""
+    """A C block comment of the given lines (``*/`` inside a line is defused).
+
+    Parameters
+    ----------
+    lines : iterable of str
+        The comment's lines.
+    indent : str
+        Prefix of every line (the enclosing code's indentation).
+    """
     body = "\n".join(f"{indent} * {line}".rstrip() for line in lines)
     return f"{indent}/*\n{body.replace('*/', '* /')}\n{indent} */"
 

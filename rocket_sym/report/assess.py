@@ -45,7 +45,13 @@ def assess_document(rocket) -> dict:
 
 
 def render_markdown(doc: dict) -> str:
-    """A person's view of :func:`assess_document`."""
+    """A person's view of :func:`assess_document`.
+
+    Parameters
+    ----------
+    doc : dict
+        From :func:`assess_document`.
+    """
     p = doc["parameters"]
     lines = [f"# {doc['rocket']}: predicted errors", "",
              f"λ = {p['lambda_m']:.4g} m, K = {p['K']:.4g}, J = {p['J']:.4g}, B = {p['B']:.4g}, "
@@ -76,7 +82,13 @@ def render_markdown(doc: dict) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym assess ROCKET.toml [--format markdown|json]``."""
+    """``rocket-sym assess ROCKET.toml [--format markdown|json]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``rocket`` (the file) and ``format``.
+    """
     doc = assess_document(load_rocket(args.rocket))
     text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
     print(text, end="" if text.endswith("\n") else "\n")

@@ -67,7 +67,13 @@ def convert_document(rocket, tau1_targets=DEFAULT_TAU1, B_targets=DEFAULT_B) -> 
 
 
 def render_markdown(doc: dict) -> str:
-    """A person's view of :func:`convert_document`."""
+    """A person's view of :func:`convert_document`.
+
+    Parameters
+    ----------
+    doc : dict
+        From :func:`convert_document`.
+    """
     lines = [f"# {doc['rocket']}: dimensionless parameters", "",
              "| parameter | value | unit | against the report's grid |", "|---|---|---|---|"]
     names = {"lambda_m": "λ (5)", "k_per_s4": "k (8)", "K": "K (17)", "J": "J (18)", "B": "B (19)",
@@ -92,7 +98,13 @@ def render_markdown(doc: dict) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym convert ROCKET.toml [--format markdown|json] [--tau1 T1]... [--B B]...``."""
+    """``rocket-sym convert ROCKET.toml [--format markdown|json] [--tau1 T1]... [--B B]...``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``rocket``, ``format``, and optionally ``tau1`` and ``B`` (lists).
+    """
     rocket = load_rocket(args.rocket)
     doc = convert_document(rocket, getattr(args, "tau1", None) or DEFAULT_TAU1,
                            getattr(args, "B", None) or DEFAULT_B)

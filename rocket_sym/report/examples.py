@@ -132,7 +132,13 @@ def compute_examples() -> dict:
 
 
 def render_markdown(examples: dict) -> str:
-    """A person's view of :func:`compute_examples`."""
+    """A person's view of :func:`compute_examples`.
+
+    Parameters
+    ----------
+    examples : dict
+        From :func:`compute_examples`.
+    """
     lines = ["# The report's worked examples", "", "| id | computed | unit | report | note |",
              "|---|---|---|---|---|"]
     for key, e in examples.items():
@@ -144,7 +150,13 @@ def render_markdown(examples: dict) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym examples [--format markdown|json]``."""
+    """``rocket-sym examples [--format markdown|json]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``format``.
+    """
     examples = compute_examples()
     text = json.dumps(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
         render_markdown(examples)

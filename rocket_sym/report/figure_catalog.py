@@ -90,6 +90,11 @@ FIGURES: dict[int, FigureSpec] = _catalog()
 def figure(number: int) -> FigureSpec:
     """The :class:`FigureSpec` of figure ``number`` (1-13).
 
+    Parameters
+    ----------
+    number : int
+        The figure's number in the report, 1 to 13.
+
     Examples
     --------
     >>> from rocket_sym.report.figure_catalog import figure

@@ -413,7 +413,13 @@ def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
 
 
 def run(args) -> int:
-    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``."""
+    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``out`` (directory) and ``format``.
+    """
     import sys
 
     for path in write_figures(args.out, args.format):

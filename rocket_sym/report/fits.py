@@ -404,7 +404,13 @@ def check_formula(formula: PrintedFormula, computed: ComputedDriftRatios | None 
 
 
 def check_all(formulas: dict[str, PrintedFormula] = PRINTED) -> dict[str, FitCheck]:
-    """:func:`check_formula` for (28), (29), (30) (or the given formulas), sharing one computation."""
+    """:func:`check_formula` for (28), (29), (30) (or the given formulas), sharing one computation.
+
+    Parameters
+    ----------
+    formulas : dict of str to PrintedFormula
+        The printed formulas to check (default: (28), (29), (30)).
+    """
     computed = computed_drift_ratios()
     return {key: check_formula(f, computed) for key, f in formulas.items()}
 
@@ -436,7 +442,13 @@ def _coefficients(prefactor, rate, digits=4) -> str:
 
 
 def render_markdown(checks: dict[str, FitCheck]) -> str:
-    """Markdown summary of :func:`check_all`: one table and a verdict per formula."""
+    """Markdown summary of :func:`check_all`: one table and a verdict per formula.
+
+    Parameters
+    ----------
+    checks : dict of str to FitCheck
+        From :func:`check_all`.
+    """
     lines = [
         "# Empirical formulas (28)-(30)",
         "",
@@ -464,7 +476,13 @@ def render_markdown(checks: dict[str, FitCheck]) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym fits [--format markdown|json]``."""
+    """``rocket-sym fits [--format markdown|json]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``format``.
+    """
     fmt = getattr(args, "format", "markdown")
     if fmt not in ("markdown", "json"):
         raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")

@@ -74,6 +74,11 @@ def table_of(K: float, J: float) -> int:
 def table_parameters(table: int) -> tuple[float, float]:
     """``(K, J)`` of a table number 1-24.
 
+    Parameters
+    ----------
+    table : int
+        The report's table number, 1 to 24.
+
     Examples
     --------
     >>> table_parameters(13)
@@ -115,6 +120,11 @@ def report_cases() -> list[ReportCase]:
 
 def case_arrays(cases) -> dict[str, np.ndarray]:
     """Arrays ``K, J, B, tau1, theta1, thetadot1`` of a list of cases, for :func:`drift_ratio`.
+
+    Parameters
+    ----------
+    cases : sequence of ReportCase
+        The cases (e.g. :func:`report_cases`).
 
     Examples
     --------

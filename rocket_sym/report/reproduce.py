@@ -139,6 +139,14 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
 
 
 def run(args, render_derivation: Callable[[str], str] | None = None) -> int:
-    """``rocket-sym reproduce [--out DIR]``."""
+    """``rocket-sym reproduce [--out DIR]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``out``, the output directory.
+    render_derivation : callable, optional
+        ``render(fmt) -> str`` of the derivation report (handed over by the command line, since ``rocket_sym`` does not import ``derivation``); without it the derivation part is left out.
+    """
     reproduce(args.out, default_parts(render_derivation))
     return 0

@@ -180,6 +180,11 @@ def compute_tables(length: float = LENGTH) -> list[TableCell]:
 def summary(cells) -> dict:
     """Counts of the comparison with the printed values, and the disagreements, for reports.
 
+    Parameters
+    ----------
+    cells : list
+        From :func:`compute_tables`.
+
     Returns
     -------
     dict
@@ -295,6 +300,15 @@ def render_latex(cells, length) -> str:
 def render(cells, fmt: str = "markdown", length: float = LENGTH) -> str:
     """Render the cells in one of ``markdown``, ``csv``, ``json``, ``latex``.
 
+    Parameters
+    ----------
+    cells : list
+        From :func:`compute_tables`.
+    fmt : str
+        ``markdown``, ``csv``, ``json`` or ``latex``.
+    length : float
+        The distance flown the cells were computed for (shown in the titles).
+
     Examples
     --------
     >>> render(compute_tables(), "csv").splitlines()[0]
@@ -312,7 +326,13 @@ def render(cells, fmt: str = "markdown", length: float = LENGTH) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym tables [--format ...] [--length 36]``: print the tables; exit status 0."""
+    """``rocket-sym tables [--format ...] [--length 36]``: print the tables; exit status 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``format`` and ``length``.
+    """
     length = float(args.length)
     if not math.isfinite(length) or length <= 0:
         raise InputError(f"--length must be a finite number > 0, got {args.length!r}")

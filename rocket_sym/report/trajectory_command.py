@@ -46,6 +46,13 @@ def compute(args) -> Trajectory:
 def render(result: Trajectory, fmt: str) -> str:
     """Render as ``csv`` or ``json``.
 
+    Parameters
+    ----------
+    result : rocket_sym.numeric.api.Trajectory
+        The trajectory.
+    fmt : str
+        ``csv`` or ``json``.
+
     Examples
     --------
     >>> t = trajectory(0.0, 0.0, 1.0, 1.0, points=2)
@@ -67,7 +74,13 @@ def render(result: Trajectory, fmt: str) -> str:
 
 
 def run(args) -> int:
-    """Print the trajectory; exit status 0 (bad input raises InputError, exit 2)."""
+    """Print the trajectory; exit status 0 (bad input raises InputError, exit 2).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``K``, ``J``, ``B``, ``tau1``, ``theta1``, ``thetadot1``, ``length``, ``points``, ``format``.
+    """
     if args.points < 2:
         raise InputError(f"--points must be an integer >= 2, got {args.points}")
     print(render(compute(args), args.format), end="")

@@ -109,7 +109,13 @@ def _dependencies(dimension: Dimension) -> dict[str, sp.Rational]:
 
 
 def same_dimension(a: Dimension, b: Dimension) -> bool:
-    """True when two dimensions have the same SI base-dimension exponents."""
+    """True when two dimensions have the same SI base-dimension exponents.
+
+    Parameters
+    ----------
+    a, b : sympy.physics.units.Dimension
+        The two dimensions.
+    """
     return _dependencies(a) == _dependencies(b)
 
 

@@ -64,7 +64,13 @@ def to_dimensionless(expr: sp.Basic) -> sp.Basic:
 
 
 def eliminate_C_M_alpha(expr: sp.Basic) -> sp.Basic:
-    """Replace C_Mα by its value from (5), so that λ appears instead."""
+    """Replace C_Mα by its value from (5), so that λ appears instead.
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+        An expression in C_Mα.
+    """
     C_M = solve_unique(sp.Eq(S.lambda_, yaw_wavelength()), S.C_M_alpha)
     return sp.simplify(expr.subs(S.C_M_alpha, C_M))
 
