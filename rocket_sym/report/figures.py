@@ -422,7 +422,13 @@ def _save(fig, path: Path, fmt: str, dpi) -> None:
 
 
 def run(args) -> int:
-    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``: figures 1-13, then the rolling rocket's."""
+    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``: figures 1-13, then the rolling rocket's.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``out`` (directory) and ``format``.
+    """
     import sys
 
     from rocket_sym.report.rolling import write_rolling_figures

@@ -68,6 +68,13 @@ def compute(args):
 def render(result: Trajectory, fmt: str) -> str:
     """Render as ``csv`` or ``json``.
 
+    Parameters
+    ----------
+    result : rocket_sym.numeric.api.Trajectory
+        The trajectory.
+    fmt : str
+        ``csv`` or ``json``.
+
     Examples
     --------
     >>> t = trajectory(0.0, 0.0, 1.0, 1.0, points=2)
@@ -94,7 +101,14 @@ def render(result: Trajectory, fmt: str) -> str:
 
 
 def run(args) -> int:
-    """Print the trajectory; exit status 0 (bad input raises InputError, exit 2)."""
+    """Print the trajectory; exit status 0 (bad input raises InputError, exit 2).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``K``, ``J``, ``B``, ``tau1``, ``theta1``, ``thetadot1``, ``length``, ``points``, ``format`` (and
+        ``roll_rate``, ``roll_acceleration`` for the rolling model).
+    """
     if not 2 <= args.points <= MAX_POINTS:
         raise InputError(f"--points must be an integer from 2 to {MAX_POINTS}, got {args.points}")
     print(render(compute(args), args.format), end="")
