@@ -176,7 +176,18 @@ def fallback_root(configured, reason: str) -> Path:
 
 
 def resolve(path) -> Path:
-    """``path``, moved into the temporary cache when the process has switched to it."""
+    """``path``, moved into the temporary cache when the process has switched to it.
+
+    Parameters
+    ----------
+    path : path-like
+        A path inside the configured cache directory.
+
+    Returns
+    -------
+    pathlib.Path
+        The same path, or its counterpart in the per-process temporary cache.
+    """
     path = Path(path)
     root, configured = _STATE["fallback"], _STATE["configured"]
     if root is None or root in path.parents:

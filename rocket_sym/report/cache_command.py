@@ -15,7 +15,18 @@ __all__ = ["run", "render_markdown"]
 
 
 def render_markdown(doc: dict) -> str:
-    """A person's view of :func:`rocket_sym.codegen.cache_admin.info`."""
+    """A person's view of :func:`rocket_sym.codegen.cache_admin.info`.
+
+    Parameters
+    ----------
+    doc : dict
+        As returned by :func:`rocket_sym.codegen.cache_admin.info`.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
     lines = [f"# rocket-sym cache: {doc['path']}", ""]
     if not doc["exists"]:
         return "\n".join(lines + ["(not created yet)"]) + "\n"
@@ -27,7 +38,18 @@ def render_markdown(doc: dict) -> str:
 
 
 def run(args) -> int:
-    """Run ``rocket-sym cache info [--format markdown|json]`` or ``rocket-sym cache clear``."""
+    """Run ``rocket-sym cache info [--format markdown|json]`` or ``rocket-sym cache clear``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``action`` (``info`` or ``clear``) and ``format``.
+
+    Returns
+    -------
+    int
+        The exit status, 0.
+    """
     root = configured_dir()
     if args.action == "clear":
         count = cache_admin.clear(root)
