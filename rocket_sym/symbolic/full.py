@@ -1,0 +1,410 @@
+"""The fuller planar equations: the report's forces before linearisation, without assumptions 2-7.
+
+The report closes by recommending "more accurate equations of motion accounting for mass, thrust, and
+moment of inertia variations, as well as for aerodynamic drag and damping".  This module derives them from
+the same force model as (1)-(3) (:mod:`rocket_sym.symbolic.forces`), in the yaw plane (assumption 1 kept),
+in inertial axes x, y fixed in the air, with t counted from launch:
+
+* exact angles: the flight-path angle γ = atan(ẏ/ẋ), the angle of attack α = θ − γ, V = (ẋ² + ẏ²)^(1/2);
+  the speed is not assumed along x, the thrust acts along the body axis (T cos θ, T sin θ);
+* lift N = C_Nα(Ma) ρ_a V² A α / 2 perpendicular to the flight path, drag C_D(Ma) ρ_a V² A / 2 along it
+  (assumption 2 dropped), both still linear in α (the first half of assumption 3);
+* the static moment C_Mα(Ma) ρ_a V² A D α / 2 and the aerodynamic pitch damping
+  (C_mq + C_mα̇) ρ_a V² A D (D θ̇ / 2V) / 2 (assumption 2);
+* coefficients as functions of the Mach number Ma = V/a (assumption 3's constancy dropped); the tables
+  become interpolants at generation time (:func:`specialise`);
+* the thrust a function T(t) (assumption 4), zero after burnout (assumption 7);
+* the mass m(t), ṁ = −s_m μ(t) with the propellant flow μ(t) (η T(t) while the motor burns, η = μ/T the
+  mass flow per unit thrust), and the transverse inertia I(m) = I − κ (M − m) (assumption 5); the
+  jet-damping moment η T(t) r_e² θ̇ follows the thrust (assumption 6);
+* gravity in the yaw plane for a dive at angle δ below the horizon, the plane vertical and y up:
+  g (sin δ, −cos δ).
+
+Newton's law for the variable-mass body takes the thrust as the momentum of the exhaust, and the moment
+equation is the report's: the flow μ enters at R_B and leaves at R_e, which gives I θ̈ = moments − μ r_e² θ̇
+(the report's derivation, :mod:`rocket_sym.symbolic.forces`).
+
+:func:`derive_full` returns the equations and their linear limit as :class:`Derived` records; the limit
+(small angles; no drag, damping or gravity; constant mass, thrust and coefficients) is checked equal to
+(1), (2), (3) of :mod:`rocket_sym.symbolic.motion`.  :func:`full_system` gives the first-order system
+in time or in range, :func:`specialise` replaces the coefficient and thrust functions by constants or
+interpolants of tables.
+
+Examples
+--------
+>>> from rocket_sym.symbolic.full import full_system
+>>> [str(s) for s in full_system("time").states]
+['x', 'y', 'vx', 'vy', 'theta', 'q', 'm']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+from sympy.physics.units import Dimension, length, mass, time
+
+from rocket_sym.symbolic.derived import Derived, Step, solve_unique
+from rocket_sym.symbolic.dimensions import check_equation
+from rocket_sym.symbolic.dimensionless import FirstOrderSystem
+from rocket_sym.symbolic.forces import forces
+from rocket_sym.symbolic.linearise import linearise
+from rocket_sym.symbolic.motion import derive_motion
+from rocket_sym.symbolic.quantities import FUNCTION_LATEX, S, t, theta_t, x_t, y_t
+
+__all__ = ["derive_full", "full_system", "specialise", "check_units", "FUNCTIONS", "STATES",
+           "PARAMETERS", "FORMS", "linear_limit"]
+
+SECTION = "The fuller planar equations (beyond assumptions 2-7)"
+
+m_t = sp.Function("m", positive=True)(t)
+"""The mass m(t)."""
+
+thrust_of = sp.Function("T_t", real=True)
+C_N_of = sp.Function("C_N_alpha_Ma", real=True)
+C_M_of = sp.Function("C_M_alpha_Ma", real=True)
+C_D_of = sp.Function("C_D_Ma", real=True)
+mass_flow_of = sp.Function("mu_t", real=True)
+
+FUNCTIONS = {"thrust": thrust_of, "mass_flow": mass_flow_of, "C_N_alpha": C_N_of, "C_M_alpha": C_M_of,
+             "C_D": C_D_of}
+"""The functions supplied at generation time: T(t), the propellant flow μ(t) that the mass loses, and the
+coefficients of the Mach number."""
+
+FUNCTION_LATEX.update({"m": "m", "T_t": "T", "C_N_alpha_Ma": r"C_{N_\alpha}", "C_M_alpha_Ma": r"C_{M_\alpha}",
+                       "C_D_Ma": "C_D", "mu_t": r"\mu"})
+
+_DIMENSIONLESS = Dimension(1)
+_FORCE = mass * length / time**2
+_FUNCTION_DIMENSIONS = {m_t: mass, thrust_of(t): _FORCE, mass_flow_of(t): mass / time, C_N_of(S.Ma): _DIMENSIONLESS,
+                        C_M_of(S.Ma): _DIMENSIONLESS, C_D_of(S.Ma): _DIMENSIONLESS}
+
+STATES = {"time": ("x", "y", "vx", "vy", "theta", "q", "m"),
+          "range": ("t", "y", "vx", "vy", "theta", "q", "m")}
+"""State names of the two forms, in order."""
+
+PARAMETERS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "C_M_q", "M", "I",
+              "kappa_I", "eta", "r_e", "g", "delta", "a_s", "s_m", "T", "t_b")
+"""Parameter names (declared quantities) of the first-order systems, in order."""
+
+FORMS = ("time", "range")
+
+
+def _check_same(a, b, what):
+    if sp.simplify(a - b) != 0:
+        raise ArithmeticError(f"{what}: {a} differs from {b}")
+
+
+@dataclass(frozen=True)
+class _Exact:
+    """The exact equations in x(t), y(t), θ(t), m(t) (each ``lhs = rhs``)."""
+
+    speed: sp.Expr
+    path_angle: sp.Expr
+    alpha: sp.Expr
+    force_x: sp.Expr
+    force_y: sp.Expr
+    moment: sp.Expr
+    inertia: sp.Expr
+    mass_rate: sp.Expr
+
+
+@lru_cache(maxsize=None)
+def _derive() -> tuple[dict[str, Derived], _Exact]:
+    xdot, ydot, thetadot = sp.diff(x_t, t), sp.diff(y_t, t), sp.diff(theta_t, t)
+    V = sp.sqrt(xdot**2 + ydot**2)
+    gamma = sp.atan(ydot / xdot)
+    alpha = theta_t - gamma
+    mach = V / S.a_s
+    thrust = thrust_of(t)
+    qA = S.rho_a * V**2 * S.A / 2
+
+    # The linear forces' magnitudes, before linearisation, with Mach-dependent coefficients.
+    lift = C_N_of(mach) * qA * alpha
+    drag = C_D_of(mach) * qA
+    static = C_M_of(mach) * qA * S.D * alpha
+    damping = S.C_M_q * qA * S.D * (S.D * thetadot / (2 * V))
+    jet = S.eta * thrust * S.r_e**2 * thetadot
+    offset = thrust * S.epsilon * S.L
+    # Directions: along the path (cos γ, sin γ); the lift turned +90° from it toward positive y.
+    force_x = (thrust * sp.cos(theta_t) - drag * sp.cos(gamma) - lift * sp.sin(gamma)
+               + m_t * S.g * sp.sin(S.delta))
+    force_y = (thrust * sp.sin(theta_t) - drag * sp.sin(gamma) + lift * sp.cos(gamma)
+               - m_t * S.g * sp.cos(S.delta))
+    moment = -static + damping - jet + offset
+    inertia = S.I - S.kappa_I * (S.M - m_t)
+    mass_rate = -S.s_m * mass_flow_of(t)
+    exact = _Exact(V, gamma, alpha, force_x, force_y, moment, inertia, mass_rate)
+
+    # The same building blocks as forces.py: its linearised α, lift, moment and jet damping come back.
+    f = forces()
+    small = [theta_t, ydot, thetadot]
+    along_x = {xdot: S.V}
+    constant = {C_N_of(mach): S.C_N_alpha, C_M_of(mach): S.C_M_alpha}
+    _check_same(linearise(alpha.subs(along_x), small), f.alpha, "angle of attack")
+    _check_same(linearise((lift * sp.cos(gamma)).subs(constant).subs(along_x), small), f.lift, "lift")
+    _check_same(linearise((-static).subs(constant).subs(along_x), small), f.static_moment, "static moment")
+    _check_same((-jet).subs({S.eta: S.mu / S.T, thrust: S.T}), f.jet_damping_moment, "jet damping")
+
+    out: dict[str, Derived] = {}
+    angle_steps = (Step("flight speed", sp.Eq(S.V, V)),
+                   Step("flight-path angle from the x-axis", sp.Eq(S.gamma, gamma)),
+                   Step("Mach number", sp.Eq(S.Ma, mach)))
+    out["full_alpha"] = Derived("full_alpha", "Angle of attack, exact", sp.Eq(S.alpha, alpha), S.alpha,
+                                angle_steps, SECTION)
+    newton_x = sp.Eq(m_t * sp.diff(x_t, t, 2), force_x)
+    newton_y = sp.Eq(m_t * sp.diff(y_t, t, 2), force_y)
+    force_steps = (
+        Step("lift, linear in α, coefficient of Ma, perpendicular to the path", sp.Eq(S.N, lift)),
+        Step("drag along the path (assumption 2 dropped)", sp.Eq(sp.Symbol("D_a"), drag)),
+        Step("thrust T(t) along the body axis, gravity g(sin δ, −cos δ)", newton_x))
+    out["full_x"] = Derived("full_x", "x-equation, exact", newton_x, sp.diff(x_t, t, 2), force_steps, SECTION)
+    out["full_y"] = Derived("full_y", "y-equation, exact", newton_y, sp.diff(y_t, t, 2),
+                            (Step("y-components of the same forces", newton_y),), SECTION)
+    euler = sp.Eq(inertia * sp.diff(theta_t, t, 2), moment)
+    out["full_theta"] = Derived(
+        "full_theta", "θ-equation, exact", euler, sp.diff(theta_t, t, 2),
+        (Step("static moment with C_Mα(Ma)", sp.Eq(S.M_alpha, static)),
+         Step("aerodynamic pitch damping, (C_mq + C_mα̇) per unit q D/(2V)", sp.Eq(sp.Symbol("M_q"), damping)),
+         Step("jet damping with the mass flow μ = η T(t)", sp.Eq(S.M_J, jet)),
+         Step("inertia falling with the propellant burnt", sp.Eq(S.I, inertia)),
+         Step("I(m) d²θ/dt² = sum of the moments", euler)),
+        SECTION)
+    out["full_mass"] = Derived("full_mass", "Mass flow", sp.Eq(sp.diff(m_t, t), mass_rate), sp.diff(m_t, t),
+                               (Step("the propellant flow μ(t) leaves the rocket (s_m = 0: constant mass)",
+                                     sp.Eq(sp.diff(m_t, t), mass_rate)),), SECTION)
+
+    # The linear limit, recovered symbolically, compared with (1)-(3).
+    motion = derive_motion()
+    lim_x = sp.Eq(S.M * sp.diff(x_t, t, 2), linearise(linear_limit(force_x).subs(along_x), small))
+    speed_function = sp.Function("V")
+    solution = sp.dsolve(sp.Eq(S.M * sp.diff(speed_function(t), t), lim_x.rhs), speed_function(t),
+                         ics={speed_function(0): 0})
+    eq1 = sp.Eq(sp.diff(x_t, t), solution.rhs)
+    _check_same(eq1.rhs, motion["1"].equation.rhs, "(1) as the limit")
+    lim_y_rhs = linearise(linear_limit(force_y).subs(along_x), small)
+    eq2 = sp.Eq(S.M * sp.diff(y_t, t, 2), lim_y_rhs)
+    _check_same(eq2.rhs, motion["2"].equation.rhs, "(2) as the limit")
+    lim_moment = linearise(linear_limit(moment).subs(along_x), small)
+    rhs3 = S.T * S.epsilon * S.L
+    eq3 = sp.Eq(S.I * sp.diff(theta_t, t, 2) - (lim_moment - rhs3), rhs3)
+    d3 = motion["3"].equation
+    _check_same(eq3.lhs - eq3.rhs, d3.lhs - d3.rhs, "(3) as the limit")
+    eq3 = sp.Eq(sp.expand(eq3.lhs), eq3.rhs)
+    limit_text = ("assumptions 2-7 restored: C_D = 0, C_mq + C_mα̇ = 0, g = 0, T(t) = T, m = M (s_m = 0), "
+                  "η T = μ, coefficients constant")
+    out["full_limit_1"] = Derived(
+        "full_limit_1", "(1) as the limit of the fuller x-equation", eq1, sp.diff(x_t, t),
+        (Step("fuller x-equation", newton_x), Step(limit_text, sp.Eq(S.M * sp.diff(x_t, t, 2),
+                                                                     linear_limit(force_x))),
+         Step("first order in θ, dy/dt, dθ/dt, dx/dt = V", lim_x),
+         Step("integrate with V = 0 at t = 0", eq1)), SECTION)
+    out["full_limit_2"] = Derived(
+        "full_limit_2", "(2) as the limit of the fuller y-equation", eq2, sp.diff(y_t, t, 2),
+        (Step("fuller y-equation", newton_y),
+         Step(limit_text, sp.Eq(S.M * sp.diff(y_t, t, 2), linear_limit(force_y))),
+         Step("first order in θ, dy/dt, dθ/dt, dx/dt = V", eq2)), SECTION)
+    out["full_limit_3"] = Derived(
+        "full_limit_3", "(3) as the limit of the fuller θ-equation", eq3, sp.diff(theta_t, t, 2),
+        (Step("fuller θ-equation", euler),
+         Step(limit_text, sp.Eq(S.I * sp.diff(theta_t, t, 2), linear_limit(moment))),
+         Step("first order in θ, dy/dt, dθ/dt, dx/dt = V; collect", eq3)), SECTION)
+    return out, exact
+
+
+def linear_limit(expr: sp.Basic) -> sp.Basic:
+    """Restore the report's assumptions 2-7 in an expression of the fuller equations.
+
+    C_D(Ma) → 0, C_mq + C_mα̇ → 0, g → 0, T(t) → T, m(t) → M, η → μ/T, C_Nα(Ma) → C_Nα and
+    C_Mα(Ma) → C_Mα (whatever their argument).
+
+    Parameters
+    ----------
+    expr : sympy.Basic
+
+    Returns
+    -------
+    sympy.Basic
+
+    Examples
+    --------
+    >>> linear_limit(C_D_of(S.Ma) + thrust_of(t) * S.eta)
+    mu
+    """
+    constant = {C_D_of: sp.Integer(0), C_N_of: S.C_N_alpha, C_M_of: S.C_M_alpha, thrust_of: S.T}
+    replaced = expr.replace(lambda node: isinstance(node, sp.Function) and node.func in constant,
+                            lambda node: constant[node.func])
+    return replaced.subs({S.C_M_q: 0, S.g: 0, m_t: S.M, S.eta: S.mu / S.T})
+
+
+def derive_full() -> dict[str, Derived]:
+    """The fuller equations and their linear limits as :class:`Derived` records.
+
+    Returns
+    -------
+    dict of str to Derived
+        ``full_alpha``, ``full_x``, ``full_y``, ``full_theta``, ``full_mass`` and ``full_limit_1``,
+        ``full_limit_2``, ``full_limit_3`` (equal to (1), (2), (3), checked when derived).
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.full import derive_full
+    >>> derive_full()["full_limit_1"].equation.rhs
+    T*t/M
+    """
+    return dict(_derive()[0])
+
+
+def check_units() -> dict:
+    """The dimension check of every fuller equation, term by term.
+
+    Returns
+    -------
+    dict of str to DimensionCheck
+        One entry per record of :func:`derive_full`.
+
+    Examples
+    --------
+    >>> all(c.consistent for c in check_units().values())
+    True
+    """
+    functions = dict(_FUNCTION_DIMENSIONS)
+    checks = {}
+    for key, d in derive_full().items():
+        eq = d.equation
+        expanded = eq.lhs.atoms(sp.Function) | eq.rhs.atoms(sp.Function)
+        extra = {f: dim for f, dim in functions.items()}
+        for node in expanded:
+            if node.func in (C_N_of, C_M_of, C_D_of):
+                extra[node] = _DIMENSIONLESS
+            elif node.func is thrust_of:
+                extra[node] = _FORCE
+            elif node.func is mass_flow_of:
+                extra[node] = mass / time
+        checks[key] = check_equation(eq, functions=extra)
+    return checks
+
+
+@lru_cache(maxsize=None)
+def full_system(form: str = "time") -> FirstOrderSystem:
+    """The fuller equations as a first-order system, in time or in range.
+
+    Parameters
+    ----------
+    form : {"time", "range"}
+        ``"time"``: independent t (from launch), states x, y, ẋ, ẏ, θ, q = θ̇, m.  ``"range"``: independent
+        x (d/dx = (1/ẋ) d/dt, ẋ > 0 along the flight), states t, y, ẋ, ẏ, θ, q, m.  In both, ``x`` of the
+        system is its own independent variable (the flight is measured on it).
+
+    Returns
+    -------
+    FirstOrderSystem
+        Its ``rhs`` contains the functions of :data:`FUNCTIONS` (T(t), C_Nα(Ma), C_Mα(Ma), C_D(Ma)),
+        replaced by :func:`specialise` before code generation.
+
+    Examples
+    --------
+    >>> system = full_system("range")
+    >>> str(system.independent), system.rhs[0]
+    ('x', 1/vx)
+    """
+    if form not in FORMS:
+        raise ValueError(f"form must be one of {FORMS}, got {form!r}")
+    _, exact = _derive()
+    x, y, vx, vy, theta, q, m = (S.vx if n == "vx" else S.vy if n == "vy" else S.q if n == "q"
+                                 else S.m if n == "m" else sp.Symbol(n, real=True) for n in STATES["time"])
+    states_of = {sp.diff(x_t, t): vx, sp.diff(y_t, t): vy, sp.diff(theta_t, t): q,
+                 theta_t: theta, m_t: m, x_t: x, y_t: y}
+
+    def plain(expr):
+        return expr.subs(states_of, simultaneous=True)
+
+    speed = sp.sqrt(vx**2 + vy**2)
+    # cos γ = ẋ/V, sin γ = ẏ/V for ẋ > 0: fewer transcendental functions in the generated code.
+    gamma = plain(exact.path_angle)
+    directions = {sp.cos(gamma): vx / speed, sp.sin(gamma): vy / speed}
+    force_x = plain(exact.force_x).subs(directions)
+    force_y = plain(exact.force_y).subs(directions)
+    if force_x.has(sp.atan(vy / vx)) and (force_x.has(sp.cos(gamma)) or force_x.has(sp.sin(gamma))):
+        raise ArithmeticError("the path-angle directions were not replaced by ẋ/V, ẏ/V")
+    moment = plain(exact.moment)
+    inertia = plain(exact.inertia)
+    rates = (vx, vy, force_x / m, force_y / m, q, moment / inertia, plain(exact.mass_rate))
+    parameters = tuple(getattr(S, n) for n in PARAMETERS)
+    if form == "time":
+        return FirstOrderSystem(t, (x, y, vx, vy, theta, q, m), parameters, rates, t)
+    x_range = sp.Symbol("x", real=True)
+    tt = sp.Symbol("t", real=True)
+    in_range = tuple(sp.Integer(1) / vx if i == 0 else r / vx for i, r in enumerate(rates))
+    in_range = tuple(r.subs({t: tt, x: x_range}) for r in in_range)
+    return FirstOrderSystem(x_range, (tt, y, vx, vy, theta, q, m), parameters, in_range, x_range)
+
+
+def _linear_table(argument, points, values, outside):
+    """A piecewise-linear interpolant of a table as a SymPy Piecewise (exact in the table's floats)."""
+    pieces = []
+    xs = [sp.Float(v, 17) for v in points]
+    ys = [sp.Float(v, 17) for v in values]
+    if outside == "clamp":
+        pieces.append((ys[0], argument < xs[0]))
+    else:
+        pieces.append((sp.Integer(0), argument < xs[0]))
+    for (x0, y0), (x1, y1) in zip(zip(xs, ys), zip(xs[1:], ys[1:])):
+        pieces.append((y0 + (y1 - y0) * (argument - x0) / (x1 - x0), argument <= x1))
+    pieces.append((ys[-1] if outside == "clamp" else sp.Integer(0), True))
+    return sp.Piecewise(*pieces)
+
+
+def specialise(system: FirstOrderSystem, thrust=None, C_N_alpha=None, C_M_alpha=None, C_D=None,
+               mass_flow=None):
+    """Replace T(t) and the coefficient functions by constants or interpolants of tables.
+
+    Parameters
+    ----------
+    system : FirstOrderSystem
+        From :func:`full_system`.
+    thrust : tuple of (tuple, tuple), optional
+        ``(times, thrusts)`` in s (from launch) and N: a piecewise-linear curve, zero outside it.  When
+        omitted, the constant thrust ``T`` until the burning time ``t_b`` (a parameter; infinite: the
+        report's assumption 7), then zero.
+    C_N_alpha, C_M_alpha, C_D : tuple of (tuple, tuple), optional
+        ``(mach_numbers, values)``: piecewise linear in Ma, held at the end values outside the table.
+        When omitted, the constant parameter of the same name.
+    mass_flow : tuple of (tuple, tuple), optional
+        ``(times, flows)`` in s and kg/s, zero outside: the propellant flow the mass loses.  When
+        omitted, η times the thrust function.
+
+    Returns
+    -------
+    FirstOrderSystem
+        With the same states and parameters and a right-hand side free of undefined functions.
+
+    Examples
+    --------
+    >>> s = specialise(full_system("time"))
+    >>> any(isinstance(f, sp.core.function.AppliedUndef) for e in s.rhs for f in e.atoms(sp.Function))
+    False
+    """
+    def replace(function, table, constant, outside):
+        def value(argument):
+            if table is None:
+                return constant(argument)
+            return _linear_table(argument, table[0], table[1], outside)
+        return function, value
+
+    rules = [
+        replace(C_N_of, C_N_alpha, lambda a: S.C_N_alpha, "clamp"),
+        replace(C_M_of, C_M_alpha, lambda a: S.C_M_alpha, "clamp"),
+        replace(C_D_of, C_D, lambda a: S.C_D, "clamp"),
+        replace(thrust_of, thrust, lambda a: sp.Piecewise((S.T, a < S.t_b), (0, True)), "zero"),
+    ]
+    thrust_value = rules[-1][1]
+    rules.append(replace(mass_flow_of, mass_flow, lambda a: S.eta * thrust_value(a), "zero"))
+    rhs = []
+    for expr in system.rhs:
+        for function, value in rules:
+            expr = expr.replace(lambda node, f=function: isinstance(node, sp.Function) and node.func is f,
+                                lambda node, v=value: v(node.args[0]))
+        rhs.append(expr)
+    return FirstOrderSystem(system.independent, system.states, system.parameters, tuple(rhs), system.x)
