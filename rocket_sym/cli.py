@@ -26,6 +26,7 @@ COMMANDS: dict[str, str] = {
     "figures": "rocket_sym.report.figures",
     "convert": "rocket_sym.report.convert",
     "assess": "rocket_sym.report.assess",
+    "validate": "rocket_sym.report.validate",
     "codegen": "rocket_sym.report.codegen_command",
 }
 """Sub-command name -> module providing ``run(args) -> int``."""
@@ -106,7 +107,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["png", "pdf", "svg"], default="png")
 
     for name, text in (("convert", "physical rocket data -> dimensionless parameters"),
-                       ("assess", "physical rocket data -> predicted deviations and dispersions")):
+                       ("assess", "physical rocket data -> predicted deviations and dispersions"),
+                       ("validate", "each error source: linear theory, fuller model, each assumption's effect")):
         p = sub.add_parser(name, help=text)
         p.add_argument("rocket", metavar="ROCKET.toml")
         p.add_argument("--format", choices=["markdown", "json"], default="markdown")

@@ -271,10 +271,14 @@ def _key(model: FullModel):
 def _advance(models, form, w0, n_steps):
     """Advance each column of ``w0`` by ``n_steps``; returns all step states (n_w, n_steps, n_cases)."""
     f = _stepper(form, n_steps, _key(models))
-    out = np.empty((w0.shape[0], n_steps, w0.shape[1]))
-    for j in range(w0.shape[1]):
-        out[:, :, j] = f(w0[:, j]).full()
-    return out
+    n_w, n = w0.shape
+    flat = _mapped(f, n)(w0).full()  # (n_w, n * n_steps), case after case
+    return flat.reshape(n_w, n, n_steps).transpose(0, 2, 1)
+
+
+@lru_cache(maxsize=128)
+def _mapped(f, n):
+    return f.map(n)
 
 
 def _steps(phase: float) -> int:

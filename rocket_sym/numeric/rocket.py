@@ -34,7 +34,7 @@ import difflib
 import math
 import tokenize
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
@@ -182,7 +182,25 @@ DISTURBANCE_FIELDS = (
 )
 """Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
 
-_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+FULL_MODEL_FIELDS = (
+    Field("drag_coefficient", "C_D", example="0.35", required=False, sign="nonnegative", **_RATIO),
+    Field("pitch_damping", "C_mq + C_mα̇", dimension="", si_unit="1/rad",
+          kind="a coefficient per radian per unit q D/(2V), negative = damping", example="-20.0",
+          required=False, sign="any"),
+    Field("burn_time", "t_b", dimension="[time]", si_unit="s", kind="a time", example='"1.5 s"', required=False),
+    Field("propellant_mass", "m_p", dimension="[mass]", si_unit="kg", kind="a mass", example='"8 lb"',
+          required=False, sign="nonnegative"),
+    Field("burnout_inertia", "I_b", dimension="[mass]*[length]**2", si_unit="kg*m**2",
+          kind="a moment of inertia (mass × length²)", example='"0.6 slug*ft**2"', required=False),
+    Field("dive_angle", "δ", example='"30 deg"', required=False, sign="any", **_ANGLE),
+    Field("gravity", "g", dimension="[length]/[time]**2", si_unit="m/s**2", kind="an acceleration",
+          example='"9.80665 m/s**2"', required=False, sign="nonnegative"),
+)
+"""Fields of ``[full_model]`` (optional; and ``thrust_curve``, a .eng/.rse file beside the rocket file): the
+data of the fuller model (:mod:`rocket_sym.numeric.full_rocket`) that the report's assumptions 2-7 leave out."""
+
+_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS,
+           "full_model": FULL_MODEL_FIELDS}
 
 _HINTS = {
     "[mass]*[length]/[time]**2": " (pint's lb is the pound-mass; the pound-force is lbf)",
@@ -246,6 +264,8 @@ class Rocket:
     given: dict
     nozzle_flow_radius: float | None = None
     burning_surface_radius: float | None = None
+    full_model: dict = field(default_factory=dict)
+    thrust_curve: str | None = None
 
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
@@ -411,7 +431,7 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
     if not isinstance(raw, dict):
         raise InputError(f"{name} must be a table [{name}], got {raw!r}")
     known = {f.key: f for f in _TABLES[name]}
-    extra = ("name",) if name == "rocket" else ()
+    extra = {"rocket": ("name",), "full_model": ("thrust_curve",)}.get(name, ())
     for key in raw:
         if key not in known and key not in extra:
             raise _unknown("field", f"{name}.", key, [*known, *extra])
@@ -478,8 +498,13 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     rocket, given = _table(data, "rocket", True)
     launch, given_launch = _table(data, "launch", True)
     disturbances, given_dist = _table(data, "disturbances", False)
+    full_model, given_full = _table(data, "full_model", False)
     given.update(given_launch)
     given.update(given_dist)
+    given.update(given_full)
+    curve = (data.get("full_model") or {}).get("thrust_curve")
+    if curve is not None and not isinstance(curve, str):
+        raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
     name = data["rocket"].get("name", source)
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
@@ -496,6 +521,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         given=given,
         nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
         burning_surface_radius=rocket.get("burning_surface_radius"),
+        full_model=full_model,
+        thrust_curve=curve,
     )
 
 
@@ -535,5 +562,10 @@ def load_rocket(path) -> Rocket:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise InputError(f"rocket file {str(path)!r} is not valid TOML: {err}") from None
-    return rocket_from_dict(data, source=path.stem)
+    rocket = rocket_from_dict(data, source=path.stem)
+    if rocket.thrust_curve is not None and not Path(rocket.thrust_curve).is_absolute():
+        from dataclasses import replace
+
+        rocket = replace(rocket, thrust_curve=str(path.parent / rocket.thrust_curve))
+    return rocket
 

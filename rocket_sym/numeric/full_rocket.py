@@ -1,0 +1,148 @@
+"""A rocket file's data for the fuller model, and the report's assumptions restored one at a time.
+
+:func:`full_model_of` reads ``[rocket]``, ``[launch]`` and the optional ``[full_model]`` table
+(:data:`rocket_sym.numeric.rocket.FULL_MODEL_FIELDS`) into a :class:`~rocket_sym.numeric.full.FullModel`,
+with a note for every value that is not given and what stands in for it.  :data:`ASSUMPTIONS` lists the
+report's assumptions the fuller model drops, and :func:`restore` puts one (or all) of them back.
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> model, notes = full_model_of(load_rocket(files("rocket_sym.data") / "generic.toml"))
+>>> model.C_D, model.s_m
+(0.35, 1.0)
+"""
+
+from __future__ import annotations
+
+import math
+
+from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
+from rocket_sym.numeric.thrust_curve import load_thrust_curve
+
+__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "SPEED_OF_SOUND"]
+
+SPEED_OF_SOUND = 340.3
+"""m/s; only Mach tables use it (the rocket file does not carry tables yet)."""
+
+ASSUMPTIONS = {
+    "2_drag": "assumption 2: no drag",
+    "2_damping": "assumption 2: no aerodynamic pitch damping",
+    "3_coefficients": "assumption 3: coefficients independent of Mach number",
+    "4_constant_thrust": "assumption 4: constant thrust (the curve's average over its burn)",
+    "5_constant_mass": "assumption 5: constant mass and inertia",
+    "7_thrust_throughout": "assumption 7: the thrust acts throughout the flight (no burnout)",
+    "gravity": "no gravity (the report's axes have none; assumption 1 keeps the yaw plane)",
+}
+"""The report's simplifications the fuller model drops, by key; :func:`restore` puts each back."""
+
+
+def full_model_of(rocket) -> tuple[FullModel, list[str]]:
+    """The fuller model of a rocket file, and notes on what was not given.
+
+    Parameters
+    ----------
+    rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+
+    Returns
+    -------
+    FullModel, list of str
+    """
+    data, notes = rocket.full_model, []
+    v = rocket.symbol_values()
+    curve = load_thrust_curve(rocket.thrust_curve) if rocket.thrust_curve else None
+    if curve is not None:
+        notes.extend(curve.notes)
+        T, t_b = curve.average_thrust, curve.burn_time
+        if "burn_time" in data:
+            notes.append(f"full_model.burn_time ignored: the thrust curve burns {t_b:.4g} s")
+    else:
+        T = v["T"]
+        t_b = data.get("burn_time", math.inf)
+        if "burn_time" not in data:
+            notes.append("full_model.burn_time not given: the thrust acts throughout (assumption 7 kept)")
+    propellant = data.get("propellant_mass")
+    if propellant is None and curve is not None and curve.propellant_mass is not None:
+        propellant = curve.propellant_mass
+    if propellant is None and math.isfinite(t_b) and v["mu"] > 0:
+        propellant = v["mu"] * t_b
+        notes.append(f"full_model.propellant_mass not given: μ t_b = {propellant:.4g} kg")
+    if propellant is None:
+        notes.append("no propellant mass (no burn time or mass flow): constant mass (assumption 5 kept)")
+    impulse = curve.total_impulse if curve is not None else T * t_b
+    M, I = v["M"], v["I"]
+    if propellant is not None and propellant >= M:
+        from rocket_sym.errors import InputError
+
+        raise InputError(f"full_model.propellant_mass = {propellant:.6g} kg is not below the mass {M:.6g} kg")
+    burnt = propellant or 0.0
+    if "burnout_inertia" in data:
+        I_b = data["burnout_inertia"]
+    else:
+        I_b = I * (M - burnt) / M
+        if burnt:
+            notes.append(f"full_model.burnout_inertia not given: I M_b/M = {I_b:.4g} kg m²")
+    eta = v["mu"] / T if v["mu"] > 0 else (burnt / impulse if burnt and math.isfinite(impulse) else 0.0)
+    flow = None
+    if burnt and math.isfinite(impulse) and impulse > 0:
+        rate = burnt / impulse  # kg per N s: the flow follows the thrust
+        if curve is not None:
+            flow = (curve.times, tuple(rate * f for f in curve.thrusts))
+        else:
+            flow = ((0.0, t_b), (rate * T, rate * T))
+    for key, what in (("drag_coefficient", "no drag"), ("pitch_damping", "no aerodynamic damping")):
+        if key not in data:
+            notes.append(f"full_model.{key} not given: {what}")
+    model = FullModel(
+        rho_a=v["rho_a"], A=v["A"], D=v["D"], L=v["L"], epsilon=v["epsilon"], C_N_alpha=v["C_N_alpha"],
+        C_M_alpha=v["C_M_alpha"], C_D=data.get("drag_coefficient", 0.0), C_M_q=data.get("pitch_damping", 0.0),
+        M=M, I=I, kappa_I=(I - I_b) / burnt if burnt else 0.0, eta=eta, r_e=v["r_e"],
+        g=data.get("gravity", STANDARD_GRAVITY), delta=data.get("dive_angle", 0.0), a_s=SPEED_OF_SOUND,
+        s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
+        mass_flow_curve=flow)
+    return model, notes
+
+
+def restore(model: FullModel, key: str) -> FullModel:
+    """The model with one of the report's assumptions put back (``"all"``: every one).
+
+    Parameters
+    ----------
+    model : FullModel
+    key : str
+        A key of :data:`ASSUMPTIONS`, or ``"all"``.
+
+    Returns
+    -------
+    FullModel
+    """
+    if key == "all":
+        for k in ASSUMPTIONS:
+            model = restore(model, k)
+        return model.with_changes(mass_flow_curve=None, eta=model.eta)
+    if key == "2_drag":
+        return model.with_changes(C_D=0.0, C_D_table=None)
+    if key == "2_damping":
+        return model.with_changes(C_M_q=0.0)
+    if key == "3_coefficients":
+        return model.with_changes(C_N_alpha_table=None, C_M_alpha_table=None, C_D_table=None)
+    if key == "4_constant_thrust":
+        if model.thrust_curve is None:
+            return model
+        return model.with_changes(thrust_curve=None, t_b=model.thrust_curve[0][-1])
+    if key == "5_constant_mass":
+        return model.with_changes(s_m=0.0)
+    if key == "7_thrust_throughout":
+        if model.thrust_curve is not None:
+            times, thrusts = model.thrust_curve
+            # After the curve, its average thrust continues; the propellant flow (the mass) stops as it did.
+            tail = (times[-1] * (1 + 1e-9), 1e9)
+            flow = model.mass_flow_curve
+            return model.with_changes(thrust_curve=(tuple(times) + tail, tuple(thrusts) + (model.T, model.T)),
+                                      mass_flow_curve=flow)
+        return model.with_changes(t_b=math.inf)
+    if key == "gravity":
+        return model.with_changes(g=0.0)
+    raise KeyError(f"unknown assumption {key!r}; expected one of {', '.join(ASSUMPTIONS)} or 'all'")

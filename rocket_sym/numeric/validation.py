@@ -1,0 +1,242 @@
+"""``validate``: every error source of ``assess`` with the linear theory, the fuller model, and each assumption.
+
+For each error source of :func:`rocket_sym.numeric.assessment.assess` the same disturbance is flown in the
+fuller model (:mod:`rocket_sym.numeric.full`) and measured the same way: the change of the lateral
+position it causes at the source's range, X = 36 λ/2π (one yaw wavelength λ for the one-cycle source),
+against the undisturbed flight of the same rocket (so the gravity drop, which the sight corrects, cancels),
+1000 Δy/X mils; the weathercocking deviation is measured from the pointing direction, 1000 (θ₁ − Δy/X).
+The disturbances are those ``assess`` uses: the thrust offset ε; θ₁ = α_A and its variations; the initial
+yaw rates of the cross flow (40), the gust and the yaw rate at firing, as physical rates; the cross-flow
+dispersion from the derivative with respect to V₁ (the slope row).
+
+Then each of the report's assumptions (:data:`rocket_sym.numeric.full_rocket.ASSUMPTIONS`) is restored
+alone; its effect on a source is the fuller value minus the value with it restored.  With all of them
+restored the fuller model must give the linear value (to the nonlinearity of the disturbance's size);
+the difference is reported as ``restored_minus_linear``.
+
+Examples
+--------
+>>> from importlib.resources import files
+>>> from rocket_sym.numeric.rocket import load_rocket
+>>> v = validate(load_rocket(files("rocket_sym.data") / "hvar.toml"))
+>>> sorted(v.sources)[:2]
+['off_axis_thrust', 'off_axis_thrust_one_cycle']
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
+from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
+
+__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP"]
+
+SLOPE_STEP = 1e-3
+"""Relative change of V₁ for the derivative of the cross-flow deviation (the slope row)."""
+
+_NOT_PLANAR = {"off_axis_thrust_rolled": "roll is outside the planar model (assumption 1)",
+               "cross_flow_dispersion": "(42) takes the report's e_V = 1, a formula's assumption, not the model's: "
+                                        "see cross_flow_dispersion_slope"}
+
+
+@dataclass(frozen=True)
+class SourceValidation:
+    """One error source: linear, fuller, restored, and each assumption's effect (mils)."""
+
+    id: str
+    title: str
+    linear: float
+    fuller: float | None
+    restored: float | None
+    effects: dict = field(default_factory=dict)
+    alpha_max: float | None = None
+    note: str = ""
+
+    def to_dict(self) -> dict:
+        """JSON: ``linear``, ``fuller``, ``effects`` ({assumption: {"mils", "percent"}}), ..."""
+        out = {"title": self.title, "linear_mils": self.linear, "fuller_mils": self.fuller,
+               "restored_mils": self.restored,
+               "restored_minus_linear": None if self.restored is None else self.restored - self.linear,
+               "fuller_minus_linear_percent": None if self.fuller is None or not self.linear
+               else 100 * (self.fuller - self.linear) / self.linear,
+               "effects": self.effects, "largest_angle_of_attack_rad": self.alpha_max}
+        if self.note:
+            out["note"] = self.note
+        return out
+
+
+@dataclass(frozen=True)
+class Validation:
+    """Everything ``rocket-sym validate`` reports."""
+
+    rocket: str
+    sources: dict
+    notes: list
+    verdict: str
+    largest_angle_of_attack: float
+
+    def to_dict(self) -> dict:
+        return {"rocket": self.rocket, "assumptions": dict(ASSUMPTIONS),
+                "sources": {k: s.to_dict() for k, s in self.sources.items()}, "verdict": self.verdict,
+                "largest_angle_of_attack_rad": self.largest_angle_of_attack, "notes": self.notes}
+
+
+def _cases(rocket, assessment):
+    """The disturbed flights of each source: {source: [(label, range, speed, theta1, rate, epsilon)]}."""
+    p = assessment.parameters
+    V1 = rocket.launch.speed
+    X36, Xl = 36 * p.lambda_m / (2 * math.pi), p.lambda_m
+    by_id = {e.id: e for e in assessment.errors}
+    cases = {}
+    eps = rocket.thrust_offset
+    if "off_axis_thrust" in by_id:
+        cases["off_axis_thrust"] = [("d", X36, V1, 0.0, 0.0, eps)]
+        cases["off_axis_thrust_one_cycle"] = [("d", Xl, V1, 0.0, 0.0, eps)]
+    if "weathercocking_deviation" in by_id:
+        cases["weathercocking_deviation"] = [("d", X36, V1, by_id["weathercocking_deviation"].inputs["Delta_alpha_A"],
+                                              0.0, 0.0)]
+    if "weathercocking_dispersion" in by_id:
+        inputs = by_id["weathercocking_dispersion"].inputs
+        alpha = inputs["alpha_A"]
+        flights = [("base", X36, V1, alpha, 0.0, 0.0)]
+        for name, factor in (("dW_over_W", 1.0), ("drho_over_rho", 1.0), ("dV_A_over_V_A", 2.0)):
+            if name in inputs:
+                flights.append((name, X36, V1, alpha * (1 + factor * inputs[name]), 0.0, 0.0))
+        cases["weathercocking_dispersion"] = flights
+    rate = {}
+    if "cross_flow_deviation" in by_id:
+        from rocket_sym.numeric.dispersion import formulas
+
+        i = by_id["cross_flow_deviation"].inputs
+        rate["cross_flow_deviation"] = float(formulas().eq40(C=i["C"], lambda_=i["lambda_"], tau1=i["tau1"],
+                                                              theta_F=i["theta_F"])) / p.thetadot_factor_s
+    if "gust_dispersion" in by_id:
+        from rocket_sym.numeric.dispersion import formulas
+
+        i = {k: v for k, v in by_id["gust_dispersion"].inputs.items() if k != "y_over_x"}
+        rate["gust_dispersion"] = float(formulas().gust_yaw_rate(**i)) / p.thetadot_factor_s
+    if "yaw_rate_deviation" in by_id:
+        rate["yaw_rate_deviation"] = rocket.disturbances.initial_yaw_rate
+    for key, value in rate.items():
+        cases[key] = [("d", X36, V1, 0.0, value, 0.0)]
+    if "cross_flow_dispersion_slope" in by_id:
+        # θ̇₁ of (40) grows as τ₁², τ₁ as V₁: the physical rate as (1 + step)²; λ and the θ̇₁ factor stay.
+        faster = V1 * (1 + SLOPE_STEP)
+        cases["cross_flow_dispersion_slope"] = [
+            ("d", X36, V1, 0.0, rate["cross_flow_deviation"], 0.0),
+            ("fast_nominal", X36, faster, 0.0, 0.0, 0.0),
+            ("fast", X36, faster, 0.0, rate["cross_flow_deviation"] * (1 + SLOPE_STEP) ** 2, 0.0)]
+    return cases
+
+
+def _fly(model, cases):
+    """Fly every case and the nominal flights; returns {(source, label): (y, alpha_max)} and nominal y."""
+    flights = [(src, *c) for src, group in cases.items() for c in group]
+    ranges = sorted({c[2] for c in flights})
+    base = model.vector()
+    results, nominal = {}, {}
+    i_eps = PARAMETER_NAMES.index("epsilon")
+    for X in ranges:
+        here = [f for f in flights if f[2] == X]
+        speeds = np.array([f[3] for f in here] + [flights[0][3]])
+        theta = np.array([f[4] for f in here] + [0.0])
+        rate = np.array([f[5] for f in here] + [0.0])
+        params = np.tile(base, (len(here) + 1, 1))
+        params[:, i_eps] = [f[6] for f in here] + [0.0]
+        out = integrate(model, speeds, theta, rate, end=("range", X), parameters=params)
+        nominal[X] = float(out.y[-1])
+        for j, f in enumerate(here):
+            results[(f[0], f[1])] = (float(out.y[j]), float(out.alpha_max[j]), X)
+    return results, nominal
+
+
+def _mils(source, cases, results, nominal, launch_speed_variation):
+    group = cases[source]
+    if source == "weathercocking_deviation":
+        _, X, _, theta1, _, _ = group[0]
+        y, a, _ = results[(source, "d")]
+        return 1000 * (theta1 - (y - nominal[X]) / X), a
+    if source == "weathercocking_dispersion":
+        y0, a, X = results[(source, "base")]
+        squares = 0.0
+        alpha = group[0][3]
+        for label, _, _, theta1, _, _ in group[1:]:
+            y, a_i, _ = results[(source, label)]
+            squares += (1000 * ((theta1 - alpha) - (y - y0) / X)) ** 2
+            a = max(a, a_i)
+        return math.sqrt(squares), a
+    if source == "cross_flow_dispersion_slope":
+        y, a, X = results[(source, "d")]
+        deviation = (y - nominal[X]) / X
+        fast_y, a_f, _ = results[(source, "fast")]
+        fast_nom, _, _ = results[(source, "fast_nominal")]
+        slope = ((fast_y - fast_nom) / X - deviation) / SLOPE_STEP
+        return abs(1000 * slope * launch_speed_variation), max(a, a_f)
+    y, a, X = results[(source, "d")]
+    return abs(1000 * (y - nominal[X]) / X), a
+
+
+def validate(rocket) -> Validation:
+    """Linear, fuller and one-assumption-restored values of every error source of ``assess``.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    Validation
+    """
+    from rocket_sym.numeric.assessment import assess
+
+    assessment = assess(rocket)
+    dv = rocket.disturbances.launch_speed_variation or 0.0
+    model, notes = full_model_of(rocket)
+    cases = _cases(rocket, assessment)
+    configs = {"fuller": model, "restored": restore(model, "all")}
+    configs.update({k: restore(model, k) for k in ASSUMPTIONS})
+    values = {}
+    for name, m in configs.items():
+        results, nominal = _fly(m, cases)
+        values[name] = {s: _mils(s, cases, results, nominal, dv) for s in cases}
+    sources = {}
+    for e in assessment.errors:
+        if e.id not in cases:
+            sources[e.id] = SourceValidation(e.id, e.title, e.mils, None, None, {}, None,
+                                             _NOT_PLANAR.get(e.id, "not computed by the fuller model"))
+            continue
+        fuller, alpha = values["fuller"][e.id]
+        effects = {}
+        for key in ASSUMPTIONS:
+            restored_value = values[key][e.id][0]
+            if configs[key] == model:
+                effects[key] = {"mils": 0.0, "percent": 0.0, "note": "already the report's for this rocket"}
+                continue
+            effect = fuller - restored_value
+            effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None}
+        sources[e.id] = SourceValidation(e.id, e.title, e.mils, fuller, values["restored"][e.id][0], effects, alpha)
+    largest = max((s.alpha_max for s in sources.values() if s.alpha_max is not None), default=0.0)
+    return Validation(rocket.name, sources, notes, _verdict(sources), largest)
+
+
+def _verdict(sources) -> str:
+    compared = [s for s in sources.values() if s.fuller is not None and s.linear]
+    if not compared:
+        return "no error source could be flown in the fuller model"
+    worst = max(compared, key=lambda s: abs(s.fuller / s.linear - 1))
+    off = 100 * (worst.fuller / worst.linear - 1)
+    lines = []
+    within = [s for s in compared if abs(s.fuller / s.linear - 1) <= 0.05]
+    lines.append(f"the linear theory is within 5 % of the fuller model on {len(within)} of {len(compared)} "
+                 f"error sources; the largest difference is {off:+.1f} % ({worst.id})")
+    for s in compared:
+        if abs(s.fuller / s.linear - 1) > 0.05 and s.effects:
+            key, effect = max(s.effects.items(), key=lambda kv: abs(kv[1]["mils"]))
+            lines.append(f"{s.id}: linear {s.linear:.3g} mils, fuller {s.fuller:.3g} mils; the largest single "
+                         f"cause is {ASSUMPTIONS[key]} ({effect['mils']:+.3g} mils)")
+    return "; ".join(lines)
+

@@ -1,0 +1,66 @@
+"""``rocket-sym validate ROCKET.toml``: where the linear theory holds for this rocket, source by source.
+
+JSON keys (stable): ``rocket``, ``assumptions`` ({key: the report's assumption it restores}), ``sources``
+({source id of ``assess``: {"title", "linear_mils", "fuller_mils", "restored_mils",
+"restored_minus_linear", "fuller_minus_linear_percent", "effects": {assumption: {"mils", "percent"}},
+"largest_angle_of_attack_rad"}}), ``verdict`` (str), ``largest_angle_of_attack_rad``, ``notes`` (what the
+rocket file does not give and what stands in for it).  The computation is
+:func:`rocket_sym.numeric.validation.validate`.
+"""
+
+from __future__ import annotations
+
+import json
+
+from rocket_sym.numeric.full_rocket import ASSUMPTIONS
+from rocket_sym.numeric.rocket import load_rocket
+from rocket_sym.numeric.validation import validate
+
+__all__ = ["validate_document", "render_markdown", "run"]
+
+
+def validate_document(rocket) -> dict:
+    """The ``validate --format json`` document of a loaded rocket."""
+    return validate(rocket).to_dict()
+
+
+def _fmt(value, spec=".3g"):
+    return "—" if value is None else format(value, spec)
+
+
+def render_markdown(doc: dict) -> str:
+    """A person's view of :func:`validate_document`."""
+    keys = list(ASSUMPTIONS)
+    lines = [f"# {doc['rocket']}: the linear theory against the fuller model", "",
+             "Each error source of `assess`, in mils: the linear theory (the report's equations), the fuller "
+             "model (exact angles, drag, damping, gravity, burnout, variable mass), the fuller model with all "
+             "the report's assumptions restored, and the effect of restoring each one alone "
+             "(fuller − restored, mils and % of the fuller value).", "",
+             "| source | linear | fuller | Δ % | restored | " + " | ".join(keys) + " |",
+             "|---|---|---|---|---|" + "---|" * len(keys)]
+    for sid, s in doc["sources"].items():
+        cells = []
+        for k in keys:
+            e = s["effects"].get(k)
+            cells.append("—" if e is None else f"{e['mils']:+.3g} ({_fmt(e['percent'], '+.1f')} %)")
+        lines.append(f"| `{sid}` | {_fmt(s['linear_mils'])} | {_fmt(s['fuller_mils'])} | "
+                     f"{_fmt(s['fuller_minus_linear_percent'], '+.1f')} | {_fmt(s['restored_mils'])} | "
+                     + " | ".join(cells) + " |")
+    lines += ["", "Assumptions: " + "; ".join(f"`{k}` {v}" for k, v in doc["assumptions"].items()), "",
+              f"**Verdict:** {doc['verdict']}.", "",
+              f"Largest angle of attack reached (fuller model, any source): "
+              f"{doc['largest_angle_of_attack_rad']:.3g} rad."]
+    skipped = {k: s["note"] for k, s in doc["sources"].items() if s.get("note")}
+    if skipped:
+        lines += ["", "Not flown: " + "; ".join(f"`{k}`: {v}" for k, v in skipped.items()) + "."]
+    if doc["notes"]:
+        lines += ["", "## Notes on the rocket file", ""] + [f"- {n}" for n in doc["notes"]]
+    return "\n".join(lines) + "\n"
+
+
+def run(args) -> int:
+    """``rocket-sym validate ROCKET.toml [--format markdown|json]``."""
+    doc = validate_document(load_rocket(args.rocket))
+    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    print(text, end="" if text.endswith("\n") else "\n")
+    return 0

@@ -1,0 +1,62 @@
+"""``rocket-sym validate``: the linear and the fuller value of every error source, each assumption's effect."""
+
+import json
+from importlib.resources import files
+
+import pytest
+
+from rocket_sym.cli import main
+from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
+from rocket_sym.numeric.rocket import load_rocket
+
+
+@pytest.fixture(scope="module")
+def generic_json(tmp_path_factory):
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        assert main(["validate", str(files("rocket_sym.data") / "generic.toml"), "--format", "json"]) == 0
+    return json.loads(out.getvalue())
+
+
+def test_every_source_has_linear_fuller_and_each_assumption(generic_json):
+    sources = generic_json["sources"]
+    assert {"off_axis_thrust", "weathercocking_deviation", "cross_flow_deviation", "gust_dispersion"} <= set(sources)
+    flown = {k: s for k, s in sources.items() if s["fuller_mils"] is not None}
+    assert len(flown) >= 7
+    for key, s in flown.items():
+        assert s["linear_mils"] > 0 and s["fuller_mils"] > 0
+        assert set(s["effects"]) == set(ASSUMPTIONS), key
+        # All assumptions restored: back to the linear value, to the disturbance's own nonlinearity (< 0.2 %).
+        assert abs(s["restored_minus_linear"]) < 2e-3 * s["linear_mils"], key
+    assert sources["off_axis_thrust_rolled"]["fuller_mils"] is None
+    assert "roll" in sources["off_axis_thrust_rolled"]["note"]
+    assert 0 < generic_json["largest_angle_of_attack_rad"] < 0.2
+    assert "within 5 %" in generic_json["verdict"]
+
+
+def test_drag_moves_the_off_axis_error_and_the_effects_are_differences(generic_json):
+    s = generic_json["sources"]["off_axis_thrust"]
+    assert s["effects"]["2_drag"]["mils"] > 0.1
+    assert s["effects"]["2_drag"]["percent"] == pytest.approx(100 * s["effects"]["2_drag"]["mils"] / s["fuller_mils"])
+
+
+def test_restoring_all_assumptions_gives_the_report_model():
+    rocket = load_rocket(files("rocket_sym.data") / "generic.toml")
+    model, _ = full_model_of(rocket)
+    restored = restore(model, "all")
+    assert (restored.C_D, restored.C_M_q, restored.g, restored.s_m, restored.t_b) == (0.0, 0.0, 0.0, 0.0, float("inf"))
+    assert restored.eta * restored.T == pytest.approx(rocket.mass_flow_rate)
+
+
+def test_markdown_and_bad_file(tmp_path, capsys):
+    assert main(["validate", str(files("rocket_sym.data") / "hvar.toml")]) == 0
+    text = capsys.readouterr().out
+    assert "| `off_axis_thrust` |" in text and "**Verdict:**" in text
+    bad = tmp_path / "bad.toml"
+    bad.write_text((files("rocket_sym.data") / "generic.toml").read_text().replace(
+        'burn_time = "1.4 s"', 'burn_time = "1.4 m"'))
+    assert main(["validate", str(bad)]) == 2
+    assert "full_model.burn_time" in capsys.readouterr().err
