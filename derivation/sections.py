@@ -12,8 +12,8 @@ Examples
 
 from __future__ import annotations
 
-from derivation import (computations, empirical, equations_of_motion, forces, interpretation, transformations,
-                        yaw_wavelength)
+from derivation import (computations, empirical, equations_of_motion, forces, fuller, interpretation,
+                        transformations, yaw_wavelength)
 
 __all__ = ["SECTIONS"]
 
@@ -25,5 +25,6 @@ SECTIONS = (
     computations,
     empirical,
     interpretation,
+    fuller,
 )
 """The section modules, in the report's order."""

@@ -18,6 +18,8 @@ _LAZY = {
     "trajectory": "rocket_sym.numeric.api",
     "sensitivities": "rocket_sym.numeric.api",
     "load_rocket": "rocket_sym.numeric.rocket",
+    "full_trajectory": "rocket_sym.numeric.full_rocket",
+    "validate": "rocket_sym.numeric.validation",
     "InputError": "rocket_sym.errors",
 }
 

@@ -76,9 +76,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--length", type=_number("--length"), default=36.0,
                    help="distance flown x - x1, in units of lambda/2pi (default 36)")
 
-    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)",
+    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22), or of the fuller model",
                        description="One trajectory of the dimensionless equations (20)-(22), from launch "
-                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
+                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi); with --model full "
+                                   "ROCKET.toml, the rocket's own flight in the fuller model (SI units) to "
+                                   "--range metres or --time seconds.")
+    p.add_argument("rocket", nargs="?", metavar="ROCKET.toml", help="the rocket file (--model full only)")
+    p.add_argument("--model", choices=["linear", "full"], default="linear",
+                   help="linear: the report's equations (default); full: the fuller planar model")
+    p.add_argument("--range", type=_number("--range"), default=None, dest="range_m", metavar="R",
+                   help="--model full: fly to x = R metres from the launch point")
+    p.add_argument("--time", type=_number("--time"), default=None, dest="time_s", metavar="T",
+                   help="--model full: fly for T seconds from launch")
+    p.set_defaults(linear_required=("K", "J", "B", "tau1"), subparser=p)
     meanings = {
         "K": "coupling parameter K, eq. (17), 0 to 2 (report: 0 to .20)",
         "J": "jet damping parameter J, eq. (18), 0 to 2 (report: 0 to .50)",
@@ -86,7 +96,8 @@ def build_parser() -> argparse.ArgumentParser:
         "tau1": "dimensionless launch time tau1, eq. (24), > 0 (report: .5 to 3)",
     }
     for name, meaning in meanings.items():
-        p.add_argument(f"--{name}", type=_number(f"--{name}"), required=True, help=meaning)
+        p.add_argument(f"--{name}", type=_number(f"--{name}"), default=None,
+                       help=meaning + " (required with --model linear)")
     p.add_argument("--theta1", type=_number("--theta1"), default=0.0,
                    help="initial yaw angle, radians (default 0; the weathercocking case is 1)")
     p.add_argument("--thetadot1", type=_number("--thetadot1"), default=0.0,
@@ -151,6 +162,10 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "trajectory" and args.model == "linear":
+        missing = [f"--{n}" for n in args.linear_required if getattr(args, n) is None]
+        if missing:
+            args.subparser.error(f"the following arguments are required: {', '.join(missing)}")
     module = importlib.import_module(COMMANDS[args.command])
     extra = {}
     if args.command == "reproduce":

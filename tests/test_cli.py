@@ -15,7 +15,7 @@ def run_cli(*args):
 def test_every_contract_command_is_registered():
     contract = {"reproduce", "derive", "tables", "trajectory", "examples", "fits", "figures", "convert",
                 "assess", "codegen"}
-    assert set(COMMANDS) == contract
+    assert contract <= set(COMMANDS)  # the contract's commands; more may follow (validate)
     parser = build_parser()
     for name in contract:
         assert name in parser.format_help()

@@ -147,3 +147,51 @@ def test_bad_ends_and_speeds_are_refused():
         integrate(model, rocket.launch.speed, end=("distance", 1.0))
     with pytest.raises(InputError, match="speed"):
         integrate(model, 0.0)
+
+
+def test_full_trajectory_api_and_command(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    import rocket_sym
+
+    path = files("rocket_sym.data") / "generic.toml"
+    flight = rocket_sym.full_trajectory(path, theta1=0.01, range=700.0)
+    steps = flight.steps
+    assert steps["x"][-1] == pytest.approx(700.0, abs=1e-9)
+    assert np.all(np.diff(steps["t"]) > 0) and np.all(np.diff(steps["x"]) > 0)
+    assert steps["m"][-1] < steps["m"][0]  # burning: the mass falls
+    result = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
+                             "--theta1", "0.01", "--range", "700", "--format", "json"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["final_y_over_x"] == pytest.approx(float(flight.y[0]) / 700.0, rel=1e-12)
+    bad = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
+                          "--range", "700", "--time", "2"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "not both" in bad.stderr
+
+
+def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
+    """A .eng curve beside the rocket file: the thrust follows it and stops; the mass loses the propellant."""
+    eng = tmp_path / "motor.eng"
+    times = np.linspace(0.05, 1.4, 10)
+    # About 5780 N falling to 0 at the end: 7.5 kN s, class M (5.12-10.24 kN s), average 5370 N.
+    rows = "\n".join(f"{t:.4f} {5782.7 if t < 1.4 else 0.0:.1f}" for t in times)
+    eng.write_text(f"M5370 70 1280 0 3.49 8.39 TEST\n{rows}\n")
+    toml = (files("rocket_sym.data") / "generic.toml").read_text().replace(
+        'burn_time = "1.4 s"', 'thrust_curve = "motor.eng"')
+    (tmp_path / "r.toml").write_text(toml)
+    rocket = load_rocket(tmp_path / "r.toml")
+    from rocket_sym.numeric.full_rocket import full_model_of, restore
+
+    model, notes = full_model_of(rocket)
+    assert model.thrust_curve[0][-1] == pytest.approx(1.4)
+    flight = integrate(model, rocket.launch.speed, end=("time", 2.0))
+    assert flight.m[0] == pytest.approx(rocket.mass - 3.49, rel=1e-9)
+    coasting = integrate(model, rocket.launch.speed, end=("time", 1.9))
+    # After burnout only drag and gravity act: the speed falls.
+    assert flight.speed[0] < coasting.speed[0]
+    held = integrate(restore(model, "7_thrust_throughout"), rocket.launch.speed, end=("time", 2.0))
+    assert held.speed[0] > flight.speed[0] + 100
+    assert held.m[0] == pytest.approx(flight.m[0], rel=1e-12)  # the propellant is spent all the same

@@ -37,7 +37,7 @@ import numpy as np
 from rocket_sym.errors import InputError
 
 __all__ = ["FullModel", "FullFlight", "integrate", "STEPS_PER_RADIAN", "MIN_STEPS", "STANDARD_GRAVITY",
-           "PARAMETER_NAMES"]
+           "PARAMETER_NAMES", "MAX_STEPS"]
 
 STEPS_PER_RADIAN = 4.0
 """RK8 steps per radian of yaw phase: at 4 the report's θ₁ case at 1e-4 rad is within 2e-10 of the linear model,
@@ -45,6 +45,9 @@ the quadratic departure itself (at 2 steps per radian, 2.5e-9)."""
 
 MIN_STEPS = 4
 """Fewest steps of any piece of a flight."""
+
+MAX_STEPS = 200_000
+"""Most steps of one piece (some 50,000 radians of yaw phase); longer flights are refused."""
 
 STANDARD_GRAVITY = 9.80665
 """g, m/s² (the standard value, used when a rocket file does not give another)."""
@@ -160,12 +163,16 @@ class FullModel:
             points.add(self.t_b)
         return tuple(sorted(p for p in points if p > 0))
 
-    def impulse(self) -> float:
-        """Total impulse of the thrust until the last breakpoint (N s; the constant thrust to t_b)."""
+    def impulse(self, until: float = math.inf) -> float:
+        """Impulse of the thrust from launch to ``until`` (N s; inf for a thrust that never stops)."""
         if self.thrust_curve is not None:
             times, values = (np.asarray(v, float) for v in self.thrust_curve)
-            return float(np.trapezoid(values, times)) if hasattr(np, "trapezoid") else float(np.trapz(values, times))
-        return self.T * (self.t_b if math.isfinite(self.t_b) else 0.0)
+            if until < times[-1]:
+                cut = np.searchsorted(times, until)
+                values = np.append(values[:cut], np.interp(until, times, values))
+                times = np.append(times[:cut], until)
+            return float(np.sum(np.diff(times) * (values[1:] + values[:-1]) / 2))
+        return self.T * min(self.t_b, until) if self.T else 0.0
 
     def with_changes(self, **changes) -> "FullModel":
         """A copy with some fields changed."""
@@ -211,6 +218,9 @@ class FullFlight:
         Shape ``(n_cases,)`` at the end, or ``(n_samples, n_cases)`` with samples.
     alpha_max : numpy.ndarray
         Largest |α| along each flight (rad), from the step points.
+    steps : dict or None
+        With ``record=True``: ``t, x, y, vx, vy, theta, q, m`` of the first case at launch and after every
+        integration step (arrays).
     """
 
     t: np.ndarray
@@ -222,6 +232,7 @@ class FullFlight:
     q: np.ndarray
     m: np.ndarray
     alpha_max: np.ndarray
+    steps: dict | None = None
 
     @property
     def speed(self) -> np.ndarray:
@@ -235,7 +246,10 @@ class FullFlight:
 
     def to_dict(self) -> dict:
         """Plain lists for JSON."""
-        return {f.name: np.asarray(getattr(self, f.name)).tolist() for f in fields(self)}
+        out = {f.name: np.asarray(getattr(self, f.name)).tolist() for f in fields(self) if f.name != "steps"}
+        if self.steps is not None:
+            out["steps"] = {k: v.tolist() for k, v in self.steps.items()}
+        return out
 
 
 @lru_cache(maxsize=64)
@@ -290,7 +304,8 @@ def _alpha(z, form):
     return np.abs(theta - np.arctan(vy / vx))
 
 
-def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 1000.0), parameters=None):
+def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 1000.0), parameters=None,
+              record=False):
     """Integrate flights of the fuller model from launch to a range or a time.
 
     Parameters
@@ -308,6 +323,8 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
     parameters : numpy.ndarray, optional
         ``(n_cases, 20)`` parameter vectors (:data:`PARAMETER_NAMES`) instead of the model's, for batches
         that vary the constants; the tables and breakpoints stay the model's.
+    record : bool
+        Also return the states at every integration step of the first case (``FullFlight.steps``).
 
     Returns
     -------
@@ -336,16 +353,21 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
     wave = math.sqrt(max(model.largest_C_M_alpha(), 0.0) * model.rho_a * model.A * model.D
                      / (2 * max(model.smallest_inertia(), 1e-300)))  # rad of yaw phase per metre
     m_min = model.M - model.mass_lost()
-    v_bound = float(np.max(speed)) + model.impulse() / max(m_min, 1e-300)
+    v_launch = float(np.max(speed))
     alpha_max = _alpha(z, "time")
+    trace = [np.concatenate([[0.0], z[:, 0]])] if record else None
     done = np.zeros(n, bool)
     breaks = [b for b in model.breakpoints() if kind == "range" or b < value]
     t_now = 0.0
     for t_next in breaks + ([value] if kind == "time" else []):
         active = ~done
         dt = t_next - t_now
-        gravity_speed = model.g * t_next
-        n_steps = _steps(wave * (v_bound + gravity_speed) * dt)
+        # A bound of the speed over the piece: all the impulse so far on the lightest mass, and gravity.
+        v_bound = v_launch + model.impulse(t_next) / max(m_min, 1e-300) + model.g * t_next
+        n_steps = _steps(wave * v_bound * dt)
+        if n_steps > MAX_STEPS:
+            raise InputError(f"the flight needs {n_steps} steps in one piece (more than {MAX_STEPS}): the "
+                             f"speed bound {v_bound:.4g} m/s over {dt:.4g} s is beyond the model's use")
         hi = np.full(active.sum(), t_next - 4 * np.spacing(t_next))
         w0 = np.vstack([z[:, active], s[active], np.full(active.sum(), dt / n_steps), p[active].T, hi])
         states = _advance(model, "time", w0, n_steps)
@@ -358,24 +380,32 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
         z[:, keep] = states[:7, -1, sel]
         s[keep] = t_next  # exactly: the next piece starts on the breakpoint, not a rounding short of it
         alpha_max[keep] = np.maximum(alpha_max[keep], _alpha(states[:7, :, sel], "time").max(axis=0))
+        if record and keep[0]:
+            trace.extend(np.concatenate([[states[7, k, 0]], states[:7, k, 0]]) for k in range(n_steps))
         if np.any(crossing):
-            _finish_in_range(model, z, s, p, crossing, value, wave, alpha_max)
+            _finish_in_range(model, z, s, p, crossing, value, wave, alpha_max, trace if crossing[0] else None)
             done |= crossing
         t_now = t_next
         if done.all():
             break
     if kind == "range" and not done.all():
         rest = ~done
-        _finish_in_range(model, z, s, p, rest, value, wave, alpha_max)
+        _finish_in_range(model, z, s, p, rest, value, wave, alpha_max, trace if rest[0] else None)
+    steps = None
+    if record:
+        rows = np.array(trace)
+        steps = {name: rows[:, i] for i, name in enumerate(("t", "x", "y", "vx", "vy", "theta", "q", "m"))}
     return FullFlight(t=s.copy(), x=z[0], y=z[1], vx=z[2], vy=z[3], theta=z[4],
-                      q=z[5], m=z[6], alpha_max=alpha_max)
+                      q=z[5], m=z[6], alpha_max=alpha_max, steps=steps)
 
 
-def _finish_in_range(model, z, s, p, which, X, wave, alpha_max):
+def _finish_in_range(model, z, s, p, which, X, wave, alpha_max, trace=None):
     """From the time-form state of the cases ``which``, integrate in range to x = X (in place)."""
     x0 = z[0, which]
     span = float(np.max(X - x0))
     n_steps = _steps(wave * span)
+    if n_steps > MAX_STEPS:
+        raise InputError(f"the flight to x = {X:.6g} m needs {n_steps} steps (more than {MAX_STEPS})")
     zr = np.vstack([s[which], z[1:, which]])  # t replaces x as a state
     w0 = np.vstack([zr, x0, (X - x0) / n_steps, p[which].T, np.full(which.sum(), np.inf)])
     states = _advance(model, "range", w0, n_steps)
@@ -384,3 +414,6 @@ def _finish_in_range(model, z, s, p, which, X, wave, alpha_max):
     z[1:, which] = end[1:7]
     s[which] = end[0]
     alpha_max[which] = np.maximum(alpha_max[which], _alpha(states[:7], "range").max(axis=0))
+    if trace is not None:  # the first case is among ``which``: it is the first column
+        trace.extend(np.concatenate([[states[0, k, 0], states[7, k, 0]], states[1:7, k, 0]])
+                     for k in range(n_steps))

@@ -21,7 +21,7 @@ import math
 from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.thrust_curve import load_thrust_curve
 
-__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "SPEED_OF_SOUND"]
+__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "full_trajectory", "SPEED_OF_SOUND"]
 
 SPEED_OF_SOUND = 340.3
 """m/s; only Mach tables use it (the rocket file does not carry tables yet)."""
@@ -146,3 +146,54 @@ def restore(model: FullModel, key: str) -> FullModel:
     if key == "gravity":
         return model.with_changes(g=0.0)
     raise KeyError(f"unknown assumption {key!r}; expected one of {', '.join(ASSUMPTIONS)} or 'all'")
+
+
+def full_trajectory(rocket, theta1=0.0, thetadot1=0.0, range=None, time=None, model=None):  # noqa: A002
+    """The rocket's own flight in the fuller model, to a range or for a time.
+
+    Parameters
+    ----------
+    rocket : Rocket or str or path-like
+        A loaded rocket or its file.
+    theta1 : float
+        Initial yaw angle θ₁, rad.
+    thetadot1 : float
+        Initial yaw rate as the report's dimensionless θ̇₁ of (25) (the physical rate is θ̇₁ divided by
+        the rocket's factor (λM/(2πT))^(1/2)).
+    range : float, optional
+        Fly to x = ``range`` metres from the launch point (default: x − x₁ = 36 λ/2π, the report's).
+    time : float, optional
+        Fly for ``time`` seconds instead.
+    model : FullModel, optional
+        Instead of the rocket file's (e.g. with assumptions restored by :func:`restore`).
+
+    Returns
+    -------
+    FullFlight
+        The end state and ``steps`` (every integration step).
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> flight = full_trajectory(files("rocket_sym.data") / "generic.toml", theta1=0.01, range=500.0)
+    >>> round(float(flight.x[0]), 6), len(flight.steps["t"]) > 10
+    (500.0, True)
+    """
+    from rocket_sym.errors import InputError
+    from rocket_sym.numeric.full import integrate
+    from rocket_sym.numeric.parameters import rocket_parameters
+    from rocket_sym.numeric.rocket import Rocket, load_rocket
+
+    if not isinstance(rocket, Rocket):
+        rocket = load_rocket(rocket)
+    if range is not None and time is not None:
+        raise InputError("give a range or a time to fly, not both")
+    p = rocket_parameters(rocket)
+    if model is None:
+        model, _ = full_model_of(rocket)
+    end = ("time", time) if time is not None else ("range", range if range is not None else 36 * p.lambda_m
+                                                    / (2 * math.pi))
+    for name, value in (("theta1", theta1), ("thetadot1", thetadot1)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise InputError(f"{name} must be a finite number, got {value!r}")
+    return integrate(model, rocket.launch.speed, theta1, thetadot1 / p.thetadot_factor_s, end=end, record=True)
