@@ -131,9 +131,11 @@ def test_coast_without_drag_or_gravity_keeps_the_speed():
     """No thrust, no drag, no gravity: the lift is normal to the path and does no work."""
     rocket, _ = _generic()
     coast = _report_model(rocket).with_changes(T=0.0, t_b=0.0, eta=0.0)
-    flight = integrate(coast, rocket.launch.speed, theta1=0.05, thetadot1=0.5, end=("range", 1500.0))
+    flight = integrate(coast, rocket.launch.speed, theta1=0.05, thetadot1=0.5, end=("range", 1500.0), record=True)
     assert abs(flight.speed[0] / rocket.launch.speed - 1) < 1e-11
-    assert flight.alpha_max[0] >= 0.05
+    assert flight.alpha_max[0] > 0.05  # the yaw rate turns the axis further first
+    speeds = np.hypot(flight.steps["vx"], flight.steps["vy"])
+    assert np.max(np.abs(speeds / rocket.launch.speed - 1)) < 1e-11
     dragged = integrate(coast.with_changes(C_D=0.3), rocket.launch.speed, theta1=0.05, end=("range", 1500.0))
     assert dragged.speed[0] < rocket.launch.speed * 0.99
 

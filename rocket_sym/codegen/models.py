@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
 
-from rocket_sym.codegen.scheme import STEP_RULE, StepRule
+from rocket_sym.codegen.scheme import CHUNK, STEP_RULE, StepRule
 from rocket_sym.errors import InputError
 
 __all__ = ["Bound", "Model", "MODELS", "model", "model_system", "resolve", "source_files"]
@@ -94,6 +94,16 @@ MODELS: dict[str, Model] = {
             "drift_ratio": "rocket_sym.codegen.planar:drift_ratio_function",
             "sensitivities": "rocket_sym.codegen.planar:sensitivity_function",
         },
+    ),
+    # The fuller planar model, one piece between thrust breakpoints at a time, its time scaled by a yaw
+    # frequency bound (x = τ): 4 steps per radian of phase at most one radian per unit of τ, for any τ;
+    # bucket 1: step counts are powers of two (few compiled libraries, at most twice the steps needed).
+    "full": Model(
+        system="rocket_sym.symbolic.full:generator_system",
+        steps=StepRule(steps_per_xi=4 / 3, core_steps_per_xi=4 / 3, core_tau1=(0.0, 0.0), min_steps=16,
+                       max_steps=2**20, bucket=1, chunk=CHUNK),
+        bounds={},
+        readouts={},
     ),
 }
 """Model name -> registration.  A new model is one entry here and one module in ``symbolic/``."""

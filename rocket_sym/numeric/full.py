@@ -1,53 +1,39 @@
 """The fuller planar model integrated: physical units, exact angles, burnout, drag, damping, gravity.
 
-The equations are :mod:`rocket_sym.symbolic.full`'s, generated to CasADi by
-:mod:`rocket_sym.codegen.full_model`; this module holds the physical data (:class:`FullModel`, SI floats),
-and integrates a batch of flights with the fixed-step 8th-order Runge-Kutta method of
-:mod:`rocket_sym.numeric.rk8`.
+The equations are :mod:`rocket_sym.symbolic.full`'s; the integrator is the generator's, for the model
+registered as ``"full"`` (:func:`rocket_sym.symbolic.full.generator_system`,
+:mod:`rocket_sym.codegen.models`), called through :func:`rocket_sym.numeric.advance.advance`.  This module
+holds the physical data (:class:`FullModel`, SI floats) and cuts a flight into the pieces the generator
+integrates.
 
-**Segments.** The right-hand side is smooth between the breakpoints of the thrust (each point of a thrust
-curve, the burnout), which are known times: the flight is cut there and each piece is integrated in time t
-with its own step count, so no step straddles a kink.  A flight ending at a range X is integrated in time
-up to the last breakpoint before it reaches X, then in range x (d/dx = (1/ẋ) d/dt, the second form of
-the same system) from there to X exactly.  Mach tables are piecewise linear: a step that crosses one of
-their points is only second-order accurate there (keep the tables smooth, or fine).
-
-**Steps.** The yaw phase advances by 2π/λ per unit of range whatever the speed (λ of (5), at the largest
-C_Mα and the smallest inertia): a piece of range Δx gets ``STEPS_PER_RADIAN`` steps per radian of phase,
-a piece of time Δt the same at a bound of the speed.
+**Pieces.** Between two breakpoints of the thrust (each point of a thrust curve, the burnout) the thrust
+and the propellant flow are linear in t and the right-hand side is smooth: each piece is one ``advance``,
+with its own T₀ + T₁ t and μ₀ + μ₁ t, so no step straddles a kink or the jump at burnout.  The time is
+scaled per piece, τ = 1 + ω_s t, by a bound ω_s of the yaw frequency (λ of (5) at the smallest inertia, the
+speed bounded by all the impulse so far on the lightest mass), so the generator's step rule (4 steps per
+radian) serves any rocket.  A flight to a range X ends in the piece where x passes X: the time to X from the
+piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``.
 
 Examples
 --------
 >>> model = FullModel.report(M=8.39, I=1.016, L=1.28, A=3.83e-3, D=0.0699, T=5783.0, C_N_alpha=8.0,
 ...                          C_M_alpha=6.0, rho_a=1.03, mu=2.49, r_e=0.51)
 >>> flight = integrate(model, speed=231.5, end=("range", 500.0))
->>> round(float(flight.x[-1]), 9)
-500.0
+>>> abs(float(flight.x[0]) - 500.0) < 1e-8
+True
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
-from functools import lru_cache
 
-import casadi
 import numpy as np
 
 from rocket_sym.errors import InputError
 
-__all__ = ["FullModel", "FullFlight", "integrate", "STEPS_PER_RADIAN", "MIN_STEPS", "STANDARD_GRAVITY",
-           "PARAMETER_NAMES", "MAX_STEPS"]
+__all__ = ["FullModel", "FullFlight", "integrate", "STANDARD_GRAVITY", "PARAMETER_NAMES", "NEWTON_TOLERANCE"]
 
-STEPS_PER_RADIAN = 4.0
-"""RK8 steps per radian of yaw phase: at 4 the report's θ₁ case at 1e-4 rad is within 2e-10 of the linear model,
-the quadratic departure itself (at 2 steps per radian, 2.5e-9)."""
-
-MIN_STEPS = 4
-"""Fewest steps of any piece of a flight."""
-
-MAX_STEPS = 200_000
-"""Most steps of one piece (some 50,000 radians of yaw phase); longer flights are refused."""
 
 STANDARD_GRAVITY = 9.80665
 """g, m/s² (the standard value, used when a rocket file does not give another)."""
@@ -216,8 +202,8 @@ class FullFlight:
     ----------
     t, x, y, vx, vy, theta, q, m : numpy.ndarray
         Shape ``(n_cases,)`` at the end, or ``(n_samples, n_cases)`` with samples.
-    alpha_max : numpy.ndarray
-        Largest |α| along each flight (rad), from the step points.
+    alpha_max : numpy.ndarray or None
+        With ``record=True``: the largest |α| (rad) over the samples of the first flight; else None.
     steps : dict or None
         With ``record=True``: ``t, x, y, vx, vy, theta, q, m`` of the first case at launch and after every
         integration step (arrays).
@@ -231,7 +217,7 @@ class FullFlight:
     theta: np.ndarray
     q: np.ndarray
     m: np.ndarray
-    alpha_max: np.ndarray
+    alpha_max: np.ndarray | None
     steps: dict | None = None
 
     @property
@@ -252,58 +238,64 @@ class FullFlight:
         return out
 
 
-@lru_cache(maxsize=64)
-def _stepper(form: str, n_steps: int, key):
-    """``n_steps`` RK8 steps of the generated right-hand side on ``w = [z, s, h, p, s_hi]``, all steps' states.
-
-    In time, the stage times are held below ``s_hi`` (just short of the piece's end): the last stage of a
-    piece ending at burnout sees the thrust still on, the thrust of the piece it belongs to.
-    """
-    from rocket_sym.codegen.full_model import full_parameter_names, full_rhs, full_state_names
-    from rocket_sym.numeric.rk8 import rk8_step
-
-    if full_parameter_names() != PARAMETER_NAMES or full_state_names(form) != _STATES[form]:
-        raise ArithmeticError("the fuller model's parameters or states changed order")
-    rhs = full_rhs(form, **dict(key))
-    n_z, n_p = rhs.size1_in(1), rhs.size1_in(2)
-    s_, z_, p_, hi_ = casadi.SX.sym("s"), casadi.SX.sym("z", n_z), casadi.SX.sym("p", n_p), casadi.SX.sym("hi")
-    inside = casadi.fmin(s_, hi_) if form == "time" else s_
-    f = casadi.Function("f", [s_, z_, p_, hi_], [rhs(inside, z_, p_)], ["s", "z", "p", "hi"], ["dz"])
-    step = rk8_step(f, n_z)
-    w = casadi.SX.sym("w", n_z + 3 + n_p)
-    z, s, h, p, hi = w[:n_z], w[n_z], w[n_z + 1], w[n_z + 2:n_z + 2 + n_p], w[-1]
-    one = casadi.Function("one", [w], [casadi.vertcat(step(s, z, h, p, hi), s + h, h, p, hi)])
-    return one.mapaccum(n_steps)
+_GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
+_GENERATOR_CONSTANTS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "C_M_q", "M", "I",
+                        "kappa_I", "eta", "r_e", "g", "delta", "s_m")
+NEWTON_TOLERANCE = 1e-11
+"""Relative tolerance on the range at the end of a flight to a range (Newton on the last piece's time)."""
+NEWTON_ITERATIONS = 12
 
 
-def _key(model: FullModel):
-    def freeze(table):
-        return None if table is None else (tuple(map(float, table[0])), tuple(map(float, table[1])))
-    return tuple((k, freeze(v)) for k, v in model.tables().items())
+def _piece(curve, t0, t1):
+    """(c0, c1) of the linear c0 + c1 t equal to the piecewise-linear ``curve`` on (t0, t1), zero outside."""
+    times, values = (np.asarray(v, float) for v in curve)
+    if t0 >= times[-1] or t1 <= times[0]:
+        return 0.0, 0.0
+    middle = 0.5 * (t0 + t1)
+    k = int(np.clip(np.searchsorted(times, middle) - 1, 0, len(times) - 2))
+    slope = (values[k + 1] - values[k]) / (times[k + 1] - times[k])
+    return values[k] - slope * times[k], slope
 
 
-def _advance(models, form, w0, n_steps):
-    """Advance each column of ``w0`` by ``n_steps``; returns all step states (n_w, n_steps, n_cases)."""
-    f = _stepper(form, n_steps, _key(models))
-    n_w, n = w0.shape
-    flat = _mapped(f, n)(w0).full()  # (n_w, n * n_steps), case after case
-    return flat.reshape(n_w, n, n_steps).transpose(0, 2, 1)
+def _pieces_params(model: FullModel, p, t0, t1):
+    """The generator's parameters (arrays over the cases) for the piece (t0, t1) of the flight."""
+    params = {n: p[:, PARAMETER_NAMES.index(n)] for n in _GENERATOR_CONSTANTS}
+    if model.thrust_curve is not None:
+        T0, T1 = _piece(model.thrust_curve, t0, t1)
+        thrust = (np.full(len(p), T0), np.full(len(p), T1))
+    else:
+        on = (t0 < p[:, PARAMETER_NAMES.index("t_b")]).astype(float)
+        thrust = (on * p[:, PARAMETER_NAMES.index("T")], np.zeros(len(p)))
+    if model.mass_flow_curve is not None:
+        mu0, mu1 = _piece(model.mass_flow_curve, t0, t1)
+        flow = (np.full(len(p), mu0), np.full(len(p), mu1))
+    else:
+        flow = (params["eta"] * thrust[0], params["eta"] * thrust[1])
+    params.update(T0=thrust[0], T1=thrust[1], mu0=flow[0], mu1=flow[1])
+    return params
 
 
-@lru_cache(maxsize=128)
-def _mapped(f, n):
-    return f.map(n)
+def _run(params, omega, t0, z, duration, record=None):
+    """``advance`` the generator's model "full" by ``duration`` seconds from time t0 and state z (7 x n)."""
+    from rocket_sym.numeric.advance import advance, sample
+
+    state = dict(zip(_GENERATOR_STATES, z))
+    params = {**params, "omega_s": omega}
+    tau0 = 1.0 + omega * t0
+    if record is not None:
+        one = {k: float(np.atleast_1d(v)[0]) for k, v in params.items()}
+        trace = sample("full", one, float(tau0[0]), {k: float(v[0]) for k, v in state.items()},
+                       float(omega[0] * duration[0]), points=33)
+        t = (trace["tau"] - 1.0) / one["omega_s"]
+        record.extend(np.array([t[k], *(trace[n][k] for n in _GENERATOR_STATES)]) for k in range(1, len(t)))
+    end = advance("full", params, tau0, state, omega * duration)
+    return np.vstack([np.atleast_1d(end[n]) for n in _GENERATOR_STATES])
 
 
-def _steps(phase: float) -> int:
-    return max(MIN_STEPS, int(math.ceil(STEPS_PER_RADIAN * phase)))
-
-
-def _alpha(z, form):
-    vx, vy, theta = z[2], z[3], z[4]
-    return np.abs(theta - np.arctan(vy / vx))
-
-
+def _omega(model, wave, v_launch, m_min, t_end):
+    """A bound of the yaw frequency (rad/s) up to ``t_end``: all the impulse so far on the lightest mass."""
+    v_bound = v_launch + model.impulse(t_end) / max(m_min, 1e-300) + model.g * t_end
+    return max(wave * v_bound, 1e-6)
 def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 1000.0), parameters=None,
               record=False):
     """Integrate flights of the fuller model from launch to a range or a time.
@@ -324,12 +316,13 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
         ``(n_cases, 20)`` parameter vectors (:data:`PARAMETER_NAMES`) instead of the model's, for batches
         that vary the constants; the tables and breakpoints stay the model's.
     record : bool
-        Also return the states at every integration step of the first case (``FullFlight.steps``).
+        Also return the first flight sampled along (32 samples per piece, ``FullFlight.steps``) and its
+        largest angle of attack.
 
     Returns
     -------
     FullFlight
-        The states at the end, and the largest |α| along each flight.
+        The states at the end (and with ``record``, the first flight along).
 
     Raises
     ------
@@ -347,73 +340,67 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
         raise InputError("speed (the launching speed V1) must be finite and > 0 m/s")
     n = speed.size
     p = np.tile(model.vector(), (n, 1)) if parameters is None else np.asarray(parameters, float).reshape(n, -1)
+    if any(t is not None for t in (model.C_N_alpha_table, model.C_M_alpha_table, model.C_D_table)):
+        raise InputError("Mach-number tables are derived (rocket_sym.symbolic.full.specialise) but the generated "
+                         "integrator takes constant coefficients: give C_Nα, C_Mα, C_D as numbers")
     z = np.vstack([np.zeros(n), np.zeros(n), speed.ravel(), np.zeros(n), theta1.ravel(), thetadot1.ravel(),
                    p[:, PARAMETER_NAMES.index("M")]])
-    s = np.zeros(n)
     wave = math.sqrt(max(model.largest_C_M_alpha(), 0.0) * model.rho_a * model.A * model.D
                      / (2 * max(model.smallest_inertia(), 1e-300)))  # rad of yaw phase per metre
     m_min = model.M - model.mass_lost()
     v_launch = float(np.max(speed))
-    alpha_max = _alpha(z, "time")
     trace = [np.concatenate([[0.0], z[:, 0]])] if record else None
+    t_now = np.zeros(n)
     done = np.zeros(n, bool)
     breaks = [b for b in model.breakpoints() if kind == "range" or b < value]
-    t_now = 0.0
-    for t_next in breaks + ([value] if kind == "time" else []):
-        active = ~done
-        dt = t_next - t_now
-        # A bound of the speed over the piece: all the impulse so far on the lightest mass, and gravity.
-        v_bound = v_launch + model.impulse(t_next) / max(m_min, 1e-300) + model.g * t_next
-        n_steps = _steps(wave * v_bound * dt)
-        if n_steps > MAX_STEPS:
-            raise InputError(f"the flight needs {n_steps} steps in one piece (more than {MAX_STEPS}): the "
-                             f"speed bound {v_bound:.4g} m/s over {dt:.4g} s is beyond the model's use")
-        hi = np.full(active.sum(), t_next - 4 * np.spacing(t_next))
-        w0 = np.vstack([z[:, active], s[active], np.full(active.sum(), dt / n_steps), p[active].T, hi])
-        states = _advance(model, "time", w0, n_steps)
-        x_end = states[0, -1]
-        crossing = np.zeros(n, bool)
-        if kind == "range":
-            crossing[active] = x_end >= value
-        keep = active & ~crossing
-        sel = ~crossing[active]
-        z[:, keep] = states[:7, -1, sel]
-        s[keep] = t_next  # exactly: the next piece starts on the breakpoint, not a rounding short of it
-        alpha_max[keep] = np.maximum(alpha_max[keep], _alpha(states[:7, :, sel], "time").max(axis=0))
-        if record and keep[0]:
-            trace.extend(np.concatenate([[states[7, k, 0]], states[:7, k, 0]]) for k in range(n_steps))
-        if np.any(crossing):
-            _finish_in_range(model, z, s, p, crossing, value, wave, alpha_max, trace if crossing[0] else None)
-            done |= crossing
-        t_now = t_next
-        if done.all():
+    pieces = list(zip([0.0] + breaks, breaks + [value if kind == "time" else math.inf]))
+    for t0, t1 in pieces:
+        active = np.flatnonzero(~done)
+        if not active.size:
             break
-    if kind == "range" and not done.all():
-        rest = ~done
-        _finish_in_range(model, z, s, p, rest, value, wave, alpha_max, trace if rest[0] else None)
-    steps = None
+        params = _pieces_params(model, p[active], t0, t1)
+        last = not math.isfinite(t1)
+        omega = np.full(active.size, _omega(model, wave, v_launch, m_min, t1 if not last else t0 + 60.0))
+        zc = z[:, active]
+        if not last:
+            z_end = _run(params, omega, np.full(active.size, t0), zc, np.full(active.size, t1 - t0))
+            crossing = (z_end[0] >= value) if kind == "range" else np.zeros(active.size, bool)
+            keep = ~crossing
+            if record and active[0] == 0 and keep[0]:
+                _run(params, omega[:1], np.full(1, t0), zc[:, :1], np.full(1, t1 - t0), trace)
+            z[:, active[keep]] = z_end[:, keep]
+            t_now[active[keep]] = t1
+            if not crossing.any():
+                continue
+            which = active[crossing]
+            params = {k: v[crossing] for k, v in params.items()}
+            omega = omega[crossing]
+            zc = zc[:, crossing]
+        else:
+            which = active
+        # The flight reaches x = value in this piece: Newton on the time from the piece's start.
+        dt = np.maximum((value - zc[0]) / zc[2], 0.0)
+        limit = (t1 - t0) if not last else math.inf
+        for _ in range(NEWTON_ITERATIONS):
+            dt = np.minimum(dt, limit)
+            z_try = _run(params, omega, np.full(which.size, t0), zc, dt)
+            miss = z_try[0] - value
+            if np.all(np.abs(miss) <= NEWTON_TOLERANCE * value):
+                break
+            dt = dt - miss / z_try[2]
+        else:
+            raise ArithmeticError(f"the end at x = {value} m was not found in {NEWTON_ITERATIONS} iterations")
+        if record and which[0] == 0:
+            _run(params, omega[:1], np.full(1, t0), zc[:, :1], dt[:1], trace)
+        z[:, which] = z_try
+        t_now[which] = t0 + dt
+        done[which] = True
+        if not last and done.all():
+            break
+    alpha_max = steps = None
     if record:
         rows = np.array(trace)
         steps = {name: rows[:, i] for i, name in enumerate(("t", "x", "y", "vx", "vy", "theta", "q", "m"))}
-    return FullFlight(t=s.copy(), x=z[0], y=z[1], vx=z[2], vy=z[3], theta=z[4],
-                      q=z[5], m=z[6], alpha_max=alpha_max, steps=steps)
-
-
-def _finish_in_range(model, z, s, p, which, X, wave, alpha_max, trace=None):
-    """From the time-form state of the cases ``which``, integrate in range to x = X (in place)."""
-    x0 = z[0, which]
-    span = float(np.max(X - x0))
-    n_steps = _steps(wave * span)
-    if n_steps > MAX_STEPS:
-        raise InputError(f"the flight to x = {X:.6g} m needs {n_steps} steps (more than {MAX_STEPS})")
-    zr = np.vstack([s[which], z[1:, which]])  # t replaces x as a state
-    w0 = np.vstack([zr, x0, (X - x0) / n_steps, p[which].T, np.full(which.sum(), np.inf)])
-    states = _advance(model, "range", w0, n_steps)
-    end = states[:, -1]
-    z[0, which] = end[7]
-    z[1:, which] = end[1:7]
-    s[which] = end[0]
-    alpha_max[which] = np.maximum(alpha_max[which], _alpha(states[:7], "range").max(axis=0))
-    if trace is not None:  # the first case is among ``which``: it is the first column
-        trace.extend(np.concatenate([[states[0, k, 0], states[7, k, 0]], states[1:7, k, 0]])
-                     for k in range(n_steps))
+        alpha_max = np.array([np.max(np.abs(rows[:, 5] - np.arctan(rows[:, 4] / rows[:, 3])))])
+    return FullFlight(t=t_now, x=z[0], y=z[1], vx=z[2], vy=z[3], theta=z[4], q=z[5], m=z[6], alpha_max=alpha_max,
+                      steps=steps)

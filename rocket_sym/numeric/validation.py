@@ -133,14 +133,13 @@ def _cases(rocket, assessment):
     return cases
 
 
-def _fly(model, cases):
-    """Fly every case and the nominal flights; returns {(source, label): (y, alpha_max)} and nominal y."""
+def _fly(model, cases, angles=False):
+    """Fly every case and the nominal flights: {(source, label): (y, alpha_max or None, X)} and nominal y."""
     flights = [(src, *c) for src, group in cases.items() for c in group]
-    ranges = sorted({c[2] for c in flights})
     base = model.vector()
     results, nominal = {}, {}
     i_eps = PARAMETER_NAMES.index("epsilon")
-    for X in ranges:
+    for X in sorted({c[2] for c in flights}):
         here = [f for f in flights if f[2] == X]
         speeds = np.array([f[3] for f in here] + [flights[0][3]])
         theta = np.array([f[4] for f in here] + [0.0])
@@ -150,7 +149,11 @@ def _fly(model, cases):
         out = integrate(model, speeds, theta, rate, end=("range", X), parameters=params)
         nominal[X] = float(out.y[-1])
         for j, f in enumerate(here):
-            results[(f[0], f[1])] = (float(out.y[j]), float(out.alpha_max[j]), X)
+            alpha = None
+            if angles:  # the flight sampled along, for its largest angle of attack
+                alpha = float(integrate(model, speeds[j], theta[j], rate[j], end=("range", X),
+                                        parameters=params[j:j + 1], record=True).alpha_max[0])
+            results[(f[0], f[1])] = (float(out.y[j]), alpha, X)
     return results, nominal
 
 
@@ -167,7 +170,7 @@ def _mils(source, cases, results, nominal, launch_speed_variation):
         for label, _, _, theta1, _, _ in group[1:]:
             y, a_i, _ = results[(source, label)]
             squares += (1000 * ((theta1 - alpha) - (y - y0) / X)) ** 2
-            a = max(a, a_i)
+            a = None if a is None else max(a, a_i)
         return math.sqrt(squares), a
     if source == "cross_flow_dispersion_slope":
         y, a, X = results[(source, "d")]
@@ -175,7 +178,7 @@ def _mils(source, cases, results, nominal, launch_speed_variation):
         fast_y, a_f, _ = results[(source, "fast")]
         fast_nom, _, _ = results[(source, "fast_nominal")]
         slope = ((fast_y - fast_nom) / X - deviation) / SLOPE_STEP
-        return abs(1000 * slope * launch_speed_variation), max(a, a_f)
+        return abs(1000 * slope * launch_speed_variation), None if a is None else max(a, a_f)
     y, a, X = results[(source, "d")]
     return abs(1000 * (y - nominal[X]) / X), a
 
@@ -201,7 +204,7 @@ def validate(rocket) -> Validation:
     configs.update({k: restore(model, k) for k in ASSUMPTIONS})
     values = {}
     for name, m in configs.items():
-        results, nominal = _fly(m, cases)
+        results, nominal = _fly(m, cases, angles=name == "fuller")
         values[name] = {s: _mils(s, cases, results, nominal, dv) for s in cases}
     sources = {}
     for e in assessment.errors:

@@ -47,13 +47,12 @@ from sympy.physics.units import Dimension, length, mass, time
 
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
 from rocket_sym.symbolic.dimensions import check_equation
-from rocket_sym.symbolic.dimensionless import FirstOrderSystem
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.linearise import linearise
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.quantities import FUNCTION_LATEX, S, t, theta_t, x_t, y_t
 
-__all__ = ["derive_full", "full_system", "specialise", "check_units", "FUNCTIONS", "STATES",
+__all__ = ["FullSystem", "generator_system", "GENERATOR_PARAMETERS", "GENERATOR_STATES", "derive_full", "full_system", "specialise", "check_units", "FUNCTIONS", "STATES",
            "PARAMETERS", "FORMS", "linear_limit"]
 
 SECTION = "The fuller planar equations (beyond assumptions 2-7)"
@@ -94,6 +93,32 @@ FORMS = ("time", "range")
 def _check_same(a, b, what):
     if sp.simplify(a - b) != 0:
         raise ArithmeticError(f"{what}: {a} differs from {b}")
+
+
+@dataclass(frozen=True)
+class FullSystem:
+    """The fuller equations in first-order form, before the functions T(t), μ(t), C(Ma) are chosen.
+
+    Not yet the generator's :class:`~rocket_sym.symbolic.system.FirstOrderSystem`: its right-hand side
+    still holds the functions of :data:`FUNCTIONS` (:func:`specialise` replaces them by constants or
+    tables; :func:`generator_system` by the linear pieces the generator integrates).
+
+    Attributes
+    ----------
+    independent : sympy.Symbol
+        t or x.
+    states, parameters : tuple of sympy.Symbol
+    rhs : tuple of sympy.Expr
+        d/d(independent) of each state.
+    x : sympy.Expr
+        The independent variable itself (the flight is measured on it).
+    """
+
+    independent: sp.Symbol
+    states: tuple
+    parameters: tuple
+    rhs: tuple
+    x: sp.Expr
 
 
 @dataclass(frozen=True)
@@ -287,7 +312,7 @@ def check_units() -> dict:
 
 
 @lru_cache(maxsize=None)
-def full_system(form: str = "time") -> FirstOrderSystem:
+def full_system(form: str = "time") -> FullSystem:
     """The fuller equations as a first-order system, in time or in range.
 
     Parameters
@@ -299,7 +324,7 @@ def full_system(form: str = "time") -> FirstOrderSystem:
 
     Returns
     -------
-    FirstOrderSystem
+    FullSystem
         Its ``rhs`` contains the functions of :data:`FUNCTIONS` (T(t), C_Nα(Ma), C_Mα(Ma), C_D(Ma)),
         replaced by :func:`specialise` before code generation.
 
@@ -333,12 +358,12 @@ def full_system(form: str = "time") -> FirstOrderSystem:
     rates = (vx, vy, force_x / m, force_y / m, q, moment / inertia, plain(exact.mass_rate))
     parameters = tuple(getattr(S, n) for n in PARAMETERS)
     if form == "time":
-        return FirstOrderSystem(t, (x, y, vx, vy, theta, q, m), parameters, rates, t)
+        return FullSystem(t, (x, y, vx, vy, theta, q, m), parameters, rates, t)
     x_range = sp.Symbol("x", real=True)
     tt = sp.Symbol("t", real=True)
     in_range = tuple(sp.Integer(1) / vx if i == 0 else r / vx for i, r in enumerate(rates))
     in_range = tuple(r.subs({t: tt, x: x_range}) for r in in_range)
-    return FirstOrderSystem(x_range, (tt, y, vx, vy, theta, q, m), parameters, in_range, x_range)
+    return FullSystem(x_range, (tt, y, vx, vy, theta, q, m), parameters, in_range, x_range)
 
 
 def _linear_table(argument, points, values, outside):
@@ -356,13 +381,13 @@ def _linear_table(argument, points, values, outside):
     return sp.Piecewise(*pieces)
 
 
-def specialise(system: FirstOrderSystem, thrust=None, C_N_alpha=None, C_M_alpha=None, C_D=None,
+def specialise(system: FullSystem, thrust=None, C_N_alpha=None, C_M_alpha=None, C_D=None,
                mass_flow=None):
     """Replace T(t) and the coefficient functions by constants or interpolants of tables.
 
     Parameters
     ----------
-    system : FirstOrderSystem
+    system : FullSystem
         From :func:`full_system`.
     thrust : tuple of (tuple, tuple), optional
         ``(times, thrusts)`` in s (from launch) and N: a piecewise-linear curve, zero outside it.  When
@@ -377,7 +402,7 @@ def specialise(system: FirstOrderSystem, thrust=None, C_N_alpha=None, C_M_alpha=
 
     Returns
     -------
-    FirstOrderSystem
+    FullSystem
         With the same states and parameters and a right-hand side free of undefined functions.
 
     Examples
@@ -407,4 +432,53 @@ def specialise(system: FirstOrderSystem, thrust=None, C_N_alpha=None, C_M_alpha=
             expr = expr.replace(lambda node, f=function: isinstance(node, sp.Function) and node.func is f,
                                 lambda node, v=value: v(node.args[0]))
         rhs.append(expr)
-    return FirstOrderSystem(system.independent, system.states, system.parameters, tuple(rhs), system.x)
+    return FullSystem(system.independent, system.states, system.parameters, tuple(rhs), system.x)
+
+
+GENERATOR_PARAMETERS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "C_M_q", "M", "I",
+                        "kappa_I", "eta", "r_e", "g", "delta", "s_m", "T0", "T1", "mu0", "mu1", "omega_s")
+"""Parameters of the generator's form (:func:`generator_system`), in order."""
+
+GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
+"""States of the generator's form: ``downrange`` is x (``x`` names the generator's own range)."""
+
+
+@lru_cache(maxsize=None)
+def generator_system():
+    """The fuller model as the generator's :class:`~rocket_sym.symbolic.system.FirstOrderSystem` ``"full"``.
+
+    One piece of a flight between two breakpoints of the thrust: there T(t) = T₀ + T₁ t and the propellant
+    flow μ(t) = μ₀ + μ₁ t are linear (every piece of a piecewise-linear curve; the constant thrust before
+    and after burnout), the coefficients constant.  The time is scaled, τ = ω_s t, by a rate ω_s at least
+    the yaw frequency over the piece, τ = 1 + ω_s t (τ > 0 from launch), so that the yaw phase advances by
+    at most about one radian per unit of τ and the generator's step rule in ξ = x + 2τ with x = τ serves
+    every rocket; a piece of Δt seconds is a ``distance`` of ω_s Δt.
+
+    Returns
+    -------
+    rocket_sym.symbolic.system.FirstOrderSystem
+
+    Examples
+    --------
+    >>> generator_system().state_names[:3]
+    ('downrange', 'y', 'vx')
+    """
+    from rocket_sym.symbolic.quantities import tau
+    from rocket_sym.symbolic.system import FirstOrderSystem as GeneratorSystem
+
+    time_form = full_system("time")
+    T0, T1, mu0, mu1 = sp.symbols("T0 T1 mu0 mu1", real=True)
+    omega_s = sp.Symbol("omega_s", positive=True)
+    pieces = {thrust_of: lambda a: T0 + T1 * a, mass_flow_of: lambda a: mu0 + mu1 * a,
+              C_N_of: lambda a: S.C_N_alpha, C_M_of: lambda a: S.C_M_alpha, C_D_of: lambda a: S.C_D}
+    states = tuple(sp.Symbol(n, real=True) for n in GENERATOR_STATES)
+    rename = dict(zip(time_form.states, states))
+    rhs = []
+    for expr in time_form.rhs:
+        expr = expr.replace(lambda n: isinstance(n, sp.Function) and n.func in pieces,
+                            lambda n: pieces[n.func](n.args[0]))
+        rhs.append((expr.subs(rename, simultaneous=True) / omega_s).subs(t, (tau - 1) / omega_s))
+    named = {**{n: getattr(S, n) for n in PARAMETERS if hasattr(S, n)},
+             "T0": T0, "T1": T1, "mu0": mu0, "mu1": mu1, "omega_s": omega_s}
+    parameters = tuple(named[n] for n in GENERATOR_PARAMETERS)
+    return GeneratorSystem("full", tau, states, parameters, tuple(rhs), tau)
