@@ -12,7 +12,7 @@ to add one.
 Examples
 --------
 >>> sorted(MODELS)
-['planar']
+['full', 'planar']
 >>> model_system("planar").state_names
 ('y', 'ydot', 'theta', 'thetadot')
 """

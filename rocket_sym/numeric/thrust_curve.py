@@ -17,7 +17,7 @@ times not increasing, a negative thrust, a non-numeric value, a header with the 
 
 Examples
 --------
->>> curve = parse_eng("F50 29 98 4-6-9 0.0295 0.0828 AT\\n0.1 60\\n0.5 55\\n0.9 45\\n1.0 0\\n", "F50.eng")
+>>> curve = parse_eng("F48 29 98 4-6-9 0.0295 0.0828 AT\\n0.1 60\\n0.5 55\\n0.9 45\\n1.0 0\\n", "F48.eng")
 >>> round(curve.total_impulse, 3), curve.burn_time, curve.propellant_mass
 (48.0, 1.0, 0.0295)
 """
