@@ -19,7 +19,7 @@ Examples
 --------
 >>> curve = parse_eng("F48 29 98 4-6-9 0.0295 0.0828 AT\\n0.1 60\\n0.5 55\\n0.9 45\\n1.0 0\\n", "F48.eng")
 >>> round(curve.total_impulse, 3), curve.burn_time, curve.propellant_mass
-(48.0, 1.0, 0.0295)
+(48.25, 1.0, 0.0295)
 """
 
 from __future__ import annotations
