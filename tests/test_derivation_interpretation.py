@@ -10,7 +10,10 @@ CHECKS = {c.printed.id: c for c in check_section(interpretation)}
 
 
 def test_section_is_registered_after_the_empirical_formulas():
-    assert SECTIONS[-1] is interpretation
+    import derivation.empirical as empirical
+
+    # The last of the report's own sections (the fuller equations, not in the report, may follow).
+    assert SECTIONS.index(interpretation) == SECTIONS.index(empirical) + 1
     assert list(CHECKS) == [str(n) for n in range(31, 44)]
 
 
