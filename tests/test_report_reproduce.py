@@ -21,7 +21,8 @@ def report_dir(tmp_path_factory):
 def test_everything_is_written(report_dir):
     out, _ = report_dir
     for name in ("index.md", "derivation.md", "derivation.json", "tables.md", "tables.csv", "tables.json",
-                 "tables.tex", "examples.md", "examples.json", "fits.md", "fits.json"):
+                 "tables.tex", "examples.md", "examples.json", "fits.md", "fits.json", "validation.md",
+                 "validation.json"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "figures").glob("fig*.png"))) == 13
 

@@ -107,9 +107,41 @@ def _fits(out: Path, progress):
                       status=f"checked and refitted; mislabelled: {', '.join(mislabelled) or 'none'}")
 
 
+def _validation(out: Path, progress):
+    from importlib.resources import files
+
+    from rocket_sym.numeric.rocket import load_rocket
+    from rocket_sym.report.reproduce import PartResult
+    from rocket_sym.report.validate import render_markdown, validate_document
+
+    documents, pages = {}, []
+    for path in sorted(p for p in files("rocket_sym.data").iterdir() if p.name.endswith(".toml")):
+        doc = validate_document(load_rocket(path))
+        documents[path.name] = doc
+        pages.append(render_markdown(doc))
+    (out / "validation.md").write_text("\n".join(pages), encoding="utf-8")
+    (out / "validation.json").write_text(json.dumps(documents, indent=2, ensure_ascii=False) + "\n",
+                                         encoding="utf-8")
+    lines = ["Every error source of `assess` for each example rocket, with the linear theory and with the "
+             "fuller planar model (exact angles, drag, pitch damping, gravity, burnout, variable mass; "
+             "`docs/full_model.md`), and the effect of restoring each of the report's assumptions alone:", ""]
+    worst = {}
+    for name, doc in documents.items():
+        flown = [s for s in doc["sources"].values() if s["fuller_minus_linear_percent"] is not None]
+        if flown:
+            worst[name] = max(abs(s["fuller_minus_linear_percent"]) for s in flown)
+        missing = f"; {len(doc['notes'])} notes on fuller-model data not given" if doc["notes"] else ""
+        lines.append(f"- `{name}`: {doc['verdict']}; largest angle of attack "
+                     f"{doc['largest_angle_of_attack_rad']:.3g} rad{missing} (see validation.md).")
+    status = (f"{len(documents)} rockets; the linear theory within {max(worst.values()):.1f} % of the fuller "
+              "model on every source flown" if worst else f"{len(documents)} rockets, no source flown")
+    return PartResult("The linear theory against the fuller model", ["validation.md", "validation.json"],
+                      "\n".join(lines), status=status)
+
+
 def parts():
     """The numeric parts, in the order of the index."""
     from rocket_sym.report.reproduce import Part
 
     return [Part("tables", _tables), Part("figures", _figures), Part("examples", _examples),
-            Part("fits", _fits)]
+            Part("fits", _fits), Part("validation", _validation)]
