@@ -240,6 +240,8 @@ _DECLARED = [
        "1 when the mass varies with the propellant burnt, 0 for constant mass (assumption 5)",
        "fuller model", sign="real"),
     _q("t_b", "t_b", "t_b", time, "burning time, from launch to burnout", "fuller model"),
+    _q("m_p", "m_p", "m_p", mass, "mass of the propellant burnt from launch to burnout", "fuller model"),
+    _q("I_b", "I_b", "I_b", mass * length**2, "transverse inertia at burnout", "fuller model"),
 ]
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in _DECLARED}
