@@ -20,6 +20,8 @@ _LAZY = {
     "load_rocket": "rocket_sym.numeric.rocket",
     "rolling_drift": "rocket_sym.numeric.rolling",
     "rolling_trajectory": "rocket_sym.numeric.rolling",
+    "full_trajectory": "rocket_sym.numeric.full_rocket",
+    "validate": "rocket_sym.numeric.validation",
     "InputError": "rocket_sym.errors",
 }
 

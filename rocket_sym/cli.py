@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "figures": "rocket_sym.report.figures",
     "convert": "rocket_sym.report.convert",
     "assess": "rocket_sym.report.assess",
+    "validate": "rocket_sym.report.validate",
     "codegen": "rocket_sym.report.codegen_command",
     "montecarlo": "rocket_sym.report.montecarlo",
     "cache": "rocket_sym.report.cache_command",
@@ -89,15 +90,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--length", type=_number("--length"), default=36.0,
                    help="distance flown x - x1, in units of lambda/2pi (default 36)")
 
-    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)",
+    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22), or of the fuller model",
                        description="One trajectory of the dimensionless equations (20)-(22), from launch "
-                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
+                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi); with --model full "
+                                   "ROCKET.toml, the rocket's own flight in the fuller model (SI units) to "
+                                   "--range metres or --time seconds.")
+    p.add_argument("rocket", nargs="?", metavar="ROCKET.toml", help="the rocket file (--model full only)")
+    p.add_argument("--model", choices=["linear", "full"], default="linear",
+                   help="linear: the report's equations (default); full: the fuller planar model")
+    p.add_argument("--range", type=_number("--range"), default=None, dest="range_m", metavar="R",
+                   help="--model full: fly to x = R metres from the launch point")
+    p.add_argument("--time", type=_number("--time"), default=None, dest="time_s", metavar="T",
+                   help="--model full: fly for T seconds from launch")
     defaults = {"theta1": 0.0, "thetadot1": 0.0, "length": 36.0}  # those of rocket_sym.trajectory
+    # Required with --model linear (checked in main: argparse cannot make them depend on --model).
+    p.set_defaults(linear_required=tuple(c.name for c in CASE_INPUTS if c.name not in defaults), subparser=p)
     for c in CASE_INPUTS:
         text = f"{c.meaning}, unit {c.unit}" + (f", {c.range_text()}" if c.range_text() else "")
         text += f" (report: {c.report_range}" + (f"; default {defaults[c.name]:g})" if c.name in defaults else ")")
-        p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), required=c.name not in defaults,
-                       default=defaults.get(c.name), help=text)
+        if c.name not in defaults:
+            text += " (required with --model linear)"
+        p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), default=defaults.get(c.name), help=text)
     p.add_argument("--roll-rate", dest="roll_rate", type=_number("--roll-rate"), default=None,
                    help="roll rate at launch per unit tau, omega_hat = Omega k^(-1/4): integrate the rolling "
                         "two-plane model (adds z, z_over_x, theta_z, phi; docs/rolling.md)")
@@ -123,7 +136,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=["png", "pdf", "svg"], default="png")
 
     for name, text in (("convert", "physical rocket data -> dimensionless parameters"),
-                       ("assess", "physical rocket data -> predicted deviations and dispersions")):
+                       ("assess", "physical rocket data -> predicted deviations and dispersions"),
+                       ("validate", "each error source: linear theory, fuller model, each assumption's effect")):
         p = sub.add_parser(name, help=text)
         p.add_argument("rocket", metavar="ROCKET.toml")
         p.add_argument("--format", choices=["markdown", "json"], default="markdown")
@@ -193,6 +207,10 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "trajectory" and args.model == "linear":
+        missing = [f"--{n}" for n in args.linear_required if getattr(args, n) is None]
+        if missing:
+            args.subparser.error(f"the following arguments are required: {', '.join(missing)}")
     module = importlib.import_module(COMMANDS[args.command])
     extra = {}
     if args.command == "reproduce":

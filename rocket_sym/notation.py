@@ -21,7 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
-           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS",
+           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FULL_MODEL_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS",
            "UnitCase", "UNIT_CASES"]
 
 
@@ -217,7 +217,22 @@ DISTURBANCE_FIELDS = (
 )
 """Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
 
-FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+FULL_MODEL_FIELDS = (
+    _field("drag_coefficient", "C_D", "C_D", example="0.35", **_OPTIONAL, **_RATIO),
+    _field("pitch_damping", "C_mq + C_mα̇", "C_M_q", "", "1/rad",
+           "a coefficient per radian per unit q D/(2V), negative = damping", "-20.0", required=False, sign="any"),
+    _field("burn_time", "t_b", "t_b", "[time]", "s", "a time", '"1.5 s"', required=False),
+    _field("propellant_mass", "m_p", "m_p", "[mass]", "kg", "a mass", '"8 lb"', **_OPTIONAL),
+    _field("burnout_inertia", "I_b", "I_b", "[mass]*[length]**2", "kg*m**2", "a moment of inertia (mass × length²)",
+           '"0.6 slug*ft**2"', required=False),
+    _field("dive_angle", "δ", "delta", example='"30 deg"', required=False, sign="any", **_ANGLE),
+    _field("gravity", "g", "g", "[length]/[time]**2", "m/s**2", "an acceleration", '"9.80665 m/s**2"', **_OPTIONAL),
+)
+"""Fields of ``[full_model]`` (optional; and ``thrust_curve``, a .eng/.rse file beside the rocket file): the data
+of the fuller model (:mod:`rocket_sym.numeric.full_rocket`) that the report's assumptions 2-7 leave out."""
+
+FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS,
+                "full_model": FULL_MODEL_FIELDS}
 """The rocket file's tables and their fields."""
 
 PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon", "rho_a", "V_1")

@@ -40,7 +40,7 @@ import difflib
 import math
 import tokenize
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
 
@@ -165,6 +165,8 @@ class Rocket:
     uncertainty_table: dict = field(default_factory=dict)
     trim_angle: float = 0.0
     axial_inertia: float = 0.0
+    full_model: dict = field(default_factory=dict)
+    thrust_curve: str | None = None
 
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
@@ -352,7 +354,7 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
     if not isinstance(raw, dict):
         raise InputError(f"{name} must be a table [{name}], got {raw!r}")
     known = {f.key: f for f in FIELD_TABLES[name]}
-    extra = ("name",) if name == "rocket" else ()
+    extra = {"rocket": ("name",), "full_model": ("thrust_curve",)}.get(name, ())
     for key in raw:
         if key not in known and key not in extra:
             raise _unknown("field", f"{name}.", key, [*known, *extra])
@@ -419,8 +421,13 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     rocket, given = _table(data, "rocket", True)
     launch, given_launch = _table(data, "launch", True)
     disturbances, given_dist = _table(data, "disturbances", False)
+    full_model, given_full = _table(data, "full_model", False)
     given.update(given_launch)
     given.update(given_dist)
+    given.update(given_full)
+    curve = (data.get("full_model") or {}).get("thrust_curve")
+    if curve is not None and not isinstance(curve, str):
+        raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
     name = data["rocket"].get("name", source)
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
@@ -439,6 +446,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         burning_surface_radius=rocket.get("burning_surface_radius"),
         trim_angle=rocket.get("trim_angle", 0.0),
         axial_inertia=rocket.get("axial_inertia", 0.0),
+        full_model=full_model,
+        thrust_curve=curve,
     )
     if "uncertainty" not in data:
         return built
@@ -480,5 +489,8 @@ def load_rocket(path) -> Rocket:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise InputError(f"rocket file {str(path)!r} is not valid TOML: {err}") from None
-    return rocket_from_dict(data, source=path.stem)
+    rocket = rocket_from_dict(data, source=path.stem)
+    if rocket.thrust_curve is not None and not Path(rocket.thrust_curve).is_absolute():
+        rocket = replace(rocket, thrust_curve=str(path.parent / rocket.thrust_curve))  # beside the rocket file
+    return rocket
 
