@@ -110,6 +110,7 @@ MODELS: dict[str, Model] = {
         },
         readouts={},
         extra_span="rocket_sym.codegen.rolling:roll_span",
+    ),
     # The fuller planar model, one piece between thrust breakpoints at a time, its time scaled by a yaw
     # frequency bound (x = τ): 4 steps per radian of phase at most one radian per unit of τ, for any τ;
     # bucket 1: step counts are powers of two (few compiled libraries, at most twice the steps needed).
