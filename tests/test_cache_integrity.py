@@ -25,6 +25,12 @@ NUMBERS = """
     from importlib.resources import files
     p = rocket_parameters(load_rocket(files("rocket_sym.data") / "generic.toml"))
     print(repr(float(drift_ratio(0.1, 0.1, 1.0, 1.0))), repr(p.K), repr(p.J), repr(p.tau1))
+    # drift_ratio runs the Taylor kernel (a ctypes library); advance runs the generated CasADi functions
+    # (serialized .casadi entries and their compiled library): every kind of entry is in use.
+    from rocket_sym.numeric.advance import advance
+    end = advance("planar", {"K": 0.1, "J": 0.1, "B": 1.0}, 1.0,
+                  {"y": 0.0, "ydot": 0.0, "theta": 0.0, "thetadot": 0.0}, 36.0)
+    print(repr(float(end["y"])))
 """
 CONVERT = """
     from importlib.resources import files

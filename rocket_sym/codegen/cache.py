@@ -56,6 +56,7 @@ __all__ = [
     "save_function",
     "load_function",
     "find_compiler",
+    "load_ctypes_library",
     "compile_shared_library",
     "configured_dir",
     "write_bytes",
@@ -452,6 +453,37 @@ def load_library(name: str, path):
     try:
         return casadi.external(name, str(found[0]))
     except RuntimeError as err:
+        store.quarantine(found[0], f"cannot be loaded: {str(err).strip().splitlines()[0]}")
+        return None
+
+
+def load_ctypes_library(path):
+    """``ctypes.CDLL`` of a library compiled by :func:`compile_shared_library`, verified first.
+
+    Parameters
+    ----------
+    path : path-like
+        The library's artifact name (the ``destination`` given to :func:`compile_shared_library`).
+
+    Returns
+    -------
+    ctypes.CDLL or None
+        ``None`` when the library is missing, fails its checks (quarantined, with a notice) or cannot be
+        loaded.
+
+    Examples
+    --------
+    >>> load_ctypes_library("/nonexistent/f.so") is None
+    True
+    """
+    import ctypes
+
+    found = store.read_artifact(path)
+    if found is None:
+        return None
+    try:
+        return ctypes.CDLL(str(found[0]))
+    except OSError as err:
         store.quarantine(found[0], f"cannot be loaded: {str(err).strip().splitlines()[0]}")
         return None
 

@@ -34,7 +34,6 @@ Examples
 from __future__ import annotations
 
 import ctypes
-import importlib.util
 import os
 import platform
 import sys
@@ -181,17 +180,21 @@ def _entry() -> Path:
     return disk.entry_dir(key)
 
 
-def _source(directory: Path) -> Path:
-    path = directory / "taylor_kernel.c"
-    if not path.exists():
-        from rocket_sym.codegen.taylor_c import kernel_source
+def _compile(directory: Path, library: Path, compiler: str, flags) -> str | None:
+    """Compile the generated kernel source into the cache artifact ``library``; an error message or None."""
+    from rocket_sym.codegen.taylor_c import kernel_source
 
-        disk.atomic_write_bytes(path, kernel_source(PREFIX).encode())
-    return path
+    source = directory / f"taylor_kernel_{os.getpid()}.c"
+    try:
+        disk.atomic_write_bytes(source, kernel_source(PREFIX).encode())
+        return disk.compile_shared_library(source, library, compiler, flags)
+    except OSError as err:
+        return str(err)
+    finally:
+        source.unlink(missing_ok=True)
 
 
-def _load_library(path: Path, level: str) -> Kernel:
-    lib = ctypes.CDLL(str(path))
+def _load_library(lib, level: str) -> Kernel:
     functions = {}
     for kind in OUTPUTS:
         function = getattr(lib, f"{PREFIX}{kind}")
@@ -212,18 +215,14 @@ def _numpy_kernel(directory: Path) -> Kernel:
     path = directory / "taylor_numpy.py"
     name = f"rocket_sym_generated_taylor_{directory.name[:12]}"
     for attempt in range(2):
-        if not path.exists() or attempt:
+        module = disk.load_module(path, name) if not attempt else None  # verified (owner, mode, SHA-256)
+        if module is None:
             from rocket_sym.codegen.taylor_numpy import module_source
 
-            disk.atomic_write_bytes(path, module_source().encode())
-        try:
-            spec = importlib.util.spec_from_file_location(name, path)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
-            if all(hasattr(module, f) for f in (*OUTPUTS, "steps")):
-                return Kernel("numpy", 1, int(module.ORDER), module, module.steps, int(module.MAX_STEPS))
-        except (SyntaxError, ImportError, NameError, AttributeError, OSError):
-            pass  # a damaged entry: regenerate once
+            disk.write_bytes(path, module_source().encode())
+            module = disk.load_module(path, name)
+        if module is not None and all(hasattr(module, f) for f in (*OUTPUTS, "steps")):
+            return Kernel("numpy", 1, int(module.ORDER), module, module.steps, int(module.MAX_STEPS))
     raise RuntimeError(f"the generated NumPy Taylor module {path} cannot be loaded")
 
 
@@ -259,17 +258,17 @@ def kernel(level: str | None = None) -> Kernel:
     errors = []
     for candidate in LEVELS[LEVELS.index(level):]:
         library = directory / f"taylor_{candidate}.so"
-        if not library.exists() and compiler is not None:
-            error = disk.compile_shared_library(_source(directory), library, compiler,
-                                                (*COMMON_FLAGS, *FLAGS[candidate]))
+        lib = disk.load_ctypes_library(library)  # verified (owner, mode, SHA-256) before dlopen
+        if lib is None and compiler is not None:
+            error = _compile(directory, library, compiler, (*COMMON_FLAGS, *FLAGS[candidate]))
             if error:
                 errors.append(f"{candidate}: {error.splitlines()[0]}")
                 continue
-        if library.exists():
+            lib = disk.load_ctypes_library(library)
+        if lib is not None:
             try:
-                return _load_library(library, candidate)
-            except (OSError, AttributeError) as err:
-                library.unlink(missing_ok=True)
+                return _load_library(lib, candidate)
+            except AttributeError as err:
                 errors.append(f"{candidate}: {err}")
     _notice(errors[0] if errors else "no C compiler found (set CC)")
     return _numpy_kernel(directory)
