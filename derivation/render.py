@@ -79,7 +79,18 @@ def markdown(report: DerivationReport) -> str:
         for c in group:
             out += _md_equation(c)
     if report.unprinted:
-        out += ["## Derived without a printed counterpart", "", ", ".join(report.unprinted), ""]
+        out += ["## Derived without a printed counterpart", "",
+                "Each unit-checked like the printed ones; the cross flow and the gust as forcing terms "
+                "(`air_*`, `*_window`) go beyond the report.", ""]
+        for e in report.derived_only():
+            consistent = "dimensionally consistent" if e["dimensionally_consistent"] else \
+                f"**not dimensionally consistent**: {_md_cell(e['dimension_message'])}"
+            out += [f"### `{e['id']}` {e['title']}", "", f"$${e['derived']}$$", ""]
+            if e["steps"]:
+                out += ["Steps:", ""]
+                for i, step in enumerate(e["steps"], 1):
+                    out += [f"{i}. {step['description']}", "", f"   $${step['latex']}$$", ""]
+            out += [f"*{e['section']}*; {consistent}.", ""]
     out += ["## Errata", ""]
     if errata:
         out += ["The printed and derived forms of each are shown in the sections above.", "",

@@ -21,7 +21,7 @@ import sympy as sp
 
 from derivation.check import EquationCheck, Erratum, check_all
 from derivation.printed_symbols import printed_latex
-from rocket_sym.symbolic.dimensions import DefinedDimension, defined_dimensions, dimension_name
+from rocket_sym.symbolic.dimensions import DefinedDimension, check_equation, defined_dimensions, dimension_name
 from rocket_sym.symbolic.model import derive_all
 
 __all__ = ["DerivationReport", "derivation_report", "step_latex"]
@@ -106,7 +106,28 @@ class DerivationReport:
                        "agrees_with_declaration": d.agrees, "from": d.source, "expression": printed_latex(d.expression)}
                 for name, d in self.dimensions.items()},
             "errata": [e.as_dict() for e in self.errata],
+            "derived_only": self.derived_only(),
         }
+
+    def derived_only(self) -> list[dict]:
+        """The derived equations no section prints, each with its steps and its unit check.
+
+        Returns
+        -------
+        list of dict
+            ``[{"id", "title", "section", "derived", "dimensionally_consistent", "dimension_message",
+            "steps": [{"description", "latex"}]}, ...]`` in :data:`~rocket_sym.symbolic.model.REPORT_ORDER`.
+        """
+        derived = derive_all()
+        out = []
+        for key in self.unprinted:
+            d = derived[key]
+            check = check_equation(d.equation)
+            out.append({"id": key, "title": d.title, "section": d.section,
+                        "derived": printed_latex(d.equation),
+                        "dimensionally_consistent": check.consistent, "dimension_message": check.message,
+                        "steps": [{"description": s.description, "latex": step_latex(s.expr)} for s in d.steps]})
+        return out
 
 
 @lru_cache(maxsize=None)

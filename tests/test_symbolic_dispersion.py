@@ -27,9 +27,12 @@ def test_numbered_formulas_are_dimensionless_results(eq_id):
 
 
 def test_ids_join_the_model_in_the_report_order():
+    from rocket_sym.symbolic.forcing import FORCING_ORDER
+
     ids = list(derive_all())
-    assert ids[-len(DISPERSION_ORDER):] == list(DISPERSION_ORDER)
-    assert tuple(REPORT_ORDER[-len(DISPERSION_ORDER):]) == DISPERSION_ORDER
+    n = len(DISPERSION_ORDER) + len(FORCING_ORDER)  # the forcing terms (beyond the report) come last
+    assert ids[-n:] == [*DISPERSION_ORDER, *FORCING_ORDER]
+    assert tuple(REPORT_ORDER[-n:]) == (*DISPERSION_ORDER, *FORCING_ORDER)
     numbered = [i for i in DISPERSION_ORDER if i.isdigit()]
     assert numbered == [str(n) for n in range(31, 44)]
 

@@ -11,7 +11,7 @@ Off-axis thrust and roll (unnumbered in the report):
 * ``flight_time``: the physical time to fly x − x₁ = ℓ (units of λ/2π), from (20) and (9).
 
 Weathercocking: (31) from the weighted-average reading of y/x; (32) from lift = W′; (33) from the balance of
-forces normal to the airplane's path; (34) by logarithmic differentiation of (32); (35) by substituting
+forces normal to the airplane's path; ``aircraft_angle_of_attack`` (32) with (33) substituted; (34) by logarithmic differentiation of (32); (35) by substituting
 (34) in (31).
 
 Initial yaw rate: (36) from (4) with the cross-flow angle θ_F as the angle of attack at launch; (37) with
@@ -46,7 +46,7 @@ MILS_PER_RADIAN = 1000
 
 DISPERSION_ORDER = (
     "off_axis_thrust_error", "roll_angular_impulse", "roll_reduction", "off_axis_thrust_rolled", "yaw_frequency_in_flight", "flight_time",
-    "31", "32", "33", "34", "35",
+    "31", "32", "33", "aircraft_angle_of_attack", "34", "35",
     "36", "37", "38", "39", "40", "41", "cross_flow_dispersion_general", "42", "gust_yaw_rate", "43",
     "yaw_rate_deviation",
 )
@@ -194,6 +194,14 @@ def _weathercocking() -> dict[str, Derived]:
         (Step("Newton normal to the path in a dive at δ with normal acceleration a", newton),
          Step("the lift that W′ stands for", sp.Eq(S.L_A, lift_needed)),
          Step("W′ = W(cos δ + a/g)", eq33)),
+        WEATHERCOCKING)
+
+    # (32) with (33): α_A from the airplane's data, the form a rocket file's [aircraft] table is evaluated by.
+    from_data = eq32.rhs.subs(S.W_prime, eq33.rhs)
+    eq_data = sp.Eq(S.alpha_A, from_data)
+    out["aircraft_angle_of_attack"] = Derived(
+        "aircraft_angle_of_attack", "Angle of attack of the airplane from its data", eq_data, S.alpha_A,
+        (Step("(32)", eq32), Step("W′ from (33)", eq_data)),
         WEATHERCOCKING)
 
     # (34): logarithmic differentiation of (32) in W′, ρ_a and V_A.

@@ -1,8 +1,9 @@
 """The whole derivation, in the report's order.
 
 :func:`derive_all` collects every :class:`~rocket_sym.symbolic.derived.Derived` equation: the forces,
-(1)-(27) and the unnumbered results, keyed by id.  Later sections (the dispersion formulas (31)-(43))
-add themselves here.
+(1)-(27) and the unnumbered results, keyed by id.  Later sections (the dispersion formulas (31)-(43), and
+beyond the report the cross flow and the gust as forcing terms, :mod:`rocket_sym.symbolic.forcing`) add
+themselves here.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from rocket_sym.symbolic.derived import Derived
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
 from rocket_sym.symbolic.forces import derive_forces
+from rocket_sym.symbolic.forcing import FORCING_ORDER, derive_forcing
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.scaling import derive_scaling
@@ -25,7 +27,7 @@ REPORT_ORDER = (
     "thrust_offset_moment",
     "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12", "13", "14", "15", "16", "17", "18",
     "19", "20", "21", "22", "23", "24", "tau1", "25", "lateral_velocity", "26", "27", "standard_input",
-    *DISPERSION_ORDER,
+    *DISPERSION_ORDER, *FORCING_ORDER,
 )
 """Ids of the derived equations in the order the report presents them."""
 
@@ -34,7 +36,7 @@ REPORT_ORDER = (
 def _collect() -> dict[str, Derived]:
     found: dict[str, Derived] = {}
     for part in (derive_forces, derive_motion, derive_yaw, derive_scaling, derive_dimensionless,
-                 derive_initial, derive_dispersion):
+                 derive_initial, derive_dispersion, derive_forcing):
         found.update(part())
     missing = set(REPORT_ORDER) - set(found)
     extra = set(found) - set(REPORT_ORDER)

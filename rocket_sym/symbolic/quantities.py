@@ -217,6 +217,24 @@ _DECLARED = [
     _q("e_V", "d ln(τ₁² y/x)/d ln τ₁", r"\frac{d \ln(\tau_1^2 y/x)}{d \ln \tau_1}", DIMENSIONLESS,
        "elasticity of the cross-flow deviation with respect to the launching speed (slope of figure 13)",
        "eq. (42)", sign="real"),
+    # --- beyond the report: the cross flow and the gust as forcing terms of (21)-(22) (issue 11) ---
+    _q("w", "w", "w", length / time,
+       "lateral velocity of the air (cross flow or gust) where the rocket is", "Forcing by the air",
+       sign="real"),
+    _q("w_hat", "ŵ", r"\hat{w}", DIMENSIONLESS,
+       "dimensionless lateral air velocity, w in units of (λ/2π) k^(1/4)", "Forcing by the air",
+       sign="real"),
+    _q("tau_w", "τ_w", r"\tau_w", DIMENSIONLESS,
+       "τ at which the rocket leaves the cross flow or the gust", "Forcing by the air"),
+    _q("ell_w", "ℓ_w", r"\ell_w", DIMENSIONLESS,
+       "distance x − x₁ flown in the cross flow or the gust, units of λ/2π", "Forcing by the air"),
+    _q("y_over_x_w", "(y/x)_w", r"(y/x)_w", DIMENSIONLESS,
+       "y/(x − x₁) at x − x₁ = 36 for ŵ = 1 over the window", "Forcing by the air", sign="real"),
+    _q("dy_over_x_w_dtau1", "d(y/x)_w/dτ₁", r"\frac{d (y/x)_w}{d\tau_1}", DIMENSIONLESS,
+       "slope of (y/x)_w with τ₁ at a fixed window Δτ", "Forcing by the air", sign="real"),
+    _q("e_V_w", "e_V,w", r"e_{V,w}", DIMENSIONLESS,
+       "elasticity of the windowed cross-flow deviation with respect to the launching speed",
+       "Forcing by the air", sign="real"),
 ]
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in _DECLARED}
