@@ -77,8 +77,8 @@ UNIT_CHOICES = {
     ("rocket", "reference_diameter"): ["m", "ft", "in", "mm"],
     ("rocket", "thrust"): ["N", "lbf", "kN", "kgf", "slug*ft/s**2"],
     ("rocket", "mass_flow_rate"): ["kg/s", "lb/s", "slug/s", "g/ms"],
-    ("rocket", "nozzle_flow_radius"): ["m", "ft", "in"],
-    ("rocket", "burning_surface_radius"): ["m", "ft", "in"],
+    ("rocket", "jet_exit_distance"): ["m", "ft", "in"],
+    ("rocket", "burning_surface_gyration_radius"): ["m", "ft", "in"],
     ("launch", "speed"): ["m/s", "knot", "ft/s", "km/h", "mph"],
     ("launch", "air_density"): ["kg/m**3", "slug/ft**3", "lb/ft**3", "g/cm**3"],
 }

@@ -78,7 +78,7 @@ def test_the_design_example_is_converted_to_si():
 
 def test_optional_fields_default_to_no_jet_damping_and_no_offset():
     data = generic()
-    for key in ("mass_flow_rate", "nozzle_flow_radius", "burning_surface_radius", "thrust_offset"):
+    for key in ("mass_flow_rate", "jet_exit_distance", "burning_surface_gyration_radius", "thrust_offset"):
         del data["rocket"][key]
     del data["disturbances"]
     rocket = rocket_from_dict(data)
@@ -89,7 +89,7 @@ def test_optional_fields_default_to_no_jet_damping_and_no_offset():
 
 def test_jet_damping_radius_may_be_given_directly():
     data = generic()
-    del data["rocket"]["nozzle_flow_radius"], data["rocket"]["burning_surface_radius"]
+    del data["rocket"]["jet_exit_distance"], data["rocket"]["burning_surface_gyration_radius"]
     data["rocket"]["jet_damping_radius"] = "0.5 m"
     assert rocket_from_dict(data).jet_damping_radius == 0.5
 
@@ -142,10 +142,10 @@ BAD = {
     "unstable CM_alpha": (_edit("rocket", "CM_alpha", -2.0),
                           ["rocket.CM_alpha", "statically unstable", "no yaw wavelength"]),
     "zero CM_alpha": (_edit("rocket", "CM_alpha", 0.0), ["rocket.CM_alpha", "statically unstable"]),
-    "nozzle below burning surface": (_edit("rocket", "nozzle_flow_radius", "0.5 ft"),
-                                     ["rocket.nozzle_flow_radius", "burning_surface_radius", "negative"]),
-    "half of R_e, R_B": (_edit("rocket", "burning_surface_radius", _DELETE),
-                         ["rocket.burning_surface_radius", "missing"]),
+    "nozzle below burning surface": (_edit("rocket", "jet_exit_distance", "0.5 ft"),
+                                     ["rocket.jet_exit_distance", "burning_surface_gyration_radius", "negative"]),
+    "half of R_e, R_B": (_edit("rocket", "burning_surface_gyration_radius", _DELETE),
+                         ["rocket.burning_surface_gyration_radius", "missing"]),
     "nan thrust": (_edit("rocket", "thrust", "nan lbf"), ["rocket.thrust", "not finite"]),
     "inf mass": (_edit("rocket", "mass", "inf lb"), ["rocket.mass", "not finite"]),
     "nan coefficient": (_edit("rocket", "CN_alpha", float("nan")), ["rocket.CN_alpha", "not finite"]),

@@ -28,11 +28,12 @@ def test_numbered_formulas_are_dimensionless_results(eq_id):
 
 def test_ids_join_the_model_in_the_report_order():
     from rocket_sym.symbolic.forcing import FORCING_ORDER
+    from rocket_sym.symbolic.inputs import INPUT_ORDER
 
     ids = list(derive_all())
-    n = len(DISPERSION_ORDER) + len(FORCING_ORDER)  # the forcing terms (beyond the report) come last
-    assert ids[-n:] == [*DISPERSION_ORDER, *FORCING_ORDER]
-    assert tuple(REPORT_ORDER[-n:]) == (*DISPERSION_ORDER, *FORCING_ORDER)
+    later = (*DISPERSION_ORDER, *FORCING_ORDER, *INPUT_ORDER)  # beyond the report: forcing, rocket-file inputs
+    assert ids[-len(later):] == list(later)
+    assert tuple(REPORT_ORDER[-len(later):]) == later
     numbered = [i for i in DISPERSION_ORDER if i.isdigit()]
     assert numbered == [str(n) for n in range(31, 44)]
 

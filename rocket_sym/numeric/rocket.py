@@ -1,11 +1,13 @@
 """The physical-data boundary: a rocket description file (TOML) read with pint into SI floats.
 
-The file has three tables (schema in ``design.md`` section 2):
+The file has three tables (schema in ``design.md`` section 2; every field in ``docs/rocket-file.md``), and
+optionally ``[aircraft]`` (α_A by (32)-(33)); alternative forms (static margin, misalignment angle,
+propellant mass) and renamed fields are resolved by :mod:`rocket_sym.numeric.rocket_options`:
 
 * ``[rocket]``: mass M, transverse inertia I, length L, reference area A and diameter D, thrust T,
   C_Nα and C_Mα (per radian), optionally the mass flow rate μ with either the jet-damping radius r_e
-  (``jet_damping_radius``) or R_e and R_B (``nozzle_flow_radius``, ``burning_surface_radius``; r_e² =
-  R_e² − R_B²), and the thrust offset ε (``thrust_offset``, moment arm / L);
+  (``jet_damping_radius``) or R_e and R_B (``jet_exit_distance``, ``burning_surface_gyration_radius``; r_e² =
+  R_e² − R_B²), the thrust offset ε (``thrust_offset``, moment arm / L) and the burn time;
 * ``[launch]``: launching speed V₁ and air density ρ_a;
 * ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω.
 
@@ -39,12 +41,14 @@ from functools import cache
 from pathlib import Path
 
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.rocket_options import AIRCRAFT_FIELD_SPECS, Aircraft, renamed, resolve
 
 __all__ = [
     "Field",
     "ROCKET_FIELDS",
     "LAUNCH_FIELDS",
     "DISTURBANCE_FIELDS",
+    "AIRCRAFT_FIELDS",
     "Rocket",
     "Launch",
     "Disturbances",
@@ -136,23 +140,35 @@ ROCKET_FIELDS = (
     Field("CN_alpha", "C_Nα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.14/deg\")",
           "8.0", sign="nonnegative"),
     Field("CM_alpha", "C_Mα", "", "1/rad", "a coefficient per radian (bare number or e.g. \"0.1/deg\")",
-          "6.0", why="C_Mα <= 0 is statically unstable: there is no yaw wavelength (5) and the model does "
-                     "not apply"),
+          "6.0", required=False,
+          why="C_Mα <= 0 is statically unstable in the report's sign convention, which rocket-sym uses: C_Mα "
+              "> 0 for a stable rocket, the restoring moment −C_Mα ρ_a V² A D α/2 about the centre of mass with "
+              "the arm D; the aerospace convention writes the same rocket with C_mα < 0, so give its magnitude "
+              "(referred to the centre of mass and D), or rocket.static_margin in calibres; an unstable rocket "
+              "has no yaw wavelength (5) and the model does not apply"),
+    Field("static_margin", "h", "", "", "a number of calibres (centre of pressure behind the centre of "
+          "mass, in units of D)", "1.5", required=False),
     Field("mass_flow_rate", "μ", "[mass]/[time]", "kg/s", "a mass flow rate", '"5.5 lb/s"',
           required=False, sign="nonnegative"),
-    Field("nozzle_flow_radius", "R_e", "[length]", "m", "a length", '"2.0 ft"', required=False,
-          sign="nonnegative"),
-    Field("burning_surface_radius", "R_B", "[length]", "m", "a length", '"0.8 ft"', required=False,
-          sign="nonnegative"),
+    Field("jet_exit_distance", "R_e", "[length]", "m", "a length (centre of mass back to where the nozzle "
+          "stops guiding the gas)", '"2.0 ft"', required=False, sign="nonnegative"),
+    Field("burning_surface_gyration_radius", "R_B", "[length]", "m", "a length (radius of gyration of the "
+          "burning surface about the centre of mass)", '"0.8 ft"', required=False, sign="nonnegative"),
     Field("jet_damping_radius", "r_e", "[length]", "m", "a length", '"1.83 ft"', required=False,
           sign="nonnegative"),
     Field("thrust_offset", "ε", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
           required=False, sign="any"),
+    Field("thrust_misalignment_angle", "δ_T", "", "rad", "an angle (a bare number is radians)",
+          '"0.1 deg"', required=False, sign="any"),
+    Field("nozzle_exit_distance", "l_N", "[length]", "m", "a length (centre of mass back to the nozzle exit)",
+          '"2.0 ft"', required=False),
+    Field("burn_time", "t_b", "[time]", "s", "a time (from launch to burnout)", '"1.5 s"', required=False),
+    Field("propellant_mass", "m_p", "[mass]", "kg", "a mass", '"8.7 lb"', required=False),
 )
 """Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
 
 LAUNCH_FIELDS = (
-    Field("speed", "V₁", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
+    Field("speed", "V₁", "[length]/[time]", "m/s", "a speed", '"450 knot"', required=False),
     Field("air_density", "ρ_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
 )
 """Fields of ``[launch]``."""
@@ -182,7 +198,12 @@ DISTURBANCE_FIELDS = (
 )
 """Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
 
-_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS}
+AIRCRAFT_FIELDS = tuple(Field(key, symbol, dimension, unit, kind, example, sign=sign)
+                        for key, symbol, dimension, unit, kind, example, sign in AIRCRAFT_FIELD_SPECS)
+"""Fields of ``[aircraft]`` (optional table; all its fields required when present): α_A by (32)-(33)."""
+
+_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS,
+           "aircraft": AIRCRAFT_FIELDS}
 
 _HINTS = {
     "[mass]*[length]/[time]**2": " (pint's lb is the pound-mass; the pound-force is lbf)",
@@ -225,8 +246,18 @@ class Rocket:
     disturbances : Disturbances
     given : dict
         ``{"rocket.mass": "18.5 lb", ...}``: each input as written, for the echo.
-    nozzle_flow_radius, burning_surface_radius : float or None
+    jet_exit_distance, burning_surface_gyration_radius : float or None
         R_e and R_B, m, when given.
+    static_margin, thrust_misalignment_angle, nozzle_exit_distance, propellant_mass : float or None
+        The alternative forms, when given (C_Mα and ε are then computed from them).
+    burn_time : float or None
+        t_b, s, from launch to burnout (given, or propellant_mass / mass_flow_rate); None: not given.
+    aircraft : Aircraft or None
+        The ``[aircraft]`` table.
+    notices : tuple of str
+        Remarks on the file (old field names read).
+    origin : dict
+        ``{"rocket.CM_alpha": "(from static_margin ...)", ...}``: values computed from another form.
     """
 
     name: str
@@ -244,8 +275,16 @@ class Rocket:
     launch: "Launch"
     disturbances: "Disturbances"
     given: dict
-    nozzle_flow_radius: float | None = None
-    burning_surface_radius: float | None = None
+    jet_exit_distance: float | None = None
+    burning_surface_gyration_radius: float | None = None
+    static_margin: float | None = None
+    thrust_misalignment_angle: float | None = None
+    nozzle_exit_distance: float | None = None
+    burn_time: float | None = None
+    propellant_mass: float | None = None
+    aircraft: Aircraft | None = None
+    notices: tuple = ()
+    origin: dict | None = None
 
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
@@ -272,11 +311,15 @@ class Rocket:
         dict
         """
         out = {}
+        origin = self.origin or {}
         for prefix, table, obj in (("rocket", ROCKET_FIELDS, self), ("launch", LAUNCH_FIELDS, self.launch),
-                                   ("disturbances", DISTURBANCE_FIELDS, self.disturbances)):
+                                   ("disturbances", DISTURBANCE_FIELDS, self.disturbances),
+                                   ("aircraft", AIRCRAFT_FIELDS, self.aircraft)):
             for f in table:
                 key = f"{prefix}.{f.key}"
-                if f.key in _DERIVED_OR_DEFAULTED:
+                if key in origin and key not in self.given:
+                    given = origin[key]
+                elif f.key in _DERIVED_OR_DEFAULTED and prefix == "rocket":
                     given = self.given.get(key, _DERIVED_OR_DEFAULTED[f.key](self.given))
                 elif key in self.given:
                     given = self.given[key]
@@ -288,7 +331,7 @@ class Rocket:
 
 
 def _r_e_origin(given: dict) -> str:
-    return "(from R_e² − R_B²)" if "rocket.nozzle_flow_radius" in given else "(not given: 0)"
+    return "(from R_e² − R_B²)" if "rocket.jet_exit_distance" in given else "(not given: 0)"
 
 
 _DERIVED_OR_DEFAULTED = {
@@ -402,7 +445,7 @@ def _parse(f: Field, where: str, raw):
     return value
 
 
-def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dict[str, str]]:
+def _table(data: dict, name: str, required: bool, given_notices: list) -> tuple[dict[str, float], dict[str, str]]:
     raw = data.get(name)
     if raw is None:
         if required:
@@ -410,6 +453,8 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
         return {}, {}
     if not isinstance(raw, dict):
         raise InputError(f"{name} must be a table [{name}], got {raw!r}")
+    raw, notices = renamed(name, raw)
+    given_notices.extend(notices)
     known = {f.key: f for f in _TABLES[name]}
     extra = ("name",) if name == "rocket" else ()
     for key in raw:
@@ -431,22 +476,22 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
 def _jet_damping_radius(values: dict[str, float]) -> float:
     """r_e from the given radii; r_e² = R_e² − R_B² (list of symbols)."""
     direct = values.get("jet_damping_radius")
-    R_e, R_B = values.get("nozzle_flow_radius"), values.get("burning_surface_radius")
+    R_e, R_B = values.get("jet_exit_distance"), values.get("burning_surface_gyration_radius")
     if direct is not None:
         if R_e is not None or R_B is not None:
-            raise InputError("rocket.jet_damping_radius (r_e) given together with rocket.nozzle_flow_radius/"
-                             "burning_surface_radius: give r_e directly or R_e and R_B, not both")
+            raise InputError("rocket.jet_damping_radius (r_e) given together with rocket.jet_exit_distance/"
+                             "burning_surface_gyration_radius: give r_e directly or R_e and R_B, not both")
         return direct
     if (R_e is None) != (R_B is None):
-        missing = "burning_surface_radius" if R_B is None else "nozzle_flow_radius"
+        missing = "burning_surface_gyration_radius" if R_B is None else "jet_exit_distance"
         raise InputError(f"missing field rocket.{missing}: R_e and R_B go together (r_e² = R_e² − R_B²)")
     if R_e is None:
         if values.get("mass_flow_rate", 0.0) > 0:
-            raise InputError("missing field rocket.jet_damping_radius (or rocket.nozzle_flow_radius and "
-                             "rocket.burning_surface_radius): mass_flow_rate needs the jet-damping radius")
+            raise InputError("missing field rocket.jet_damping_radius (or rocket.jet_exit_distance and "
+                             "rocket.burning_surface_gyration_radius): mass_flow_rate needs the jet-damping radius")
         return 0.0
     if R_e < R_B:
-        raise InputError(f"rocket.nozzle_flow_radius = {R_e:.6g} m is below rocket.burning_surface_radius "
+        raise InputError(f"rocket.jet_exit_distance = {R_e:.6g} m is below rocket.burning_surface_gyration_radius "
                          f"= {R_B:.6g} m: r_e² = R_e² − R_B² would be negative (expected R_e >= R_B)")
     return math.sqrt(R_e**2 - R_B**2)
 
@@ -475,11 +520,16 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     for key in data:
         if key not in _TABLES:
             raise _unknown("table", "", key, list(_TABLES))
-    rocket, given = _table(data, "rocket", True)
-    launch, given_launch = _table(data, "launch", True)
-    disturbances, given_dist = _table(data, "disturbances", False)
-    given.update(given_launch)
-    given.update(given_dist)
+    notices: list = []
+    rocket, given = _table(data, "rocket", True, notices)
+    launch, given_launch = _table(data, "launch", True, notices)
+    disturbances, given_dist = _table(data, "disturbances", False, notices)
+    aircraft, given_aircraft = _table(data, "aircraft", False, notices)
+    for part in (given_launch, given_dist, given_aircraft):
+        given.update(part)
+    chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
+    disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
+    launch = {**launch, "speed": chosen["launch_speed"]}
     name = data["rocket"].get("name", source)
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
@@ -487,15 +537,20 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     return Rocket(
         name=name,
         **{k: rocket[k] for k in ("mass", "transverse_inertia", "length", "reference_area",
-                                  "reference_diameter", "thrust", "CN_alpha", "CM_alpha")},
+                                  "reference_diameter", "thrust", "CN_alpha")},
+        CM_alpha=chosen["CM_alpha"],
         mass_flow_rate=rocket.get("mass_flow_rate", 0.0),
         jet_damping_radius=r_e,
-        thrust_offset=rocket.get("thrust_offset", 0.0),
+        thrust_offset=chosen["thrust_offset"],
         launch=Launch(**launch),
         disturbances=Disturbances(**disturbances),
         given=given,
-        nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
-        burning_surface_radius=rocket.get("burning_surface_radius"),
+        **{k: rocket.get(k) for k in ("jet_exit_distance", "burning_surface_gyration_radius", "static_margin",
+                                      "thrust_misalignment_angle", "nozzle_exit_distance", "propellant_mass")},
+        burn_time=chosen["burn_time"],
+        aircraft=chosen["aircraft"],
+        notices=tuple(notices),
+        origin=dict(chosen["origin"]),
     )
 
 

@@ -16,6 +16,7 @@ from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
 from rocket_sym.symbolic.forces import derive_forces
 from rocket_sym.symbolic.forcing import FORCING_ORDER, derive_forcing
 from rocket_sym.symbolic.initial import derive_initial
+from rocket_sym.symbolic.inputs import INPUT_ORDER, derive_inputs
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.scaling import derive_scaling
 from rocket_sym.symbolic.yaw import derive_yaw
@@ -27,7 +28,7 @@ REPORT_ORDER = (
     "thrust_offset_moment",
     "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12", "13", "14", "15", "16", "17", "18",
     "19", "20", "21", "22", "23", "24", "tau1", "25", "lateral_velocity", "26", "27", "standard_input",
-    *DISPERSION_ORDER, *FORCING_ORDER,
+    *DISPERSION_ORDER, *FORCING_ORDER, *INPUT_ORDER,
 )
 """Ids of the derived equations in the order the report presents them."""
 
@@ -36,7 +37,7 @@ REPORT_ORDER = (
 def _collect() -> dict[str, Derived]:
     found: dict[str, Derived] = {}
     for part in (derive_forces, derive_motion, derive_yaw, derive_scaling, derive_dimensionless,
-                 derive_initial, derive_dispersion, derive_forcing):
+                 derive_initial, derive_dispersion, derive_forcing, derive_inputs):
         found.update(part())
     missing = set(REPORT_ORDER) - set(found)
     extra = set(found) - set(REPORT_ORDER)

@@ -1,0 +1,226 @@
+"""The rocket file's alternative fields, renamed fields and the ``[aircraft]`` table.
+
+:mod:`rocket_sym.numeric.rocket` parses every field to an SI float; this module decides what the parsed
+values mean when the file gives one quantity in another form:
+
+* ``rocket.static_margin`` (calibres of D) instead of ``rocket.CM_alpha``: C_Mα = h C_Nα (``static_margin``
+  of :mod:`rocket_sym.symbolic.inputs`);
+* ``rocket.thrust_misalignment_angle`` with ``rocket.nozzle_exit_distance`` instead of ``rocket.thrust_offset``:
+  ε = l_N δ_T / L (``thrust_misalignment``);
+* ``rocket.propellant_mass`` instead of ``rocket.burn_time``: t_b = m_p / μ (constant mass flow, as the
+  report's constant μ);
+* ``[aircraft]`` (W, S, C_Nα_A, δ, a, V_A): α_A by (32)-(33) (``aircraft_angle_of_attack`` of
+  :mod:`rocket_sym.symbolic.dispersion`), and ``launch.speed`` V₁ defaults to V_A;
+* the old names ``nozzle_flow_radius`` and ``burning_surface_radius`` are read as ``jet_exit_distance`` (R_e)
+  and ``burning_surface_gyration_radius`` (R_B), with a notice.
+
+The formulas are generated from SymPy once and cached (:func:`generated`); no SymPy at run time.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.errors import InputError
+
+__all__ = ["RENAMED", "AIRCRAFT_FIELD_SPECS", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve"]
+
+STANDARD_GRAVITY = 9.80665
+"""g of (33), m/s² (the standard value; a in (33) is measured in the same units)."""
+
+RENAMED = {
+    "nozzle_flow_radius": "jet_exit_distance",
+    "burning_surface_radius": "burning_surface_gyration_radius",
+}
+"""Old field name → new one.  The old names invited geometric radii; R_e is a distance along the axis and
+R_B a radius of gyration."""
+
+RENAME_WHY = {
+    "jet_exit_distance": "R_e is the distance from the centre of mass back to where the nozzle stops guiding "
+                         "the gas, not a radius of the nozzle",
+    "burning_surface_gyration_radius": "R_B is the radius of gyration of the burning surface about the "
+                                       "centre of mass, not the grain's radius",
+}
+
+AIRCRAFT_FIELD_SPECS = (
+    # key, symbol, dimension, SI unit, kind, example, sign
+    ("weight", "W", "[mass]*[length]/[time]**2", "N", "a force (the gross weight)", '"12000 lbf"', "positive"),
+    ("wing_area", "S", "[length]**2", "m**2", "an area", '"300 ft**2"', "positive"),
+    ("CN_alpha", "C_Nα_A", "", "1/rad", "a lift coefficient per radian", "4.5", "positive"),
+    ("dive_angle", "δ", "", "rad", "an angle (a bare number is radians)", '"30 deg"', "any"),
+    ("acceleration", "a", "[length]/[time]**2", "m/s**2",
+     "an acceleration normal to the flight path, pull-out positive (\"2 * gravity\" or \"20 ft/s**2\"; pint's "
+     "g is the gram)", '"0 ft/s**2"', "any"),
+    ("speed", "V_A", "[length]/[time]", "m/s", "a speed", '"450 knot"', "positive"),
+)
+"""The fields of ``[aircraft]``, all required when the table is present ((32)-(33) need every one)."""
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """The attacking aircraft, SI.
+
+    Parameters
+    ----------
+    weight : float
+        W, N.
+    wing_area : float
+        S, m².
+    CN_alpha : float
+        C_Nα_A, per radian.
+    dive_angle : float
+        δ, rad.
+    acceleration : float
+        a of (33), m/s², normal to the flight path (pull-out positive).
+    speed : float
+        V_A, m/s.
+    """
+
+    weight: float
+    wing_area: float
+    CN_alpha: float
+    dive_angle: float
+    acceleration: float
+    speed: float
+
+
+def _build():
+    from rocket_sym.symbolic.inputs import derive_inputs
+    from rocket_sym.symbolic.quantities import latex
+
+    out = []
+    for eq_id, name in (("thrust_misalignment", "epsilon_from_misalignment"),
+                        ("static_margin", "C_M_alpha_from_margin")):
+        d = derive_inputs()[eq_id]
+        rhs = d.equation.rhs
+        out.append(Formula(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, f"{d.title} ({eq_id}).",
+                           latex(d.equation)))
+    return out
+
+
+def generated():
+    """The generated NumPy module: ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``."""
+    return cached_numpy_module("rocket_options", _build, extra_files=[__file__],
+                               expected=("epsilon_from_misalignment", "C_M_alpha_from_margin"))
+
+
+def _one_of(values: dict, a: str, b: str, required: bool) -> None:
+    if a in values and b in values:
+        raise InputError(f"rocket.{a} and rocket.{b} are two forms of one quantity: give one of them")
+    if required and a not in values and b not in values:
+        raise InputError(f"missing field rocket.{a} (or rocket.{b}): one of them is required")
+
+
+def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dict) -> tuple[dict, list]:
+    """Turn the alternative forms into the report's quantities.
+
+    Parameters
+    ----------
+    rocket, launch, disturbances : dict
+        Parsed SI values by field key (modified copies are returned, the inputs are not changed).
+    aircraft : dict or None
+        Parsed ``[aircraft]`` values, or None without the table.
+
+    Returns
+    -------
+    values : dict
+        ``{"CM_alpha", "thrust_offset", "burn_time" (or None), "launch_speed", "aircraft" (Aircraft or
+        None), "aircraft_angle_of_attack" (or None), "origin": {field: how it was obtained}}``.
+    notices : list of str
+        One line per old field name read.
+
+    Raises
+    ------
+    InputError
+        Two forms of one quantity, a form without its companion field, a missing required quantity.
+    """
+    origin, notices = {}, []
+    _one_of(rocket, "CM_alpha", "static_margin", True)
+    if "static_margin" in rocket:
+        CM_alpha = float(generated().C_M_alpha_from_margin(C_N_alpha=rocket["CN_alpha"], h_s=rocket["static_margin"]))
+        if not CM_alpha > 0:
+            raise InputError(f"rocket.static_margin with rocket.CN_alpha = {rocket['CN_alpha']:.6g} gives "
+                             f"C_Mα = {CM_alpha:.6g}: a stable rocket needs C_Nα > 0 and a positive margin")
+        origin["rocket.CM_alpha"] = "(from static_margin: C_Mα = h C_Nα)"
+    else:
+        CM_alpha = rocket["CM_alpha"]
+
+    angular = "thrust_misalignment_angle" in rocket
+    _one_of(rocket, "thrust_offset", "thrust_misalignment_angle", False)
+    if angular != ("nozzle_exit_distance" in rocket):
+        raise InputError("rocket.thrust_misalignment_angle and rocket.nozzle_exit_distance go together "
+                         "(ε = l_N δ_T / L): give both, or rocket.thrust_offset")
+    if angular:
+        thrust_offset = float(generated().epsilon_from_misalignment(
+            L=rocket["length"], delta_T=rocket["thrust_misalignment_angle"], l_N=rocket["nozzle_exit_distance"]))
+        origin["rocket.thrust_offset"] = "(from thrust_misalignment_angle and nozzle_exit_distance: ε = l_N δ_T / L)"
+    else:
+        thrust_offset = rocket.get("thrust_offset", 0.0)
+
+    _one_of(rocket, "burn_time", "propellant_mass", False)
+    burn_time = rocket.get("burn_time")
+    if "propellant_mass" in rocket:
+        mu = rocket.get("mass_flow_rate", 0.0)
+        if not mu > 0:
+            raise InputError("rocket.propellant_mass needs rocket.mass_flow_rate > 0 (t_b = m_p / μ), or give "
+                             "rocket.burn_time")
+        if rocket["propellant_mass"] >= rocket["mass"]:
+            raise InputError(f"rocket.propellant_mass = {rocket['propellant_mass']:.6g} kg is not below "
+                             f"rocket.mass = {rocket['mass']:.6g} kg")
+        burn_time = rocket["propellant_mass"] / mu
+        origin["rocket.burn_time"] = "(from propellant_mass / mass_flow_rate)"
+
+    plane, alpha_A = None, disturbances.get("aircraft_angle_of_attack")
+    if aircraft is not None:
+        plane = Aircraft(**aircraft)
+        if alpha_A is not None:
+            raise InputError("disturbances.aircraft_angle_of_attack given together with [aircraft]: α_A comes "
+                             "from (32)-(33) with the aircraft's data; give one of them")
+        from rocket_sym.numeric.dispersion import formulas
+
+        alpha_A = float(formulas().aircraft_angle_of_attack(
+            W=plane.weight, S=plane.wing_area, C_N_alpha_A=plane.CN_alpha, delta=plane.dive_angle,
+            a=plane.acceleration, g=STANDARD_GRAVITY, rho_a=launch["air_density"], V_A=plane.speed))
+        if not alpha_A > 0:
+            raise InputError(f"[aircraft] gives α_A = {alpha_A:.6g} rad by (32)-(33): W′ = W(cos δ + a/g) must be "
+                             "> 0 (check dive_angle and acceleration)")
+        origin["disturbances.aircraft_angle_of_attack"] = "(from [aircraft] by (32)-(33))"
+    launch_speed = launch.get("speed")
+    if launch_speed is None:
+        if plane is None:
+            raise InputError("missing field launch.speed (V₁): expected a speed, e.g. speed = \"450 knot\" "
+                             "(or an [aircraft] table, whose speed V_A it then defaults to)")
+        launch_speed = plane.speed
+        origin["launch.speed"] = "(not given: the aircraft's speed V_A)"
+    return {"CM_alpha": CM_alpha, "thrust_offset": thrust_offset, "burn_time": burn_time,
+            "launch_speed": launch_speed, "aircraft": plane, "aircraft_angle_of_attack": alpha_A,
+            "origin": origin}, notices
+
+
+def renamed(table: str, raw: dict) -> tuple[dict, list]:
+    """Read the old field names as the new ones, with a notice each.
+
+    Parameters
+    ----------
+    table : str
+        Table name (only ``"rocket"`` has renamed fields).
+    raw : dict
+        The table as TOML gives it.
+
+    Returns
+    -------
+    raw : dict
+        A copy with the new names.
+    notices : list of str
+    """
+    if table != "rocket":
+        return raw, []
+    out, notices = dict(raw), []
+    for old, new in RENAMED.items():
+        if old in out:
+            if new in out:
+                raise InputError(f"rocket.{old} and rocket.{new} are the same field (renamed): give rocket.{new}")
+            out[new] = out.pop(old)
+            notices.append(f"rocket.{old} is read as rocket.{new}: {RENAME_WHY[new]}; please rename it")
+    return out, notices
