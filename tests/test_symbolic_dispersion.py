@@ -27,11 +27,12 @@ def test_numbered_formulas_are_dimensionless_results(eq_id):
 
 
 def test_ids_join_the_model_in_the_report_order():
+    from rocket_sym.symbolic.burnout import BURNOUT_ORDER
     from rocket_sym.symbolic.forcing import FORCING_ORDER
     from rocket_sym.symbolic.inputs import INPUT_ORDER
 
     ids = list(derive_all())
-    later = (*DISPERSION_ORDER, *FORCING_ORDER, *INPUT_ORDER)  # beyond the report: forcing, rocket-file inputs
+    later = (*DISPERSION_ORDER, *FORCING_ORDER, *BURNOUT_ORDER, *INPUT_ORDER)  # then beyond the report
     assert ids[-len(later):] == list(later)
     assert tuple(REPORT_ORDER[-len(later):]) == later
     numbered = [i for i in DISPERSION_ORDER if i.isdigit()]

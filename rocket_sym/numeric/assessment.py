@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 
@@ -85,6 +86,38 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
     slope = sensitivities(K, J, 0.0, tau1, thetadot1=1.0, length=REFERENCE_LENGTH)
     return DriftRatios(float(values[0]), float(values[1]), float(slope.d_tau1), float(values[2]),
                        float(values[3]))
+
+
+BURNOUT_STEP = 1e-4
+"""Relative step in τ₁ of the central difference for d(y/x)/dτ₁ at burnout (t_b fixed, so ℓ_b moves with
+τ₁); with the integrator's 1e-9 the slope is good to about 1e-5."""
+
+
+def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_cycle: float) -> DriftRatios:
+    """The unit cases' y/x at burnout (x − x₁ = ℓ_b), for the same error formulas.
+
+    Parameters
+    ----------
+    K, J, tau1 : float
+    tau_b : float
+        τ at burnout; τ_b − τ₁ = k^(1/4) t_b stays fixed when V₁ (so τ₁) varies.
+    one_cycle : float
+        The off-axis thrust's y/x after one yaw cycle (unchanged).
+
+    Returns
+    -------
+    DriftRatios
+    """
+    from rocket_sym.numeric.api import drift_ratio
+
+    h = BURNOUT_STEP * tau1
+    t1 = np.array([tau1, tau1, tau1 - h, tau1 + h])
+    ell = ((t1 + (tau_b - tau1)) ** 2 - t1**2) / 2
+    values = drift_ratio(K, J, np.array([0.0, 1.0, 0.0, 0.0]), t1, theta1=np.array([1.0, 0.0, 0.0, 0.0]),
+                         thetadot1=np.array([0.0, 0.0, 1.0, 1.0]), length=ell)
+    rate = float(drift_ratio(K, J, 0.0, tau1, thetadot1=1.0, length=float(ell[0])))
+    return DriftRatios(float(values[0]), rate, float((values[3] - values[2]) / (2 * h)), float(values[1]),
+                       one_cycle)
 
 
 @dataclass(frozen=True)
@@ -175,6 +208,14 @@ class Assessment:
     warnings : list of str
     peak_angle_of_attack : dict
         ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
+    burnout : Burnout or None
+        Where the motor stops (with a burn time).
+    at_burnout : dict
+        ``{error id: mils}`` with the unit cases' y/x at burnout.
+    checks : list of Check
+        The checks of the report's assumptions (:mod:`rocket_sym.numeric.budget`).
+    total : dict
+        :func:`rocket_sym.numeric.budget.total` of the sources, with ``evaluated_at`` and ``why``.
     """
 
     parameters: Parameters
@@ -184,6 +225,10 @@ class Assessment:
     grid: dict
     warnings: list = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
+    burnout: object = None
+    at_burnout: dict = field(default_factory=dict)
+    checks: list = field(default_factory=list)
+    total: dict = field(default_factory=dict)
 
 
 def _evaluate(name, **inputs):
@@ -205,7 +250,7 @@ def assess(rocket) -> Assessment:
     p = rocket_parameters(rocket)
     drift = drift_ratios(p.K, p.J, p.tau1)
     d = rocket.disturbances
-    errors, warnings = [], []
+    warnings = list(rocket.notices)
     grid = {}
     for name, (low, high) in GRID.items():
         value = getattr(p, name)
@@ -216,16 +261,66 @@ def assess(rocket) -> Assessment:
                             "all the same (the equations hold; the report's tables and fits do not cover it)")
 
     roll = None
+    burn = burnout(rocket, p)
+    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
+    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
     if d.roll_rate:
-        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1)
+        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
         if roll.resonance:
             warnings.append(
                 f"roll-yaw resonance: the roll rate {d.roll_rate:.4g} rad/s lies between half and twice the "
                 f"yaw frequency, which grows from {roll.yaw_frequency_launch:.4g} to "
-                f"{roll.yaw_frequency_end:.4g} rad/s from launch to x - x1 = 36; choose a roll rate below "
+                f"{roll.yaw_frequency_end:.4g} rad/s from launch to x - x1 = {flown:.3g}; choose a roll rate below "
                 f"{roll.yaw_frequency_launch / 2:.4g} or above {2 * roll.yaw_frequency_end:.4g} rad/s")
         warnings.extend(roll.notes)
+    errors = _errors(rocket, p, drift, roll)
+    at_burnout = {}
+    if burn is not None:
+        drift_b = drift_ratios_at_burnout(p.K, p.J, p.tau1, burn.tau_b, drift.off_axis_thrust_one_cycle)
+        at_burnout = {e.id: e.mils for e in _errors(rocket, p, drift_b, roll)}
+    peaks = _peak_angles(rocket, p, errors)
+    end_speed = burn.speed if burn is not None else float(
+        generated().burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=float(
+            formulas().flight_time(ell=REFERENCE_LENGTH, k=p.k_per_s4, tau1=p.tau1))))
+    found = checks(rocket, p, burn, peaks, LARGE_ANGLE, end_speed,
+                   "burnout" if burn is not None else "x − x₁ = 36 (thrust throughout)")
+    for source, angle in peaks.items():
+        if angle > LARGE_ANGLE:
+            warnings.append(f"{source}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
+                            "linearised forces (small angles) are at risk and the error is an estimate "
+                            f"(assumption 3: \"{ASSUMPTIONS[3]}\")")
+    warnings.extend(c.message for c in found if not c.ok and c.id != "peak_angle_of_attack")
+    combined = _total(errors, at_burnout, roll, burn)
+    return Assessment(p, drift, errors, roll, grid, warnings, peaks, burn, at_burnout, found, combined)
 
+
+def _total(errors, at_burnout: dict, roll, burn) -> dict:
+    """The total of :func:`rocket_sym.numeric.budget.total`: one source per physical cause."""
+    mils = {e.id: e.mils for e in errors}
+    off_axis = "off_axis_thrust_rolled" if roll is not None and not roll.resonance else "off_axis_thrust"
+    dispersion = (off_axis, "weathercocking_dispersion",
+                  "cross_flow_dispersion_window" if "cross_flow_dispersion_window" in mils else
+                  "cross_flow_dispersion_slope",
+                  "gust_dispersion_window" if "gust_dispersion_window" in mils else "gust_dispersion")
+    deviation = ("weathercocking_deviation",
+                 "cross_flow_deviation_window" if "cross_flow_deviation_window" in mils else "cross_flow_deviation",
+                 "yaw_rate_deviation")
+    if burn is None:
+        out = total(mils, dispersion, deviation)
+        out["evaluated_at"] = "x − x₁ = 36"
+        out["why"] = ("no burn time given: the report's point, 5.73 yaw cycles with the thrust on (assumption 7)")
+    else:
+        out = total(at_burnout, dispersion, deviation)
+        out["evaluated_at"] = "burnout"
+        out["why"] = ("with a burn time the thrust stops at burnout: the report's x − x₁ = 36 with thrust "
+                      "throughout is not this rocket's flight, so the total takes each source at burnout")
+    return out
+
+
+def _errors(rocket, p: Parameters, drift: DriftRatios, roll) -> list:
+    """Every error source given, evaluated with the unit cases' y/x of ``drift``."""
+    d = rocket.disturbances
+    errors = []
     if rocket.thrust_offset:
         for eq_id, ratio, where in (("off_axis_thrust", drift.off_axis_thrust, "after 5.73 yaw cycles"),
                                     ("off_axis_thrust_one_cycle", drift.off_axis_thrust_one_cycle,
@@ -294,12 +389,7 @@ def assess(rocket) -> Assessment:
                   "thetadot_t1": d.initial_yaw_rate, "y_over_x": drift.yaw_rate}
         errors.append(ErrorEstimate("yaw_rate_deviation", "yaw rate at firing", "deviation",
                                     _evaluate("yaw_rate_deviation", **inputs), "yaw_rate_deviation", inputs))
-    peaks = _peak_angles(rocket, p, errors)
-    for source, angle in peaks.items():
-        if angle > LARGE_ANGLE:
-            warnings.append(f"{source}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
-                            "linearised forces (small angles) are at risk and the error is an estimate")
-    return Assessment(p, drift, errors, roll, grid, warnings, peaks)
+    return errors
 
 
 def _peak_angles(rocket, p: Parameters, errors) -> dict:

@@ -4,7 +4,11 @@ JSON keys (stable): ``rocket``, ``parameters`` (as ``convert``), ``grid``, ``dri
 unit cases at the rocket's exact K, J, τ₁, and the slope d(y/x)/dτ₁), ``errors`` (``{id: {"title",
 "kind": "deviation"|"dispersion", "mils", "formula", "inputs"}}``), ``roll`` (null without a roll rate),
 ``peak_angle_of_attack`` (``{source: rad}``, the largest |α| each disturbance causes along the flight),
-``warnings`` (list of str), ``inputs`` (every input in SI).  The computation is
+``burnout`` (null without a burn time; else ``burn_time, tau_b, distance, yaw_cycles, speed,
+mass_fraction``; each error then has ``at_burnout``), ``checks`` (the report's assumptions measured:
+``id, assumptions, value, limit, unit, ok, message``), ``total`` (``dispersion_mils`` — root sum of squares
+of the independent dispersion sources named in ``sources`` — ``deviation_mils``, ``rule``,
+``evaluated_at``, ``why``), ``warnings`` (list of str), ``inputs`` (every input in SI).  The computation is
 :func:`rocket_sym.numeric.assessment.assess`.
 """
 
@@ -36,9 +40,14 @@ def assess_document(rocket) -> dict:
         "parameters": a.parameters.to_dict(),
         "grid": a.grid,
         "drift_ratios": asdict(a.drift),
-        "errors": {e.id: {k: v for k, v in e.to_dict().items() if k != "id"} for e in a.errors},
+        "errors": {e.id: {**{k: v for k, v in e.to_dict().items() if k != "id"},
+                          **({"at_burnout": {"y_over_x": a.at_burnout[e.id]}} if e.id in a.at_burnout else {})}
+                   for e in a.errors},
         "roll": a.roll.to_dict() if a.roll is not None else None,
         "peak_angle_of_attack": dict(a.peak_angle_of_attack),
+        "burnout": a.burnout.to_dict() if a.burnout is not None else None,
+        "checks": [c.to_dict() for c in a.checks],
+        "total": dict(a.total),
         "warnings": list(a.warnings),
         "inputs": rocket.to_dict(),
     }
@@ -54,9 +63,12 @@ def render_markdown(doc: dict) -> str:
     for key, value in doc["drift_ratios"].items():
         name = "d(y/x)/dτ₁, yaw-rate case" if key == "yaw_rate_slope" else f"y/x, {key.replace('_', ' ')}"
         lines.append(f"| {name} | {value:.4g} |")
-    lines += ["", "| error source | kind | mils | formula |", "|---|---|---|---|"]
+    burn = doc["burnout"]
+    lines += ["", "| error source | kind | mils at x − x₁ = 36 | " + ("mils at burnout (y/x) | " if burn else "")
+              + "formula |", "|---|---|---|" + ("---|" if burn else "") + "---|"]
     for key, e in doc["errors"].items():
-        lines.append(f"| {e['title']} (`{key}`) | {e['kind']} | {e['mils']:.3g} | {e['formula']} |")
+        at_b = f" {e['at_burnout']['y_over_x']:.3g} |" if burn and "at_burnout" in e else (" |" if burn else "")
+        lines.append(f"| {e['title']} (`{key}`) | {e['kind']} | {e['mils']:.3g} |{at_b} {e['formula']} |")
     if not doc["errors"]:
         lines.append("| (no disturbance given and no thrust offset) | | | |")
     roll = doc["roll"]
@@ -64,12 +76,25 @@ def render_markdown(doc: dict) -> str:
         lines += ["", f"Roll Ω = {roll['roll_rate']:.4g} rad/s: the error from off-axis thrust is divided by "
                   f"R_Ω = Ω t_r = {roll['reduction']:.3g} with t_r = the first yaw cycle "
                   f"({roll['first_cycle_time']:.3g} s); with the report's 1 s, {roll['reduction_report']:.3g}; "
-                  f"over the whole flight to x − x₁ = 36 ({roll['flight_time']:.3g} s), "
+                  f"over the whole flight (to x − x₁ = 36, or burnout before it; {roll['flight_time']:.3g} s), "
                   f"{roll['reduction_flight']:.3g}. Yaw frequency from {roll['yaw_frequency_launch']:.3g} to "
                   f"{roll['yaw_frequency_end']:.3g} rad/s."]
     if doc["peak_angle_of_attack"]:
         lines += ["", "Largest angle of attack along the flight: " + ", ".join(
             f"{k} {v:.3g} rad" for k, v in doc["peak_angle_of_attack"].items())]
+    t = doc["total"]
+    lines += ["", f"**Total** (at {t['evaluated_at']}): dispersion {t['dispersion_mils']:.3g} mils (1σ, root sum "
+              f"of squares of {', '.join(t['sources']['dispersion']) or 'none'}); deviation "
+              f"{t['deviation_mils']:.3g} mils (sum of magnitudes of {', '.join(t['sources']['deviation']) or 'none'}). "
+              f"{t['why']}.", "", f"Rule: {t['rule']}"]
+    if burn:
+        lines += ["", f"Burnout after {burn['burn_time']:.3g} s: x − x₁ = {burn['distance']:.3g} "
+                  f"({burn['yaw_cycles']:.2f} yaw cycles), {burn['speed']:.4g} m/s, "
+                  f"{100 * burn['mass_fraction']:.3g} % of the mass burnt."]
+    lines += ["", "| check | assumptions | value | limit | ok |", "|---|---|---|---|---|"]
+    for c in doc["checks"]:
+        lines.append(f"| {c['id']} | {', '.join(map(str, c['assumptions']))} | {c['value']:.4g} {c['unit']} | "
+                     f"{c['limit']:.4g} | {'yes' if c['ok'] else '**no**'} |")
     if doc["warnings"]:
         lines += ["", "## Warnings", ""] + [f"- {w}" for w in doc["warnings"]]
     return "\n".join(lines) + "\n"

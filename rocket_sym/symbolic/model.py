@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from rocket_sym.symbolic.burnout import BURNOUT_ORDER, derive_burnout
 from rocket_sym.symbolic.derived import Derived
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
@@ -28,7 +29,7 @@ REPORT_ORDER = (
     "thrust_offset_moment",
     "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12", "13", "14", "15", "16", "17", "18",
     "19", "20", "21", "22", "23", "24", "tau1", "25", "lateral_velocity", "26", "27", "standard_input",
-    *DISPERSION_ORDER, *FORCING_ORDER, *INPUT_ORDER,
+    *DISPERSION_ORDER, *FORCING_ORDER, *BURNOUT_ORDER, *INPUT_ORDER,
 )
 """Ids of the derived equations in the order the report presents them."""
 
@@ -37,7 +38,7 @@ REPORT_ORDER = (
 def _collect() -> dict[str, Derived]:
     found: dict[str, Derived] = {}
     for part in (derive_forces, derive_motion, derive_yaw, derive_scaling, derive_dimensionless,
-                 derive_initial, derive_dispersion, derive_forcing, derive_inputs):
+                 derive_initial, derive_dispersion, derive_forcing, derive_burnout, derive_inputs):
         found.update(part())
     missing = set(REPORT_ORDER) - set(found)
     extra = set(found) - set(REPORT_ORDER)

@@ -1,0 +1,257 @@
+"""The error budget's bookkeeping: burnout, the checks of the report's assumptions, and the total.
+
+**Burnout.**  With ``rocket.burn_time`` (or ``propellant_mass`` / ``mass_flow_rate``) the burnout point is
+computed from the generated formulas of :mod:`rocket_sym.symbolic.burnout`: τ_b, the distance ℓ_b flown
+(units of λ/2π; one yaw cycle is 2π), the speed V_b and the burnt mass fraction f_b.
+
+**Checks**, each naming the report's assumption it measures (:data:`ASSUMPTIONS`):
+
+=====================================  ============  ==============================================
+check                                  assumption    warns when
+=====================================  ============  ==============================================
+burnout before one yaw cycle           7             ℓ_b < 2π
+burnout before x − x₁ = 36             7             ℓ_b < 36 (the report's 36 has thrust throughout)
+burnt mass fraction                    5             f_b > 10 %
+peak angle of attack                   3             max |α| > 0.1 rad along the flight
+speed reached                          3, 7          the speed at the evaluation point enters Mach
+                                                     0.8-1.2 (sea-level sound speed), where C_Nα,
+                                                     C_Mα change; always reported as a number
+=====================================  ============  ==============================================
+
+**Total.**  The ``[disturbances]`` values are read as one standard deviation of round-to-round variation
+(α_A's variations, ΔV₁/V₁, v; θ_F and C are the mean flow); each dispersion source is then 1σ in mils and,
+being caused by independent physical variations, they combine as the root sum of squares.  Deviations are
+systematic (sight corrections); their signs depend on the installation, which the file does not give, so
+they are summed in magnitude (an upper bound of the combined correction).  :func:`total` names the sources
+it uses and the rule.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+
+__all__ = ["ASSUMPTIONS", "MASS_FRACTION_LIMIT", "SOUND_SPEED_SEA_LEVEL", "Burnout", "burnout", "Check",
+           "checks", "total", "generated"]
+
+ASSUMPTIONS = {
+    1: "The yawing motion is planar.",
+    2: "Lift and static moment are the only aerodynamic forces considered. Drag and damping moment are ignored.",
+    3: "The aerodynamic forces are linear functions of the angle of attack, and are proportional to the square "
+       "of the flight speed. The aerodynamic coefficients are true constants, independent of Mach number, "
+       "Reynolds number, or other parameters.",
+    4: "The thrust of the rocket remains constant, but may be misaligned with the longitudinal axis of symmetry "
+       "of the rocket.",
+    5: "The mass and moment of inertia of the rocket remain constant.",
+    6: "The mass flow rate through the rocket exhaust may be large enough to cause jet damping.",
+    7: "The thrust force continues to act throughout the entire flight, or at least for several yaw cycles.",
+}
+"""The report's seven assumptions ("Approach to the mechanical analysis"), verbatim."""
+
+MASS_FRACTION_LIMIT = 0.10
+"""Burnt mass fraction beyond which assumption 5 (constant mass and inertia) is warned about."""
+
+SOUND_SPEED_SEA_LEVEL = 340.3
+"""m/s, ISA sea level; the Mach band 0.8-1.2 of the speed check is taken against it (lower at altitude)."""
+
+TRANSONIC = (0.8, 1.2)
+
+
+def _build():
+    from rocket_sym.symbolic.burnout import derive_burnout
+    from rocket_sym.symbolic.quantities import latex
+
+    out = []
+    for eq_id, d in derive_burnout().items():
+        rhs = d.equation.rhs
+        out.append(Formula(eq_id, tuple(sorted(rhs.free_symbols, key=str)), rhs, f"{d.title} ({eq_id}).",
+                           latex(d.equation)))
+    return out
+
+
+def generated():
+    """The generated NumPy module of :mod:`rocket_sym.symbolic.burnout` (one function per id)."""
+    return cached_numpy_module("burnout", _build, extra_files=[__file__],
+                               expected=("burnout_tau", "burnout_distance", "burnout_speed",
+                                         "burnt_mass_fraction", "flight_path_angle"))
+
+
+@dataclass(frozen=True)
+class Burnout:
+    """Where the motor stops.
+
+    Attributes
+    ----------
+    burn_time : float
+        t_b, s.
+    tau_b : float
+    distance : float
+        ℓ_b = x − x₁ at burnout, units of λ/2π.
+    yaw_cycles : float
+        ℓ_b / 2π.
+    speed : float
+        V_b, m/s.
+    mass_fraction : float
+        f_b = μ t_b / M.
+    """
+
+    burn_time: float
+    tau_b: float
+    distance: float
+    yaw_cycles: float
+    speed: float
+    mass_fraction: float
+
+    def to_dict(self) -> dict:
+        """Plain dict for JSON."""
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def burnout(rocket, p) -> Burnout | None:
+    """The burnout point of a rocket with a burn time (None without one).
+
+    Parameters
+    ----------
+    rocket : Rocket
+    p : Parameters
+
+    Returns
+    -------
+    Burnout or None
+    """
+    if rocket.burn_time is None:
+        return None
+    g = generated()
+    t_b = rocket.burn_time
+    tau_b = float(g.burnout_tau(k=p.k_per_s4, t_b=t_b, tau1=p.tau1))
+    ell = float(g.burnout_distance(tau1=p.tau1, tau_b=tau_b))
+    return Burnout(t_b, tau_b, ell, ell / (2 * math.pi),
+                   float(g.burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=t_b)),
+                   float(g.burnt_mass_fraction(M=rocket.mass, mu=rocket.mass_flow_rate, t_b=t_b)))
+
+
+@dataclass(frozen=True)
+class Check:
+    """One check of an assumption for this rocket.
+
+    Attributes
+    ----------
+    id : str
+    assumptions : tuple of int
+        The report's assumptions (1-7) it measures.
+    value : float
+        What was measured.
+    limit : float
+        Where the warning starts.
+    unit : str
+    ok : bool
+    message : str
+        The warning (or the statement, when ok).
+    """
+
+    id: str
+    assumptions: tuple
+    value: float
+    limit: float
+    unit: str
+    ok: bool
+    message: str
+
+    def to_dict(self) -> dict:
+        """Plain dict for JSON."""
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in
+                ((k, getattr(self, k)) for k in self.__dataclass_fields__)}
+
+
+def _named(numbers) -> str:
+    return "; ".join(f"assumption {n}: \"{ASSUMPTIONS[n]}\"" for n in numbers)
+
+
+def checks(rocket, p, burn: Burnout | None, peak_angles: dict, large_angle: float, end_speed: float,
+           end_label: str) -> list[Check]:
+    """The checks of :mod:`this module's table <rocket_sym.numeric.budget>`.
+
+    Parameters
+    ----------
+    rocket : Rocket
+    p : Parameters
+    burn : Burnout or None
+    peak_angles : dict
+        ``{source: largest |α|, rad}``.
+    large_angle : float
+        The |α| limit, rad.
+    end_speed : float
+        Speed at the evaluation point, m/s.
+    end_label : str
+        Which point that is ("burnout", "x − x₁ = 36").
+
+    Returns
+    -------
+    list of Check
+    """
+    out = []
+    if burn is not None:
+        cycle = 2 * math.pi
+        out.append(Check(
+            "burnout_before_one_yaw_cycle", (7,), burn.distance, cycle, "λ/2π", burn.distance >= cycle,
+            f"burnout after x − x₁ = {burn.distance:.3g} (λ/2π), {burn.yaw_cycles:.2f} yaw cycles: "
+            + ("before one yaw cycle: the thrust does not act for several yaw cycles and the error is not "
+               "settled at burnout; the coast after it (with drag) decides. " if burn.distance < cycle else "")
+            + _named((7,))))
+        out.append(Check(
+            "burnout_before_36", (7,), burn.distance, 36.0, "λ/2π", burn.distance >= 36.0,
+            f"the report's values at x − x₁ = 36 assume thrust to there; this rocket burns out at "
+            f"{burn.distance:.3g}: its errors are given at burnout as well (y/x and the flight-path angle). "
+            + _named((7,))))
+        out.append(Check(
+            "burnt_mass_fraction", (5,), burn.mass_fraction, MASS_FRACTION_LIMIT, "1",
+            burn.mass_fraction <= MASS_FRACTION_LIMIT,
+            f"{100 * burn.mass_fraction:.3g} % of the mass is burnt by burnout (μ t_b / M; limit "
+            f"{100 * MASS_FRACTION_LIMIT:.0f} %): M, I and the jet damping change along the burn. " + _named((5,))))
+    worst = max(peak_angles.items(), key=lambda kv: kv[1], default=(None, 0.0))
+    out.append(Check(
+        "peak_angle_of_attack", (3,), worst[1], large_angle, "rad", worst[1] <= large_angle,
+        f"largest angle of attack {worst[1]:.3g} rad" + (f" ({worst[0]})" if worst[0] else "")
+        + f" (limit {large_angle} rad): the forces are linear in α only for small α. " + _named((3,))))
+    mach = (rocket.launch.speed / SOUND_SPEED_SEA_LEVEL, end_speed / SOUND_SPEED_SEA_LEVEL)
+    crosses = mach[0] < TRANSONIC[1] and mach[1] > TRANSONIC[0]
+    measured = (3, 7) if burn is None else (3,)  # without a burn time the speed is that of endless thrust
+    out.append(Check(
+        "speed_reached", measured, end_speed, TRANSONIC[0] * SOUND_SPEED_SEA_LEVEL, "m/s", not crosses,
+        f"speed from {rocket.launch.speed:.4g} m/s at launch to {end_speed:.4g} m/s at {end_label} (Mach "
+        f"{mach[0]:.2f} to {mach[1]:.2f} at sea level)" + (": through the transonic range, where C_Nα and C_Mα "
+                                                           "are not constants. " if crosses else ". ")
+        + _named(measured)))
+    return out
+
+
+def total(errors: dict, dispersion_ids, deviation_ids) -> dict:
+    """Root sum of squares of the independent dispersions; sum of the deviations' magnitudes.
+
+    Parameters
+    ----------
+    errors : dict
+        ``{id: mils}`` of every error source computed.
+    dispersion_ids, deviation_ids : iterable of str
+        The sources to combine (one per physical cause: the windowed form where there is one, the
+        off-axis thrust rolled when it is valid).
+
+    Returns
+    -------
+    dict
+        ``{"dispersion_mils", "deviation_mils", "sources": {"dispersion": [...], "deviation": [...]},
+        "rule": str}``.
+    """
+    disp = [i for i in dispersion_ids if i in errors]
+    dev = [i for i in deviation_ids if i in errors]
+    return {
+        "dispersion_mils": math.sqrt(sum(errors[i] ** 2 for i in disp)),
+        "deviation_mils": sum(abs(errors[i]) for i in dev),
+        "sources": {"dispersion": disp, "deviation": dev},
+        "rule": "dispersion: the [disturbances] values are one standard deviation, so each dispersion source "
+                "is 1σ in mils; the sources named are independent causes, combined as the root sum of squares "
+                "(1σ of the total). deviation: the systematic sight corrections named, summed in magnitude "
+                "(their signs depend on the installation; an upper bound).",
+    }

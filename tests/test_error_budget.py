@@ -1,0 +1,111 @@
+"""The error budget of ``assess``: burnout (by hand and by an independent integration), the checks naming
+the report's assumptions, and the total (the root sum of squares of the sources it names)."""
+
+from __future__ import annotations
+
+import json
+import math
+import tomllib
+from importlib.resources import files
+
+import pytest
+from scipy.integrate import solve_ivp
+
+from rocket_sym.cli import main
+from rocket_sym.numeric.assessment import assess
+from rocket_sym.numeric.budget import ASSUMPTIONS
+from rocket_sym.numeric.rocket import rocket_from_dict
+
+from tests.test_numeric_rocket import to_toml
+
+DATA = files("rocket_sym.data")
+
+
+def generic(**rocket) -> dict:
+    data = tomllib.loads((DATA / "generic.toml").read_text())
+    data["rocket"].update(rocket)
+    return data
+
+
+def scipy_drift(K, J, B, tau1, length, theta1=0.0, thetadot1=0.0):
+    """y/(x − x₁) of (21)-(22), hand-written, integrated by SciPy."""
+    def f(tau, z):
+        y, yd, th, thd = z
+        thdd = -J * thd - tau**2 * th + tau * yd + B
+        return [yd, th - K * (thdd + J * thd - B), thd, thdd]
+
+    sol = solve_ivp(f, (tau1, math.sqrt(tau1**2 + 2 * length)), [0, 0, theta1, thetadot1], rtol=1e-12,
+                    atol=1e-14, method="DOP853")
+    return sol.y[0, -1] / length
+
+
+def test_total_is_the_root_sum_of_squares_of_the_sources_it_names(capsys):
+    assert main(["assess", str(DATA / "generic.toml"), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    t = doc["total"]
+    names = t["sources"]["dispersion"]
+    assert names and all(doc["errors"][n]["kind"] == "dispersion" for n in names)
+    assert t["dispersion_mils"] == pytest.approx(math.sqrt(sum(doc["errors"][n]["mils"] ** 2 for n in names)),
+                                                 rel=1e-14)
+    assert t["deviation_mils"] == pytest.approx(sum(abs(doc["errors"][n]["mils"]) for n in t["sources"]["deviation"]),
+                                                rel=1e-14)
+    assert all(doc["errors"][n]["kind"] == "deviation" for n in t["sources"]["deviation"])
+    # one source per cause: never both (42) and the computed slope, never the rolled one in resonance
+    assert "cross_flow_dispersion" not in names
+    assert doc["roll"]["resonance"] and "off_axis_thrust" in names and "off_axis_thrust_rolled" not in names
+    assert "one standard deviation" in t["rule"] and "root sum of squares" in t["rule"]
+
+
+def test_burnout_by_hand_and_errors_at_burnout_by_an_independent_integration():
+    rocket = rocket_from_dict(generic(burn_time="1.2 s"))
+    a = assess(rocket)
+    p, b = a.parameters, a.burnout
+    assert b.tau_b == pytest.approx(p.tau1 + p.k_per_s4 ** 0.25 * 1.2, rel=1e-14)          # (9)
+    assert b.distance == pytest.approx((b.tau_b**2 - p.tau1**2) / 2, rel=1e-14)              # (20)
+    assert b.speed == pytest.approx(rocket.launch.speed + rocket.thrust / rocket.mass * 1.2, rel=1e-14)  # (1)
+    assert b.mass_fraction == pytest.approx(rocket.mass_flow_rate * 1.2 / rocket.mass, rel=1e-14)
+    ratio = scipy_drift(p.K, p.J, 1.0, p.tau1, b.distance)
+    assert a.at_burnout["off_axis_thrust"] == pytest.approx(1000 * p.B * ratio, rel=1e-8)
+    alpha = rocket.disturbances.aircraft_angle_of_attack
+    yaw = scipy_drift(p.K, p.J, 0.0, p.tau1, b.distance, theta1=1.0)
+    assert a.at_burnout["weathercocking_deviation"] == pytest.approx(1000 * (1 - yaw) * alpha, rel=1e-8)
+    assert a.total["evaluated_at"] == "burnout"
+    names = a.total["sources"]["dispersion"]
+    assert a.total["dispersion_mils"] == pytest.approx(math.sqrt(sum(a.at_burnout[n] ** 2 for n in names)))
+
+
+def test_checks_name_the_assumptions_they_measure():
+    a = assess(rocket_from_dict(generic(burn_time="0.2 s")))
+    by_id = {c.id: c for c in a.checks}
+    assert set(by_id) == {"burnout_before_one_yaw_cycle", "burnout_before_36", "burnt_mass_fraction",
+                          "peak_angle_of_attack", "speed_reached"}
+    assert by_id["burnout_before_one_yaw_cycle"].assumptions == (7,) and not by_id["burnout_before_one_yaw_cycle"].ok
+    assert by_id["burnt_mass_fraction"].assumptions == (5,)
+    assert by_id["burnt_mass_fraction"].value == pytest.approx(5.5 * 0.2 / 18.5, rel=1e-12)
+    assert by_id["burnt_mass_fraction"].ok                                                   # 5.9 % < 10 %
+    assert by_id["peak_angle_of_attack"].assumptions == (3,)
+    for c in a.checks:
+        for n in c.assumptions:
+            assert ASSUMPTIONS[n] in c.message
+    warned = [w for w in a.warnings if "assumption 7" in w]
+    assert any("before one yaw cycle" in w for w in warned)
+
+
+def test_warnings_of_the_long_burn_and_without_burn_time():
+    long_burn = assess(rocket_from_dict(generic(burn_time="1.2 s")))
+    assert any("assumption 5" in w and "35.7 %" in w for w in long_burn.warnings)
+    assert any("transonic" in w and "assumption 3" in w for w in long_burn.warnings)
+    plain = assess(rocket_from_dict(generic()))
+    assert plain.burnout is None and plain.total["evaluated_at"] == "x − x₁ = 36"
+    speed = {c.id: c for c in plain.checks}["speed_reached"]
+    assert speed.assumptions == (3, 7) and not speed.ok and speed.value > 1000
+
+
+def test_old_field_names_appear_as_warnings(tmp_path, capsys):
+    data = generic()
+    data["rocket"]["nozzle_flow_radius"] = data["rocket"].pop("jet_exit_distance")
+    path = tmp_path / "r.toml"
+    path.write_text(to_toml(data))
+    assert main(["assess", str(path), "--format", "json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert any("rocket.nozzle_flow_radius is read as rocket.jet_exit_distance" in w for w in doc["warnings"])
