@@ -109,3 +109,27 @@ def test_old_field_names_appear_as_warnings(tmp_path, capsys):
     assert main(["assess", str(path), "--format", "json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert any("rocket.nozzle_flow_radius is read as rocket.jet_exit_distance" in w for w in doc["warnings"])
+
+
+def test_launch_speed_sweep_bears_out_the_report_with_alpha_A_from_32():
+    """"Accuracy is enhanced by firing at the highest practicable flying speed": with α_A from (32)-(33) at
+    each speed the weathercocking dispersion falls with speed; with α_A held it rises (the failure the fixed
+    input showed)."""
+    from rocket_sym.numeric.sweep import launch_speed_sweep
+    from rocket_sym.report.examples import compute_examples
+    from tests.test_rocket_file_fields import with_aircraft
+
+    knot = 1852 / 3600
+    rows = launch_speed_sweep(rocket_from_dict(with_aircraft()), [k * knot for k in (250, 350, 450, 550, 650)])
+    falling = [r["dispersion_mils"] for r in rows]
+    rising = [r["fixed_alpha_mils"] for r in rows]
+    assert all(a > b for a, b in zip(falling, falling[1:])) and all(a < b for a, b in zip(rising, rising[1:]))
+    assert rows[2]["dispersion_mils"] == pytest.approx(rows[2]["fixed_alpha_mils"], rel=1e-14)  # the file's speed
+    for r in rows:                                            # α_A ∝ 1/V_A² (32)
+        assert r["alpha_A"] * r["speed"] ** 2 == pytest.approx(rows[0]["alpha_A"] * rows[0]["speed"] ** 2, rel=1e-12)
+    ex = compute_examples()
+    values = [ex[f"launch_speed_sweep_tau1_{t}"]["value"] for t in ("0_5", "1_0", "2_0", "3_0")]
+    held = [ex[f"launch_speed_sweep_tau1_{t}"]["inputs"]["held_alpha_mils"] for t in ("0_5", "1_0", "2_0", "3_0")]
+    assert [round(v, 2) for v in values] == [6.42, 2.67, 0.90, 0.43]
+    assert all(a > b for a, b in zip(values, values[1:])) and all(a < b for a, b in zip(held, held[1:]))
+    assert values[1] == pytest.approx(ex["weathercocking_computed"]["value"], rel=1e-9)

@@ -16,6 +16,9 @@ Ids:
   computed slope of figure 13): C = 12 ft, λ = 1200 ft, θ_F = .1, τ₁ = 2, K = .05, ΔV₁/V₁ = .10;
 * ``off_axis_thrust`` (x − x₁ = 36, 5.73 yaw cycles) and ``off_axis_thrust_one_cycle`` (x − x₁ = 2π):
   B = 1, τ₁ = 1, K = .05 (report: .30 of the range, 300 mils);
+* ``launch_speed_sweep_tau1_0_5`` ... ``_3_0``: the weathercocking example (α_A = .04 at τ₁ = 1, 10 % in W′,
+  K = .05) at τ₁ = .5, 1, 2, 3 with α_A ∝ 1/V_A² by (32): the report's conclusion "accuracy is enhanced by
+  firing at the highest practicable flying speed", with the dispersion at α_A held in ``inputs``;
 * ``roll_reduction_8_rev_s``, ``roll_reduction_16_rev_s`` (unit "1": the factor R_Ω = Ω t_r with the
   report's t_r = 1 s) and ``off_axis_thrust_rolled_8_rev_s``, ``off_axis_thrust_rolled_16_rev_s`` (mils).
 """
@@ -126,8 +129,39 @@ def compute_examples() -> dict:
         out[f"off_axis_thrust_rolled_{rev}_rev_s"] = _entry(
             f, "off_axis_thrust_rolled", {"B": 1.0, "y_over_x": unrolled_ratio, "roll_reduction": reduction},
             report=None, note=f"the off-axis-thrust example rolled at {rev} rev/s ({omega:.4g} rad/s), t_r = 1 s")
+    out.update(_launch_speed_sweep(f, drift_ratio))
     if not all(math.isfinite(v["value"]) for v in out.values()):
         raise ArithmeticError("an example is not finite")
+    return out
+
+
+SWEEP_TAU1 = (0.5, 1.0, 2.0, 3.0)
+"""τ₁ of the launch-speed sweep (figure 7's range; V₁ = V_A ∝ τ₁ by (24))."""
+
+
+def _launch_speed_sweep(f, drift_ratio) -> dict:
+    """The report's weathercocking conclusion, with numbers: (31) at τ₁ = .5 ... 3 for the example's
+    α_A = .04 at τ₁ = 1 and a 10 % change in W′, α_A following (32) (∝ 1/V_A², so ∝ τ₁⁻²) beside α_A held."""
+    plane = {"W": 1.0, "S": 1.0, "C_N_alpha_A": 1.0, "delta": 0.0, "a": 0.0, "g": 9.80665, "rho_a": 1.0}
+    reference = float(f.aircraft_angle_of_attack(V_A=1.0, **plane))
+    K = 0.05
+    ratios = drift_ratio(K, 0.0, 0.0, list(SWEEP_TAU1), theta1=1.0)
+    out = {}
+    for tau1, y_over_x in zip(SWEEP_TAU1, ratios):
+        alpha_A = 0.04 * float(f.aircraft_angle_of_attack(V_A=tau1, **plane)) / reference
+        held = float(f.eq34(alpha_A=0.04, dW_over_W=0.10, drho_over_rho=0.0, dV_A_over_V_A=0.0))
+        entry = _entry(f, "eq31", {"y_over_x": float(y_over_x),
+                                   "Delta_alpha_A": float(f.eq34(alpha_A=alpha_A, dW_over_W=0.10, drho_over_rho=0.0,
+                                                                 dV_A_over_V_A=0.0))},
+                       report="accuracy is enhanced by firing at the highest practicable flying speed",
+                       note=f"weathercocking dispersion at τ₁ = {tau1} (V₁ = V_A = {tau1} × the speed of "
+                            f"τ₁ = 1), K = .05, J = 0, 10 % in W′: α_A = {alpha_A:.4g} rad by (32) "
+                            f"(.04 at τ₁ = 1, ∝ 1/V_A²); with α_A held at .04: "
+                            f"{float(f.eq31(y_over_x=float(y_over_x), Delta_alpha_A=held)):.3g} mils; "
+                            f"τ₁⁻²(1 − y/x) = {(1 - float(y_over_x)) / tau1**2:.4g}")
+        entry["inputs"] = {**entry["inputs"], "tau1": tau1, "alpha_A": alpha_A,
+                           "held_alpha_mils": float(f.eq31(y_over_x=float(y_over_x), Delta_alpha_A=held))}
+        out[f"launch_speed_sweep_tau1_{str(tau1).replace('.', '_')}"] = entry
     return out
 
 
