@@ -106,7 +106,7 @@ class DerivationReport:
                        "agrees_with_declaration": d.agrees, "from": d.source, "expression": printed_latex(d.expression)}
                 for name, d in self.dimensions.items()},
             "errata": [e.as_dict() for e in self.errata],
-            "derived_only": self.derived_only(),
+            "unprinted": self.derived_only(),
         }
 
     def derived_only(self) -> list[dict]:

@@ -2,7 +2,8 @@
 
 JSON keys (stable): ``rocket``, ``lambda_m``, ``k_per_s4``, ``K``, ``J``, ``B``, ``tau1``,
 ``thetadot_factor`` (s), ``units``, ``grid`` (each of K, J, τ₁ ``"inside"``/``"outside"`` the report's
-grid), ``inputs`` (every input in SI with what was written), and ``inverse``:
+grid), ``inputs`` (every input in SI with what was written), ``notices`` (old field names read, as lines)
+and ``inverse``:
 ``{"launch_speed_for_tau1": [{"tau1": .5, "V1_m_per_s": ..., "V1_knot": ...}, ...],
 "thrust_offset_for_B": [{"B": 1.0, "epsilon": ...}, ...]}``.
 
@@ -63,7 +64,7 @@ def convert_document(rocket, tau1_targets=DEFAULT_TAU1, B_targets=DEFAULT_B) -> 
         "thrust_offset_for_B": [{"B": b, "epsilon": thrust_offset_for_B(rocket, b)} for b in B_targets],
     }
     return {"rocket": rocket.name, **parameters, "units": UNITS, "grid": _grid(parameters),
-            "inputs": rocket.to_dict(), "inverse": inverse}
+            "inputs": rocket.to_dict(), "inverse": inverse, "notices": list(rocket.notices)}
 
 
 def render_markdown(doc: dict) -> str:
@@ -88,6 +89,7 @@ def render_markdown(doc: dict) -> str:
     outside = [k for k, v in doc["grid"].items() if v == "outside"]
     if outside:
         lines += ["", f"Note: {', '.join(outside)} outside the report's grid; computed all the same."]
+    lines += [f"\nNote: {n}" for n in doc["notices"]]
     return "\n".join(lines) + "\n"
 
 
