@@ -27,16 +27,16 @@ def generic(**rocket) -> dict:
     return data
 
 
-def scipy_drift(K, J, B, tau1, length, theta1=0.0, thetadot1=0.0):
-    """y/(x − x₁) of (21)-(22), hand-written, integrated by SciPy."""
+def scipy_drift(K, J, B, tau1, length, theta1=0.0, thetadot1=0.0, gamma=False):
+    """y/(x − x₁) of (21)-(22), hand-written, integrated by SciPy (or the flight-path angle ẏ/τ there)."""
     def f(tau, z):
         y, yd, th, thd = z
         thdd = -J * thd - tau**2 * th + tau * yd + B
         return [yd, th - K * (thdd + J * thd - B), thd, thdd]
 
-    sol = solve_ivp(f, (tau1, math.sqrt(tau1**2 + 2 * length)), [0, 0, theta1, thetadot1], rtol=1e-12,
-                    atol=1e-14, method="DOP853")
-    return sol.y[0, -1] / length
+    tau_end = math.sqrt(tau1**2 + 2 * length)
+    sol = solve_ivp(f, (tau1, tau_end), [0, 0, theta1, thetadot1], rtol=1e-12, atol=1e-14, method="DOP853")
+    return sol.y[1, -1] / tau_end if gamma else sol.y[0, -1] / length
 
 
 def test_total_is_the_root_sum_of_squares_of_the_sources_it_names(capsys):
@@ -64,14 +64,16 @@ def test_burnout_by_hand_and_errors_at_burnout_by_an_independent_integration():
     assert b.distance == pytest.approx((b.tau_b**2 - p.tau1**2) / 2, rel=1e-14)              # (20)
     assert b.speed == pytest.approx(rocket.launch.speed + rocket.thrust / rocket.mass * 1.2, rel=1e-14)  # (1)
     assert b.mass_fraction == pytest.approx(rocket.mass_flow_rate * 1.2 / rocket.mass, rel=1e-14)
-    ratio = scipy_drift(p.K, p.J, 1.0, p.tau1, b.distance)
-    assert a.at_burnout["off_axis_thrust"] == pytest.approx(1000 * p.B * ratio, rel=1e-8)
     alpha = rocket.disturbances.aircraft_angle_of_attack
-    yaw = scipy_drift(p.K, p.J, 0.0, p.tau1, b.distance, theta1=1.0)
-    assert a.at_burnout["weathercocking_deviation"] == pytest.approx(1000 * (1 - yaw) * alpha, rel=1e-8)
-    assert a.total["evaluated_at"] == "burnout"
+    for key, gamma in (("y_over_x", False), ("flight_path_angle", True)):
+        ratio = scipy_drift(p.K, p.J, 1.0, p.tau1, b.distance, gamma=gamma)
+        assert a.at_burnout["off_axis_thrust"][key] == pytest.approx(1000 * p.B * ratio, rel=1e-8)
+        yaw = scipy_drift(p.K, p.J, 0.0, p.tau1, b.distance, theta1=1.0, gamma=gamma)
+        assert a.at_burnout["weathercocking_deviation"][key] == pytest.approx(1000 * (1 - yaw) * alpha, rel=1e-8)
+    assert a.total["evaluated_at"] == "burnout (flight-path angle)"
     names = a.total["sources"]["dispersion"]
-    assert a.total["dispersion_mils"] == pytest.approx(math.sqrt(sum(a.at_burnout[n] ** 2 for n in names)))
+    assert a.total["dispersion_mils"] == pytest.approx(
+        math.sqrt(sum(a.at_burnout[n]["flight_path_angle"] ** 2 for n in names)), rel=1e-14)
 
 
 def test_checks_name_the_assumptions_they_measure():

@@ -12,7 +12,7 @@ to add one.
 Examples
 --------
 >>> sorted(MODELS)
-['planar']
+['planar', 'window']
 >>> model_system("planar").state_names
 ('y', 'ydot', 'theta', 'thetadot')
 """
@@ -94,6 +94,22 @@ MODELS: dict[str, Model] = {
             "drift_ratio": "rocket_sym.codegen.planar:drift_ratio_function",
             "sensitivities": "rocket_sym.codegen.planar:sensitivity_function",
         },
+    ),
+    # The planar model with a lateral air velocity ŵ (cross flow, gust) as a fourth parameter
+    # (rocket_sym/symbolic/forcing.py); flown through the window only, the planar model after it.  Its
+    # right-hand side is the planar one plus Kτŵ and −τŵ, so the planar step rule and bounds hold.
+    "window": Model(
+        system="rocket_sym.symbolic.forcing:window_system",
+        steps=STEP_RULE,
+        bounds={
+            "K": Bound(0.0, 2.0, "K of (17) is proportional to the lift slope C_Nα > 0",
+                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
+                       "K = .20, J = .50)"),
+            "J": Bound(0.0, 2.0, "J of (18) is proportional to μ r_e² >= 0",
+                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
+                       "K = .20, J = .50)"),
+        },
+        readouts={},
     ),
 }
 """Model name -> registration.  A new model is one entry here and one module in ``symbolic/``."""

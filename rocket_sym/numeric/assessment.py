@@ -29,6 +29,7 @@ import numpy as np
 from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
+from rocket_sym.numeric.window import window_estimates
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess"]
@@ -93,8 +94,9 @@ BURNOUT_STEP = 1e-4
 τ₁); with the integrator's 1e-9 the slope is good to about 1e-5."""
 
 
-def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_cycle: float) -> DriftRatios:
-    """The unit cases' y/x at burnout (x − x₁ = ℓ_b), for the same error formulas.
+def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_cycle: float) -> dict:
+    """The unit cases at burnout (x − x₁ = ℓ_b), for the same error formulas: their y/x and their
+    flight-path angle γ = ẏ/τ there (the direction the rocket coasts in, the limit of y/x far beyond).
 
     Parameters
     ----------
@@ -106,18 +108,24 @@ def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_c
 
     Returns
     -------
-    DriftRatios
+    dict
+        ``{"y_over_x": DriftRatios, "flight_path_angle": DriftRatios}``.
     """
-    from rocket_sym.numeric.api import drift_ratio
+    from rocket_sym.numeric.budget import generated as burnout_formulas
+    from rocket_sym.numeric.window import planar_at
 
     h = BURNOUT_STEP * tau1
-    t1 = np.array([tau1, tau1, tau1 - h, tau1 + h])
+    t1 = np.array([tau1, tau1, tau1, tau1 - h, tau1 + h])
     ell = ((t1 + (tau_b - tau1)) ** 2 - t1**2) / 2
-    values = drift_ratio(K, J, np.array([0.0, 1.0, 0.0, 0.0]), t1, theta1=np.array([1.0, 0.0, 0.0, 0.0]),
-                         thetadot1=np.array([0.0, 0.0, 1.0, 1.0]), length=ell)
-    rate = float(drift_ratio(K, J, 0.0, tau1, thetadot1=1.0, length=float(ell[0])))
-    return DriftRatios(float(values[0]), rate, float((values[3] - values[2]) / (2 * h)), float(values[1]),
-                       one_cycle)
+    end = planar_at(K, J, np.array([0.0, 0.0, 1.0, 0.0, 0.0]), t1, np.array([1.0, 0.0, 0.0, 0.0, 0.0]),
+                    np.array([0.0, 1.0, 0.0, 1.0, 1.0]), ell)
+    out = {}
+    for key, values in (("y_over_x", np.asarray(end["y"]) / ell),
+                        ("flight_path_angle", np.asarray(burnout_formulas().flight_path_angle(
+                            ydot=end["ydot"], tau=end["tau"]), float))):
+        out[key] = DriftRatios(float(values[0]), float(values[1]), float((values[4] - values[3]) / (2 * h)),
+                               float(values[2]), one_cycle)
+    return out
 
 
 @dataclass(frozen=True)
@@ -211,7 +219,8 @@ class Assessment:
     burnout : Burnout or None
         Where the motor stops (with a burn time).
     at_burnout : dict
-        ``{error id: mils}`` with the unit cases' y/x at burnout.
+        ``{error id: {"y_over_x": mils, "flight_path_angle": mils}}``: the same formulas with the unit cases'
+        y/x and flight-path angle at burnout.
     checks : list of Check
         The checks of the report's assumptions (:mod:`rocket_sym.numeric.budget`).
     total : dict
@@ -276,8 +285,15 @@ def assess(rocket) -> Assessment:
     errors = _errors(rocket, p, drift, roll)
     at_burnout = {}
     if burn is not None:
-        drift_b = drift_ratios_at_burnout(p.K, p.J, p.tau1, burn.tau_b, drift.off_axis_thrust_one_cycle)
-        at_burnout = {e.id: e.mils for e in _errors(rocket, p, drift_b, roll)}
+        at_b = drift_ratios_at_burnout(p.K, p.J, p.tau1, burn.tau_b, drift.off_axis_thrust_one_cycle)
+        for key, drift_b in at_b.items():
+            for e in _errors(rocket, p, drift_b, roll):
+                at_burnout.setdefault(e.id, {})[key] = e.mils
+    records, window_burnout, window_warnings = window_estimates(
+        rocket, p, drift, {e.id: e.mils for e in errors}, REFERENCE_LENGTH, burn)
+    errors.extend(records)
+    at_burnout.update(window_burnout)
+    warnings.extend(window_warnings)
     peaks = _peak_angles(rocket, p, errors)
     end_speed = burn.speed if burn is not None else float(
         generated().burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=float(
@@ -310,10 +326,13 @@ def _total(errors, at_burnout: dict, roll, burn) -> dict:
         out["evaluated_at"] = "x − x₁ = 36"
         out["why"] = ("no burn time given: the report's point, 5.73 yaw cycles with the thrust on (assumption 7)")
     else:
-        out = total(at_burnout, dispersion, deviation)
-        out["evaluated_at"] = "burnout"
+        out = total({k: v["flight_path_angle"] for k, v in at_burnout.items()}, dispersion, deviation)
+        out["evaluated_at"] = "burnout (flight-path angle)"
         out["why"] = ("with a burn time the thrust stops at burnout: the report's x − x₁ = 36 with thrust "
-                      "throughout is not this rocket's flight, so the total takes each source at burnout")
+                      "throughout is not this rocket's flight. After burnout the rocket coasts along its "
+                      "velocity, so the direction of flight at burnout (the flight-path angle) is the error "
+                      "that reaches the target, the limit of y/x far beyond burnout; y/x at burnout is "
+                      "shown beside it (the coast itself, with drag, is the fuller model's)")
     return out
 
 

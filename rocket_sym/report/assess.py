@@ -41,7 +41,7 @@ def assess_document(rocket) -> dict:
         "grid": a.grid,
         "drift_ratios": asdict(a.drift),
         "errors": {e.id: {**{k: v for k, v in e.to_dict().items() if k != "id"},
-                          **({"at_burnout": {"y_over_x": a.at_burnout[e.id]}} if e.id in a.at_burnout else {})}
+                          **({"at_burnout": dict(a.at_burnout[e.id])} if e.id in a.at_burnout else {})}
                    for e in a.errors},
         "roll": a.roll.to_dict() if a.roll is not None else None,
         "peak_angle_of_attack": dict(a.peak_angle_of_attack),
@@ -64,10 +64,12 @@ def render_markdown(doc: dict) -> str:
         name = "d(y/x)/dτ₁, yaw-rate case" if key == "yaw_rate_slope" else f"y/x, {key.replace('_', ' ')}"
         lines.append(f"| {name} | {value:.4g} |")
     burn = doc["burnout"]
-    lines += ["", "| error source | kind | mils at x − x₁ = 36 | " + ("mils at burnout (y/x) | " if burn else "")
-              + "formula |", "|---|---|---|" + ("---|" if burn else "") + "---|"]
+    lines += ["", "| error source | kind | mils at x − x₁ = 36 | "
+              + ("at burnout: y/x | at burnout: flight-path angle | " if burn else "")
+              + "formula |", "|---|---|---|" + ("---|---|" if burn else "") + "---|"]
     for key, e in doc["errors"].items():
-        at_b = f" {e['at_burnout']['y_over_x']:.3g} |" if burn and "at_burnout" in e else (" |" if burn else "")
+        at_b = (f" {e['at_burnout']['y_over_x']:.3g} | {e['at_burnout']['flight_path_angle']:.3g} |"
+                if burn and "at_burnout" in e else (" | |" if burn else ""))
         lines.append(f"| {e['title']} (`{key}`) | {e['kind']} | {e['mils']:.3g} |{at_b} {e['formula']} |")
     if not doc["errors"]:
         lines.append("| (no disturbance given and no thrust offset) | | | |")

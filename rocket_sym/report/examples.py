@@ -14,6 +14,8 @@ Ids:
   from (30): e^(−1) = .368); ``weathercocking_computed``: the same with the computed y/x (K = .05);
 * ``cross_flow_deviation`` (41), ``cross_flow_dispersion`` (42), ``cross_flow_dispersion_slope`` (with the
   computed slope of figure 13): C = 12 ft, λ = 1200 ft, θ_F = .1, τ₁ = 2, K = .05, ΔV₁/V₁ = .10;
+* ``cross_flow_deviation_window``, ``cross_flow_dispersion_window``: the same example with the cross flow as it
+  acts (:mod:`rocket_sym.symbolic.forcing`), e_V from the same model, beside (41)-(42) with the difference;
 * ``off_axis_thrust`` (x − x₁ = 36, 5.73 yaw cycles) and ``off_axis_thrust_one_cycle`` (x − x₁ = 2π):
   B = 1, τ₁ = 1, K = .05 (report: .30 of the range, 300 mils);
 * ``launch_speed_sweep_tau1_0_5`` ... ``_3_0``: the weathercocking example (α_A = .04 at τ₁ = 1, 10 % in W′,
@@ -104,6 +106,7 @@ def compute_examples() -> dict:
              f"d(y/x)/dτ₁ = {float(s.d_tau1):.4g}, e_V = d ln(τ₁² y/x)/d ln τ₁ = {e_V:.4g} (the report "
              "assumes 1)")
     out["cross_flow_dispersion_slope"]["value"] = abs(out["cross_flow_dispersion_slope"]["value"])
+    out.update(_cross_flow_window(C, lam, K_c, tau1_c, out))
 
     # Off-axis thrust: B = 1, tau1 = 1, K = .05.
     K_o, tau1_o = 0.05, 1.0
@@ -132,6 +135,38 @@ def compute_examples() -> dict:
     out.update(_launch_speed_sweep(f, drift_ratio))
     if not all(math.isfinite(v["value"]) for v in out.values()):
         raise ArithmeticError("an example is not finite")
+    return out
+
+
+def _cross_flow_window(C, lam, K, tau1, report) -> dict:
+    """The cross-flow example as the flow acts (rocket_sym.symbolic.forcing), beside (41) and (42)."""
+    from rocket_sym.numeric.window import generated, window_response
+
+    g = generated()
+
+    def window(t):
+        return float(g.cross_flow_window_length(C=C, lambda_=lam, tau1=t))
+
+    r = window_response(K, 0.0, tau1, window, REFERENCE_LENGTH, slope=True)
+    theta_F, dV = 0.1, 0.10
+    dev = abs(float(g.cross_flow_deviation_window(theta_F=theta_F, tau1=tau1, y_over_x_w=r.y_over_x)))
+    e_V = float(g.e_V_window(tau1=tau1, y_over_x_w=r.y_over_x, dy_over_x_w_dtau1=r.slope))
+    m = abs(float(g.cross_flow_dispersion_window(theta_F=theta_F, tau1=tau1, y_over_x_w=r.y_over_x, e_V_w=e_V,
+                                                 dV1_over_V1=dV)))
+    inputs = {"C": C, "lambda_": lam, "theta_F": theta_F, "tau1": tau1, "K": K, "J": 0.0,
+              "window_length": r.window_length, "y_over_x_w": r.y_over_x}
+    out = {"cross_flow_deviation_window": {
+        "value": dev, "unit": "mil", "report": None, "formula": g.FORMULA_TEXT["cross_flow_deviation_window"],
+        "inputs": {**inputs, "report_mils": report["cross_flow_deviation"]["value"],
+                   "difference_percent": 100 * (dev / report["cross_flow_deviation"]["value"] - 1)},
+        "note": "the cross flow as it acts: w = θ_F V₁ in the angle of attack of lift and moment until the rocket "
+                "has gained C on the aircraft (Δτ = (4πC/λ)^(1/2)), integrated by the generated integrator; "
+                "(41) treats it as an impulse on θ̇ alone and leaves out the flow's own lift and the time in it"},
+        "cross_flow_dispersion_window": {
+        "value": m, "unit": "mil", "report": None, "formula": g.FORMULA_TEXT["cross_flow_dispersion_window"],
+        "inputs": {**inputs, "dV1_over_V1": dV, "e_V_w": e_V, "report_mils": report["cross_flow_dispersion"]["value"],
+                   "difference_percent": 100 * (m / report["cross_flow_dispersion"]["value"] - 1)},
+        "note": f"the dispersion with e_V from the same windowed model ({e_V:.3g}; (42) assumes 1)"}}
     return out
 
 

@@ -46,7 +46,7 @@ from functools import lru_cache
 import sympy as sp
 
 from rocket_sym.symbolic.derived import Derived, Step, solve_unique
-from rocket_sym.symbolic.dimensionless import FirstOrderSystem, derive_dimensionless, first_order_system
+from rocket_sym.symbolic.dimensionless import derive_dimensionless, first_order_system
 from rocket_sym.symbolic.dispersion import MILS_PER_RADIAN, derive_dispersion
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.initial import derive_initial
@@ -54,8 +54,12 @@ from rocket_sym.symbolic.linearise import linearise
 from rocket_sym.symbolic.motion import derive_motion, speed
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, y_t, y_tau
 from rocket_sym.symbolic.scaling import derive_scaling, eliminate_C_M_alpha, to_dimensionless
+from rocket_sym.symbolic.system import FirstOrderSystem
 
-__all__ = ["derive_forcing", "window_system", "FORCING_ORDER", "window_formulas"]
+__all__ = ["derive_forcing", "window_system", "FORCING_ORDER", "window_formulas", "MODEL_NAME"]
+
+MODEL_NAME = "window"
+"""Registration name of the windowed model in :data:`rocket_sym.codegen.models.MODELS`."""
 
 SECTION = "Beyond the report: cross flow and gust as forcing terms"
 
@@ -291,7 +295,7 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     rhs = forcing_rhs
     if any(sp.expand(a.subs(S.w_hat, 0) - b) != 0 for a, b in zip(rhs, planar.rhs)):
         raise ArithmeticError("the windowed model with ŵ = 0 is not the planar model")
-    system = FirstOrderSystem(tau, planar.states, (*planar.parameters, S.w_hat), rhs, planar.x)
+    system = FirstOrderSystem(MODEL_NAME, tau, planar.states, (*planar.parameters, S.w_hat), rhs, planar.x)
     return {key: out[key] for key in FORCING_ORDER}, system
 
 
