@@ -127,7 +127,7 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
         (Step("the speed unit of (12)-(13) with (9): lengths in λ/2π, times in k^(-1/4)", w_def),
          Step("with V = Tt/M and τ = k^(1/4)t, w/V = ŵ/τ (as (dy/dt)/V = ẏ/τ)",
               sp.Eq(S.w / speed(), sp.simplify((w_def.rhs / speed()).subs(t, tau / S.k ** sp.Rational(1, 4))
-                                               .subs(S.k, k_lambda) * 1))),),
+                                               .subs(S.k, k_lambda)))),),
         SECTION)
 
     # (6)-(16) again, with the air velocity: the same transformation as rocket_sym.symbolic.scaling.

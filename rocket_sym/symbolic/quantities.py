@@ -241,6 +241,7 @@ _DECLARED = [
        "static margin: centre of pressure behind the centre of mass, in calibres of D", "Rocket file"),
     # --- burnout (issue 11) ---
     _q("t_b", "t_b", "t_b", time, "burn time, from launch to burnout", "Burnout"),
+    _q("m_p", "m_p", "m_p", mass, "propellant mass (burnt at the constant rate μ: t_b = m_p/μ)", "Burnout"),
     _q("tau_b", "τ_b", r"\tau_b", DIMENSIONLESS, "τ at burnout", "Burnout"),
     _q("ell_b", "ℓ_b", r"\ell_b", DIMENSIONLESS, "distance x − x₁ flown to burnout, units of λ/2π", "Burnout"),
     _q("V_b", "V_b", "V_b", length / time, "speed at burnout", "Burnout"),
