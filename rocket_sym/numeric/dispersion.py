@@ -94,9 +94,31 @@ def _build():
                        latex(sp.Eq(S.alpha, alpha))))
     nine = derive_scaling()["9"].equation
     out.append(Formula("time_of_tau", (tau, S.k), solve_unique(nine, t), "Physical time t from τ (9)."))
-    if len(out) != len(DISPERSION_ORDER) + 3:
+    out.extend(_window_formulas())
+    if len(out) != len(DISPERSION_ORDER) + 3 + len(WINDOW_FORMULAS):
         raise ArithmeticError("dispersion formulas out of step")
     return out
+
+
+WINDOW_FORMULAS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
+                   "cross_flow_deviation_window", "cross_flow_dispersion_window", "gust_dispersion_window",
+                   "e_V_window")
+"""The cross flow and the gust as they act (:mod:`rocket_sym.symbolic.forcing`): ŵ and ℓ_w of each flow,
+the deviations in mils and e_V,w, generated with the report's formulas."""
+
+
+def _window_formulas():
+    from rocket_sym.symbolic.forcing import derive_forcing, window_formulas
+    from rocket_sym.symbolic.quantities import latex
+
+    pieces = dict(window_formulas())
+    e_V = derive_forcing()["e_V_window"].equation
+    pieces["e_V_window"] = e_V.rhs
+    if tuple(pieces) != WINDOW_FORMULAS:
+        raise ArithmeticError(f"window formulas out of step: {tuple(pieces)}")
+    return [Formula(name, tuple(sorted(rhs.free_symbols, key=str)), rhs,
+                    f"{name} (rocket_sym.symbolic.forcing): the flow as it acts.", latex(rhs))
+            for name, rhs in pieces.items()]
 
 
 def formulas():
@@ -113,7 +135,7 @@ def formulas():
     """
     return cached_numpy_module("dispersion", _build, extra_files=[__file__],
                                expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau",
-                                         "angle_of_attack"))
+                                         "angle_of_attack", *WINDOW_FORMULAS))
 
 
 def elasticity(tau1: float, y_over_x: float, slope: float) -> float:

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 from rocket_sym.errors import InputError
 
-__all__ = ["RENAMED", "AIRCRAFT_FIELD_SPECS", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve"]
+__all__ = ["RENAMED", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve", "renamed"]
 
 STANDARD_GRAVITY = 9.80665
 """g of (33), m/s² (the standard value; a in (33) is measured in the same units)."""
@@ -42,20 +42,6 @@ RENAME_WHY = {
     "burning_surface_gyration_radius": "R_B is the radius of gyration of the burning surface about the "
                                        "centre of mass, not the grain's radius",
 }
-
-AIRCRAFT_FIELD_SPECS = (
-    # key, symbol, dimension, SI unit, kind, example, sign
-    ("weight", "W", "[mass]*[length]/[time]**2", "N", "a force (the gross weight)", '"12000 lbf"', "positive"),
-    ("wing_area", "S", "[length]**2", "m**2", "an area", '"300 ft**2"', "positive"),
-    ("CN_alpha", "C_Nα_A", "", "1/rad", "a lift coefficient per radian", "4.5", "positive"),
-    ("dive_angle", "δ", "", "rad", "an angle (a bare number is radians)", '"30 deg"', "any"),
-    ("acceleration", "a", "[length]/[time]**2", "m/s**2",
-     "an acceleration normal to the flight path, pull-out positive (\"2 * gravity\" or \"20 ft/s**2\"; pint's "
-     "g is the gram)", '"0 ft/s**2"', "any"),
-    ("speed", "V_A", "[length]/[time]", "m/s", "a speed", '"450 knot"', "positive"),
-)
-"""The fields of ``[aircraft]``, all required when the table is present ((32)-(33) need every one)."""
-
 
 @dataclass(frozen=True)
 class Aircraft:

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.numeric.dispersion import formulas
 
 __all__ = ["generated", "unit_flight", "WindowResponse", "window_response", "planar_at", "SLOPE_STEP"]
 
@@ -28,30 +28,11 @@ SLOPE_STEP = 1e-4
 STATES = ("y", "ydot", "theta", "thetadot")
 
 
-def _build():
-    import sympy as sp
-
-    from rocket_sym.symbolic.forcing import derive_forcing, window_formulas
-    from rocket_sym.symbolic.quantities import latex
-
-    out = []
-    for name, rhs in window_formulas().items():
-        out.append(Formula(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, f"{name} (rocket_sym.symbolic.forcing).",
-                           latex(rhs)))
-    e_V = derive_forcing()["e_V_window"].equation
-    out.append(Formula("e_V_window", tuple(sorted(e_V.rhs.free_symbols, key=str)), e_V.rhs,
-                       "Elasticity of the windowed cross-flow deviation with the launching speed.", latex(e_V)))
-    if not all(isinstance(f.expr, sp.Expr) for f in out):
-        raise ArithmeticError("window formulas are not expressions")
-    return out
-
-
 def generated():
-    """The generated NumPy module: ``cross_flow_w_hat``, ``cross_flow_window_length``, ``gust_w_hat``,
-    ``gust_window_length``, ``cross_flow_deviation_window``, ``cross_flow_dispersion_window``,
-    ``gust_dispersion_window``, ``e_V_window`` (arguments named after the report's symbols, SI)."""
-    return cached_numpy_module("window", _build, extra_files=[__file__],
-                               expected=("cross_flow_w_hat", "gust_window_length", "e_V_window"))
+    """The generated formulas of the windowed flows: those of :data:`rocket_sym.numeric.dispersion.WINDOW_FORMULAS`
+    (``cross_flow_w_hat``, ``cross_flow_window_length``, ``gust_w_hat``, ``gust_window_length``, the deviations
+    in mils, ``e_V_window``), in the one generated module of the dispersion formulas."""
+    return formulas()
 
 
 def unit_flight(K, J, tau1, window_length, end) -> dict:
@@ -158,100 +139,3 @@ def window_response(K, J, tau1, window_of_tau1, length, burnout_of_tau1=None, sl
                       "y_over_x_slope": diff(y_over_x, n), "flight_path_angle_slope": diff(gamma, n)}
     return WindowResponse(float(window_of_tau1(tau1)), float(y_over_x[0]), diff(y_over_x, 0), at_burnout)
 
-
-def _difference(window: float, report: float) -> float:
-    """(window − report)/report in percent."""
-    return 100.0 * (window / report - 1.0) if report else float("nan")
-
-
-def window_estimates(rocket, p, drift, report_mils: dict, length: float, burn=None) -> tuple[list, dict, list]:
-    """The cross flow and the gust as they act, as error records beside (41)-(43).
-
-    Parameters
-    ----------
-    rocket : Rocket
-    p : Parameters
-    drift : DriftRatios
-        For the report's own values (its ``yaw_rate`` case).
-    report_mils : dict
-        ``{id: mils}`` of the report's records (``cross_flow_deviation``, ``cross_flow_dispersion``,
-        ``gust_dispersion``) for the difference.
-    length : float
-        x − x₁ of the report's value (36).
-    burn : Burnout, optional
-
-    Returns
-    -------
-    records : list of ErrorEstimate
-        ``cross_flow_deviation_window``, ``cross_flow_dispersion_window``, ``gust_dispersion_window`` as given.
-    at_burnout : dict
-        ``{id: {"y_over_x": mils, "flight_path_angle": mils}}``.
-    warnings : list of str
-    """
-    from rocket_sym.numeric.assessment import ErrorEstimate
-
-    d, g = rocket.disturbances, generated()
-    records, at_burnout, warnings = [], {}, []
-    burnout_of_tau1 = None
-    if burn is not None:
-        def burnout_of_tau1(tau1, rise=burn.tau_b - p.tau1):  # τ_b − τ₁ = k^(1/4) t_b: fixed as V₁ varies
-            return ((tau1 + rise) ** 2 - tau1**2) / 2
-    if d.cross_flow_angle is not None and d.cross_flow_distance is not None:
-        C, lam = d.cross_flow_distance, p.lambda_m
-        w_hat = float(g.cross_flow_w_hat(theta_F=d.cross_flow_angle, tau1=p.tau1))
-
-        def ell_C(tau1):
-            return float(g.cross_flow_window_length(C=C, lambda_=lam, tau1=tau1))
-
-        r = window_response(p.K, p.J, p.tau1, ell_C, length, burnout_of_tau1, slope=True)
-        dev = float(g.cross_flow_deviation_window(theta_F=d.cross_flow_angle, tau1=p.tau1, y_over_x_w=r.y_over_x))
-        report = report_mils.get("cross_flow_deviation")
-        inputs = {"theta_F": d.cross_flow_angle, "C": C, "lambda_": lam, "tau1": p.tau1, "w_hat": w_hat,
-                  "window_length": r.window_length, "y_over_x_w": r.y_over_x,
-                  "direction": "against the flow" if dev < 0 else "with the flow",
-                  "report_mils": report, "difference_percent": _difference(abs(dev), report)}
-        records.append(ErrorEstimate("cross_flow_deviation_window", "cross flow as it acts (sight correction), "
-                                     "beside (41)", "deviation", abs(dev), "cross_flow_deviation_window", inputs))
-        if burn is not None:
-            at_burnout["cross_flow_deviation_window"] = {
-                key: abs(float(g.cross_flow_deviation_window(theta_F=d.cross_flow_angle, tau1=p.tau1,
-                                                             y_over_x_w=r.at_burnout[key])))
-                for key in ("y_over_x", "flight_path_angle")}
-        if d.launch_speed_variation is not None:
-            e_V = float(g.e_V_window(tau1=p.tau1, y_over_x_w=r.y_over_x, dy_over_x_w_dtau1=r.slope))
-            m = abs(float(g.cross_flow_dispersion_window(theta_F=d.cross_flow_angle, tau1=p.tau1, y_over_x_w=r.y_over_x,
-                                                         e_V_w=e_V, dV1_over_V1=d.launch_speed_variation)))
-            report = report_mils.get("cross_flow_dispersion")
-            inputs = {**inputs, "dV1_over_V1": d.launch_speed_variation, "e_V_w": e_V,
-                      "report_e_V": 1.0, "report_mils": report, "difference_percent": _difference(m, report),
-                      "report_under_estimates": e_V > 1}
-            title = "cross flow dispersion as it acts (e_V from the same model), beside (42)"
-            if e_V > 1:
-                title += f" — (42)'s e_V = 1 UNDER-ESTIMATES: e_V = {e_V:.3g}"
-                warnings.append(f"cross flow: the dispersion slope from the windowed model is e_V = {e_V:.3g} > 1, "
-                                "so the report's 'safer assumption' e_V = 1 in (42) under-estimates the dispersion "
-                                f"by a factor {e_V:.3g}")
-            records.append(ErrorEstimate("cross_flow_dispersion_window", title, "dispersion", m,
-                                         "cross_flow_dispersion_window", inputs))
-            if burn is not None:
-                at_burnout["cross_flow_dispersion_window"] = {key: abs(float(g.cross_flow_dispersion_window(
-                    theta_F=d.cross_flow_angle, tau1=p.tau1, y_over_x_w=r.at_burnout[key],
-                    e_V_w=float(g.e_V_window(tau1=p.tau1, y_over_x_w=r.at_burnout[key],
-                                             dy_over_x_w_dtau1=r.at_burnout[f"{key}_slope"])),
-                    dV1_over_V1=d.launch_speed_variation))) for key in ("y_over_x", "flight_path_angle")}
-    if d.gust_speed is not None and d.gust_length is not None:
-        ell = float(g.gust_window_length(G=d.gust_length, lambda_=p.lambda_m))
-        r = window_response(p.K, p.J, p.tau1, lambda tau1: ell, length, burnout_of_tau1)
-        args = {"M": rocket.mass, "T": rocket.thrust, "lambda_": p.lambda_m, "v": d.gust_speed}
-        m = float(g.gust_dispersion_window(y_over_x_w=r.y_over_x, **args))
-        report = report_mils.get("gust_dispersion")
-        inputs = {**args, "G": d.gust_length, "w_hat": float(g.gust_w_hat(**args)), "window_length": ell,
-                  "y_over_x_w": r.y_over_x, "direction": "against the gust" if m < 0 else "with the gust",
-                  "report_mils": report, "difference_percent": _difference(abs(m), report)}
-        records.append(ErrorEstimate("gust_dispersion_window", "atmospheric gust as it acts, beside (43)",
-                                     "dispersion", abs(m), "gust_dispersion_window", inputs))
-        if burn is not None:
-            at_burnout["gust_dispersion_window"] = {
-                key: abs(float(g.gust_dispersion_window(y_over_x_w=r.at_burnout[key], **args)))
-                for key in ("y_over_x", "flight_path_angle")}
-    return records, at_burnout, warnings
