@@ -91,3 +91,25 @@ def test_e_V_above_one_at_low_tau1_is_flagged(K, tmp_path):
     assert e_V == pytest.approx(by_hand, abs=1e-4)
     assert 1.1 < e_V < 1.2
     assert planar_unit(K, 0.0, 0.5, thetadot1=1.0) > 0
+
+
+def test_assess_flags_e_V_above_one_at_a_slow_launch():
+    """The generic rocket launched slowly (τ₁ ≈ .5): the windowed e_V exceeds 1, the record's title and a
+    warning say that (42) under-estimates."""
+    import tomllib
+
+    from rocket_sym.numeric.assessment import assess
+    from rocket_sym.numeric.parameters import launch_speed_for_tau1
+    from rocket_sym.numeric.rocket import rocket_from_dict
+
+    data = tomllib.loads((DATA / "generic.toml").read_text())
+    v1 = launch_speed_for_tau1(rocket_from_dict(data), 0.5)
+    data["launch"]["speed"] = f"{v1!r} m/s"
+    a = assess(rocket_from_dict(data))
+    e = {x.id: x for x in a.errors}["cross_flow_dispersion_window"]
+    assert e.inputs["e_V_w"] > 1 and e.inputs["report_under_estimates"] is True
+    assert "UNDER-ESTIMATES" in e.title
+    assert any("e_V = 1 in (42) under-estimates" in w for w in a.warnings)
+    generic = {x.id: x for x in assess(rocket_from_dict(tomllib.loads((DATA / "generic.toml").read_text()))).errors}
+    assert generic["cross_flow_dispersion_window"].inputs["e_V_w"] < 1
+    assert "UNDER-ESTIMATES" not in generic["cross_flow_dispersion_window"].title
