@@ -96,14 +96,8 @@ MODELS: dict[str, Model] = {
     "window": Model(
         system="rocket_sym.symbolic.forcing:window_system",
         steps=STEP_RULE,
-        bounds={
-            "K": Bound(0.0, 2.0, "K of (17) is proportional to the lift slope C_Nα > 0",
-                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
-                       "K = .20, J = .50)"),
-            "J": Bound(0.0, 2.0, "J of (18) is proportional to μ r_e² >= 0",
-                       "beyond it the integrator's accuracy is not established (the report's grid reaches "
-                       "K = .20, J = .50)"),
-        },
+        bounds={c.name: Bound(c.low, c.high, c.why_low, c.why_high) for c in CASE_INPUTS
+                if c.name in ("K", "J", "B") and c.low is not None},
         readouts={},
     ),
 }
