@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.codegen.formula_modules import burnout_module
 
 __all__ = ["ASSUMPTIONS", "MASS_FRACTION_LIMIT", "SOUND_SPEED_SEA_LEVEL", "Burnout", "burnout", "Check",
            "checks", "total", "generated"]
@@ -59,23 +59,9 @@ SOUND_SPEED_SEA_LEVEL = 340.3
 TRANSONIC = (0.8, 1.2)
 
 
-def _build():
-    from rocket_sym.symbolic.burnout import derive_burnout
-    from rocket_sym.symbolic.quantities import latex
-
-    out = []
-    for eq_id, d in derive_burnout().items():
-        rhs = d.equation.rhs
-        out.append(Formula(eq_id, tuple(sorted(rhs.free_symbols, key=str)), rhs, f"{d.title} ({eq_id}).",
-                           latex(d.equation)))
-    return out
-
-
-def generated():
-    """The generated NumPy module of :mod:`rocket_sym.symbolic.burnout` (one function per id)."""
-    return cached_numpy_module("burnout", _build, extra_files=[__file__],
-                               expected=("burnout_tau", "burnout_distance", "burnout_speed",
-                                         "burnt_mass_fraction", "flight_path_angle"))
+generated = burnout_module
+"""``generated()``: the generated NumPy module of :mod:`rocket_sym.symbolic.burnout` (one function per id;
+:func:`rocket_sym.codegen.formula_modules.burnout_module`)."""
 
 
 @dataclass(frozen=True)

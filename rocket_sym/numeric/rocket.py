@@ -1,6 +1,6 @@
 """The physical-data boundary: a rocket description file (TOML) read with pint into SI floats.
 
-The file has three tables (schema in ``design.md`` section 2; every field in ``docs/rocket-file.md``), and
+The file has three tables (schema in ``docs/contracts.md``; every field in ``docs/rocket-file.md``), and
 optionally ``[aircraft]`` (α_A by (32)-(33)); alternative forms (static margin, misalignment angle,
 propellant mass) and renamed fields are resolved by :mod:`rocket_sym.numeric.rocket_options`:
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
+from rocket_sym.codegen.formula_modules import rocket_options_module
 from rocket_sym.errors import InputError
 
 __all__ = ["RENAMED", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve", "renamed"]
@@ -71,24 +71,9 @@ class Aircraft:
     speed: float
 
 
-def _build():
-    from rocket_sym.symbolic.inputs import derive_inputs
-    from rocket_sym.symbolic.quantities import latex
-
-    out = []
-    for eq_id, name in (("thrust_misalignment", "epsilon_from_misalignment"),
-                        ("static_margin", "C_M_alpha_from_margin")):
-        d = derive_inputs()[eq_id]
-        rhs = d.equation.rhs
-        out.append(Formula(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, f"{d.title} ({eq_id}).",
-                           latex(d.equation)))
-    return out
-
-
-def generated():
-    """The generated NumPy module: ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``."""
-    return cached_numpy_module("rocket_options", _build, extra_files=[__file__],
-                               expected=("epsilon_from_misalignment", "C_M_alpha_from_margin"))
+generated = rocket_options_module
+"""``generated()``: ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``
+(:func:`rocket_sym.codegen.formula_modules.rocket_options_module`)."""
 
 
 def _one_of(values: dict, a: str, b: str, required: bool) -> None:
