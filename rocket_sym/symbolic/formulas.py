@@ -99,12 +99,15 @@ def dispersion_formulas() -> list[FormulaRecord]:
     list of FormulaRecord
         One per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
         :func:`rocket_sym.codegen.names.function_name` when generated), then ``e_V``,
-        ``angle_of_attack``, ``time_of_tau``.
+        ``angle_of_attack``, ``time_of_tau``, then the windowed flows' :data:`WINDOW_FORMULAS`.
 
     Examples
     --------
-    >>> [f.name for f in dispersion_formulas()][-3:]
+    >>> names = [f.name for f in dispersion_formulas()]
+    >>> names[-len(WINDOW_FORMULAS) - 3:-len(WINDOW_FORMULAS)]
     ['e_V', 'angle_of_attack', 'time_of_tau']
+    >>> tuple(names[-len(WINDOW_FORMULAS):]) == WINDOW_FORMULAS
+    True
     """
     from rocket_sym.symbolic.derived import solve_unique
     from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
