@@ -81,7 +81,8 @@ def markdown(report: DerivationReport) -> str:
     if report.unprinted:
         out += ["## Derived without a printed counterpart", "",
                 "Results rocket-sym derives that the report states in words or not at all, each with its "
-                "steps and unit check.", ""]
+                "steps and unit check; the cross flow and the gust as forcing terms (`air_*`, `*_window`) go "
+                "beyond the report.", ""]
         for title, group in report.derived_only:
             out += [f"### {title}", ""]
             for d, units in group:

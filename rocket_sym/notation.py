@@ -21,7 +21,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
-           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "FULL_MODEL_FIELDS", "FIELD_TABLES", "PRIMARY_INPUTS",
+           "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "AIRCRAFT_FIELDS", "FULL_MODEL_FIELDS", "FIELD_TABLES",
+           "PRIMARY_INPUTS",
            "UnitCase", "UNIT_CASES"]
 
 
@@ -175,11 +176,19 @@ ROCKET_FIELDS = (
     _field("CN_alpha", "C_Nα", "C_N_alpha", "", "1/rad",
            "a coefficient per radian (bare number or e.g. \"0.14/deg\")", "8.0", sign="nonnegative"),
     _field("CM_alpha", "C_Mα", "C_M_alpha", "", "1/rad",
-           "a coefficient per radian (bare number or e.g. \"0.1/deg\")", "6.0",
-           why="C_Mα <= 0 is statically unstable: there is no yaw wavelength (5) and the model does not apply"),
+           "a coefficient per radian (bare number or e.g. \"0.1/deg\")", "6.0", required=False,
+           why="C_Mα <= 0 is statically unstable in the report's sign convention, which rocket-sym uses: C_Mα "
+               "> 0 for a stable rocket, the restoring moment −C_Mα ρ_a V² A D α/2 about the centre of mass with "
+               "the arm D; the aerospace convention writes the same rocket with C_mα < 0, so give its magnitude "
+               "(referred to the centre of mass and D), or rocket.static_margin in calibres; an unstable rocket "
+               "has no yaw wavelength (5) and the model does not apply"),
+    _field("static_margin", "h", "h_s", "", "", "a number of calibres (centre of pressure behind the centre of "
+           "mass, in units of D)", "1.5", required=False),
     _field("mass_flow_rate", "μ", "mu", "[mass]/[time]", "kg/s", "a mass flow rate", '"5.5 lb/s"', **_OPTIONAL),
-    _field("nozzle_flow_radius", "R_e", "R_e", "[length]", "m", "a length", '"2.0 ft"', **_OPTIONAL),
-    _field("burning_surface_radius", "R_B", "R_B", "[length]", "m", "a length", '"0.8 ft"', **_OPTIONAL),
+    _field("jet_exit_distance", "R_e", "R_e", "[length]", "m", "a length (centre of mass back to where the "
+           "nozzle stops guiding the gas)", '"2.0 ft"', **_OPTIONAL),
+    _field("burning_surface_gyration_radius", "R_B", "R_B", "[length]", "m", "a length (radius of gyration of "
+           "the burning surface about the centre of mass)", '"0.8 ft"', **_OPTIONAL),
     _field("jet_damping_radius", "r_e", "r_e", "[length]", "m", "a length", '"1.83 ft"', **_OPTIONAL),
     _field("thrust_offset", "ε", "epsilon", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
            required=False, sign="any"),
@@ -188,11 +197,17 @@ ROCKET_FIELDS = (
     _field("trim_angle", "δ_t", "delta_t", example='"0.002 rad"', **_OPTIONAL, **_ANGLE),
     _field("axial_inertia", "I_x", "I_x", "[mass]*[length]**2", "kg*m**2", "a moment of inertia (mass × length²)",
            '"0.005 slug*ft**2"', **_OPTIONAL),
+    _field("thrust_misalignment_angle", "δ_T", "delta_T", "", "rad", "an angle (a bare number is radians)",
+           '"0.1 deg"', required=False, sign="any"),
+    _field("nozzle_exit_distance", "l_N", "l_N", "[length]", "m", "a length (centre of mass back to the "
+           "nozzle exit)", '"2.0 ft"', required=False),
+    _field("burn_time", "t_b", "t_b", "[time]", "s", "a time (from launch to burnout)", '"1.5 s"', required=False),
+    _field("propellant_mass", "m_p", "m_p", "[mass]", "kg", "a mass", '"8.7 lb"', required=False),
 )
 """Fields of ``[rocket]`` (``name`` is a free text field besides these)."""
 
 LAUNCH_FIELDS = (
-    _field("speed", "V₁", "V_1", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
+    _field("speed", "V₁", "V_1", "[length]/[time]", "m/s", "a speed", '"450 knot"', required=False),
     _field("air_density", "ρ_a", "rho_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
 )
 """Fields of ``[launch]``."""
@@ -217,6 +232,19 @@ DISTURBANCE_FIELDS = (
 )
 """Fields of ``[disturbances]``; each one present adds its error source to ``rocket-sym assess``."""
 
+AIRCRAFT_FIELDS = (
+    _field("weight", "W", "W", "[mass]*[length]/[time]**2", "N", "a force (the gross weight)", '"12000 lbf"'),
+    _field("wing_area", "S", "S", "[length]**2", "m**2", "an area", '"300 ft**2"'),
+    _field("CN_alpha", "C_Nα_A", "C_N_alpha_A", "", "1/rad", "a lift coefficient per radian", "4.5"),
+    _field("dive_angle", "δ", "delta", "", "rad", "an angle (a bare number is radians)", '"30 deg"', sign="any"),
+    _field("acceleration", "a", "a", "[length]/[time]**2", "m/s**2",
+           "an acceleration normal to the flight path, pull-out positive (\"2 * gravity\" or \"20 ft/s**2\"; "
+           "pint's g is the gram)", '"0 ft/s**2"', sign="any"),
+    _field("speed", "V_A", "V_A", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
+)
+"""Fields of ``[aircraft]`` (optional table; all its fields required when present): α_A by (32)-(33), and
+the launch speed V₁ defaults to V_A."""
+
 FULL_MODEL_FIELDS = (
     _field("drag_coefficient", "C_D", "C_D", example="0.35", **_OPTIONAL, **_RATIO),
     _field("pitch_damping", "C_mq + C_mα̇", "C_M_q", "", "1/rad",
@@ -232,7 +260,7 @@ FULL_MODEL_FIELDS = (
 of the fuller model (:mod:`rocket_sym.numeric.full_rocket`) that the report's assumptions 2-7 leave out."""
 
 FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS,
-                "full_model": FULL_MODEL_FIELDS}
+                "aircraft": AIRCRAFT_FIELDS, "full_model": FULL_MODEL_FIELDS}
 """The rocket file's tables and their fields."""
 
 PRIMARY_INPUTS = ("M", "I", "L", "A", "D", "T", "C_N_alpha", "C_M_alpha", "mu", "r_e", "epsilon", "rho_a", "V_1")

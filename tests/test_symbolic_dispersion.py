@@ -27,6 +27,10 @@ def test_numbered_formulas_are_dimensionless_results(eq_id):
 
 
 def test_ids_join_the_model_in_the_report_order():
+    from rocket_sym.symbolic.burnout import BURNOUT_ORDER
+    from rocket_sym.symbolic.forcing import FORCING_ORDER
+    from rocket_sym.symbolic.inputs import INPUT_ORDER
+
     ids = list(derive_all())
     start = ids.index(DISPERSION_ORDER[0])  # the rolling rocket's records follow (rocket_sym.symbolic.rolling)
     assert ids[start:start + len(DISPERSION_ORDER)] == list(DISPERSION_ORDER)

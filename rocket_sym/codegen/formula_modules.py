@@ -16,7 +16,13 @@ from __future__ import annotations
 from rocket_sym.codegen.names import function_name
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
-__all__ = ["parameters_module", "dispersion_module", "PARAMETER_FUNCTIONS"]
+__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module",
+           "PARAMETER_FUNCTIONS", "WINDOW_FUNCTIONS"]
+
+WINDOW_FUNCTIONS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
+                    "cross_flow_deviation_window", "cross_flow_dispersion_window", "gust_dispersion_window",
+                    "e_V_window")
+"""The windowed flows' functions of the dispersion module (:data:`rocket_sym.symbolic.formulas.WINDOW_FORMULAS`)."""
 
 PARAMETER_FUNCTIONS = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor", "V_1_for_tau1", "epsilon_for_B")
 """Functions the parameters module must define (an entry lacking one is regenerated)."""
@@ -59,8 +65,35 @@ def dispersion_module():
     types.ModuleType
         One function per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
         :func:`rocket_sym.codegen.names.function_name`), plus ``e_V(tau1, y_over_x, dy_over_x_dtau1)``,
-        ``time_of_tau(tau, k)`` and ``angle_of_attack(theta, ydot, tau)``; keyword arguments named after
+        ``time_of_tau(tau, k)``, ``angle_of_attack(theta, ydot, tau)`` and :data:`WINDOW_FUNCTIONS`; keyword arguments named after
         the report's symbols (SI, angles in radians, results in mils where the formula gives mils).
     """
     return cached_numpy_module("dispersion", _dispersion,
-                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau", "angle_of_attack"))
+                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau", "angle_of_attack",
+                                         *WINDOW_FUNCTIONS))
+
+
+def _burnout():
+    from rocket_sym.symbolic.formulas import burnout_formulas
+
+    return _formulas(burnout_formulas(), str)
+
+
+def _rocket_options():
+    from rocket_sym.symbolic.formulas import rocket_option_formulas
+
+    return _formulas(rocket_option_formulas(), str)
+
+
+def burnout_module():
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.burnout_formulas` (one function per id)."""
+    return cached_numpy_module("burnout", _burnout,
+                               expected=("burnout_tau", "burnout_distance", "burnout_speed", "burnt_mass_fraction",
+                                         "flight_path_angle"))
+
+
+def rocket_options_module():
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.rocket_option_formulas`:
+    ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``."""
+    return cached_numpy_module("rocket_options", _rocket_options,
+                               expected=("epsilon_from_misalignment", "C_M_alpha_from_margin"))

@@ -12,7 +12,7 @@ to add one.
 Examples
 --------
 >>> sorted(MODELS)
-['full', 'planar', 'rolling']
+['full', 'planar', 'rolling', 'window']
 >>> model_system("planar").state_names
 ('y', 'ydot', 'theta', 'thetadot')
 """
@@ -119,6 +119,16 @@ MODELS: dict[str, Model] = {
         steps=StepRule(steps_per_xi=4 / 3, core_steps_per_xi=4 / 3, core_tau1=(0.0, 0.0), min_steps=16,
                        max_steps=2**20, bucket=1, chunk=CHUNK),
         bounds={},
+        readouts={},
+    ),
+    # The planar model with a lateral air velocity ŵ (cross flow, gust) as a fourth parameter
+    # (rocket_sym/symbolic/forcing.py); flown through the window only, the planar model after it.  Its
+    # right-hand side is the planar one plus Kτŵ and −τŵ, so the planar step rule and bounds hold.
+    "window": Model(
+        system="rocket_sym.symbolic.forcing:window_system",
+        steps=STEP_RULE,
+        bounds={c.name: Bound(c.low, c.high, c.why_low, c.why_high) for c in CASE_INPUTS
+                if c.name in ("K", "J", "B") and c.low is not None},
         readouts={},
     ),
 }

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
@@ -90,6 +91,45 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
                           length=REFERENCE_LENGTH)
     return DriftRatios(float(values[0]), float(values[1]), float(slope.d_tau1), float(values[2]),
                        float(values[3]))
+
+
+BURNOUT_STEP = 1e-4
+"""Relative step in τ₁ of the central difference for d(y/x)/dτ₁ at burnout (t_b fixed, so ℓ_b moves with
+τ₁); with the integrator's 1e-9 the slope is good to about 1e-5."""
+
+
+def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_cycle: float) -> dict:
+    """The unit cases at burnout (x − x₁ = ℓ_b), for the same error formulas: their y/x and their
+    flight-path angle γ = ẏ/τ there (the direction the rocket coasts in, the limit of y/x far beyond).
+
+    Parameters
+    ----------
+    K, J, tau1 : float
+    tau_b : float
+        τ at burnout; τ_b − τ₁ = k^(1/4) t_b stays fixed when V₁ (so τ₁) varies.
+    one_cycle : float
+        The off-axis thrust's y/x after one yaw cycle (unchanged).
+
+    Returns
+    -------
+    dict
+        ``{"y_over_x": DriftRatios, "flight_path_angle": DriftRatios}``.
+    """
+    from rocket_sym.numeric.budget import generated as burnout_formulas
+    from rocket_sym.numeric.window import planar_at
+
+    h = BURNOUT_STEP * tau1
+    t1 = np.array([tau1, tau1, tau1, tau1 - h, tau1 + h])
+    ell = ((t1 + (tau_b - tau1)) ** 2 - t1**2) / 2
+    end = planar_at(K, J, np.array([0.0, 0.0, 1.0, 0.0, 0.0]), t1, np.array([1.0, 0.0, 0.0, 0.0, 0.0]),
+                    np.array([0.0, 1.0, 0.0, 1.0, 1.0]), ell)
+    out = {}
+    for key, values in (("y_over_x", np.asarray(end["y"]) / ell),
+                        ("flight_path_angle", np.asarray(burnout_formulas().flight_path_angle(
+                            ydot=end["ydot"], tau=end["tau"]), float))):
+        out[key] = DriftRatios(float(values[0]), float(values[1]), float((values[4] - values[3]) / (2 * h)),
+                               float(values[2]), one_cycle)
+    return out
 
 
 @dataclass(frozen=True)
@@ -183,6 +223,15 @@ class Assessment:
         ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
     rolled : RolledError or None
         The two-plane model at the rocket's ω̂ (:mod:`rocket_sym.numeric.roll_error`).
+    burnout : Burnout or None
+        Where the motor stops (with a burn time).
+    at_burnout : dict
+        ``{error id: {"y_over_x": mils, "flight_path_angle": mils}}``: the same formulas with the unit cases'
+        y/x and flight-path angle at burnout.
+    checks : list of Check
+        The checks of the report's assumptions (:mod:`rocket_sym.numeric.budget`).
+    total : dict
+        :func:`rocket_sym.numeric.budget.total` of the sources, with ``evaluated_at`` and ``why``.
     """
 
     parameters: Parameters
@@ -193,6 +242,10 @@ class Assessment:
     warnings: list = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
     rolled: object = None
+    burnout: object = None
+    at_burnout: dict = field(default_factory=dict)
+    checks: list = field(default_factory=list)
+    total: dict = field(default_factory=dict)
 
 
 def assess(rocket) -> Assessment:
@@ -215,7 +268,7 @@ def assess(rocket) -> Assessment:
     p = rocket_parameters(rocket)
     drift = drift_ratios(p.K, p.J, p.tau1)
     d = rocket.disturbances
-    errors, warnings = [], []
+    warnings = list(rocket.notices)
     grid = {}
     for name, (low, high) in GRID.items():
         value = getattr(p, name)
@@ -225,17 +278,77 @@ def assess(rocket) -> Assessment:
             warnings.append(f"{name} = {value:.4g} is outside the report's grid [{low}, {high}]: computed "
                             "all the same (the equations hold; the report's tables and fits do not cover it)")
 
-    roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1) if d.roll_rate else None
+    roll = None
+    burn = burnout(rocket, p)
+    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
+    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
+    if d.roll_rate:  # the report's heuristic R_Ω, kept for comparison (the error is the two-plane model's)
+        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
     rolled = None
     if d.roll_rate or rocket.trim_angle:
         # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
         rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
                               inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
                               trim_angle=rocket.trim_angle)
+    situation = Situation(rocket, p, drift, roll, rolled, burn)
+    errors, source_warnings = _evaluate_sources(situation)
+    warnings.extend(source_warnings)
+    at_burnout = {}
+    if burn is not None:
+        # The same table, with the unit cases taken at burnout: their y/x and their flight-path angle.
+        at_b = drift_ratios_at_burnout(p.K, p.J, p.tau1, burn.tau_b, drift.off_axis_thrust_one_cycle)
+        for key, drift_b in at_b.items():
+            for e in _evaluate_sources(Situation(rocket, p, drift_b, roll, rolled, burn, key))[0]:
+                at_burnout.setdefault(e.id, {})[key] = e.mils
+    peaks = _peak_angles(situation)
+    end_speed = burn.speed if burn is not None else float(
+        generated().burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=float(
+            formulas().flight_time(ell=REFERENCE_LENGTH, k=p.k_per_s4, tau1=p.tau1))))
+    found = checks(rocket, p, burn, peaks, LARGE_ANGLE, end_speed,
+                   "burnout" if burn is not None else "x − x₁ = 36 (thrust throughout)")
+    for source, angle in peaks.items():
+        if angle > LARGE_ANGLE:
+            warnings.append(f"{source}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
+                            "linearised forces (small angles) are at risk and the error is an estimate "
+                            f"(assumption 3: \"{ASSUMPTIONS[3]}\")")
+    warnings.extend(c.message for c in found if not c.ok and c.id != "peak_angle_of_attack")
+    combined = _total(errors, at_burnout, roll, burn)
+    return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled, burn, at_burnout, found, combined)
 
-    situation = Situation(rocket, p, drift, roll, rolled)
+
+def _total(errors, at_burnout: dict, roll, burn) -> dict:
+    """The total of :func:`rocket_sym.numeric.budget.total`: one source per physical cause."""
+    mils = {e.id: e.mils for e in errors}
+    # With a roll rate the off-axis-thrust error is the two-plane model's (valid at any roll rate).
+    off_axis = "off_axis_thrust_rolled" if "off_axis_thrust_rolled" in mils else "off_axis_thrust"
+    dispersion = (off_axis, "weathercocking_dispersion",
+                  "cross_flow_dispersion_window" if "cross_flow_dispersion_window" in mils else
+                  "cross_flow_dispersion_slope",
+                  "gust_dispersion_window" if "gust_dispersion_window" in mils else "gust_dispersion")
+    deviation = ("weathercocking_deviation",
+                 "cross_flow_deviation_window" if "cross_flow_deviation_window" in mils else "cross_flow_deviation",
+                 "yaw_rate_deviation")
+    if burn is None:
+        out = total(mils, dispersion, deviation)
+        out["evaluated_at"] = "x − x₁ = 36"
+        out["why"] = ("no burn time given: the report's point, 5.73 yaw cycles with the thrust on (assumption 7)")
+    else:
+        out = total({k: v["flight_path_angle"] for k, v in at_burnout.items()}, dispersion, deviation)
+        out["evaluated_at"] = "burnout (flight-path angle)"
+        out["why"] = ("with a burn time the thrust stops at burnout: the report's x − x₁ = 36 with thrust "
+                      "throughout is not this rocket's flight. After burnout the rocket coasts along its "
+                      "velocity, so the direction of flight at burnout (the flight-path angle) is the error "
+                      "that reaches the target, the limit of y/x far beyond burnout; y/x at burnout is "
+                      "shown beside it (the coast itself, with drag, is the fuller model's); a rolled off-axis-thrust "
+                      "error is the two-plane model's at x − x₁ = 36, not re-flown to burnout")
+    return out
+
+
+def _evaluate_sources(situation: Situation) -> tuple[list, list]:
+    """Every source of :data:`SOURCES` whose needs the rocket meets, evaluated on ``situation``."""
+    errors, warnings = [], []
     for source in SOURCES:
-        if not satisfied(source.needs, rocket):
+        if not satisfied(source.needs, situation.rocket):
             continue
         inputs = source.inputs(situation)
         title = source.title(situation) if callable(source.title) else source.title
@@ -243,12 +356,7 @@ def assess(rocket) -> Assessment:
                                     source.formula, inputs))
         if source.warnings is not None:
             warnings.extend(source.warnings(situation, inputs))
-    peaks = _peak_angles(situation)
-    for label, angle in peaks.items():
-        if angle > LARGE_ANGLE:
-            warnings.append(f"{label}: the angle of attack reaches {angle:.3g} rad (> {LARGE_ANGLE} rad); the "
-                            "linearised forces (small angles) are at risk and the error is an estimate")
-    return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled)
+    return errors, warnings
 
 
 def _peak_angles(situation: Situation) -> dict:

@@ -21,6 +21,9 @@ cross flow dispersion           (42); general (slope of fig.    θ_F, C, ΔV₁/
                                 13)
 gust                            (43)                            v, G
 yaw rate at firing              ``yaw_rate_deviation``          (dθ/dt)₁
+cross flow as it acts           ``cross_flow_deviation_window``  θ_F, C
+                                ``cross_flow_dispersion_window`` θ_F, C, ΔV₁/V₁ (e_V from the same model)
+gust as it acts                 ``gust_dispersion_window``      v, G
 ==============================  ==============================  ==========================================
 
 Examples
@@ -37,7 +40,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from rocket_sym.numeric.dispersion import formulas
+from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, formulas
 
 __all__ = ["field_value", "satisfied", "Situation", "ErrorSource", "Disturbance", "SOURCES", "DISTURBANCES"]
 
@@ -114,6 +117,11 @@ class Situation:
     rolled : rocket_sym.numeric.roll_error.RolledError or None
         The two-plane model at the rocket's ω̂ (0 without a roll rate), when a roll rate or a trim angle
         is given.
+    burnout : rocket_sym.numeric.budget.Burnout or None
+        Where the motor stops, when a burn time is given.
+    at : str or None
+        Where the sources are evaluated: None at x − x₁ = 36 (the report's point); ``"y_over_x"`` or
+        ``"flight_path_angle"`` at burnout (``drift`` then holds the unit cases' values there).
     """
 
     rocket: object
@@ -121,6 +129,8 @@ class Situation:
     drift: object
     roll: object
     rolled: object = None
+    burnout: object = None
+    at: str | None = None
 
     def formula(self, name: str, inputs: dict) -> float:
         """Evaluate the generated formula ``name`` (:func:`rocket_sym.numeric.dispersion.formulas`).
@@ -302,6 +312,114 @@ _ALPHA_A = ("disturbances.aircraft_angle_of_attack",)
 _CROSS_FLOW = ("disturbances.cross_flow_angle", "disturbances.cross_flow_distance")
 _GUST = ("disturbances.gust_speed", "disturbances.gust_length")
 
+# --- the cross flow and the gust as they act (rocket_sym.symbolic.forcing, issue 11) ---------------------
+
+def _window_pick(s: Situation, r) -> tuple[float, float | None]:
+    """(y/x)_w and its slope at the situation's point: x − x₁ = 36, or burnout (y/x or flight-path angle)."""
+    if s.at is None:
+        return r.y_over_x, r.slope
+    return r.at_burnout[s.at], r.at_burnout[f"{s.at}_slope"]
+
+
+def _burnout_of_tau1(s: Situation):
+    if s.burnout is None:
+        return None
+    rise = s.burnout.tau_b - s.parameters.tau1  # k^(1/4) t_b: fixed when V₁ (so τ₁) varies
+
+    def ell_b(tau1):
+        return ((tau1 + rise) ** 2 - tau1**2) / 2
+    return ell_b
+
+
+def _difference(window: float, report: float) -> float:
+    return 100.0 * (window / report - 1.0) if report else float("nan")
+
+
+def _cross_flow_window(s: Situation) -> dict:
+    from rocket_sym.numeric.window import generated, window_response
+
+    d, p, g = s.rocket.disturbances, s.parameters, generated()
+
+    def ell(tau1):
+        return float(g.cross_flow_window_length(C=d.cross_flow_distance, lambda_=p.lambda_m, tau1=tau1))
+
+    r = window_response(p.K, p.J, p.tau1, ell, REFERENCE_LENGTH, _burnout_of_tau1(s), slope=True)
+    y, slope = _window_pick(s, r)
+    dev = float(g.cross_flow_deviation_window(theta_F=d.cross_flow_angle, tau1=p.tau1, y_over_x_w=y))
+    report = abs(s.formula("eq41", _cross_flow(s)))
+    return {"theta_F": d.cross_flow_angle, "C": d.cross_flow_distance, "lambda_": p.lambda_m, "tau1": p.tau1,
+            "w_hat": float(g.cross_flow_w_hat(theta_F=d.cross_flow_angle, tau1=p.tau1)),
+            "window_length": r.window_length, "y_over_x_w": y, "dy_over_x_w_dtau1": slope,
+            "direction": "against the flow" if dev < 0 else "with the flow",
+            "report_mils": report, "difference_percent": _difference(abs(dev), report)}
+
+
+def _cross_flow_window_size(s: Situation, inputs: dict) -> float:
+    from rocket_sym.numeric.window import generated
+
+    return abs(float(generated().cross_flow_deviation_window(theta_F=inputs["theta_F"], tau1=inputs["tau1"],
+                                                             y_over_x_w=inputs["y_over_x_w"])))
+
+
+def _cross_flow_window_dispersion(s: Situation) -> dict:
+    from rocket_sym.numeric.window import generated
+
+    inputs = _cross_flow_window(s)
+    dV = s.rocket.disturbances.launch_speed_variation
+    e_V = float(generated().e_V_window(tau1=inputs["tau1"], y_over_x_w=inputs["y_over_x_w"],
+                                       dy_over_x_w_dtau1=inputs["dy_over_x_w_dtau1"]))
+    m = abs(float(generated().cross_flow_dispersion_window(theta_F=inputs["theta_F"], tau1=inputs["tau1"],
+                                                           y_over_x_w=inputs["y_over_x_w"], e_V_w=e_V,
+                                                           dV1_over_V1=dV)))
+    report = abs(s.formula("eq42", _cross_flow_dispersion(s)))
+    return {**inputs, "dV1_over_V1": dV, "e_V_w": e_V, "report_e_V": 1.0, "report_mils": report,
+            "difference_percent": _difference(m, report), "report_under_estimates": e_V > 1}
+
+
+def _cross_flow_window_dispersion_size(s: Situation, inputs: dict) -> float:
+    from rocket_sym.numeric.window import generated
+
+    return abs(float(generated().cross_flow_dispersion_window(
+        theta_F=inputs["theta_F"], tau1=inputs["tau1"], y_over_x_w=inputs["y_over_x_w"], e_V_w=inputs["e_V_w"],
+        dV1_over_V1=inputs["dV1_over_V1"])))
+
+
+def _e_V_title(s: Situation) -> str:
+    title = "cross flow dispersion as it acts (e_V from the same model), beside (42)"
+    e_V = _cross_flow_window_dispersion(s)["e_V_w"]
+    return title + (f" — (42)'s e_V = 1 UNDER-ESTIMATES: e_V = {e_V:.3g}" if e_V > 1 else "")
+
+
+def _e_V_warning(s: Situation, inputs: dict) -> list:
+    e_V = inputs["e_V_w"]
+    if not e_V > 1:
+        return []
+    return [f"cross flow: the dispersion slope from the windowed model is e_V = {e_V:.3g} > 1, so the report's "
+            f"'safer assumption' e_V = 1 in (42) under-estimates the dispersion by a factor {e_V:.3g}"]
+
+
+def _gust_window(s: Situation) -> dict:
+    from rocket_sym.numeric.window import generated, window_response
+
+    p, g, base = s.parameters, generated(), _gust_base(s)
+    ell = float(g.gust_window_length(G=base["G"], lambda_=p.lambda_m))
+    r = window_response(p.K, p.J, p.tau1, lambda tau1: ell, REFERENCE_LENGTH, _burnout_of_tau1(s))
+    y = r.y_over_x if s.at is None else r.at_burnout[s.at]
+    args = {k: base[k] for k in ("M", "T", "lambda_", "v")}
+    m = float(g.gust_dispersion_window(y_over_x_w=y, **args))
+    report = abs(s.formula("eq43", {**base, "y_over_x": s.drift.yaw_rate}))
+    return {**args, "G": base["G"], "w_hat": float(g.gust_w_hat(**args)), "window_length": ell, "y_over_x_w": y,
+            "direction": "against the gust" if m < 0 else "with the gust", "report_mils": report,
+            "difference_percent": _difference(abs(m), report)}
+
+
+def _gust_window_size(s: Situation, inputs: dict) -> float:
+    from rocket_sym.numeric.window import generated
+
+    return abs(float(generated().gust_dispersion_window(
+        y_over_x_w=inputs["y_over_x_w"], **{k: inputs[k] for k in ("M", "T", "lambda_", "v")})))
+
+
 SOURCES: tuple[ErrorSource, ...] = (
     ErrorSource("off_axis_thrust", "off-axis thrust without roll, after 5.73 yaw cycles", "dispersion",
                 "off_axis_thrust_error", _THRUST, _off_axis("off_axis_thrust"),
@@ -339,8 +457,18 @@ SOURCES: tuple[ErrorSource, ...] = (
     ErrorSource("yaw_rate_deviation", "yaw rate at firing", "deviation", "yaw_rate_deviation",
                 ("disturbances.initial_yaw_rate",), _yaw_rate_at_firing,
                 _formula("yaw_rate_deviation", absolute=False), None),
+    # the cross flow and the gust as they act (rocket_sym.symbolic.forcing), beside (41)-(43)
+    ErrorSource("cross_flow_deviation_window", "cross flow as it acts (sight correction), beside (41)",
+                "deviation", "cross_flow_deviation_window", _CROSS_FLOW, _cross_flow_window,
+                _cross_flow_window_size, None),
+    ErrorSource("cross_flow_dispersion_window", _e_V_title, "dispersion", "cross_flow_dispersion_window",
+                (*_CROSS_FLOW, "disturbances.launch_speed_variation"), _cross_flow_window_dispersion,
+                _cross_flow_window_dispersion_size, _e_V_warning),
+    ErrorSource("gust_dispersion_window", "atmospheric gust as it acts, beside (43)", "dispersion",
+                "gust_dispersion_window", _GUST, _gust_window, _gust_window_size, None),
 )
 """Every error source, in the order ``assess`` reports them."""
+
 
 DISTURBANCES: tuple[Disturbance, ...] = (
     Disturbance("weathercocking", _ALPHA_A, "yaw_angle",

@@ -1,14 +1,17 @@
 """The physical-data boundary: a rocket description file (TOML) read with pint into SI floats.
 
-The file has three tables (schema in ``docs/contracts.md``):
+The file has three tables (schema in ``docs/contracts.md``; every field in ``docs/rocket-file.md``), and
+optionally ``[aircraft]`` (α_A by (32)-(33)); alternative forms (static margin, misalignment angle,
+propellant mass) and renamed fields are resolved by :mod:`rocket_sym.numeric.rocket_options`:
 
 * ``[rocket]``: mass M, transverse inertia I, length L, reference area A and diameter D, thrust T,
   C_Nα and C_Mα (per radian), optionally the mass flow rate μ with either the jet-damping radius r_e
-  (``jet_damping_radius``) or R_e and R_B (``nozzle_flow_radius``, ``burning_surface_radius``; r_e² =
-  R_e² − R_B²), the thrust offset ε (``thrust_offset``, moment arm / L), and for the rolling rocket the
-  trim angle δ_t (``trim_angle``: the aerodynamic axis tilted from the thrust axis by a fin misalignment
-  or a bent body; a property of the rocket as built, like ε, so it belongs here) and the roll inertia
-  I_x (``axial_inertia``, for the gyroscopic term);
+  (``jet_damping_radius``) or R_e and R_B (``jet_exit_distance``, ``burning_surface_gyration_radius``; r_e² =
+  R_e² − R_B²), the thrust offset ε (``thrust_offset``, moment arm / L), the burn time, and for the rolling
+  rocket the trim angle δ_t (``trim_angle``: the aerodynamic axis tilted from the thrust axis by a fin
+  misalignment or a bent body; a property of the rocket as built, like ε, so it belongs here) and the roll
+  inertia I_x (``axial_inertia``, for the gyroscopic term);
+* ``[full_model]`` (optional): the fuller model's data (drag, pitch damping, ..., a thrust curve);
 * ``[launch]``: launching speed V₁ and air density ρ_a;
 * ``[disturbances]`` (optional): the error sources of equations (31)-(43) and the roll rate Ω;
 * ``[uncertainty]`` (optional): one standard deviation of uncertain inputs, for ``rocket-sym montecarlo``
@@ -45,14 +48,17 @@ from functools import cache
 from pathlib import Path
 
 from rocket_sym.errors import InputError
-from rocket_sym.notation import DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, ROCKET_FIELDS, Field
+from rocket_sym.notation import AIRCRAFT_FIELDS, DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, \
+    ROCKET_FIELDS, Field
 from rocket_sym.numeric.input_limits import check_magnitude, check_quantity_text, read_rocket_text
+from rocket_sym.numeric.rocket_options import Aircraft, renamed, resolve
 
 __all__ = [
     "Field",
     "ROCKET_FIELDS",
     "LAUNCH_FIELDS",
     "DISTURBANCE_FIELDS",
+    "AIRCRAFT_FIELDS",
     "Rocket",
     "Launch",
     "Disturbances",
@@ -133,8 +139,18 @@ class Rocket:
     disturbances : Disturbances
     given : dict
         ``{"rocket.mass": "18.5 lb", ...}``: each input as written, for the echo.
-    nozzle_flow_radius, burning_surface_radius : float or None
+    jet_exit_distance, burning_surface_gyration_radius : float or None
         R_e and R_B, m, when given.
+    static_margin, thrust_misalignment_angle, nozzle_exit_distance, propellant_mass : float or None
+        The alternative forms, when given (C_Mα and ε are then computed from them).
+    burn_time : float or None
+        t_b, s, from launch to burnout (given, or propellant_mass / mass_flow_rate); None: not given.
+    aircraft : Aircraft or None
+        The ``[aircraft]`` table.
+    notices : tuple of str
+        Remarks on the file (old field names read).
+    origin : dict
+        ``{"rocket.CM_alpha": "(from static_margin ...)", ...}``: values computed from another form.
     uncertainty_table : dict
         The ``[uncertainty]`` table as written (``{"rocket.mass": "1 %", ...}``, dotted keys flattened),
         already checked; :func:`rocket_sym.numeric.uncertainty.uncertainty_of` reads it.
@@ -160,8 +176,16 @@ class Rocket:
     launch: "Launch"
     disturbances: "Disturbances"
     given: dict
-    nozzle_flow_radius: float | None = None
-    burning_surface_radius: float | None = None
+    jet_exit_distance: float | None = None
+    burning_surface_gyration_radius: float | None = None
+    static_margin: float | None = None
+    thrust_misalignment_angle: float | None = None
+    nozzle_exit_distance: float | None = None
+    burn_time: float | None = None
+    propellant_mass: float | None = None
+    aircraft: Aircraft | None = None
+    notices: tuple = ()
+    origin: dict | None = None
     uncertainty_table: dict = field(default_factory=dict)
     trim_angle: float = 0.0
     axial_inertia: float = 0.0
@@ -190,11 +214,11 @@ class Rocket:
         Returns
         -------
         dict of str to tuple of str
-            ``{"M": ("rocket.mass",), ..., "r_e": ("rocket.nozzle_flow_radius",
-            "rocket.burning_surface_radius"), ...}`` (r_e from R_e and R_B when they were given).
+            ``{"M": ("rocket.mass",), ..., "r_e": ("rocket.jet_exit_distance",
+            "rocket.burning_surface_gyration_radius"), ...}`` (r_e from R_e and R_B when they were given).
         """
-        radius = (("rocket.nozzle_flow_radius", "rocket.burning_surface_radius")
-                  if "rocket.nozzle_flow_radius" in self.given else ("rocket.jet_damping_radius",))
+        radius = (("rocket.jet_exit_distance", "rocket.burning_surface_gyration_radius")
+                  if "rocket.jet_exit_distance" in self.given else ("rocket.jet_damping_radius",))
         return {"M": ("rocket.mass",), "I": ("rocket.transverse_inertia",), "L": ("rocket.length",),
                 "A": ("rocket.reference_area",), "D": ("rocket.reference_diameter",),
                 "T": ("rocket.thrust",), "C_N_alpha": ("rocket.CN_alpha",), "C_M_alpha": ("rocket.CM_alpha",),
@@ -210,11 +234,15 @@ class Rocket:
         dict
         """
         out = {}
+        origin = self.origin or {}
         for prefix, table, obj in (("rocket", ROCKET_FIELDS, self), ("launch", LAUNCH_FIELDS, self.launch),
-                                   ("disturbances", DISTURBANCE_FIELDS, self.disturbances)):
+                                   ("disturbances", DISTURBANCE_FIELDS, self.disturbances),
+                                   ("aircraft", AIRCRAFT_FIELDS, self.aircraft)):
             for f in table:
                 key = f"{prefix}.{f.key}"
-                if f.key in _DERIVED_OR_DEFAULTED:
+                if key in origin and key not in self.given:
+                    given = origin[key]
+                elif f.key in _DERIVED_OR_DEFAULTED and prefix == "rocket":
                     given = self.given.get(key, _DERIVED_OR_DEFAULTED[f.key](self.given))
                 elif key in self.given:
                     given = self.given[key]
@@ -226,7 +254,7 @@ class Rocket:
 
 
 def _r_e_origin(given: dict) -> str:
-    return "(from R_e² − R_B²)" if "rocket.nozzle_flow_radius" in given else "(not given: 0)"
+    return "(from R_e² − R_B²)" if "rocket.jet_exit_distance" in given else "(not given: 0)"
 
 
 _DERIVED_OR_DEFAULTED = {
@@ -345,7 +373,7 @@ def _parse(f: Field, where: str, raw):
     return value
 
 
-def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dict[str, str]]:
+def _table(data: dict, name: str, required: bool, given_notices: list) -> tuple[dict[str, float], dict[str, str]]:
     raw = data.get(name)
     if raw is None:
         if required:
@@ -353,6 +381,8 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
         return {}, {}
     if not isinstance(raw, dict):
         raise InputError(f"{name} must be a table [{name}], got {raw!r}")
+    raw, notices = renamed(name, raw)
+    given_notices.extend(notices)
     known = {f.key: f for f in FIELD_TABLES[name]}
     extra = {"rocket": ("name",), "full_model": ("thrust_curve",)}.get(name, ())
     for key in raw:
@@ -374,22 +404,22 @@ def _table(data: dict, name: str, required: bool) -> tuple[dict[str, float], dic
 def _jet_damping_radius(values: dict[str, float]) -> float:
     """r_e from the given radii; r_e² = R_e² − R_B² (list of symbols)."""
     direct = values.get("jet_damping_radius")
-    R_e, R_B = values.get("nozzle_flow_radius"), values.get("burning_surface_radius")
+    R_e, R_B = values.get("jet_exit_distance"), values.get("burning_surface_gyration_radius")
     if direct is not None:
         if R_e is not None or R_B is not None:
-            raise InputError("rocket.jet_damping_radius (r_e) given together with rocket.nozzle_flow_radius/"
-                             "burning_surface_radius: give r_e directly or R_e and R_B, not both")
+            raise InputError("rocket.jet_damping_radius (r_e) given together with rocket.jet_exit_distance/"
+                             "burning_surface_gyration_radius: give r_e directly or R_e and R_B, not both")
         return direct
     if (R_e is None) != (R_B is None):
-        missing = "burning_surface_radius" if R_B is None else "nozzle_flow_radius"
+        missing = "burning_surface_gyration_radius" if R_B is None else "jet_exit_distance"
         raise InputError(f"missing field rocket.{missing}: R_e and R_B go together (r_e² = R_e² − R_B²)")
     if R_e is None:
         if values.get("mass_flow_rate", 0.0) > 0:
-            raise InputError("missing field rocket.jet_damping_radius (or rocket.nozzle_flow_radius and "
-                             "rocket.burning_surface_radius): mass_flow_rate needs the jet-damping radius")
+            raise InputError("missing field rocket.jet_damping_radius (or rocket.jet_exit_distance and "
+                             "rocket.burning_surface_gyration_radius): mass_flow_rate needs the jet-damping radius")
         return 0.0
     if R_e < R_B:
-        raise InputError(f"rocket.nozzle_flow_radius = {R_e:.6g} m is below rocket.burning_surface_radius "
+        raise InputError(f"rocket.jet_exit_distance = {R_e:.6g} m is below rocket.burning_surface_gyration_radius "
                          f"= {R_B:.6g} m: r_e² = R_e² − R_B² would be negative (expected R_e >= R_B)")
     return math.sqrt(R_e**2 - R_B**2)
 
@@ -418,16 +448,20 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     for key in data:
         if key not in FIELD_TABLES and key != "uncertainty":
             raise _unknown("table", "", key, [*FIELD_TABLES, "uncertainty"])
-    rocket, given = _table(data, "rocket", True)
-    launch, given_launch = _table(data, "launch", True)
-    disturbances, given_dist = _table(data, "disturbances", False)
-    full_model, given_full = _table(data, "full_model", False)
-    given.update(given_launch)
-    given.update(given_dist)
-    given.update(given_full)
+    notices: list = []
+    rocket, given = _table(data, "rocket", True, notices)
+    launch, given_launch = _table(data, "launch", True, notices)
+    disturbances, given_dist = _table(data, "disturbances", False, notices)
+    aircraft, given_aircraft = _table(data, "aircraft", False, notices)
+    full_model, given_full = _table(data, "full_model", False, notices)
+    for part in (given_launch, given_dist, given_aircraft, given_full):
+        given.update(part)
     curve = (data.get("full_model") or {}).get("thrust_curve")
     if curve is not None and not isinstance(curve, str):
         raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
+    chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
+    disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
+    launch = {**launch, "speed": chosen["launch_speed"]}
     name = data["rocket"].get("name", source)
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
@@ -435,15 +469,20 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     built = Rocket(
         name=name,
         **{k: rocket[k] for k in ("mass", "transverse_inertia", "length", "reference_area",
-                                  "reference_diameter", "thrust", "CN_alpha", "CM_alpha")},
+                                  "reference_diameter", "thrust", "CN_alpha")},
+        CM_alpha=chosen["CM_alpha"],
         mass_flow_rate=rocket.get("mass_flow_rate", 0.0),
         jet_damping_radius=r_e,
-        thrust_offset=rocket.get("thrust_offset", 0.0),
+        thrust_offset=chosen["thrust_offset"],
         launch=Launch(**launch),
         disturbances=Disturbances(**disturbances),
         given=given,
-        nozzle_flow_radius=rocket.get("nozzle_flow_radius"),
-        burning_surface_radius=rocket.get("burning_surface_radius"),
+        **{k: rocket.get(k) for k in ("jet_exit_distance", "burning_surface_gyration_radius", "static_margin",
+                                      "thrust_misalignment_angle", "nozzle_exit_distance", "propellant_mass")},
+        burn_time=chosen["burn_time"],
+        aircraft=chosen["aircraft"],
+        notices=tuple(notices),
+        origin=dict(chosen["origin"]),
         trim_angle=rocket.get("trim_angle", 0.0),
         axial_inertia=rocket.get("axial_inertia", 0.0),
         full_model=full_model,

@@ -18,7 +18,8 @@ from rocket_sym.notation import PRIMARY_INPUTS
 from rocket_sym.symbolic.quantities import Q, S, latex, t, tau
 from rocket_sym.symbolic.scaling import derive_scaling
 
-__all__ = ["FormulaRecord", "PARAMETER_NAMES", "parameter_formulas", "dispersion_formulas"]
+__all__ = ["FormulaRecord", "PARAMETER_NAMES", "parameter_formulas", "dispersion_formulas", "WINDOW_FORMULAS",
+           "window_formulas_records", "burnout_formulas", "rocket_option_formulas"]
 
 PARAMETER_NAMES = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor")
 """Keys of :func:`~rocket_sym.symbolic.parameters.parameter_definitions`, one generated function each."""
@@ -98,12 +99,15 @@ def dispersion_formulas() -> list[FormulaRecord]:
     list of FormulaRecord
         One per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
         :func:`rocket_sym.codegen.names.function_name` when generated), then ``e_V``,
-        ``angle_of_attack``, ``time_of_tau``.
+        ``angle_of_attack``, ``time_of_tau``, then the windowed flows' :data:`WINDOW_FORMULAS`.
 
     Examples
     --------
-    >>> [f.name for f in dispersion_formulas()][-3:]
+    >>> names = [f.name for f in dispersion_formulas()]
+    >>> names[-len(WINDOW_FORMULAS) - 3:-len(WINDOW_FORMULAS)]
     ['e_V', 'angle_of_attack', 'time_of_tau']
+    >>> tuple(names[-len(WINDOW_FORMULAS):]) == WINDOW_FORMULAS
+    True
     """
     from rocket_sym.symbolic.derived import solve_unique
     from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
@@ -138,6 +142,50 @@ def dispersion_formulas() -> list[FormulaRecord]:
                              latex(sp.Eq(S.alpha, alpha))))
     nine = derive_scaling()["9"].equation
     out.append(FormulaRecord("time_of_tau", (tau, S.k), solve_unique(nine, t), "Physical time t from τ (9)."))
-    if len(out) != len(DISPERSION_ORDER) + 3:
+    out.extend(window_formulas_records())
+    if len(out) != len(DISPERSION_ORDER) + 3 + len(WINDOW_FORMULAS):
         raise DerivationError("dispersion formulas out of step")
+    return out
+
+
+WINDOW_FORMULAS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
+                   "cross_flow_deviation_window", "cross_flow_dispersion_window", "gust_dispersion_window",
+                   "e_V_window")
+"""The cross flow and the gust as they act (:mod:`rocket_sym.symbolic.forcing`): ŵ and ℓ_w of each flow,
+the deviations in mils and e_V,w, generated with the dispersion formulas."""
+
+
+def _records(items, doc) -> list[FormulaRecord]:
+    return [FormulaRecord(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, doc(name), latex(rhs))
+            for name, rhs in items]
+
+
+def window_formulas_records() -> list[FormulaRecord]:
+    """:data:`WINDOW_FORMULAS` as records (from :func:`rocket_sym.symbolic.forcing.window_formulas`)."""
+    from rocket_sym.symbolic.forcing import derive_forcing, window_formulas
+
+    pieces = dict(window_formulas())
+    pieces["e_V_window"] = derive_forcing()["e_V_window"].equation.rhs
+    if tuple(pieces) != WINDOW_FORMULAS:
+        raise DerivationError(f"window formulas out of step: {tuple(pieces)}")
+    return _records(pieces.items(), lambda name: f"{name} (rocket_sym.symbolic.forcing): the flow as it acts.")
+
+
+def burnout_formulas() -> list[FormulaRecord]:
+    """τ_b, ℓ_b, V_b, the burnt mass fraction and the flight-path angle (:mod:`rocket_sym.symbolic.burnout`)."""
+    from rocket_sym.symbolic.burnout import derive_burnout
+
+    return [FormulaRecord(eq_id, tuple(sorted(d.equation.rhs.free_symbols, key=str)), d.equation.rhs,
+                          f"{d.title} ({eq_id}).", latex(d.equation)) for eq_id, d in derive_burnout().items()]
+
+
+def rocket_option_formulas() -> list[FormulaRecord]:
+    """ε from a thrust misalignment angle and C_Mα from a static margin (:mod:`rocket_sym.symbolic.inputs`)."""
+    from rocket_sym.symbolic.inputs import derive_inputs
+
+    out = []
+    for eq_id, name in (("thrust_misalignment", "epsilon_from_misalignment"), ("static_margin", "C_M_alpha_from_margin")):
+        d = derive_inputs()[eq_id]
+        out.append(FormulaRecord(name, tuple(sorted(d.equation.rhs.free_symbols, key=str)), d.equation.rhs,
+                                 f"{d.title} ({eq_id}).", latex(d.equation)))
     return out
