@@ -50,9 +50,10 @@ def test_total_is_the_root_sum_of_squares_of_the_sources_it_names(capsys):
     assert t["deviation_mils"] == pytest.approx(sum(abs(doc["errors"][n]["mils"]) for n in t["sources"]["deviation"]),
                                                 rel=1e-14)
     assert all(doc["errors"][n]["kind"] == "deviation" for n in t["sources"]["deviation"])
-    # one source per cause: never both (42) and the computed slope, never the rolled one in resonance
+    # one source per cause: never both (42) and the computed slope; with a roll rate the off-axis thrust is
+    # the two-plane model's rolled error (valid at any roll rate: no heuristic resonance band), not both
     assert "cross_flow_dispersion" not in names
-    assert doc["roll"]["resonance"] and "off_axis_thrust" in names and "off_axis_thrust_rolled" not in names
+    assert doc["roll"]["roll_rate"] > 0 and "off_axis_thrust_rolled" in names and "off_axis_thrust" not in names
     assert "one standard deviation" in t["rule"] and "root sum of squares" in t["rule"]
 
 
