@@ -13,9 +13,11 @@ roll).  ``roll_rate`` is per unit τ (ω̂ = Ω k^(−1/4)), ``roll_acceleration
 
 Examples
 --------
->>> from rocket_sym.numeric.api import drift_ratio
+>>> from rocket_sym.numeric.api import drift_ratio, rk8_drift_ratio
 >>> d = rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=0.0)
->>> abs(d - drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-12
+>>> abs(d - rk8_drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-12  # the planar model's RK8
+True
+>>> abs(d - drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-9  # the Taylor kernel
 True
 >>> round(abs(rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=20.0)), 4)
 0.0145
