@@ -369,6 +369,11 @@ def step_program(recurrence: TaylorRecurrence, order: int) -> StepProgram:
 def print_recurrence(r: Recurrence) -> str:
     """The right-hand side of one :class:`Recurrence` as C and Python both read it.
 
+    Parameters
+    ----------
+    r : Recurrence
+        One line of the derived recurrence (a Taylor coefficient of one state).
+
     Examples
     --------
     >>> print_recurrence(Recurrence("y_2", 0.5, (("a", "b"), ("c", None))))

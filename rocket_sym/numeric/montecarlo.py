@@ -130,6 +130,13 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
 def chunk_seed(seed: int, index: int) -> np.random.SeedSequence:
     """The random stream of chunk ``index``: ``SeedSequence(seed).spawn(index + 1)[index]``.
 
+    Parameters
+    ----------
+    seed : int
+        The run's seed (``--seed``).
+    index : int
+        The chunk's index, from 0.
+
     Examples
     --------
     >>> a = chunk_seed(7, 3).generate_state(2)

@@ -425,5 +425,5 @@ def pint_sample(rocket, model: Model, variates: np.ndarray, j: int):
         if key == "launch.speed" and "disturbances.launch_speed_variation" in z:
             f = next(f for f in model.factors if f.name == "disturbances.launch_speed_variation")
             magnitude = magnitude * (1 + f.sigma * z[f.name])
-        data[table][name] = magnitude if units is None else f"{magnitude!r} {units}"
+        data.setdefault(table, {})[name] = magnitude if units is None else f"{magnitude!r} {units}"
     return rocket_from_dict({k: v for k, v in data.items() if v or k != "disturbances"})

@@ -40,6 +40,11 @@ _CLASS_LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
 def impulse_class(total_impulse: float) -> str:
     """The motor class letter of a total impulse (A: 1.25 to 2.5 N s, each letter doubling; 1/2A below).
 
+    Parameters
+    ----------
+    total_impulse : float
+        Total impulse, N s.
+
     Examples
     --------
     >>> impulse_class(48.0), impulse_class(2.5), impulse_class(2.51)

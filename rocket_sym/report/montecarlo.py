@@ -287,7 +287,18 @@ def _fmt(value, digits=".3g"):
 
 
 def render_markdown(doc: dict) -> str:
-    """A person's view of :func:`montecarlo_document`."""
+    """A person's view of :func:`montecarlo_document`.
+
+    Parameters
+    ----------
+    doc : dict
+        The document of :func:`montecarlo_document`.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
     b = doc["linear_budget"]
     lines = [f"# {doc['rocket']}: Monte Carlo dispersion ({doc['model']} model)", "",
              f"{doc['samples']} samples, seed {doc['seed']}, {doc['chunks']} chunks of {doc['chunk_size']} "
@@ -402,7 +413,18 @@ def write_figures(result, out: Path) -> list[Path]:
 
 
 def run(args) -> int:
-    """``rocket-sym montecarlo ROCKET.toml ...``."""
+    """``rocket-sym montecarlo ROCKET.toml ...``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``rocket``, ``samples``, ``seed``, ``model``, ``workers``, ``scheduler``, ``format``, ``out``, ``sobol_samples``.
+
+    Returns
+    -------
+    int
+        The exit status, 0 (bad input raises InputError, exit 2).
+    """
     rocket = load_rocket(args.rocket)
     if args.workers is not None and args.scheduler is not None:
         raise InputError("--workers and --scheduler: give one (a local cluster, or an existing one)")

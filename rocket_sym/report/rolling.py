@@ -197,7 +197,22 @@ FIGURE_STEMS = ("rolling_reduction", "rolling_phase", "rolling_trim_resonance", 
 
 
 def rolling_figures(K=0.05, J=0.0, tau1=1.0):
-    """The four figures of the findings (matplotlib ``Figure`` objects, keyed by :data:`FIGURE_STEMS`)."""
+    """The four figures of the findings (matplotlib ``Figure`` objects, keyed by :data:`FIGURE_STEMS`).
+
+    Parameters
+    ----------
+    K : float
+        K of (17) of the example rocket.
+    J : float
+        J of (18).
+    tau1 : float
+        τ₁ of (24).
+
+    Returns
+    -------
+    dict of str to matplotlib.figure.Figure
+        Keyed by :data:`FIGURE_STEMS`.
+    """
     from matplotlib.figure import Figure
 
     figs = {}
@@ -261,7 +276,22 @@ def rolling_figures(K=0.05, J=0.0, tau1=1.0):
 
 
 def write_rolling_figures(out_dir, fmt: str = "png", dpi: int = 110) -> list:
-    """Write :func:`rolling_figures` as ``<stem>.<fmt>`` into ``out_dir``; returns the paths."""
+    """Write :func:`rolling_figures` as ``<stem>.<fmt>`` into ``out_dir``; returns the paths.
+
+    Parameters
+    ----------
+    out_dir : path-like
+        The output directory (created when missing).
+    fmt : str
+        ``png``, ``pdf`` or ``svg``.
+    dpi : int
+        Resolution of raster formats.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
     from rocket_sym.report.figures import _save
     from rocket_sym.report.output import output_directory
 

@@ -10,17 +10,27 @@ rocket file does not give and what stands in for it).  The computation is
 
 from __future__ import annotations
 
-import json
-
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS
 from rocket_sym.numeric.rocket import load_rocket
 from rocket_sym.numeric.validation import validate
+from rocket_sym.report.output import json_text
 
 __all__ = ["validate_document", "render_markdown", "run"]
 
 
 def validate_document(rocket) -> dict:
-    """The ``validate --format json`` document of a loaded rocket."""
+    """The ``validate --format json`` document of a loaded rocket.
+
+    Parameters
+    ----------
+    rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+
+    Returns
+    -------
+    dict
+        The linear and fuller value of each error source and each assumption's effect.
+    """
     return validate(rocket).to_dict()
 
 
@@ -29,7 +39,18 @@ def _fmt(value, spec=".3g"):
 
 
 def render_markdown(doc: dict) -> str:
-    """A person's view of :func:`validate_document`."""
+    """A person's view of :func:`validate_document`.
+
+    Parameters
+    ----------
+    doc : dict
+        The document of :func:`validate_document`.
+
+    Returns
+    -------
+    str
+        Markdown.
+    """
     keys = list(ASSUMPTIONS)
     lines = [f"# {doc['rocket']}: the linear theory against the fuller model", "",
              "Each error source of `assess`, in mils: the linear theory (the report's equations), the fuller "
@@ -59,8 +80,19 @@ def render_markdown(doc: dict) -> str:
 
 
 def run(args) -> int:
-    """``rocket-sym validate ROCKET.toml [--format markdown|json]``."""
+    """``rocket-sym validate ROCKET.toml [--format markdown|json]``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``rocket`` and ``format``.
+
+    Returns
+    -------
+    int
+        The exit status, 0 (bad input raises InputError, exit 2).
+    """
     doc = validate_document(load_rocket(args.rocket))
-    text = json.dumps(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
+    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
     print(text, end="" if text.endswith("\n") else "\n")
     return 0
