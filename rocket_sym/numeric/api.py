@@ -221,6 +221,21 @@ class Trajectory:
         ``y / (x - x1)`` at ``x - x1 = length`` (what :func:`drift_ratio` returns).
     n_steps : int
         RK8 steps taken.
+    thetadot : numpy.ndarray
+        Dimensionless yaw rate ``d theta / d tau`` (25), an integrated state.
+    ydot : numpy.ndarray
+        Dimensionless lateral velocity ``d y / d tau``, an integrated state.
+    alpha : numpy.ndarray
+        Angle of attack ``alpha = theta - ydot / tau``, radians, by the generated formula of
+        :func:`rocket_sym.numeric.dispersion.formulas` (``angle_of_attack``).
+
+    Examples
+    --------
+    >>> t = trajectory(K=0.05, J=0.0, B=0.0, tau1=1.0, theta1=1.0, points=5)
+    >>> t  # doctest: +ELLIPSIS
+    Trajectory(K=0.05, J=0, B=0, tau1=1, theta1=1, thetadot1=0, length=36; 5 samples, ...)
+    >>> float(t.alpha[0]) == t.theta1  # no lateral velocity at launch: alpha = theta
+    True
     """
 
     K: float
@@ -238,6 +253,17 @@ class Trajectory:
     y_over_x: np.ndarray
     final_y_over_x: float
     n_steps: int
+    thetadot: np.ndarray
+    ydot: np.ndarray
+    alpha: np.ndarray
+
+    SAMPLED = ("distance", "x", "tau", "theta", "thetadot", "y", "ydot", "y_over_x", "alpha")
+    """Names of the sampled arrays, in the order of :meth:`records` and :meth:`to_dict`."""
+
+    def __repr__(self) -> str:
+        case = ", ".join(f"{n}={getattr(self, n):g}" for n in _ARGUMENTS)
+        return (f"Trajectory({case}; {self.distance.size} samples, final y/(x - x1) = "
+                f"{self.final_y_over_x:.6g}, {self.n_steps} RK8 steps)")
 
     def to_dict(self) -> dict:
         """Plain lists and floats, with the JSON keys of the ``rocket-sym trajectory`` contract.
@@ -245,17 +271,76 @@ class Trajectory:
         Returns
         -------
         dict
-            ``distance, x, tau, theta, y, y_over_x`` (lists), ``final_y_over_x`` (float), and the case.
+            ``distance, x, tau, theta, y, y_over_x`` (lists) and ``final_y_over_x`` (float) of the contract,
+            ``thetadot, ydot, alpha`` (lists), the case and ``n_steps``.  ``pandas.DataFrame(t.to_dict())``
+            fails on the scalars: use :meth:`records`.
 
         Examples
         --------
         >>> sorted(trajectory(0, 0, 1, 1.0, points=3).to_dict())[:4]
-        ['B', 'J', 'K', 'distance']
+        ['B', 'J', 'K', 'alpha']
         """
         out = {}
         for key, value in asdict(self).items():
             out[key] = value.tolist() if isinstance(value, np.ndarray) else value
         return out
+
+    def records(self) -> list[dict]:
+        """One dict per sample, keys :attr:`SAMPLED`: ``pandas.DataFrame(t.records())`` is a table.
+
+        Returns
+        -------
+        list of dict
+
+        Examples
+        --------
+        >>> rows = trajectory(0.05, 0.0, 0.0, 1.0, theta1=1.0, points=3).records()
+        >>> len(rows), rows[-1]["distance"]
+        (3, 36.0)
+        """
+        columns = [getattr(self, name).tolist() for name in self.SAMPLED]
+        return [dict(zip(self.SAMPLED, row)) for row in zip(*columns)]
+
+    def plot(self, quantities=("theta", "y_over_x"), ax=None):
+        """Plot sampled quantities against the distance flown ``x - x1`` with matplotlib.
+
+        Parameters
+        ----------
+        quantities : sequence of str, optional
+            Names from :attr:`SAMPLED` (default yaw angle and drift ratio), one line each.
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw into; a new figure (without pyplot's global state) when omitted.
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+
+        Raises
+        ------
+        InputError
+            For a name not in :attr:`SAMPLED`.
+
+        Examples
+        --------
+        >>> ax = trajectory(0.05, 0.0, 0.0, 1.0, theta1=1.0, points=50).plot()
+        >>> [line.get_label() for line in ax.get_lines()]
+        ['theta', 'y_over_x']
+        """
+        unknown = [q for q in quantities if q not in self.SAMPLED]
+        if unknown:
+            raise InputError(f"quantities: {unknown[0]!r} is not one of {', '.join(self.SAMPLED)}")
+        if ax is None:
+            from matplotlib.figure import Figure
+
+            ax = Figure(figsize=(6.5, 4.0), layout="constrained").subplots()
+        for name in quantities:
+            ax.plot(self.distance, getattr(self, name), label=name)
+        ax.set_xlabel("distance flown x - x1 (units of lambda/2pi)")
+        ax.set_title(f"K = {self.K:g}, J = {self.J:g}, B = {self.B:g}, tau1 = {self.tau1:g}, "
+                     f"theta1 = {self.theta1:g}, thetadot1 = {self.thetadot1:g}", fontsize=9)
+        ax.grid(True, color="0.88", linewidth=0.6)
+        ax.legend()
+        return ax
 
 
 def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361) -> Trajectory:
@@ -304,15 +389,31 @@ def trajectory(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0, points=361
     history = functions["chunk"].mapaccum(n_chunks)(w0)
     samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
     tau, x, distance, y, theta = (np.asarray(v, float).ravel() for v in functions["observe"](samples, tau1_f))
+    ydot, thetadot = (np.asarray(samples[STATE_INDEX[n], :], float).ravel() for n in ("ydot", "thetadot"))
+    # The ends are where the flight starts and was asked to end (the last sample equals them to rounding):
+    # x1 from the generated observe at launch, then x - x1 = length exactly.
+    x1 = float(x[0] - distance[0])
+    x[0], x[-1] = x1, x1 + length_f
     distance[0] = 0.0
-    distance[-1] = length_f  # equal to rounding; the exact end of the flight
+    distance[-1] = length_f
     with np.errstate(divide="ignore", invalid="ignore"):
         y_over_x = np.where(distance > 0, y / np.where(distance > 0, distance, 1.0), 0.0)
     return Trajectory(
         *(float(getattr(case, n)) for n in _ARGUMENTS),
         distance=distance, x=x, tau=tau, theta=theta, y=y, y_over_x=y_over_x,
         final_y_over_x=float(y[-1] / length_f), n_steps=n_chunks * rk.CHUNK,
+        thetadot=thetadot, ydot=ydot, alpha=_angle_of_attack(theta, ydot, tau),
     )
+
+
+STATE_INDEX = {name: i for i, name in enumerate(rk.STATE_LAYOUT)}
+"""Row of each entry of the integrator's state vector."""
+
+
+def _angle_of_attack(theta, ydot, tau):
+    from rocket_sym.numeric.dispersion import formulas
+
+    return np.asarray(formulas().angle_of_attack(theta=theta, ydot=ydot, tau=tau), dtype=float)
 
 
 @dataclass(frozen=True)

@@ -185,6 +185,31 @@ class Assessment:
     warnings: list = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
 
+    def __repr__(self) -> str:
+        p = self.parameters
+        errors = "; ".join(f"{e.id} {e.mils:.3g} mil" for e in self.errors) or "no error source given"
+        return (f"Assessment(K = {p.K:.4g}, J = {p.J:.4g}, B = {p.B:.4g}, τ₁ = {p.tau1:.4g}: {errors}; "
+                f"{len(self.warnings)} warning(s))")
+
+    def records(self) -> list[dict]:
+        """One dict per error source (``id, title, kind, mils, formula``), for ``pandas.DataFrame``."""
+        return [{k: v for k, v in e.to_dict().items() if k != "inputs"} for e in self.errors]
+
+    def _repr_markdown_(self) -> str:
+        from rocket_sym.markdown import table
+
+        p = self.parameters
+        lines = [f"K = {p.K:.4g}, J = {p.J:.4g}, B = {p.B:.4g}, τ₁ = {p.tau1:.4g}, λ = {p.lambda_m:.4g} m",
+                 "", table(["error source", "kind", "mils", "formula"],
+                           [[e.title, e.kind, f"{e.mils:.3g}", e.formula] for e in self.errors]
+                           or [["(no disturbance given and no thrust offset)", "", "", ""]])]
+        if self.peak_angle_of_attack:
+            lines += ["", "Largest angle of attack along the flight: " + ", ".join(
+                f"{k} {v:.3g} rad" for k, v in self.peak_angle_of_attack.items())]
+        if self.warnings:
+            lines += ["", "**Warnings**", ""] + [f"- {w}" for w in self.warnings]
+        return "\n".join(lines)
+
 
 def _evaluate(name, **inputs):
     return float(getattr(formulas(), name)(**inputs))

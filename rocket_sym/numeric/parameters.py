@@ -105,6 +105,24 @@ class Parameters:
     tau1: float
     thetadot_factor_s: float
 
+    UNITS = {"lambda_m": "m", "k_per_s4": "s⁻⁴", "K": "", "J": "", "B": "", "tau1": "",
+             "thetadot_factor_s": "s"}
+    """Unit of each attribute (empty: dimensionless)."""
+
+    LABELS = {"lambda_m": "λ (5)", "k_per_s4": "k (8)", "K": "K (17)", "J": "J (18)", "B": "B (19)",
+              "tau1": "τ₁ (24)", "thetadot_factor_s": "θ̇₁ per (dθ/dt)₁ (25)"}
+    """The report's notation and equation of each attribute."""
+
+    def __repr__(self) -> str:
+        return ("Parameters(" + ", ".join(f"{self.LABELS[n].split()[0]} = {getattr(self, n):.6g}"
+                                          + (f" {u}" if u else "") for n, u in self.UNITS.items()) + ")")
+
+    def _repr_markdown_(self) -> str:
+        from rocket_sym.markdown import table
+
+        return table(["parameter", "value", "unit"],
+                     [[self.LABELS[n], f"{getattr(self, n):.6g}", u or "1"] for n, u in self.UNITS.items()])
+
     def to_dict(self) -> dict[str, float]:
         """The contract's keys: ``lambda_m, k_per_s4, K, J, B, tau1, thetadot_factor``."""
         return {"lambda_m": self.lambda_m, "k_per_s4": self.k_per_s4, "K": self.K, "J": self.J,

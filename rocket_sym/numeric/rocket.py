@@ -247,6 +247,24 @@ class Rocket:
     nozzle_flow_radius: float | None = None
     burning_surface_radius: float | None = None
 
+    def __repr__(self) -> str:
+        shown = []
+        for key, item in self.to_dict().items():
+            if key.startswith("disturbances."):
+                continue
+            unit = "" if item["unit"] in ("1", "") else f" {item['unit']}"
+            shown.append(f"{item['symbol']} = {item['value']:.6g}{unit}")
+        disturbances = sum(k.startswith("disturbances.") for k in self.to_dict())
+        return f"Rocket({self.name!r}: {', '.join(shown)}; {disturbances} disturbance(s))"
+
+    def _repr_markdown_(self) -> str:
+        from rocket_sym.markdown import table
+
+        return f"**{self.name}** (SI, as understood from the input)\n\n" + table(
+            ["field", "symbol", "value", "unit", "given"],
+            [[key, item["symbol"], f"{item['value']:.6g}", item["unit"], item["given"]]
+             for key, item in self.to_dict().items()])
+
     def symbol_values(self) -> dict[str, float]:
         """The SI values by symbol name of :mod:`rocket_sym.symbolic.quantities` (``PRIMARY_INPUTS``).
 

@@ -58,6 +58,13 @@ class Derived:
     steps: tuple[Step, ...] = field(default_factory=tuple)
     section: str = ""
 
+    def __repr__(self) -> str:
+        return f"Derived({self.id!r}, {self.title!r}: {sp.sstr(self.equation)}; {len(self.steps)} steps)"
+
+    def _repr_latex_(self) -> str:
+        number = f"({self.id})" if self.id.isdigit() else self.id.replace("_", " ")
+        return f"$$\\text{{{number} {self.title}:}}\\quad {sp.latex(self.equation)}$$"
+
     def solved(self) -> sp.Expr:
         """The equation solved for :attr:`solve_for`.
 
