@@ -24,7 +24,7 @@ from derivation.check import EquationCheck
 from derivation.report import DerivationReport, step_latex
 from rocket_sym.symbolic.dimensions import dimension_name
 
-__all__ = ["markdown", "latex_document", "latex_text"]
+__all__ = ["markdown", "latex_document", "latex_text", "equation_anchor"]
 
 _INTRO = (
     "Each equation of the report is rebuilt by SymPy from the physical quantities "
@@ -66,6 +66,7 @@ def markdown(report: DerivationReport) -> str:
            f"**Summary:** {len(checks)} printed equations and expressions checked: {len(checks) - n_err} ok, "
            f"{n_err} with errata ({len(errata)} discrepancies). Every derived equation dimensionally "
            f"homogeneous: {'yes' if report.all_derived_consistent else '**no**'}.", ""]
+    out += _md_contents(report)
     out += ["## Dimensions of the parameters", "",
             "Computed from the defining expressions (not read from the declarations) and compared with the "
             "declarations.", "",
@@ -74,8 +75,8 @@ def markdown(report: DerivationReport) -> str:
         out.append(f"| `{name}` | {_md_cell(d.source)} | `{dimension_name(d.computed)}` | "
                    f"`{dimension_name(d.declared)}` | {'yes' if d.agrees else '**no**'} |")
     out.append("")
-    for title, group in report.sections:
-        out += [f"## {title}", ""]
+    for i, (title, group) in enumerate(report.sections, 1):
+        out += [f'<a id="section-{i}"></a>', "", f"## {title}", ""]
         for c in group:
             out += _md_equation(c)
     if report.unprinted:
@@ -85,16 +86,46 @@ def markdown(report: DerivationReport) -> str:
         out += ["The printed and derived forms of each are shown in the sections above.", "",
                 "| equation | kind | reason |", "|---|---|---|"]
         for e in errata:
-            out.append(f"| {e.id} | {e.kind} | {_md_cell(e.reason)} |")
+            out.append(f"| [{_md_number(e.id)}](#{equation_anchor(e.id)}) | {e.kind} | {_md_cell(e.reason)} |")
     else:
         out.append("None: every printed form agrees with the derivation.")
     out.append("")
     return "\n".join(out)
 
 
+def equation_anchor(equation_id: str) -> str:
+    """The HTML anchor of an equation's section in the Markdown report: ``eq-7``, ``eq-standard_input``.
+
+    Explicit anchors (``<a id=...>``) so links work in any Markdown renderer, whatever its heading slugs.
+
+    Examples
+    --------
+    >>> equation_anchor("7")
+    'eq-7'
+    """
+    return f"eq-{equation_id}"
+
+
+def _md_number(equation_id: str) -> str:
+    return f"({equation_id})" if equation_id.isdigit() else f"`{equation_id}`"
+
+
+def _md_contents(report: DerivationReport) -> list[str]:
+    """A contents list: each section with links to its equations, then the errata."""
+    errata = {e.id for e in report.errata}
+    out = ["## Contents", "", "- [Dimensions of the parameters](#dimensions-of-the-parameters)"]
+    for i, (title, group) in enumerate(report.sections, 1):
+        links = ", ".join(f"[{_md_number(c.printed.id)}](#{equation_anchor(c.printed.id)})"
+                          + (" (erratum)" if c.printed.id in errata else "") for c in group)
+        out.append(f"- [{title}](#section-{i}): {links}")
+    out += ["- [Errata](#errata)", ""]
+    return out
+
+
 def _md_equation(c: EquationCheck) -> list[str]:
-    number = f"({c.printed.id})" if c.printed.id.isdigit() else f"`{c.printed.id}`"
-    lines = [f"### {number} {c.printed.title}", "", "Printed:", "", f"$${c.printed.latex}$$", "",
+    number = _md_number(c.printed.id)
+    lines = [f'<a id="{equation_anchor(c.printed.id)}"></a>', "",
+             f"### {number} {c.printed.title}", "", "Printed:", "", f"$${c.printed.latex}$$", "",
              "Derived:", "", f"$${step_latex(c.derived.equation)}$$", ""]
     if c.derived.steps:
         lines += ["Steps:", ""]

@@ -66,6 +66,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("reproduce", help="reproduce the whole report into DIR")
     p.add_argument("--out", default="rocket-sym-report", metavar="DIR",
                    help="output directory (default ./rocket-sym-report)")
+    p.add_argument("--pdf", action="store_true",
+                   help="also compile tables.tex and derivation.tex to PDF with the first TeX engine found "
+                        "(pdflatex, lualatex, xelatex, tectonic); skipped with a notice when there is none")
 
     p = sub.add_parser("derive", help="the derivation of equations (1)-(43), unit checks and errata")
     p.add_argument("--format", choices=["markdown", "json", "latex"], default="markdown")

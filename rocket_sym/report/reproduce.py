@@ -17,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from rocket_sym.markdown import table
 from rocket_sym.report.output import output_directory
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
@@ -38,6 +39,8 @@ class PartResult:
         Images to show inline, relative to the output directory.
     status : str
         One line for the index's overview: what matched.
+    captions : list of str
+        Markdown caption and commentary under each image, in the order of ``images``.
     """
 
     title: str
@@ -45,6 +48,11 @@ class PartResult:
     summary: str = ""
     images: list[str] = field(default_factory=list)
     status: str = "reproduced"
+    captions: list[str] = field(default_factory=list)
+
+    def __post_init__(self):
+        if len(self.captions) != len(self.images):
+            raise ValueError(f"{self.title}: {len(self.images)} images but {len(self.captions)} captions")
 
 
 @dataclass(frozen=True)
@@ -73,6 +81,7 @@ def _derivation_part(render: Callable[[str], str]) -> Part:
         document = json.loads(render("json"))
         (out / "derivation.md").write_text(markdown, encoding="utf-8")
         (out / "derivation.json").write_text(json.dumps(document, indent=2) + "\n", encoding="utf-8")
+        (out / "derivation.tex").write_text(render("latex"), encoding="utf-8")
         equations = document["equations"]
         errata = [e for e in equations if e["status"] == "erratum"]
         substantive = [e for e in errata if _kinds(e) - SLIP_KINDS]
@@ -90,22 +99,61 @@ def _derivation_part(render: Callable[[str], str]) -> Part:
             lines.append(f"Printed forms that are not dimensionally homogeneous: {', '.join(inconsistent)}.")
         for title, group in (("In substance", substantive), ("Notation and transcription", slips)):
             if group:
-                lines += ["", f"**{title}**", "", "| equation | kind | reason |", "|---|---|---|"]
-                lines.extend(f"| ({e['id']}) | {e.get('kind', '')} | {e['note']} |" for e in group)
+                lines += ["", f"**{title}** (each linked to its section of the derivation)", "",
+                          table(["equation", "kind", "reason"],
+                                [[f"[({e['id']})](derivation.md#eq-{e['id']})", e.get("kind", ""), e["note"]]
+                                 for e in group])]
+        lines += ["", "The derivation is also a standalone LaTeX document, `derivation.tex`."]
         status = (f"{len(equations) - len(errata)} agree; errata: {len(substantive)} in substance, "
                   f"{len(slips)} notation/transcription")
-        return PartResult("Derivation and errata", ["derivation.md", "derivation.json"], "\n".join(lines),
-                          status=status)
+        return PartResult("Derivation and errata", ["derivation.md", "derivation.json", "derivation.tex"],
+                          "\n".join(lines), status=status)
 
     return Part("derivation", write)
 
 
-def default_parts(render_derivation: Callable[[str], str] | None) -> list[Part]:
-    """The parts of the report's reproduction, in the order ``index.md`` presents them."""
+def _pdf_part() -> Part:
+    """Compile every ``.tex`` the parts wrote, when a TeX engine is found; otherwise say so."""
+
+    def write(out: Path, progress) -> PartResult:
+        from rocket_sym.report.latex import ENGINES, compile_pdf, tex_engine
+
+        sources = sorted(out.glob("*.tex"))
+        engine = tex_engine()
+        if engine is None:
+            notice = (f"--pdf: no TeX engine found (looked for {', '.join(ENGINES)}); PDF skipped. "
+                      f"The LaTeX sources are standalone: {', '.join(p.name for p in sources)}.")
+            progress(notice)
+            return PartResult("PDF documents", [], notice.replace("--pdf: n", "N", 1),
+                              status="skipped: no TeX engine")
+        pdfs = []
+        for tex in sources:
+            progress(f"{engine} {tex.name} ...")
+            pdfs.append(compile_pdf(tex, engine).name)
+        return PartResult("PDF documents", pdfs, f"Compiled by {engine}: " + ", ".join(pdfs) + ".",
+                          status=f"{len(pdfs)} compiled by {engine}")
+
+    return Part("pdf", write)
+
+
+def default_parts(render_derivation: Callable[[str], str] | None, pdf: bool = False) -> list[Part]:
+    """The parts of the report's reproduction, in the order ``index.md`` presents them.
+
+    Parameters
+    ----------
+    render_derivation : callable or None
+        ``render(fmt) -> str`` of the derivation report (from the command line); None leaves it out.
+    pdf : bool, optional
+        Add a last part compiling the LaTeX documents (skipped, with a notice, without a TeX engine).
+
+    Returns
+    -------
+    list of Part
+    """
     from rocket_sym.report import reproduce_parts
 
     parts = [_derivation_part(render_derivation)] if render_derivation is not None else []
-    return parts + reproduce_parts.parts()
+    return parts + reproduce_parts.parts() + ([_pdf_part()] if pdf else [])
 
 
 def _index(results: list[PartResult], seconds: float) -> str:
@@ -118,16 +166,18 @@ def _index(results: list[PartResult], seconds: float) -> str:
         "and the empirical fits. Each section says what was reproduced, what matched the report, and what "
         "did not and why.",
         "",
-        "| part | status | files |",
-        "|---|---|---|",
+        "## Contents",
+        "",
     ]
+    rows = []
     for r in results:
         links = ", ".join(f"[{f}]({f})" for f in r.files[:6]) + (" ..." if len(r.files) > 6 else "")
-        lines.append(f"| [{r.title}](#{_anchor(r.title)}) | {r.status} | {links} |")
+        rows.append([f"[{r.title}](#{_anchor(r.title)})", r.status, links])
+    lines.append(table(["part", "status", "files"], rows))
     for r in results:
         lines += ["", f"## {r.title}", "", r.summary.strip()]
-        for image in r.images:
-            lines += ["", f"![{Path(image).stem}]({image})"]
+        for image, caption in zip(r.images, r.captions):
+            lines += ["", f"![{Path(image).stem}]({image})", "", caption]
     lines += ["", "---", f"Written by rocket-sym {_version()} in {seconds:.1f} s.", ""]
     return "\n".join(lines)
 
@@ -172,6 +222,6 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
 
 
 def run(args, render_derivation: Callable[[str], str] | None = None) -> int:
-    """``rocket-sym reproduce [--out DIR]``."""
-    reproduce(args.out, default_parts(render_derivation))
+    """``rocket-sym reproduce [--out DIR] [--pdf]``."""
+    reproduce(args.out, default_parts(render_derivation, pdf=getattr(args, "pdf", False)))
     return 0

@@ -9,6 +9,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from rocket_sym.markdown import table
+
 __all__ = ["parts"]
 
 
@@ -36,11 +38,11 @@ def _tables(out: Path, progress):
             f"Table {c.table} τ₁ = {c.tau1:g} {c.case} (computed {c.y_over_x:.6g}, printed {c.printed})"
             for c in status["tie"]) + ".")
     if status["mismatch"]:
-        lines += ["", "| table | K | J | τ₁ | case | printed | computed | rounded | off by (last place) |",
-                  "|---|---|---|---|---|---|---|---|---|"]
-        lines += [f"| {c.table} | {c.K:g} | {c.J:g} | {c.tau1:g} | {c.case} | {c.printed} | "
-                  f"{c.y_over_x:.7f} | {c.agreement.rounded} | {c.agreement.units_off:.2f} |"
-                  for c in status["mismatch"]]
+        lines += ["", table(["table", "K", "J", "τ₁", "case", "printed", "computed", "rounded",
+                             "off by (last place)"],
+                            [[c.table, f"{c.K:g}", f"{c.J:g}", f"{c.tau1:g}", c.case, c.printed,
+                              f"{c.y_over_x:.7f}", c.agreement.rounded, f"{c.agreement.units_off:.2f}"]
+                             for c in status["mismatch"]])]
         worst = max(c.agreement.units_off for c in status["mismatch"])
         lines += ["", f"Each differing value lies within {worst - 0.5:.2f} of a unit of the last printed "
                   "place beyond the rounding boundary: the printed digit is decided by the fifth "
@@ -57,7 +59,7 @@ def _tables(out: Path, progress):
 
 
 def _figures(out: Path, progress):
-    from rocket_sym.report.figure_catalog import FIGURES
+    from rocket_sym.report.figure_catalog import FIGURES, FLIGHT_K, FLIGHT_TAU1
     from rocket_sym.report.figures import write_figures
     from rocket_sym.report.reproduce import PartResult
 
@@ -65,9 +67,18 @@ def _figures(out: Path, progress):
     paths = write_figures(directory, "png", progress=progress)
     rel = [str(p.relative_to(out)) for p in paths]
     lines = ["Figures 1-13 drawn from computed trajectories (the originals did not survive the "
-             "transcription; their captions and the report's text say what each shows):", ""]
-    lines += [f"- [{FIGURES[n].caption}]({r})" for n, r in zip(sorted(FIGURES), rel)]
-    return PartResult("Figures 1-13", rel, "\n".join(lines), images=rel,
+             "transcription; their captions and the report's text say what each shows).",
+             "",
+             "**Conventions in every figure.** One colour per K (K = 0 blue, .05 vermilion, .10 green, "
+             ".20 purple); J = 0 solid, J = .5 dashed; y/x means y/(x − x₁), the lateral drift as a "
+             "fraction of the distance flown; distances are in units of λ/2π (one yaw cycle is 2π of them, "
+             "the tables' x − x₁ = 36 is 5.73 cycles). In figures 7-13 circles mark the computed values at "
+             "the tables' 16 points and black crosses the values printed in Tables 1-4 (J = 0). The "
+             f"report's text gives K = {FLIGHT_K:g} for figures 1-6 but not τ₁: rocket-sym uses "
+             f"τ₁ = {FLIGHT_TAU1:g} and says so on each figure.", ""]
+    lines += [f"- [Figure {n}: {FIGURES[n].title}]({r})" for n, r in zip(sorted(FIGURES), rel)]
+    captions = [f"{FIGURES[n].commentary()} *Report's caption: {FIGURES[n].title}.*" for n in sorted(FIGURES)]
+    return PartResult("Figures 1-13", rel, "\n".join(lines), images=rel, captions=captions,
                       status=f"{len(rel)} figures drawn")
 
 
@@ -79,15 +90,16 @@ def _examples(out: Path, progress):
     (out / "examples.md").write_text(render_markdown(examples), encoding="utf-8")
     (out / "examples.json").write_text(json.dumps(examples, indent=2, ensure_ascii=False) + "\n",
                                        encoding="utf-8")
-    lines = ["| example | computed | report | note |", "|---|---|---|---|"]
-    lines += [f"| `{key}` | {e['value']:.4g} {e['unit']} | {e['report'] or '— (not in this copy)'} | "
-              f"{e['note']} |" for key, e in examples.items()]
+    lines = [table(["example", "computed", "report", "note"],
+                   [[f"`{key}`", f"{e['value']:.4g} {e['unit']}", e["report"] or "— (not in this copy)",
+                     e["note"]] for key, e in examples.items()])]
     with_value = [e for e in examples.values() if e["report"]]
     return PartResult("Worked examples", ["examples.md", "examples.json"], "\n".join(lines),
                       status=f"{len(examples)} computed, {len(with_value)} with the report's value beside")
 
 
 def _fits(out: Path, progress):
+    from rocket_sym.report.figures import write_fit_figures
     from rocket_sym.report.fits import check_all, render_markdown
     from rocket_sym.report.reproduce import PartResult
 
@@ -95,6 +107,13 @@ def _fits(out: Path, progress):
     (out / "fits.md").write_text(render_markdown(checks), encoding="utf-8")
     (out / "fits.json").write_text(json.dumps({k: c.to_json() for k, c in checks.items()}, indent=2) + "\n",
                                    encoding="utf-8")
+    images = [str(p.relative_to(out)) for p in write_fit_figures(out / "figures", "png")]
+    captions = [f"**Errors of ({key})**: formula / computed y/x − 1 in percent against τ₁, per K, for the "
+                f"{c.best_fit_case.replace('_', ' ')} case it fits best (J = 0, x − x₁ = 36); solid as "
+                f"printed (at most {c.printed.table_max_rel_error:.1%} at the table points), dashed the "
+                f"minimax refit of the same form ({c.refit_errors.table_max_rel_error:.1%})"
+                + ("; the shaded band is the accuracy the report claims." if c.formula.claimed_accuracy
+                   is not None else ".") for key, c in checks.items()]
     lines = []
     for key, c in checks.items():
         lines.append(f"- ({key}): worst error {c.printed.table_max_rel_error:.1%} over the 16 table points "
@@ -103,7 +122,8 @@ def _fits(out: Path, progress):
                         f", **but the report labels it {c.formula.label_case}** (an erratum)") + ". "
                      + c.verdict())
     mislabelled = [k for k, c in checks.items() if not c.label_consistent]
-    return PartResult("Empirical formulas (28)-(30)", ["fits.md", "fits.json"], "\n".join(lines),
+    return PartResult("Empirical formulas (28)-(30)", ["fits.md", "fits.json", *images], "\n".join(lines),
+                      images=images, captions=captions,
                       status=f"checked and refitted; mislabelled: {', '.join(mislabelled) or 'none'}")
 
 

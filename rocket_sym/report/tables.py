@@ -222,29 +222,84 @@ def _printed_note(cell) -> str:
     return f"{cell.printed} {mark}"
 
 
+def _printed_columns(rows) -> list[str]:
+    """The cases of one table whose printed column holds at least one value of the transcription."""
+    return [case for case in CASES if any(by_case[case].printed is not None for _, by_case in rows)]
+
+
+def _missing_note(cells) -> str:
+    """Which printed values the transcription lacks, said once, from the data."""
+    absent, partial = [], []
+    for table, _, _, rows in _by_table(cells):
+        kept = _printed_columns(rows)
+        if not kept:
+            absent.append(table)
+        elif len(kept) < len(CASES):
+            partial.append((table, [COLUMN_TITLES[c] for c in CASES if c not in kept]))
+    words = []
+    if absent:
+        words.append(f"Tables {_ranges(absent)}" if len(absent) > 1 else f"Table {absent[0]}")
+    by_titles: dict[tuple, list[int]] = {}
+    for table, titles in partial:
+        by_titles.setdefault(tuple(titles), []).append(table)
+    for titles, tables in by_titles.items():
+        where = f"Tables {_and(tables)}" if len(tables) > 1 else f"Table {tables[0]}"
+        words.append(f"the ({'), ('.join(titles)}) column of {where}")
+    if not words:
+        return ""
+    return ("The printed values of " + _and(words) + " are not in the transcription of the report: "
+            "there the computed values stand alone, without a printed column.")
+
+
+def _and(items) -> str:
+    items = [str(i) for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def _ranges(numbers) -> str:
+    groups, start = [], None
+    for prev, n in zip([None, *numbers], numbers):
+        if prev is None or n != prev + 1:
+            if start is not None:
+                groups.append((start, prev))
+            start = n
+    groups.append((start, numbers[-1]))
+    return ", ".join(f"{a}-{b}" if a != b else f"{a}" for a, b in groups)
+
+
 def render_markdown(cells, length) -> str:
-    """The 24 tables in Markdown, computed value beside the printed one."""
+    """The 24 tables in Markdown, computed value beside the printed one where the transcription has it."""
+    from rocket_sym.markdown import table as md_table
+
     out = [f"# Tables 1-24: y/(x - x1) at x - x1 = {length:g} ({length / (2 * math.pi):.2f} yaw cycles)", ""]
     s = summary(cells)
     out.append(f"Computed by the generated RK8 integrator. Printed values (Tables 1-12, transcription) compared "
                f"at their printed precision: {s['printed_compared']} compared, {s['match']} match, "
-               f"{s['tie']} on a rounding tie, {s['mismatch']} differ. ✓ same digits; ✗ differ; — not in the copy.")
+               f"{s['tie']} on a rounding tie, {s['mismatch']} differ. ✓ same digits; ✗ differ; "
+               f"— not in the copy.")
+    note = _missing_note(cells) if s["printed_compared"] else ""
+    if note:
+        out += ["", note]
+    if s["mismatches"]:
+        out.append("")
     for m in s["mismatches"]:
         out.append(f"- Table {m['table']}, τ1 = {m['tau1']}, {m['case']}: printed {m['printed']}, computed "
                    f"{_fmt(m['computed'])} ({m['units_off']} units of the last printed place apart).")
     out.append("")
     for table, K, J, rows in _by_table(cells):
         out += [f"## Table {table}: K = {K:g}, J = {J:g}", ""]
-        head = ["τ1"] + [f"{COLUMN_TITLES[c]} | printed" for c in CASES]
-        out.append("| " + " | ".join(head) + " |")
-        out.append("|" + "---|" * (1 + 2 * len(CASES)))
+        printed = _printed_columns(rows)
+        head = ["τ1"]
+        for case in CASES:
+            head += [COLUMN_TITLES[case]] + (["printed"] if case in printed else [])
+        body = []
         for tau1, by_case in rows:
             cols = [f"{tau1:.1f}"]
             for case in CASES:
                 cell = by_case[case]
-                cols += [_fmt(cell.y_over_x), _printed_note(cell)]
-            out.append("| " + " | ".join(cols) + " |")
-        out.append("")
+                cols += [_fmt(cell.y_over_x)] + ([_printed_note(cell)] if case in printed else [])
+            body.append(cols)
+        out += [md_table(head, body), ""]
     return "\n".join(out)
 
 
@@ -277,8 +332,14 @@ def render_json(cells, length) -> str:
 
 
 def render_latex(cells, length) -> str:
-    """The 24 tables as LaTeX ``tabular`` environments (printed value in parentheses)."""
-    out = [f"% Tables 1-24: y/(x - x_1) at x - x_1 = {length:g}; printed values (Tables 1-12) in parentheses"]
+    """The 24 tables as a standalone LaTeX document, one ``tabular`` each (printed value in parentheses)."""
+    out = [f"% Tables 1-24: y/(x - x_1) at x - x_1 = {length:g}; printed values (Tables 1-12) in parentheses",
+           "% A standalone document: pdflatex (or lualatex, xelatex, tectonic) compiles it as it is.",
+           r"\documentclass[10pt]{article}", r"\usepackage[margin=2cm]{geometry}",
+           r"\title{NOL BRR 103, Tables 1-24, computed}", r"\date{}", r"\begin{document}", r"\maketitle",
+           f"$y/(x - x_1)$ at $x - x_1 = {length:g}$ ({length / (2 * math.pi):.2f} yaw cycles), computed by "
+           "the RK8 integrator generated from equations (20)-(22). The value printed in the report, where "
+           "this copy has it (Tables 1-12), follows in parentheses.", ""]
     for table, K, J, rows in _by_table(cells):
         out += [f"\\begin{{table}}[h]\\centering\\caption{{Table {table}: $K = {K:g}$, $J = {J:g}$}}",
                 "\\begin{tabular}{rlll}", "\\hline",
@@ -291,6 +352,9 @@ def render_latex(cells, length) -> str:
                 cols.append(_fmt(c.y_over_x) + (f" ({c.printed})" if c.printed else ""))
             out.append(" & ".join(cols) + " \\\\")
         out += ["\\hline", "\\end{tabular}", "\\end{table}", ""]
+        if table % 4 == 0:
+            out += [r"\clearpage", ""]  # four floats a page: no "too many unprocessed floats"
+    out += [r"\end{document}", ""]
     return "\n".join(out)
 
 
