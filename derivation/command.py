@@ -20,6 +20,7 @@ import rocket_sym
 from derivation.render import latex_document, markdown
 from derivation.report import derivation_report
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.progress import first_use
 from rocket_sym.errors import InputError
 
 __all__ = ["FORMATS", "render", "run"]
@@ -53,7 +54,11 @@ def render(fmt: str) -> str:
         return path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         pass
-    report = derivation_report()
+    if derivation_report.cache_info().currsize:  # derived already in this process: no notice
+        report = derivation_report()
+    else:
+        with first_use("deriving equations (1)-(43) with SymPy and checking them against the printed forms"):
+            report = derivation_report()
     if fmt == "json":
         text = json.dumps(report.as_json(), indent=2, ensure_ascii=False) + "\n"
     elif fmt == "latex":

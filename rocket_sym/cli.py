@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
+from rocket_sym.codegen.progress import QUIET_ENV
 from rocket_sym.errors import InputError
 
 __all__ = ["main", "build_parser", "COMMANDS"]
@@ -51,6 +53,24 @@ def _number(name):
     return convert
 
 
+_OUT_RULE = ("DIR is created if missing; an existing DIR must be empty or hold this command's own previous "
+             "output, unchanged, unless --force.")
+
+_QUIET_HELP = ("no notices on standard error while generating and compiling on first use (also "
+               "ROCKET_SYM_QUIET=1)")
+
+
+def _formats(p, choices, default, what):
+    p.add_argument("--format", choices=choices, default=default,
+                   help=f"output format: {what} (default {default})")
+
+
+def _force(p):
+    p.add_argument("--force", action="store_true",
+                   help="write into a non-empty DIR that is not this command's unchanged previous output "
+                        "(files of the same names are replaced, others left alone)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the argument parser of the contract in ``design.md`` section 2."""
     parser = _Parser(prog="rocket-sym",
@@ -58,29 +78,52 @@ def build_parser() -> argparse.ArgumentParser:
                                  "mathematics: derivation with unit checks and errata, the 288 "
                                  "trajectories, figures, worked examples, physical rockets to errors "
                                  "in mils, and standalone C.",
-                     epilog="Exit status: 0 success, 2 bad input, 1 failure.")
+                     epilog="Exit status: 0 success, 2 bad input, 1 failure. 'rocket-sym COMMAND --help' "
+                            "describes each command.")
     parser.add_argument("--version", action="version", version=_version())
+    parser.add_argument("--quiet", "-q", action="store_true", help=_QUIET_HELP)
+    # --quiet also after the command (rocket-sym assess --quiet ...); SUPPRESS keeps the global value.
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help=_QUIET_HELP)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 
-    p = sub.add_parser("reproduce", help="reproduce the whole report into DIR")
+    def command(name, help, description):
+        return sub.add_parser(name, help=help, description=description, parents=[common])
+
+    p = command("reproduce", "reproduce the whole report into DIR",
+                "Reproduce the whole report into DIR: the derivation with its errata (derivation.md, .json, "
+                ".tex), Tables 1-24 (tables.md, .csv, .json, .tex), figures 1-13 and the error plots of "
+                "(28)-(30) (figures/), the worked examples and the empirical fits, with an index.md that "
+                "links it all, says what matched the report and what did not. " + _OUT_RULE)
     p.add_argument("--out", default="rocket-sym-report", metavar="DIR",
                    help="output directory (default ./rocket-sym-report)")
     p.add_argument("--pdf", action="store_true",
                    help="also compile tables.tex and derivation.tex to PDF with the first TeX engine found "
                         "(pdflatex, lualatex, xelatex, tectonic); skipped with a notice when there is none")
+    _force(p)
 
-    p = sub.add_parser("derive", help="the derivation of equations (1)-(43), unit checks and errata")
-    p.add_argument("--format", choices=["markdown", "json", "latex"], default="markdown")
+    p = command("derive", "the derivation of equations (1)-(43), unit checks and errata",
+                "Rebuild every equation of the report with SymPy from the physical quantities, check the "
+                "units of the printed and derived forms term by term, and compare them: ok, or an erratum "
+                "with its kind and reason.")
+    _formats(p, ["markdown", "json", "latex"], "markdown",
+             "markdown for reading, json for programs (stable keys), latex a standalone document")
 
-    p = sub.add_parser("tables", help="the report's Tables 1-24 (288 trajectories)")
-    p.add_argument("--format", choices=["markdown", "csv", "json", "latex"], default="markdown")
+    p = command("tables", "the report's Tables 1-24 (288 trajectories)",
+                "Integrate the 288 trajectories of Tables 1-24 and print y/(x - x1) at x - x1 = LENGTH "
+                "beside the values printed in Tables 1-12, compared at their printed precision.")
+    _formats(p, ["markdown", "csv", "json", "latex"], "markdown",
+             "markdown for reading, csv one row per trajectory, json, latex a standalone document")
     p.add_argument("--length", type=_number("--length"), default=36.0,
-                   help="distance flown x - x1, in units of lambda/2pi (default 36)")
+                   help="distance flown x - x1, in units of lambda/2pi (default 36, the report's; printed "
+                        "values are compared only at 36)")
 
-    p = sub.add_parser("trajectory", help="one trajectory of equations (20)-(22)",
-                       description="One trajectory of the dimensionless equations (20)-(22), from launch "
-                                   "at tau1 to x - x1 = LENGTH (units of lambda/2pi).")
+    p = command("trajectory", "one trajectory of equations (20)-(22)",
+                "One trajectory of the dimensionless equations (20)-(22), from launch at tau1 to "
+                "x - x1 = LENGTH (units of lambda/2pi), sampled at POINTS points. The output echoes the "
+                "parameters (JSON key 'parameters', CSV '#' header lines) and says when every disturbance "
+                "(theta1, thetadot1, B) is zero.")
     meanings = {
         "K": "coupling parameter K, eq. (17), 0 to 2 (report: 0 to .20)",
         "J": "jet damping parameter J, eq. (18), 0 to 2 (report: 0 to .50)",
@@ -95,33 +138,51 @@ def build_parser() -> argparse.ArgumentParser:
                    help="initial dimensionless yaw rate d theta/d tau, eq. (25) (default 0)")
     p.add_argument("--length", type=_number("--length"), default=36.0,
                    help="distance flown x - x1, units of lambda/2pi (default 36 = 5.73 yaw cycles)")
-    p.add_argument("--points", type=int, default=361, help="number of output points (default 361)")
-    p.add_argument("--format", choices=["csv", "json"], default="csv")
+    p.add_argument("--points", type=int, default=361, help="number of output points, >= 2 (default 361)")
+    _formats(p, ["csv", "json"], "csv", "csv one row per sample, json the arrays (stable keys)")
 
-    p = sub.add_parser("examples", help="the report's worked numerical examples")
-    p.add_argument("--format", choices=["markdown", "json"], default="markdown")
+    p = command("examples", "the report's worked numerical examples",
+                "The report's worked numerical examples (weathercocking, cross flow, off-axis thrust, roll), "
+                "computed from the derived formulas and the integrator, with the report's values beside.")
+    _formats(p, ["markdown", "json"], "markdown", "markdown for reading, json for programs (stable keys)")
 
-    p = sub.add_parser("fits", help="the empirical formulas (28)-(30), checked and refitted")
-    p.add_argument("--format", choices=["markdown", "json"], default="markdown")
+    p = command("fits", "the empirical formulas (28)-(30), checked and refitted",
+                "Check the empirical formulas (28)-(30) against the computed y/x at the 16 table points and "
+                "on a fine grid, find which case each really fits, and refit each in the same form.")
+    _formats(p, ["markdown", "json"], "markdown", "markdown for reading, json for programs (stable keys)")
 
-    p = sub.add_parser("figures", help="draw figures 1-13")
-    p.add_argument("--out", default="rocket-sym-figures", metavar="DIR")
-    p.add_argument("--format", choices=["png", "pdf", "svg"], default="png")
+    p = command("figures", "draw figures 1-13",
+                "Draw the report's figures 1-13 from computed trajectories into DIR as fig01 ... fig13. "
+                + _OUT_RULE)
+    p.add_argument("--out", default="rocket-sym-figures", metavar="DIR",
+                   help="output directory (default ./rocket-sym-figures)")
+    _formats(p, ["png", "pdf", "svg"], "png", "the image file format")
+    _force(p)
 
-    for name, text in (("convert", "physical rocket data -> dimensionless parameters"),
-                       ("assess", "physical rocket data -> predicted deviations and dispersions")):
-        p = sub.add_parser(name, help=text)
-        p.add_argument("rocket", metavar="ROCKET.toml")
-        p.add_argument("--format", choices=["markdown", "json"], default="markdown")
+    for name, text, description in (
+            ("convert", "physical rocket data -> dimensionless parameters",
+             "Read a rocket description file (TOML; every dimensional value with its unit) and compute the "
+             "report's parameters lambda, k, K, J, B, tau1, echoing every input in SI, with the launch speed "
+             "and thrust offset that would give chosen tau1 and B."),
+            ("assess", "physical rocket data -> predicted deviations and dispersions",
+             "Read a rocket description file and predict each error source of its [disturbances] in mils "
+             "(deviations: sight corrections; dispersions: round to round), warning where an assumption of "
+             "the report fails for this rocket.")):
+        p = command(name, text, description)
+        p.add_argument("rocket", metavar="ROCKET.toml", help="the rocket description file (see docs/physical.md)")
+        _formats(p, ["markdown", "json"], "markdown", "markdown for reading, json for programs (stable keys)")
         if name == "convert":
             p.add_argument("--tau1", type=_number("--tau1"), action="append", metavar="T1",
                            help="a tau1 to find the launch speed for (repeatable; default .5 1 2 3)")
             p.add_argument("--B", type=_number("--B"), action="append", metavar="B",
                            help="a B to find the thrust offset for (repeatable; default 1)")
 
-    p = sub.add_parser("codegen", help="standalone C99 sources with a Makefile")
-    p.add_argument("--out", required=True, metavar="DIR")
-    p.add_argument("--force", action="store_true", help="overwrite a non-empty DIR")
+    p = command("codegen", "standalone C99 sources with a Makefile",
+                "Generate standalone C99 (the parameters, the dispersion formulas and the integrator) with "
+                "a header and a Makefile into DIR: 'make -C DIR' builds, with only a C compiler and libm, a "
+                "library and the program drift_ratio. " + _OUT_RULE)
+    p.add_argument("--out", required=True, metavar="DIR", help="output directory (required)")
+    _force(p)
     p.add_argument("--targets", metavar="LIST", default=None,
                    help="comma-separated subset of parameters,dispersion,solver (default: all)")
     p.add_argument("--prefix", default="rs_", help="prefix of every exported C symbol (default rs_)")
@@ -152,6 +213,9 @@ def main(argv: list[str] | None = None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.quiet:
+        # The notices of rocket_sym.codegen.progress read it (and so do processes started from here).
+        os.environ[QUIET_ENV] = "1"
     module = importlib.import_module(COMMANDS[args.command])
     extra = {}
     if args.command == "reproduce":

@@ -219,8 +219,11 @@ def test_command_writes_13_png_figures(tmp_path):
     result = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "figures", "--out", str(out)],
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
-    files = sorted(out.iterdir())
+    from rocket_sym.outdir import MARKER
+
+    files = sorted(f for f in out.iterdir() if f.name != MARKER)
     assert [f.name for f in files] == [f"fig{n:02d}.png" for n in range(1, 14)]
+    assert (out / MARKER).is_file()  # what it wrote, listed: a second run into out is accepted
     for f in files:
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f.stat().st_size > 10_000

@@ -57,14 +57,23 @@ def test_cli_json_contract(capsys):
     assert main(["trajectory", "--K", "0.05", "--J", "0", "--B", "0", "--tau1", "1", "--theta1", "1",
                  "--format", "json", "--points", "5"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert sorted(data) == sorted(["distance", "x", "tau", "theta", "y", "y_over_x", "final_y_over_x"])
+    contract = {"distance", "x", "tau", "theta", "y", "y_over_x", "final_y_over_x"}
+    assert contract <= set(data)
+    assert set(data) - contract == {"thetadot", "ydot", "alpha", "parameters"}
+    assert data["parameters"] == {"K": 0.05, "J": 0.0, "B": 0.0, "tau1": 1.0, "theta1": 1.0, "thetadot1": 0.0,
+                                  "length": 36.0, "points": 5}
     assert len(data["distance"]) == 5 and round(data["final_y_over_x"], 3) == 0.332
+    assert data["x"][-1] == 36.5 and data["distance"][-1] == 36.0  # exactly where asked
 
 
 def test_cli_csv(capsys):
     assert main(["trajectory", "--K", "0", "--J", "0", "--B", "1", "--tau1", "2", "--points", "3"]) == 0
-    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
-    assert len(rows) == 3 and float(rows[-1]["distance"]) == 36.0
+    captured = capsys.readouterr()
+    lines = captured.out.splitlines()
+    assert lines[0] == "# rocket-sym trajectory: K=0 J=0 B=1 tau1=2 theta1=0 thetadot1=0 length=36 points=3"
+    assert "note" not in captured.out + captured.err
+    rows = list(csv.DictReader(io.StringIO("\n".join(lines[1:]))))
+    assert len(rows) == 3 and float(rows[-1]["distance"]) == 36.0 and float(rows[-1]["x"]) == 38.0
     assert round(float(rows[-1]["y_over_x"]), 4) == 0.0860  # Table 1, B = 1, tau1 = 2
 
 
@@ -79,3 +88,16 @@ def test_cli_bad_input_exit_2(args, field):
                            "--B", "0", *args], capture_output=True, text=True)
     assert done.returncode == 2, done.stderr
     assert field in done.stderr and "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_cli_says_when_nothing_disturbs_the_flight(fmt, capsys):
+    assert main(["trajectory", "--K", "0.05", "--J", "0", "--B", "0", "--tau1", "1", "--points", "3",
+                 "--format", fmt]) == 0
+    captured = capsys.readouterr()
+    assert "note: every disturbance (theta1, thetadot1, B) is zero" in captured.err
+    if fmt == "json":
+        data = json.loads(captured.out)
+        assert "every disturbance" in data["note"] and data["theta"] == [0.0, 0.0, 0.0]
+    else:
+        assert captured.out.splitlines()[1].startswith("# note: every disturbance")

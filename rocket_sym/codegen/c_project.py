@@ -23,6 +23,7 @@ from rocket_sym.codegen import c_dispersion, c_parameters, c_solver
 from rocket_sym.codegen.c_printer import check_prefix, emit_comment
 from rocket_sym.codegen.c_target import CContext
 from rocket_sym.errors import InputError
+from rocket_sym.outdir import check_output_directory, record_output
 
 __all__ = ["TARGETS", "DEFAULT_PREFIX", "CProject", "render_c", "generate_c", "check_targets"]
 
@@ -179,20 +180,18 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
     Raises
     ------
     InputError
-        ``out`` is a file, a non-empty directory without ``force`` or cannot be written; or as
+        ``out`` is a file, a non-empty directory that is not an unchanged previous output of ``codegen``
+        (:mod:`rocket_sym.outdir`) without ``force``, or cannot be written; or as
         :func:`render_c`.
     """
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out: {str(out)!r} exists and is not a directory")
-    if out.is_dir() and any(out.iterdir()) and not force:
-        raise InputError(f"--out: directory {str(out)!r} is not empty; choose another or pass --force "
-                         "to overwrite the generated files in it")
+    check_output_directory(out, "codegen", force)
     project = render_c(targets, prefix, solver)
     try:
         out.mkdir(parents=True, exist_ok=True)
         for name, text in project.files.items():
             (out / name).write_text(text)
+        record_output(out, "codegen", list(project.files))
     except OSError as err:
         raise InputError(f"--out: cannot write to {str(out)!r}: {err.strerror or err}") from None
     return CProject(project.context, project.targets, project.files, out)

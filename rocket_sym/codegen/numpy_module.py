@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.progress import first_use
 
 __all__ = ["Formula", "numpy_source", "cached_numpy_module"]
 
@@ -127,6 +128,7 @@ def cached_numpy_module(name: str, build, extra_files=(), expected=()):
                 return module
         except (SyntaxError, ImportError, NameError, AttributeError, OSError):
             pass  # a damaged entry: regenerate below
-    disk.atomic_write_bytes(path, numpy_source(build(), header=f"rocket-sym generated formulas: {name}.")
-                            .encode())
+    with first_use(f"generating the {name} formulas from the SymPy model"):
+        disk.atomic_write_bytes(path, numpy_source(build(), header=f"rocket-sym generated formulas: {name}.")
+                                .encode())
     return _load(path, module_name)

@@ -54,6 +54,7 @@ import casadi
 import numpy as np
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.progress import first_use
 from rocket_sym.numeric.batch import THREAD_MIN_CASES, evaluate, mapped, threads
 
 __all__ = [
@@ -411,9 +412,10 @@ def generated() -> dict[str, casadi.Function]:
     directory = _entry()
     functions = {n: disk.load_function(directory / f"{n}.casadi") for n in _NAMES}
     if any(f is None for f in functions.values()):
-        functions = library_functions()
-        for n, f in functions.items():
-            disk.save_function(f, directory / f"{n}.casadi")
+        with first_use("generating the trajectory integrator from the SymPy model"):
+            functions = library_functions()
+            for n, f in functions.items():
+                disk.save_function(f, directory / f"{n}.casadi")
     return functions
 
 
@@ -470,7 +472,9 @@ def compiled_drift_ratio(n_steps: int, kind: str = "drift_ratio") -> Compiled:
         except RuntimeError:
             library.unlink(missing_ok=True)
     function = _BUILDERS[kind](generated(), n_steps, name)
-    error = _compile(function, directory, library)
+    what = "the span function" if kind == "span" else f"the {kind.replace('_', ' ')} integrator ({n_steps} steps)"
+    with first_use(f"compiling {what} to C"):
+        error = _compile(function, directory, library)
     if error is None:
         try:
             return Compiled(casadi.external(name, str(library)), n_steps, True)

@@ -413,10 +413,19 @@ def write_fit_figures(out_dir, fmt: str = "png", dpi: int = DPI) -> list[Path]:
 
 
 def run(args) -> int:
-    """``rocket-sym figures [--out DIR] [--format png|pdf|svg]``."""
+    """``rocket-sym figures [--out DIR] [--format png|pdf|svg] [--force]``.
+
+    ``DIR`` must be missing, empty or an unchanged previous output of ``figures`` unless ``--force``
+    (:mod:`rocket_sym.outdir`, the rule of every ``--out``).
+    """
     import sys
 
-    for path in write_figures(args.out, args.format):
+    from rocket_sym.outdir import check_output_directory, record_output
+
+    check_output_directory(args.out, "figures", getattr(args, "force", False))
+    paths = write_figures(args.out, args.format)
+    record_output(args.out, "figures", paths)
+    for path in paths:
         print(path)
     sys.stdout.flush()
     return 0

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from rocket_sym.markdown import table
+from rocket_sym.outdir import check_output_directory, record_output
 from rocket_sym.report.output import output_directory
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
@@ -222,6 +223,12 @@ def reproduce(out_dir: str | Path, parts: list[Part], progress=_progress) -> lis
 
 
 def run(args, render_derivation: Callable[[str], str] | None = None) -> int:
-    """``rocket-sym reproduce [--out DIR] [--pdf]``."""
-    reproduce(args.out, default_parts(render_derivation, pdf=getattr(args, "pdf", False)))
+    """``rocket-sym reproduce [--out DIR] [--pdf] [--force]``.
+
+    ``DIR`` must be missing, empty or an unchanged previous output of ``reproduce`` unless ``--force``
+    (:mod:`rocket_sym.outdir`, the rule of every ``--out``).
+    """
+    check_output_directory(args.out, "reproduce", getattr(args, "force", False))
+    results = reproduce(args.out, default_parts(render_derivation, pdf=getattr(args, "pdf", False)))
+    record_output(args.out, "reproduce", ["index.md", *(f for r in results for f in r.files)])
     return 0
