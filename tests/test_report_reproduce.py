@@ -153,6 +153,9 @@ def test_latex_documents_are_standalone(report_dir, name, tmp_path):
     out, stderr = report_dir
     text = (out / name).read_text(encoding="utf-8")
     assert "\\documentclass" in text and text.rstrip().endswith("\\end{document}")
+    for environment in set(re.findall(r"\\begin\{(\w+)\}", text)):  # balanced, even without TeX
+        assert text.count(f"\\begin{{{environment}}}") == text.count(f"\\end{{{environment}}}"), environment
+    assert text.count("{") - text.count("\\{") == text.count("}") - text.count("\\}")
     if tex_engine() is None:
         assert "--pdf: no TeX engine found" in stderr
         pytest.skip(f"no TeX engine ({', '.join(ENGINES)}) on this machine: {name} not compiled")

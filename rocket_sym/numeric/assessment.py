@@ -103,7 +103,7 @@ class PeakAngles:
 
 
 PEAK_SAMPLES = 1441
-"""Samples of the trajectories scanned for the peak angle of attack (ẏ by second-order differences)."""
+"""Samples of the trajectories scanned for the peak angle of attack (θ and ẏ are integrated states)."""
 
 
 def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
@@ -119,13 +119,11 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
     """
     from rocket_sym.numeric.api import trajectory
 
-    alpha = formulas().angle_of_attack
     peaks = []
     for B, theta1, thetadot1 in ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)):
         t = trajectory(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1, length=REFERENCE_LENGTH,
                        points=PEAK_SAMPLES)
-        ydot = np.gradient(t.y, t.tau, edge_order=2)
-        peaks.append(float(np.max(np.abs(alpha(theta=t.theta, ydot=ydot, tau=t.tau)))))
+        peaks.append(float(np.max(np.abs(t.alpha))))  # the generated angle_of_attack of the integrated θ, ẏ
     return PeakAngles(*peaks)
 
 

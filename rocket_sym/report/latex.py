@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 __all__ = ["ENGINES", "tex_engine", "compile_pdf", "TIMEOUT"]
@@ -61,13 +62,19 @@ def compile_pdf(tex, engine: str | None = None) -> Path:
     if engine is None:
         raise RuntimeError(f"no TeX engine found (looked for {', '.join(ENGINES)})")
     passes = 1 if engine == "tectonic" else 2  # the second pass settles references and longtables
-    for _ in range(passes):
-        result = subprocess.run(_command(engine, tex), cwd=tex.parent, capture_output=True, text=True,
-                                timeout=TIMEOUT, stdin=subprocess.DEVNULL)
-        if result.returncode != 0:
-            log = (result.stdout + result.stderr).strip().splitlines()[-15:]
-            raise RuntimeError(f"{engine} failed on {tex.name}:\n" + "\n".join(log))
-    pdf = tex.with_suffix(".pdf")
-    if not pdf.is_file():
-        raise RuntimeError(f"{engine} wrote no {pdf.name}")
+    # In a scratch directory: the .aux and .log files stay out of the output directory.
+    with tempfile.TemporaryDirectory(prefix="rocket-sym-tex-") as scratch:
+        source = Path(scratch) / tex.name
+        shutil.copyfile(tex, source)
+        for _ in range(passes):
+            result = subprocess.run(_command(engine, source), cwd=scratch, capture_output=True, text=True,
+                                    timeout=TIMEOUT, stdin=subprocess.DEVNULL)
+            if result.returncode != 0:
+                log = (result.stdout + result.stderr).strip().splitlines()[-15:]
+                raise RuntimeError(f"{engine} failed on {tex.name}:\n" + "\n".join(log))
+        built = source.with_suffix(".pdf")
+        if not built.is_file():
+            raise RuntimeError(f"{engine} wrote no {built.name}")
+        pdf = tex.with_suffix(".pdf")
+        shutil.copyfile(built, pdf)
     return pdf
