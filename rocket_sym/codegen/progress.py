@@ -18,8 +18,9 @@ Examples
 >>> stream = io.StringIO()
 >>> with first_use("generating an example", stream=stream, environ={}):
 ...     pass
->>> stream.getvalue().startswith("rocket-sym: generating an example (first use;")
-True
+>>> text = stream.getvalue()
+>>> text.startswith("rocket-sym: generating an example"), text.endswith(" s)\n")
+(True, True)
 """
 
 from __future__ import annotations
