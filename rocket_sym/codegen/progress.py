@@ -19,7 +19,7 @@ Examples
 >>> with first_use("generating an example", stream=stream, environ={}):
 ...     pass
 >>> text = stream.getvalue()
->>> text.startswith("rocket-sym: generating an example"), text.endswith(" s)\n")
+>>> text.startswith("rocket-sym: generating an example"), text.endswith(" s)\\n")
 (True, True)
 """
 
