@@ -16,6 +16,7 @@ nav:
   - Physical data: physical.md
   - Figures and fits: figures.md
   - Code generation: codegen.md
+  - Architecture: architecture.md
   - API reference:
       - Top level: api/index.md
       - Trajectories: api/trajectories.md

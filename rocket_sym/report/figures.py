@@ -423,7 +423,10 @@ def run(args) -> int:
     from rocket_sym.outdir import check_output_directory, record_output
 
     check_output_directory(args.out, "figures", getattr(args, "force", False))
-    paths = write_figures(args.out, args.format)
+    # Each figure takes a second or two: say so as they come (stderr), the paths at the end (stdout).
+    paths = write_figures(args.out, args.format,
+                          progress=lambda message: print(f"rocket-sym figures: {message}", file=sys.stderr,
+                                                         flush=True))
     record_output(args.out, "figures", paths)
     for path in paths:
         print(path)
