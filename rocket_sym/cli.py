@@ -57,8 +57,8 @@ def _number(name):
 _OUT_RULE = ("DIR is created if missing; an existing DIR must be empty or hold this command's own previous "
              "output, unchanged, unless --force.")
 
-_QUIET_HELP = ("no notices on standard error while generating and compiling on first use (also "
-               "ROCKET_SYM_QUIET=1)")
+_QUIET_HELP = ("no notices or progress on standard error (generating and compiling on first use, the parts "
+               "of reproduce, each figure); errors are still reported (also ROCKET_SYM_QUIET=1)")
 
 
 def _formats(p, choices, default, what):

@@ -109,7 +109,21 @@ def test_cold_cache_says_what_it_is_doing(quiet, tmp_path):
 
 
 def test_quiet_option_sets_the_environment_for_the_notices(monkeypatch, capsys):
-    monkeypatch.delenv(progress.QUIET_ENV, raising=False)
+    monkeypatch.setenv(progress.QUIET_ENV, "0")  # recorded, so the value main() sets is undone after
     assert main(["tables", "--quiet", "--format", "csv"]) == 0
     assert progress.quiet()
     assert capsys.readouterr().out.startswith("table,K,J")
+
+
+def test_quiet_silences_the_progress_of_reproduce_and_notes(monkeypatch, capsys):
+    from rocket_sym.report.reproduce import _progress
+
+    monkeypatch.setenv(progress.QUIET_ENV, "0")  # recorded, so the value main() sets is undone after
+    _progress("tables ...")
+    assert capsys.readouterr().err == "rocket-sym reproduce: tables ...\n"
+    assert main(["--quiet", "trajectory", "--K", "0", "--J", "0", "--B", "0", "--tau1", "1", "--points",
+                 "2", "--format", "json"]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == "" and '"note": "every disturbance' in captured.out
+    _progress("tables ...")
+    assert capsys.readouterr().err == ""

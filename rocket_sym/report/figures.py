@@ -424,9 +424,10 @@ def run(args) -> int:
 
     check_output_directory(args.out, "figures", getattr(args, "force", False))
     # Each figure takes a second or two: say so as they come (stderr), the paths at the end (stdout).
-    paths = write_figures(args.out, args.format,
-                          progress=lambda message: print(f"rocket-sym figures: {message}", file=sys.stderr,
-                                                         flush=True))
+    from rocket_sym.codegen.progress import quiet
+
+    paths = write_figures(args.out, args.format, progress=None if quiet() else (
+        lambda message: print(f"rocket-sym figures: {message}", file=sys.stderr, flush=True)))
     record_output(args.out, "figures", paths)
     for path in paths:
         print(path)

@@ -65,7 +65,10 @@ class Part:
 
 
 def _progress(message: str) -> None:
-    print(f"rocket-sym reproduce: {message}", file=sys.stderr, flush=True)
+    from rocket_sym.codegen.progress import quiet
+
+    if not quiet():  # --quiet silences the progress of the parts too
+        print(f"rocket-sym reproduce: {message}", file=sys.stderr, flush=True)
 
 
 SLIP_KINDS = frozenset({"notation", "transcription"})

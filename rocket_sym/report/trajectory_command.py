@@ -24,6 +24,7 @@ import io
 import json
 import sys
 
+from rocket_sym.codegen.progress import quiet
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.api import Trajectory, trajectory
 
@@ -103,7 +104,7 @@ def run(args) -> int:
     if args.points < 2:
         raise InputError(f"--points must be an integer >= 2, got {args.points}")
     result = compute(args)
-    if zero_disturbance(result):
+    if zero_disturbance(result) and not quiet():  # the note is in the output too
         print(f"rocket-sym trajectory: note: {ZERO_NOTE}", file=sys.stderr)
     print(render(result, args.format), end="")
     return 0
