@@ -120,6 +120,9 @@ def test_corrupted_library_is_rebuilt(tmp_path):
 
 def test_no_compiler_falls_back_to_the_virtual_machine_with_one_line(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
+    # The first-use progress lines (generating the model into this empty cache) are not the point here;
+    # the fallback notice is not silenced by ROCKET_SYM_QUIET.
+    monkeypatch.setenv("ROCKET_SYM_QUIET", "1")
     monkeypatch.setattr(disk, "find_compiler", lambda: None)
     kernels.notice.cache_clear()
     result = kernels.compiled.__wrapped__("planar", "drift_ratio", 32)

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import os
 import sys
+from contextlib import nullcontext
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -170,7 +171,9 @@ def compiled(name: str, kind: str, n_steps: int) -> Compiled:
     function = builder(name, kind)(generated(name), n_steps, function_name)
     what = f"the {name} {kind.replace('_', ' ')} function" if kind == "span" else \
         f"the {name} {kind.replace('_', ' ')} integrator ({n_steps} steps)"
-    with first_use(f"compiling {what} to C"):
+    # Without a compiler there is nothing slow to announce: the one-line fallback notice below says it all.
+    announce = first_use(f"compiling {what} to C") if disk.find_compiler() else nullcontext()
+    with announce:
         error = _compile(function, directory, library)
     if error is None:
         try:
