@@ -17,6 +17,7 @@ nav:
   - Figures and fits: figures.md
   - Code generation: codegen.md
   - Architecture: architecture.md
+  - Contracts: contracts.md
   - API reference:
       - Top level: api/index.md
       - Trajectories: api/trajectories.md
