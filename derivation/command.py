@@ -19,6 +19,7 @@ import rocket_sym
 from derivation.render import latex_document, markdown
 from derivation.report import derivation_report
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.progress import first_use
 from rocket_sym.errors import InputError
 from rocket_sym.report.output import json_text
 
@@ -55,7 +56,11 @@ def render(fmt: str) -> str:
             return cached.decode("utf-8")
         except UnicodeDecodeError:
             pass
-    report = derivation_report()
+    if derivation_report.cache_info().currsize:  # derived already in this process: no notice
+        report = derivation_report()
+    else:
+        with first_use("deriving equations (1)-(43) with SymPy and checking them against the printed forms"):
+            report = derivation_report()
     if fmt == "json":
         text = json_text(report.as_json(), indent=2, ensure_ascii=False) + "\n"
     elif fmt == "latex":

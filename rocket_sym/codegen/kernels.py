@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import os
 import sys
+from contextlib import nullcontext
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -33,6 +34,7 @@ import casadi
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.flight import FUNCTION_NAMES, advance_function
 from rocket_sym.codegen.models import model, model_system, resolve, source_files
+from rocket_sym.codegen.progress import first_use
 from rocket_sym.codegen.scheme import CHUNK
 
 __all__ = ["OPTIONS", "Compiled", "generated", "compiled", "builder", "notice", "GENERIC_KINDS"]
@@ -81,9 +83,10 @@ def generated(name: str) -> dict[str, casadi.Function]:
     if any(f is None for f in functions.values()):
         from rocket_sym.codegen.flight import library_functions
 
-        functions = library_functions(model_system(name))
-        for n, f in functions.items():
-            disk.save_function(f, directory / f"{n}.casadi")
+        with first_use(f"generating the {name} model's integrator from the SymPy model"):
+            functions = library_functions(model_system(name))
+            for n, f in functions.items():
+                disk.save_function(f, directory / f"{n}.casadi")
     return functions
 
 
@@ -164,7 +167,12 @@ def compiled(name: str, kind: str, n_steps: int) -> Compiled:
     if loaded is not None:
         return Compiled(loaded, n_steps, True)
     function = builder(name, kind)(generated(name), n_steps, function_name)
-    error = _compile(function, directory, library)
+    what = f"the {name} {kind.replace('_', ' ')} function" if kind == "span" else \
+        f"the {name} {kind.replace('_', ' ')} integrator ({n_steps} steps)"
+    # Without a compiler there is nothing slow to announce: the one-line fallback notice below says it all.
+    announce = first_use(f"compiling {what} to C") if disk.find_compiler() else nullcontext()
+    with announce:
+        error = _compile(function, directory, library)
     if error is None:
         loaded = disk.load_library(function_name, library)
         if loaded is not None:

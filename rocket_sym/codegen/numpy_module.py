@@ -20,6 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.progress import first_use
 
 __all__ = ["Formula", "numpy_source", "cached_numpy_module"]
 
@@ -114,8 +115,9 @@ def cached_numpy_module(name: str, build, extra_files=(), expected=()):
     module = disk.load_module(path, module_name)
     if module is not None and all(hasattr(module, f) for f in expected):
         return module
-    source = numpy_source(build(), header=f"rocket-sym generated formulas: {name}.").encode()
-    disk.write_bytes(path, source)
+    with first_use(f"generating the {name} formulas from the SymPy model"):
+        source = numpy_source(build(), header=f"rocket-sym generated formulas: {name}.").encode()
+        disk.write_bytes(path, source)
     module = disk.load_module(path, module_name)
     if module is None:
         raise RuntimeError(f"the generated module {path} could not be read back from the cache")

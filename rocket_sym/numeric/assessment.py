@@ -27,7 +27,7 @@ import numpy as np
 
 from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 from rocket_sym.numeric.roll_error import rolled_error
@@ -148,7 +148,7 @@ class PeakAngles:
 
 
 PEAK_SAMPLES = 1441
-"""Samples of the trajectories scanned for the peak angle of attack (ẏ by second-order differences)."""
+"""Samples of the trajectories scanned for the peak angle of attack (θ and ẏ are integrated states)."""
 
 
 def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
@@ -164,14 +164,12 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
     """
     from rocket_sym.numeric.api import trajectory
 
-    alpha = formulas().angle_of_attack
     peaks = []
     for field_ in fields(PeakAngles):  # the unit cases, by name
         case = UNIT_CASES[field_.name].inputs
         t = trajectory(K, J, case["B"], tau1, theta1=case["theta1"], thetadot1=case["thetadot1"],
                        length=REFERENCE_LENGTH, points=PEAK_SAMPLES)
-        ydot = np.gradient(t.y, t.tau, edge_order=2)
-        peaks.append(float(np.max(np.abs(alpha(theta=t.theta, ydot=ydot, tau=t.tau)))))
+        peaks.append(float(np.max(np.abs(t.alpha))))  # the generated angle_of_attack of the integrated θ, ẏ
     return PeakAngles(*peaks)
 
 
@@ -246,6 +244,31 @@ class Assessment:
     at_burnout: dict = field(default_factory=dict)
     checks: list = field(default_factory=list)
     total: dict = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        p = self.parameters
+        errors = "; ".join(f"{e.id} {e.mils:.3g} mil" for e in self.errors) or "no error source given"
+        return (f"Assessment(K = {p.K:.4g}, J = {p.J:.4g}, B = {p.B:.4g}, τ₁ = {p.tau1:.4g}: {errors}; "
+                f"{len(self.warnings)} warning(s))")
+
+    def records(self) -> list[dict]:
+        """One dict per error source (``id, title, kind, mils, formula``), for ``pandas.DataFrame``."""
+        return [{k: v for k, v in e.to_dict().items() if k != "inputs"} for e in self.errors]
+
+    def _repr_markdown_(self) -> str:
+        from rocket_sym.markdown import table
+
+        p = self.parameters
+        lines = [f"K = {p.K:.4g}, J = {p.J:.4g}, B = {p.B:.4g}, τ₁ = {p.tau1:.4g}, λ = {p.lambda_m:.4g} m",
+                 "", table(["error source", "kind", "mils", "formula"],
+                           [[e.title, e.kind, f"{e.mils:.3g}", e.formula] for e in self.errors]
+                           or [["(no disturbance given and no thrust offset)", "", "", ""]])]
+        if self.peak_angle_of_attack:
+            lines += ["", "Largest angle of attack along the flight: " + ", ".join(
+                f"{k} {v:.3g} rad" for k, v in self.peak_angle_of_attack.items())]
+        if self.warnings:
+            lines += ["", "**Warnings**", ""] + [f"- {w}" for w in self.warnings]
+        return "\n".join(lines)
 
 
 def assess(rocket) -> Assessment:

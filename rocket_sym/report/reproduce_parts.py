@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from rocket_sym.markdown import table
 from rocket_sym.report.output import json_text, write_file
 
 __all__ = ["Part", "PartResult", "parts"]
@@ -31,6 +32,8 @@ class PartResult:
         Images to show inline, relative to the output directory.
     status : str
         One line for the index's overview: what matched.
+    captions : list of str
+        Markdown caption and commentary under each image, in the order of ``images``.
     """
 
     title: str
@@ -38,6 +41,11 @@ class PartResult:
     summary: str = ""
     images: list[str] = field(default_factory=list)
     status: str = "reproduced"
+    captions: list[str] = field(default_factory=list)
+
+    def __post_init__(self):
+        if len(self.captions) != len(self.images):
+            raise ValueError(f"{self.title}: {len(self.images)} images but {len(self.captions)} captions")
 
 
 @dataclass(frozen=True)
@@ -71,11 +79,11 @@ def _tables(out: Path, progress):
             f"Table {c.table} τ₁ = {c.tau1:g} {c.case} (computed {c.y_over_x:.6g}, printed {c.printed})"
             for c in status["tie"]) + ".")
     if status["mismatch"]:
-        lines += ["", "| table | K | J | τ₁ | case | printed | computed | rounded | off by (last place) |",
-                  "|---|---|---|---|---|---|---|---|---|"]
-        lines += [f"| {c.table} | {c.K:g} | {c.J:g} | {c.tau1:g} | {c.case} | {c.printed} | "
-                  f"{c.y_over_x:.7f} | {c.agreement.rounded} | {c.agreement.units_off:.2f} |"
-                  for c in status["mismatch"]]
+        lines += ["", table(["table", "K", "J", "τ₁", "case", "printed", "computed", "rounded",
+                             "off by (last place)"],
+                            [[c.table, f"{c.K:g}", f"{c.J:g}", f"{c.tau1:g}", c.case, c.printed,
+                              f"{c.y_over_x:.7f}", c.agreement.rounded, f"{c.agreement.units_off:.2f}"]
+                             for c in status["mismatch"]])]
         worst = max(c.agreement.units_off for c in status["mismatch"])
         lines += ["", f"Each differing value lies within {worst - 0.5:.2f} of a unit of the last printed "
                   "place beyond the rounding boundary: the printed digit is decided by the fifth "
@@ -92,21 +100,31 @@ def _tables(out: Path, progress):
 
 
 def _figures(out: Path, progress):
-    from rocket_sym.report.figure_catalog import FIGURES
+    from rocket_sym.report.figure_catalog import FIGURES, FLIGHT_K, FLIGHT_TAU1
     from rocket_sym.report.figures import write_figures
 
     directory = out / "figures"
     paths = write_figures(directory, "png", progress=progress)
     rel = [str(p.relative_to(out)) for p in paths]
     lines = ["Figures 1-13 drawn from computed trajectories (the originals did not survive the "
-             "transcription; their captions and the report's text say what each shows):", ""]
-    lines += [f"- [{FIGURES[n].caption}]({r})" for n, r in zip(sorted(FIGURES), rel)]
-    from rocket_sym.report.rolling import write_rolling_figures
+             "transcription; their captions and the report's text say what each shows).",
+             "",
+             "**Conventions in every figure.** One colour per K (K = 0 blue, .05 vermilion, .10 green, "
+             ".20 purple); J = 0 solid, J = .5 dashed; y/x means y/(x − x₁), the lateral drift as a "
+             "fraction of the distance flown; distances are in units of λ/2π (one yaw cycle is 2π of them, "
+             "the tables' x − x₁ = 36 is 5.73 cycles). In figures 7-13 circles mark the computed values at "
+             "the tables' 16 points and black crosses the values printed in Tables 1-4 (J = 0). The "
+             f"report's text gives K = {FLIGHT_K:g} for figures 1-6 but not τ₁: rocket-sym uses "
+             f"τ₁ = {FLIGHT_TAU1:g} and says so on each figure.", ""]
+    lines += [f"- [Figure {n}: {FIGURES[n].title}]({r})" for n, r in zip(sorted(FIGURES), rel)]
+    captions = [f"{FIGURES[n].commentary()} *Report's caption: {FIGURES[n].title}.*" for n in sorted(FIGURES)]
+    from rocket_sym.report.rolling import ROLLING_CAPTIONS, write_rolling_figures
 
     rolling = [str(p.relative_to(out)) for p in write_rolling_figures(directory, "png")]
     lines += ["", "The rolling rocket (two planes, derived from the same forces; docs/rolling.md):", ""]
     lines += [f"- [{Path(r).stem.replace('_', ' ')}]({r})" for r in rolling]
-    return PartResult("Figures 1-13", rel + rolling, "\n".join(lines), images=rel + rolling,
+    captions += [ROLLING_CAPTIONS[Path(r).stem] for r in rolling]
+    return PartResult("Figures 1-13", rel + rolling, "\n".join(lines), images=rel + rolling, captions=captions,
                       status=f"{len(rel)} figures drawn, and {len(rolling)} of the rolling rocket")
 
 
@@ -116,21 +134,29 @@ def _examples(out: Path, progress):
     examples = compute_examples()
     write_file(out / "examples.md", render_markdown(examples))
     write_file(out / "examples.json", json_text(examples, indent=2, ensure_ascii=False) + "\n")
-    lines = ["| example | computed | report | note |", "|---|---|---|---|"]
-    lines += [f"| `{key}` | {e['value']:.4g} {e['unit']} | {e['report'] or '— (not in this copy)'} | "
-              f"{e['note']} |" for key, e in examples.items()]
+    lines = [table(["example", "computed", "report", "note"],
+                   [[f"`{key}`", f"{e['value']:.4g} {e['unit']}", e["report"] or "— (not in this copy)",
+                     e["note"]] for key, e in examples.items()])]
     with_value = [e for e in examples.values() if e["report"]]
     return PartResult("Worked examples", ["examples.md", "examples.json"], "\n".join(lines),
                       status=f"{len(examples)} computed, {len(with_value)} with the report's value beside")
 
 
 def _fits(out: Path, progress):
+    from rocket_sym.report.figures import write_fit_figures
     from rocket_sym.report.fits import check_all, render_markdown
 
     checks = check_all()
     write_file(out / "fits.md", render_markdown(checks))
     write_file(out / "fits.json", json_text({k: c.to_json() for k, c in checks.items()}, indent=2,
                                             ensure_ascii=True) + "\n")
+    images = [str(p.relative_to(out)) for p in write_fit_figures(out / "figures", "png")]
+    captions = [f"**Errors of ({key})**: formula / computed y/x − 1 in percent against τ₁, per K, for the "
+                f"{c.best_fit_case.replace('_', ' ')} case it fits best (J = 0, x − x₁ = 36); solid as "
+                f"printed (at most {c.printed.table_max_rel_error:.1%} at the table points), dashed the "
+                f"minimax refit of the same form ({c.refit_errors.table_max_rel_error:.1%})"
+                + ("; the shaded band is the accuracy the report claims." if c.formula.claimed_accuracy
+                   is not None else ".") for key, c in checks.items()]
     lines = []
     for key, c in checks.items():
         lines.append(f"- ({key}): worst error {c.printed.table_max_rel_error:.1%} over the 16 table points "
@@ -139,7 +165,8 @@ def _fits(out: Path, progress):
                         f", **but the report labels it {c.formula.label_case}** (an erratum)") + ". "
                      + c.verdict())
     mislabelled = [k for k, c in checks.items() if not c.label_consistent]
-    return PartResult("Empirical formulas (28)-(30)", ["fits.md", "fits.json"], "\n".join(lines),
+    return PartResult("Empirical formulas (28)-(30)", ["fits.md", "fits.json", *images], "\n".join(lines),
+                      images=images, captions=captions,
                       status=f"checked and refitted; mislabelled: {', '.join(mislabelled) or 'none'}")
 
 

@@ -29,7 +29,7 @@ import numpy as np
 from rocket_sym.numeric.rolling import rolling_drift, rolling_trajectory
 
 __all__ = ["Reduction", "reduction", "phase_dependence", "trim_resonance", "launch_spin",
-           "rolling_figures", "write_rolling_figures", "FIGURE_STEMS"]
+           "rolling_figures", "write_rolling_figures", "FIGURE_STEMS", "ROLLING_CAPTIONS"]
 
 OMEGA = np.geomspace(0.25, 50.0, 40)
 """Roll rates ω̂ of the sweeps."""
@@ -194,6 +194,21 @@ def launch_spin(K, J, B, tau1, omega, accelerations=(0.5, 1.0, 2.0, 5.0, 10.0, 3
 
 FIGURE_STEMS = ("rolling_reduction", "rolling_phase", "rolling_trim_resonance", "rolling_launch_spin")
 """File names (without extension) of :func:`write_rolling_figures`."""
+
+ROLLING_CAPTIONS = {
+    "rolling_reduction": "**The rolled off-axis-thrust error** (B = 1, mils) against the dimensionless roll rate "
+                         "ω̂ = Ω k^(−1/4), computed by the two-plane model for several τ₁, beside its large-ω̂ "
+                         "asymptote 1000 B (y/x)_θ̇₁=1 / ω̂: the rolled thrust moment acts as a yaw-rate impulse "
+                         "(docs/rolling.md).",
+    "rolling_phase": "**The roll phase** (direction of the thrust offset at launch) turns the rolled error in the "
+                     "y-z plane; its size does not change (docs/rolling.md).",
+    "rolling_trim_resonance": "**Roll-yaw resonance with a body-fixed trim**: how much roll multiplies the trim's peak "
+                              "angle of attack, at a constant roll rate against ω̂ and spun up from rest against "
+                              "the roll acceleration; a body-fixed thrust moment alone shows no resonance.",
+    "rolling_launch_spin": "**The report's conclusion 3 tested**: the off-axis-thrust error of a rocket launched "
+                           "spinning against one spun up from rest at a constant roll acceleration, and unrolled.",
+}
+"""Caption of each figure of :func:`rolling_figures` (the reproduced report shows one under each)."""
 
 
 def rolling_figures(K=0.05, J=0.0, tau1=1.0):
