@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import math
 
-import casadi
 import numpy as np
 
 from rocket_sym.codegen.kernels import compiled, generated
@@ -419,6 +418,8 @@ def sample(model: str, parameters, tau_start, state, distance, points: int = 361
     functions = generated(model)
     w0 = functions["start"](*values, n_chunks * rule.chunk)
     history = functions["chunk"].mapaccum(n_chunks)(w0)
+    import casadi  # here, not at import: reaching the API must not load CasADi (tests/test_api_top_level.py)
+
     samples = casadi.horzcat(w0, history[:, per_sample - 1::per_sample])
     observed = [np.asarray(v, float).ravel() for v in functions["observe"](samples, tau_s)]
     out = dict(zip(("tau", "x", "distance", *state_names), observed))

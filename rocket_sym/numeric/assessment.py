@@ -27,10 +27,9 @@ import numpy as np
 
 from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, roll_effect
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
-from rocket_sym.numeric.roll_error import rolled_error
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess"]
@@ -309,6 +308,8 @@ def assess(rocket) -> Assessment:
         roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
     rolled = None
     if d.roll_rate or rocket.trim_angle:
+        from rocket_sym.numeric.roll_error import rolled_error  # the two-plane model (CasADi) only when asked
+
         # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
         rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
                               inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,

@@ -181,9 +181,8 @@ def _validation(out: Path, progress):
         doc = validate_document(load_rocket(path))
         documents[path.name] = doc
         pages.append(render_markdown(doc))
-    (out / "validation.md").write_text("\n".join(pages), encoding="utf-8")
-    (out / "validation.json").write_text(json.dumps(documents, indent=2, ensure_ascii=False) + "\n",
-                                         encoding="utf-8")
+    write_file(out / "validation.md", "\n".join(pages))
+    write_file(out / "validation.json", json_text(documents, indent=2, ensure_ascii=False) + "\n")
     lines = ["Every error source of `assess` for each example rocket, with the linear theory and with the "
              "fuller planar model (exact angles, drag, pitch damping, gravity, burnout, variable mass; "
              "`docs/full_model.md`), and the effect of restoring each of the report's assumptions alone:", ""]
