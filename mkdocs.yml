@@ -14,6 +14,11 @@ nav:
   - Numerics: numerics.md
   - Performance: performance.md
   - Physical data: physical.md
+  - The rocket file: rocket-file.md
+  - The rolling rocket: rolling.md
+  - The fuller model: full_model.md
+  - Monte Carlo: montecarlo.md
+  - Trusting nothing: safety.md
   - Figures and fits: figures.md
   - Code generation: codegen.md
   - Architecture: architecture.md

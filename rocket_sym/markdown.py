@@ -19,6 +19,11 @@ __all__ = ["cell", "table", "row_cells"]
 def cell(value) -> str:
     """One cell's text: ``|`` escaped, line breaks as spaces.
 
+    Parameters
+    ----------
+    value : object
+        The cell's content (turned into text with ``str``).
+
     Examples
     --------
     >>> cell("a|b\\nc")
@@ -62,6 +67,11 @@ def table(header, rows) -> str:
 def row_cells(line: str) -> int:
     """Number of cells of one Markdown table line, as GitHub counts them: only an escaped ``\\|``
     does not split a cell (not even inside a code span).
+
+    Parameters
+    ----------
+    line : str
+        One line of a Markdown table.
 
     Examples
     --------

@@ -42,7 +42,8 @@ CONVERT = """
 
 
 def _env(cache_dir):
-    return dict(os.environ, ROCKET_SYM_CACHE_DIR=str(cache_dir))
+    # ROCKET_SYM_QUIET: no first-use progress lines, so standard error holds only the cache's own notices.
+    return dict(os.environ, ROCKET_SYM_CACHE_DIR=str(cache_dir), ROCKET_SYM_QUIET="1")
 
 
 def _run(code, cache_dir, timeout=300):

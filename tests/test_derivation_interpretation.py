@@ -12,8 +12,9 @@ CHECKS = {c.printed.id: c for c in check_section(interpretation)}
 def test_section_is_registered_after_the_empirical_formulas():
     import derivation.empirical as empirical
 
-    # The last of the report's own sections (the fuller equations, not in the report, may follow).
-    assert SECTIONS.index(interpretation) == SECTIONS.index(empirical) + 1
+    # After the empirical formulas; the off-axis-thrust interpretation (the roll argument) may come between,
+    # and the fuller equations, not in the report, may follow.
+    assert SECTIONS.index(interpretation) > SECTIONS.index(empirical)
     assert list(CHECKS) == [str(n) for n in range(31, 44)]
 
 

@@ -79,7 +79,7 @@ def test_quantity_checks_leave_valid_strings_alone():
 @pytest.mark.parametrize("table, field, value, needles", [
     ("rocket", "transverse_inertia", "1e-70 slug*ft**2",
      ["J = 4.40176e+51 from rocket.transverse_inertia = '1e-70 slug*ft**2'", "rocket.mass_flow_rate",
-      "rocket.nozzle_flow_radius", "J must be <= 2"]),
+      "rocket.jet_exit_distance", "J must be <= 2"]),
     ("rocket", "CN_alpha", 300.0, ["K = 2.47484 from rocket.CN_alpha = '300.0'", "K must be <= 2"]),
     ("rocket", "thrust_offset", 1e90, ["B = ", "from rocket.thrust_offset"]),
 ])

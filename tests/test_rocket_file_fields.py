@@ -64,6 +64,7 @@ def test_static_margin_and_misalignment_angle_and_propellant_mass():
     base = rocket_from_dict(generic())
     data = generic()
     del data["rocket"]["CM_alpha"], data["rocket"]["thrust_offset"]
+    del data["uncertainty"]  # it varies CM_alpha and thrust_offset, which this file gives in other forms
     data["rocket"].update(static_margin=0.75, thrust_misalignment_angle="0.05 deg",
                           nozzle_exit_distance="2.1 ft", propellant_mass="8.25 lb")
     rocket = rocket_from_dict(data)

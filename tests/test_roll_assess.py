@@ -83,7 +83,7 @@ def test_trajectory_with_roll_gives_both_planes(capsys):
     assert abs(doc["final_y_over_x"] + 1j * doc["final_z_over_x"] - d) < 1e-9
     assert main(["trajectory", "--K", "0.05", "--J", "0", "--B", "1", "--tau1", "1", "--roll-rate", "0",
                  "--points", "3"]) == 0
-    header = capsys.readouterr().out.splitlines()[0]
+    header = [line for line in capsys.readouterr().out.splitlines() if not line.startswith("#")][0]
     assert header == "distance,x,tau,theta,y,y_over_x,theta_z,z,z_over_x,phi,roll_rate"
 
 

@@ -43,6 +43,11 @@ TICK = 1.0
 def quiet(environ=None) -> bool:
     """Whether the notices are silenced (:data:`QUIET_ENV`).
 
+    Parameters
+    ----------
+    environ : mapping, optional
+        The environment to read; ``os.environ`` when omitted.
+
     Examples
     --------
     >>> quiet({"ROCKET_SYM_QUIET": "1"}), quiet({"ROCKET_SYM_QUIET": "0"}), quiet({})

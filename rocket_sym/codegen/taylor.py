@@ -112,7 +112,7 @@ class TaylorRecurrence:
 
 def _polynomial_in_t(expr, tau, t, what):
     """Coefficients of ``expr(τ₀ + t)`` in ascending powers of ``t``; ValueError unless a polynomial."""
-    shifted = sp.expand(sp.sympify(expr).subs(tau, tau0 + t))
+    shifted = sp.expand(sp.sympify(expr, strict=True).subs(tau, tau0 + t))
     try:
         poly = sp.Poly(shifted, t)
     except sp.PolynomialError:
@@ -239,7 +239,7 @@ def step_grid() -> StepGrid:
 
     system = model_system()
     tau = system.independent
-    x_expr = sp.sympify(system.x)
+    x_expr = sp.sympify(system.x, strict=True)
     xi_expr = x_expr + BLEND * tau
     value = sp.Symbol("value", positive=True)
     return StepGrid(tau, x_expr, xi_expr, _positive_root(sp.Eq(x_expr, value), tau, value),
@@ -423,7 +423,7 @@ def _initial_state(system, inputs):
     values = {"y": 0, "ydot": 0, "theta": names["theta1"], "thetadot": names["thetadot1"]}
     if tuple(s.name for s in system.states) != tuple(values):
         raise ValueError(f"the launch state is defined for (y, ydot, theta, thetadot), not {system.states}")
-    return tuple(sp.sympify(values[s.name]) for s in system.states)
+    return tuple(sp.sympify(values[s.name], strict=True) for s in system.states)
 
 
 @lru_cache(maxsize=None)

@@ -179,6 +179,7 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     """
     case = validate(K, J, B, tau1, theta1, thetadot1, length)
     result = _taylor(case, "drift_ratio").reshape(case.shape)
+    _refuse_non_finite("y/(x - x1)", result, case)
     return float(result) if result.ndim == 0 else result
 
 

@@ -54,8 +54,8 @@ class RolledError:
         is ``mils`` cos(phase + const): between ±``mils``, arcsine-distributed for a random phase).
     phase_size_spread : float
         max/min − 1 of the size over 12 roll phases (rounding: the phase only turns the error).
-    asymptote_mils : float
-        1000 B (y/x)_{θ̇₁=1}/ω̂, the large-ω̂ limit.
+    asymptote_mils : float or None
+        1000 B (y/x)_{θ̇₁=1}/ω̂, the large-ω̂ limit (None without roll).
     trim_angle : float
         δ_t, rad (0: not given).
     trim_mils, trim_mils_unrolled : float or None
@@ -74,7 +74,7 @@ class RolledError:
     y_over_x: complex
     mils: float
     phase_size_spread: float
-    asymptote_mils: float
+    asymptote_mils: float | None
     trim_angle: float
     trim_mils: float | None
     trim_mils_unrolled: float | None
@@ -122,7 +122,7 @@ def rolled_error(K, J, B, tau1, omega_hat, inertia_ratio=0.0, trim_angle=0.0, le
     d = rolling_drift(K, J, B, tau1, omega_hat, length=length, roll_phase=_PHASES, inertia_ratio=inertia_ratio)
     size = np.abs(d)
     yaw_rate = float(drift_ratio(K, J, 0.0, tau1, thetadot1=1.0, length=length))
-    asymptote = MILS * abs(B) * abs(yaw_rate) / omega_hat if omega_hat else float("inf")
+    asymptote = MILS * abs(B) * abs(yaw_rate) / omega_hat if omega_hat else None  # no roll: no asymptote
     notes = []
     trim = dict.fromkeys(("trim_mils", "trim_mils_unrolled", "trim_peak_alpha", "trim_peak_alpha_unrolled",
                           "trim_amplification"))

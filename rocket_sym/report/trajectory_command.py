@@ -81,16 +81,30 @@ def compute(args):
                               inertia_ratio=args.inertia_ratio, trim=args.trim, points=args.points)
 
 
-def _parameters(result: Trajectory) -> dict:
+def _parameters(result) -> dict:
+    if not isinstance(result, Trajectory):  # the rolling model's result: its case is echoed by run()
+        return {}
     return {**{n: getattr(result, n) for n in PARAMETERS}, "points": int(result.distance.size)}
 
 
-def zero_disturbance(result: Trajectory) -> bool:
-    """Whether nothing disturbs the flight (``theta1 = thetadot1 = B = 0``)."""
+def zero_disturbance(result) -> bool:
+    """Whether nothing disturbs the flight (``theta1 = thetadot1 = B = 0``; the planar model's result).
+
+    Parameters
+    ----------
+    result : Trajectory or RollingTrajectory
+        The integrated flight (a rolling one is never reported as undisturbed here).
+
+    Returns
+    -------
+    bool
+    """
+    if not isinstance(result, Trajectory):
+        return False
     return result.theta1 == 0 and result.thetadot1 == 0 and result.B == 0
 
 
-def render(result: Trajectory, fmt: str) -> str:
+def render(result: Trajectory, fmt: str, parameters: dict | None = None) -> str:
     """Render as ``csv`` or ``json``.
 
     Parameters
@@ -99,6 +113,8 @@ def render(result: Trajectory, fmt: str) -> str:
         The trajectory.
     fmt : str
         ``csv`` or ``json``.
+    parameters : dict, optional
+        The case to echo; by default read from a planar ``result``.
 
     Examples
     --------
@@ -108,7 +124,7 @@ def render(result: Trajectory, fmt: str) -> str:
     """
     rolling = not isinstance(result, Trajectory)
     keys = KEYS + ROLLING_KEYS if rolling else KEYS + EXTRA_KEYS
-    parameters = _parameters(result)
+    parameters = parameters or _parameters(result)
     if fmt == "json":
         data = {k: getattr(result, k).tolist() for k in keys}
         if rolling:
@@ -190,5 +206,9 @@ def run(args) -> int:
     result = compute(args)
     if zero_disturbance(result) and not quiet():  # the note is in the output too
         print(f"rocket-sym trajectory: note: {ZERO_NOTE}", file=sys.stderr)
-    print(render(result, args.format), end="")
+    echo = None
+    if getattr(args, "roll_rate", None) is not None:
+        echo = {n: getattr(args, n) for n in (*PARAMETERS, "roll_rate", *_ROLLING_OPTIONS)}
+        echo["points"] = args.points
+    print(render(result, args.format, echo), end="")
     return 0
