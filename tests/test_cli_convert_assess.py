@@ -110,10 +110,11 @@ def test_assess_json_reports_every_error_source(capsys):
     assert expected <= set(doc["errors"])
     assert {e["kind"] for e in doc["errors"].values()} == {"deviation", "dispersion"}
     assert all(e["mils"] >= 0 and math.isfinite(e["mils"]) for e in doc["errors"].values())
-    # 12 rev/s against a yaw frequency growing to about 38 rad/s: inside the report's rule-of-thumb band
-    # [omega/2, 2 omega] by x = 36, but the two-plane model shows no resonance of a body-fixed thrust moment
-    # (and the file gives no trim angle): no warning (issue 10).
-    assert doc["roll"]["resonance_band"] is True
+    # 12 rev/s (75.4 rad/s) against a yaw frequency growing to 38.2 rad/s by x = 36 would sit just inside the
+    # report's rule-of-thumb band [omega/2, 2 omega]; the file's burn time (1.4 s, [full_model]) ends the
+    # flight's yaw-frequency growth at burnout, x - x1 = 28.5, below Omega/2: outside the band. Either way the
+    # two-plane model shows no resonance of a body-fixed thrust moment (no trim angle given): no warning.
+    assert doc["burnout"]["distance"] < 36 and doc["roll"]["resonance_band"] is False
     assert doc["roll"]["model"]["resonance"] is False
     assert not any("resonance" in w for w in doc["warnings"])
     assert abs(doc["errors"]["off_axis_thrust_rolled"]["mils"] - 1.862) < 0.001

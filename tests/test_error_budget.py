@@ -45,10 +45,15 @@ def test_total_is_the_root_sum_of_squares_of_the_sources_it_names(capsys):
     t = doc["total"]
     names = t["sources"]["dispersion"]
     assert names and all(doc["errors"][n]["kind"] == "dispersion" for n in names)
-    assert t["dispersion_mils"] == pytest.approx(math.sqrt(sum(doc["errors"][n]["mils"] ** 2 for n in names)),
-                                                 rel=1e-14)
-    assert t["deviation_mils"] == pytest.approx(sum(abs(doc["errors"][n]["mils"]) for n in t["sources"]["deviation"]),
-                                                rel=1e-14)
+    # generic.toml gives a burn time ([full_model]): the total is taken at burnout, from the flight-path angle
+    at_burnout = t["evaluated_at"].startswith("burnout")
+    assert at_burnout
+
+    def mils(n):
+        return doc["errors"][n]["at_burnout"]["flight_path_angle"] if at_burnout else doc["errors"][n]["mils"]
+
+    assert t["dispersion_mils"] == pytest.approx(math.sqrt(sum(mils(n) ** 2 for n in names)), rel=1e-14)
+    assert t["deviation_mils"] == pytest.approx(sum(abs(mils(n)) for n in t["sources"]["deviation"]), rel=1e-14)
     assert all(doc["errors"][n]["kind"] == "deviation" for n in t["sources"]["deviation"])
     # one source per cause: never both (42) and the computed slope; with a roll rate the off-axis thrust is
     # the two-plane model's rolled error (valid at any roll rate: no heuristic resonance band), not both
@@ -98,7 +103,9 @@ def test_warnings_of_the_long_burn_and_without_burn_time():
     long_burn = assess(rocket_from_dict(generic(burn_time="1.2 s")))
     assert any("assumption 5" in w and "35.7 %" in w for w in long_burn.warnings)
     assert any("transonic" in w and "assumption 3" in w for w in long_burn.warnings)
-    plain = assess(rocket_from_dict(generic()))
+    data = generic()
+    del data["full_model"]["burn_time"]  # no burn time anywhere: the report's thrust throughout
+    plain = assess(rocket_from_dict(data))
     assert plain.burnout is None and plain.total["evaluated_at"] == "x − x₁ = 36"
     speed = {c.id: c for c in plain.checks}["speed_reached"]
     assert speed.assumptions == (3, 7) and not speed.ok and speed.value > 1000

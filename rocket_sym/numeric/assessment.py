@@ -349,6 +349,8 @@ def _total(errors, at_burnout: dict, roll, burn) -> dict:
                   "cross_flow_dispersion_window" if "cross_flow_dispersion_window" in mils else
                   "cross_flow_dispersion_slope",
                   "gust_dispersion_window" if "gust_dispersion_window" in mils else "gust_dispersion")
+    if "trim" in mils:  # a body-fixed trim asymmetry (issue 10) is a cause of its own
+        dispersion += ("trim",)
     deviation = ("weathercocking_deviation",
                  "cross_flow_deviation_window" if "cross_flow_deviation_window" in mils else "cross_flow_deviation",
                  "yaw_rate_deviation")
@@ -388,11 +390,14 @@ def _peak_angles(situation: Situation) -> dict:
     least the disturbance's own inclination."""
     rocket, p = situation.rocket, situation.parameters
     sized = [(d, abs(d.size(situation))) for d in DISTURBANCES if satisfied(d.needs, rocket)]
-    if not sized:
-        return {}
-    unit = peak_angles(p.K, p.J, p.tau1)
-    peaks = {d.label: size * getattr(unit, d.case) for d, size in sized}
+    peaks = {}
+    if sized:
+        unit = peak_angles(p.K, p.J, p.tau1)
+        peaks = {d.label: size * getattr(unit, d.case) for d, size in sized}
     for d in DISTURBANCES:
         if d.own_angle is not None and satisfied(d.own_angle_needs, rocket):
             peaks[d.label] = max(peaks.get(d.label, 0.0), d.own_angle(situation))
+    rolled = situation.rolled
+    if rolled is not None and getattr(rolled, "trim_peak_alpha", None) is not None:
+        peaks["trim"] = rolled.trim_peak_alpha  # the two-plane model's largest |α| of the trim, rolled
     return peaks

@@ -477,6 +477,12 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     curve = (data.get("full_model") or {}).get("thrust_curve")
     if curve is not None and not isinstance(curve, str):
         raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
+    if "burn_time" not in rocket and "propellant_mass" not in rocket:
+        # One burnout for assess and the fuller model: [full_model] gives it when [rocket] does not.
+        for key in ("burn_time", "propellant_mass"):
+            if key in full_model:
+                rocket = {**rocket, key: full_model[key]}
+                break
     chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
     disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
     launch = {**launch, "speed": chosen["launch_speed"]}

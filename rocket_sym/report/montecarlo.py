@@ -53,8 +53,10 @@ ASSUMPTIONS = (
     "the report's seven assumptions (planar yaw in each of two independent planes, lift and static moment "
     "only, linear forces, constant thrust, mass and inertia, jet damping, thrust throughout the flight)",
     "the two planes are the same model: it is symmetric under rotation about the flight direction",
-    "with a roll rate the off-axis thrust error is divided by R_Ω = Ω t_r (t_r the first yaw cycle), as "
-    "`assess` does: the planar model has no roll",
+    "with a roll rate the off-axis thrust error is divided by the report's heuristic R_Ω = Ω t_r (t_r the "
+    "first yaw cycle): the planar model has no roll. `assess` computes it with the two-plane model instead "
+    "(larger: for examples/generic.toml 1.86 mils against 0.98), and takes the cross flow as it acts; the "
+    "Monte Carlo's budget uses (41)-(43)",
     "inputs independent and normal (directions uniform), as the rocket file gives them",
 )
 
