@@ -447,14 +447,7 @@ def load_library(name: str, path):
     """
     import casadi
 
-    found = store.read_artifact(path)
-    if found is None:
-        return None
-    try:
-        return casadi.external(name, str(found[0]))
-    except RuntimeError as err:
-        store.quarantine(found[0], f"cannot be loaded: {str(err).strip().splitlines()[0]}")
-        return None
+    return _open_verified(path, lambda payload: casadi.external(name, payload), RuntimeError)
 
 
 def load_ctypes_library(path):
@@ -478,12 +471,18 @@ def load_ctypes_library(path):
     """
     import ctypes
 
+    return _open_verified(path, ctypes.CDLL, OSError)
+
+
+def _open_verified(path, opener, failure):
+    """``opener(payload path)`` of the artifact ``path`` once its checks pass; a library that the opener
+    refuses (``failure``) is quarantined. None when missing, refused or unloadable."""
     found = store.read_artifact(path)
     if found is None:
         return None
     try:
-        return ctypes.CDLL(str(found[0]))
-    except OSError as err:
+        return opener(str(found[0]))
+    except failure as err:
         store.quarantine(found[0], f"cannot be loaded: {str(err).strip().splitlines()[0]}")
         return None
 
