@@ -24,7 +24,7 @@ import numpy as np
 
 import rocket_sym
 from rocket_sym.numeric.integrator import CASE_INPUTS
-from rocket_sym.report.codegen_command import generate
+from rocket_sym.commands.codegen import generate
 from rocket_sym.report.grid import LENGTH, case_arrays, report_cases
 
 _LOOP = r"""#include <stdio.h>

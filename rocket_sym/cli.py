@@ -20,19 +20,19 @@ from rocket_sym.notation import CASE_INPUTS
 __all__ = ["main", "build_parser", "COMMANDS"]
 
 COMMANDS: dict[str, str] = {
-    "reproduce": "rocket_sym.report.reproduce",
+    "reproduce": "rocket_sym.commands.reproduce",
     "derive": "derivation.command",
     "tables": "rocket_sym.report.tables",
-    "trajectory": "rocket_sym.report.trajectory_command",
+    "trajectory": "rocket_sym.commands.trajectory",
     "examples": "rocket_sym.report.examples",
     "fits": "rocket_sym.report.fits",
     "figures": "rocket_sym.report.figures",
-    "convert": "rocket_sym.report.convert",
-    "assess": "rocket_sym.report.assess",
-    "validate": "rocket_sym.report.validate",
-    "codegen": "rocket_sym.report.codegen_command",
-    "montecarlo": "rocket_sym.report.montecarlo",
-    "cache": "rocket_sym.report.cache_command",
+    "convert": "rocket_sym.commands.convert",
+    "assess": "rocket_sym.commands.assess",
+    "validate": "rocket_sym.commands.validate",
+    "codegen": "rocket_sym.commands.codegen",
+    "montecarlo": "rocket_sym.commands.montecarlo",
+    "cache": "rocket_sym.commands.cache",
 }
 """Sub-command name -> module providing ``run(args) -> int``."""
 

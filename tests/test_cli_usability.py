@@ -116,7 +116,7 @@ def test_quiet_option_sets_the_environment_for_the_notices(monkeypatch, capsys):
 
 
 def test_quiet_silences_the_progress_of_reproduce_and_notes(monkeypatch, capsys):
-    from rocket_sym.report.reproduce import _progress
+    from rocket_sym.commands.reproduce import _progress
 
     monkeypatch.setenv(progress.QUIET_ENV, "0")  # recorded, so the value main() sets is undone after
     _progress("tables ...")

@@ -13,7 +13,7 @@ from codegen_c_support import compile_program, make
 
 from rocket_sym.numeric.api import rk8_drift_ratio  # the C solver is the RK8's C
 from rocket_sym.codegen.numpy_backend import numpy_function
-from rocket_sym.report.codegen_command import generate
+from rocket_sym.commands.codegen import generate
 from rocket_sym.symbolic.dispersion import derive_dispersion
 from rocket_sym.symbolic.parameters import parameter_definitions
 from rocket_sym.symbolic.quantities import QUANTITIES

@@ -13,7 +13,7 @@ import pytest
 from codegen_c_support import compile_program, formula_harness, make, run_lines
 
 from rocket_sym.codegen.numpy_backend import numpy_function
-from rocket_sym.report.codegen_command import generate
+from rocket_sym.commands.codegen import generate
 from rocket_sym.symbolic.dispersion import derive_dispersion
 from rocket_sym.symbolic.parameters import parameter_definitions
 from rocket_sym.symbolic.quantities import QUANTITIES

@@ -12,7 +12,7 @@ from rocket_sym.cli import main
 from rocket_sym.codegen.c_project import TARGETS, check_targets, generate_c, render_c
 from rocket_sym.codegen.cache import model_key
 from rocket_sym.errors import InputError
-from rocket_sym.report.codegen_command import generate, solver_spec
+from rocket_sym.commands.codegen import generate, solver_spec
 
 
 @pytest.fixture(scope="module")

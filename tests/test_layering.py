@@ -31,7 +31,7 @@ def test_no_sympy_import_under_numeric():
 @pytest.mark.parametrize("importer, imported", [
     ("derivation.check", "derivation.sections"),
     ("derivation.check", "derivation.empirical"),
-    ("rocket_sym.report.reproduce_parts", "rocket_sym.report.reproduce"),
+    ("rocket_sym.commands.reproduce_parts", "rocket_sym.commands.reproduce"),
 ])
 def test_former_import_circles_stay_broken(importer, imported):
     grimp = pytest.importorskip("grimp")  # import-linter's graph builder

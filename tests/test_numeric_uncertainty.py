@@ -11,7 +11,7 @@ from rocket_sym.errors import InputError
 from rocket_sym.numeric.rocket import load_rocket, rocket_from_dict
 from rocket_sym.numeric.sampling import build_model, pint_sample
 from rocket_sym.numeric.uncertainty import DIRECTIONS, uncertainty_of
-from rocket_sym.report.montecarlo import check_conversion
+from rocket_sym.commands.montecarlo import check_conversion
 
 DATA = files("rocket_sym.data")
 

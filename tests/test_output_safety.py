@@ -8,9 +8,9 @@ import pytest
 
 from rocket_sym.cli import main
 from rocket_sym.report import output
-from rocket_sym.report.codegen_command import generate
+from rocket_sym.commands.codegen import generate
 from rocket_sym.report.figures import write_figures
-from rocket_sym.report.reproduce import Part, PartResult, reproduce
+from rocket_sym.commands.reproduce import Part, PartResult, reproduce
 
 
 @pytest.fixture

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from rocket_sym.report.latex import compile_pdf, tex_engine
+from rocket_sym.commands.latex import compile_pdf, tex_engine
 
 
 def _engine(directory: Path, fail: bool) -> None:

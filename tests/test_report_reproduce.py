@@ -11,7 +11,7 @@ import pytest
 
 from rocket_sym.markdown import row_cells
 from rocket_sym.report.figure_catalog import FIGURES
-from rocket_sym.report.latex import ENGINES, compile_pdf, tex_engine
+from rocket_sym.commands.latex import ENGINES, compile_pdf, tex_engine
 
 
 @pytest.fixture(scope="module")

@@ -140,7 +140,7 @@ def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProjec
     check_prefix(prefix)
     if c_solver.NAME in chosen and solver is None:
         raise InputError("targets (--targets): the 'solver' target needs the integrator (solver=...); use "
-                         "rocket_sym.report.codegen_command.generate, which supplies it")
+                         "rocket_sym.commands.codegen.generate, which supplies it")
     extra = tuple(solver.source_files) if solver is not None else ()
     context = CContext(prefix, model_key(extra_files=extra), __version__, solver)
     codes = tuple(TARGETS[name](context) for name in chosen)

@@ -319,7 +319,7 @@ class Reducer:
 
 @dataclass(frozen=True)
 class Result:
-    """A run's statistics (see the module's docstring); rendering is in ``rocket_sym.report.montecarlo``."""
+    """A run's statistics (see the module's docstring); rendering is in ``rocket_sym.commands.montecarlo``."""
 
     plan: Plan
     mean: np.ndarray

@@ -19,7 +19,7 @@ from pathlib import Path
 from rocket_sym.markdown import table
 from rocket_sym.outdir import check_output_directory, record_output
 from rocket_sym.report.output import json_text, staged_directory, write_file
-from rocket_sym.report.reproduce_parts import Part, PartResult
+from rocket_sym.commands.reproduce_parts import Part, PartResult
 
 __all__ = ["Part", "PartResult", "reproduce", "run"]
 
@@ -80,7 +80,7 @@ def _pdf_part() -> Part:
     """Compile every ``.tex`` the parts wrote, when a TeX engine is found; otherwise say so."""
 
     def write(out: Path, progress) -> PartResult:
-        from rocket_sym.report.latex import ENGINES, compile_pdf, tex_engine
+        from rocket_sym.commands.latex import ENGINES, compile_pdf, tex_engine
 
         sources = sorted(out.glob("*.tex"))
         engine = tex_engine()
@@ -114,7 +114,7 @@ def default_parts(render_derivation: Callable[[str], str] | None, pdf: bool = Fa
     -------
     list of Part
     """
-    from rocket_sym.report import reproduce_parts
+    from rocket_sym.commands import reproduce_parts
 
     parts = [_derivation_part(render_derivation)] if render_derivation is not None else []
     return parts + reproduce_parts.parts() + ([_pdf_part()] if pdf else [])

@@ -175,7 +175,7 @@ def _validation(out: Path, progress):
     from importlib.resources import files
 
     from rocket_sym.numeric.rocket import load_rocket
-    from rocket_sym.report.validate import render_markdown, validate_document
+    from rocket_sym.commands.validate import render_markdown, validate_document
 
     documents, pages = {}, []
     for path in sorted(p for p in files("rocket_sym.data").iterdir() if p.name.endswith(".toml")):
