@@ -11,6 +11,7 @@ import pytest
 from scipy.optimize import minimize
 
 import rocket_sym
+from rocket_sym.commands import fits as fits_command
 from rocket_sym.errors import InputError
 from rocket_sym.report import fits, grid
 from rocket_sym.report.empirical import PRINTED, evaluate_form
@@ -154,7 +155,7 @@ def test_printed_tables_1_4_are_read_from_package_data():
 
 def test_run_rejects_an_unknown_format():
     with pytest.raises(InputError, match="--format: 'xml'"):
-        fits.run(argparse.Namespace(format="xml"))
+        fits_command.run(argparse.Namespace(format="xml"))
 
 
 def test_command_json_gives_28_29_30():

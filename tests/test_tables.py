@@ -106,5 +106,7 @@ def test_other_length_has_no_printed_comparison():
 def test_bad_length_is_refused():
     import argparse
 
+    from rocket_sym.commands import tables as command
+
     with pytest.raises(ValueError, match="--length"):
-        T.run(argparse.Namespace(length=-1.0, format="csv"))
+        command.run(argparse.Namespace(length=-1.0, format="csv"))

@@ -35,9 +35,8 @@ import math
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, REPORT_ROLL_TIME_S, formulas
 from rocket_sym.numeric.roll_error import MILS as MILS_PER_RADIAN
 from rocket_sym.numeric.rocket import unit_registry
-from rocket_sym.report.output import json_text
 
-__all__ = ["compute_examples", "render_markdown", "run"]
+__all__ = ["compute_examples", "render_markdown"]
 
 
 def _m(text: str) -> float:
@@ -242,18 +241,3 @@ def render_markdown(examples: dict) -> str:
     for key, e in examples.items():
         lines.append(f"- `{key}`: ${e['formula']}$")
     return "\n".join(lines) + "\n"
-
-
-def run(args) -> int:
-    """``rocket-sym examples [--format markdown|json]``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``format``.
-    """
-    examples = compute_examples()
-    text = json_text(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
-        render_markdown(examples)
-    print(text, end="" if text.endswith("\n") else "\n")
-    return 0

@@ -38,7 +38,6 @@ __all__ = [
     "write_figures",
     "fit_figure",
     "write_fit_figures",
-    "run",
 ]
 
 K_COLORS = {0.0: "#0072B2", 0.05: "#D55E00", 0.10: "#009E73", 0.20: "#CC79A7"}
@@ -419,32 +418,3 @@ def _save(fig, path: Path, fmt: str, dpi) -> None:
     buffer = io.BytesIO()
     fig.savefig(buffer, format=fmt, dpi=dpi)
     write_file(path, buffer.getvalue())
-
-
-def run(args) -> int:
-    """``rocket-sym figures [--out DIR] [--format png|pdf|svg] [--force]``: figures 1-13, then the rolling rocket's.
-
-    ``DIR`` must be missing, empty or an unchanged previous output of ``figures`` unless ``--force``
-    (:mod:`rocket_sym.outdir`, the rule of every ``--out``).
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``out`` (directory), ``format`` and ``force``.
-    """
-    import sys
-
-    from rocket_sym.codegen.progress import quiet
-    from rocket_sym.outdir import check_output_directory, record_output
-    from rocket_sym.report.rolling import write_rolling_figures
-
-    check_output_directory(args.out, "figures", getattr(args, "force", False))
-    # Each figure takes a second or two: say so as they come (stderr), the paths at the end (stdout).
-    paths = write_figures(args.out, args.format, progress=None if quiet() else (
-        lambda message: print(f"rocket-sym figures: {message}", file=sys.stderr, flush=True)))
-    paths += write_rolling_figures(args.out, args.format)  # the rolling rocket's findings (docs/rolling.md)
-    record_output(args.out, "figures", paths)
-    for path in paths:
-        print(path)
-    sys.stdout.flush()
-    return 0

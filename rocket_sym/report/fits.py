@@ -24,11 +24,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from rocket_sym.errors import InputError
 from rocket_sym.report.empirical import CASE_WORDS, PRINTED, PrintedFormula, evaluate_form
 from rocket_sym.report import grid
 from rocket_sym.report.figure_catalog import FIGURES
-from rocket_sym.report.output import json_text
 
 __all__ = [
     "TABLE_K",
@@ -46,7 +44,6 @@ __all__ = [
     "check_all",
     "fits_report",
     "render_markdown",
-    "run",
 ]
 
 TABLE_K = grid.K_VALUES
@@ -473,22 +470,3 @@ def render_markdown(checks: dict[str, FitCheck]) -> str:
             "", c.verdict(),
         ]
     return "\n".join(lines) + "\n"
-
-
-def run(args) -> int:
-    """``rocket-sym fits [--format markdown|json]``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``format``.
-    """
-    fmt = getattr(args, "format", "markdown")
-    if fmt not in ("markdown", "json"):
-        raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")
-    checks = check_all()
-    if fmt == "json":
-        print(json_text({k: c.to_json() for k, c in checks.items()}, indent=2, ensure_ascii=False))
-    else:
-        print(render_markdown(checks), end="")
-    return 0

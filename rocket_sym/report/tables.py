@@ -36,7 +36,7 @@ from rocket_sym.report.grid import CASES, LENGTH, TAU1_VALUES, case_arrays, repo
 from rocket_sym.report.output import json_text
 
 __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printed_values", "compute_tables",
-           "summary", "render", "run"]
+           "summary", "render"]
 
 TIE_TOLERANCE = 1e-9
 """Relative distance from a half unit of the last printed place under which a value is a rounding tie."""
@@ -388,19 +388,3 @@ def render(cells, fmt: str = "markdown", length: float = LENGTH) -> str:
     if fmt == "latex":
         return render_latex(cells, length)
     raise InputError(f"--format must be one of markdown, csv, json, latex; got {fmt!r}")
-
-
-def run(args) -> int:
-    """``rocket-sym tables [--format ...] [--length 36]``: print the tables; exit status 0.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``format`` and ``length``.
-    """
-    length = float(args.length)
-    if not math.isfinite(length) or length <= 0:
-        raise InputError(f"--length must be a finite number > 0, got {args.length!r}")
-    text = render(compute_tables(length), args.format, length)
-    print(text, end="" if text.endswith("\n") else "\n")
-    return 0
