@@ -2,9 +2,10 @@
 
 The formulas are the :class:`~rocket_sym.symbolic.derived.Derived` records of
 :func:`rocket_sym.symbolic.dispersion.derive_dispersion`, each solved for the quantity it gives
-(``Derived.solved``) and printed by SymPy's C99 printer.  The drift ratio y/x enters as an argument
-(``y_over_x``, from the ``solver`` target or a table); the other arguments follow the order in which
-:mod:`rocket_sym.symbolic.quantities` declares them.  Angles are radians, results in mils are
+(``Derived.solved``) and printed by SymPy's C99 printer; which records, and their argument order, are
+those of the manifest (:func:`rocket_sym.codegen.manifest.entries` ``(c_target="dispersion")``).  The drift
+ratio y/x enters as the first argument (``y_over_x``, from the ``solver`` target or a table); the other
+arguments follow the order in which :mod:`rocket_sym.symbolic.quantities` declares them.  Angles are radians, results in mils are
 1000 × radians, as in the report.
 
 Examples
@@ -18,17 +19,13 @@ Examples
 
 from __future__ import annotations
 
+from rocket_sym.codegen import manifest
 from rocket_sym.codegen.c_formulas import formula_routine, formula_target
 from rocket_sym.codegen.c_target import CContext, TargetCode
-from rocket_sym.codegen.names import function_name
 
-__all__ = ["emit", "NAME", "EQUATIONS"]
+__all__ = ["emit", "NAME"]
 
 NAME = "dispersion"
-
-EQUATIONS = ("31", "32", "33", "34", "35", "36", "37", "38", "39", "40", "41",
-             "cross_flow_dispersion_general", "42", "43")
-"""Ids of the :func:`~rocket_sym.symbolic.dispersion.derive_dispersion` records generated, in order."""
 
 
 def emit(context: CContext) -> TargetCode:
@@ -47,14 +44,14 @@ def emit(context: CContext) -> TargetCode:
     from rocket_sym.symbolic.dispersion import derive_dispersion
     from rocket_sym.symbolic.quantities import QUANTITIES
 
-    order = ("y_over_x", *(n for n in QUANTITIES if n != "y_over_x"))
     records = derive_dispersion()
     routines = []
-    for key in EQUATIONS:
-        record = records[key]
-        equation = f"eq. ({key})" if key.isdigit() else "the variation of eq. (41) with V_1, before (42)"
-        routines.append(formula_routine(function_name(key), record.solved(), order, record.solve_for.name,
-                                        record.title, equation))
+    for f in manifest.entries(c_target=NAME):
+        record = records[f.record]
+        expression = record.solved()
+        order = manifest.argument_order(f, (), [s.name for s in expression.free_symbols], tuple(QUANTITIES))
+        routines.append(formula_routine(f.c.name, expression, order, f.c.result or record.solve_for.name,
+                                        f.c.title or record.title, f.c.equation))
     intro = ("Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of "
              "the report's interpretation of results. `y_over_x` is the drift ratio y/x of the case "
              "(yaw angle, eq. (26), for (31) and (35); yaw rate, eq. (27), for (41)-(43)), e.g. from "

@@ -4,7 +4,8 @@ The formulas are :func:`rocket_sym.symbolic.parameters.parameter_definitions` (e
 (17), (18), (19), (24) and (25), written in the primary physical quantities), printed by SymPy's C99
 printer.  Every function takes SI values (kg, m, s, N; angles and coefficients per radian) of only the
 quantities its formula contains, in the order of
-:data:`rocket_sym.symbolic.parameters.PRIMARY_INPUTS`.
+:data:`rocket_sym.symbolic.parameters.PRIMARY_INPUTS`.  Which functions, their C names, results and
+titles: :func:`rocket_sym.codegen.manifest.entries` ``(c_target="parameters")``.
 
 Examples
 --------
@@ -18,26 +19,14 @@ Examples
 
 from __future__ import annotations
 
+from rocket_sym.codegen import manifest
 from rocket_sym.codegen.c_formulas import formula_routine, formula_target
 from rocket_sym.codegen.c_printer import CResult, si_unit
 from rocket_sym.codegen.c_target import CContext, TargetCode
 
-__all__ = ["emit", "NAME", "ROUTINES"]
+__all__ = ["emit", "NAME"]
 
 NAME = "parameters"
-
-ROUTINES = (
-    # definition key, C name, result quantity (None: thetadot_factor), title, equation
-    ("lambda_", "lambda", "lambda_", "yaw wavelength", "eq. (5)"),
-    ("k", "k", "k", "the substitution k = (2 pi T/(lambda M))^2", "eq. (8)"),
-    ("K", "K", "K", "coupling parameter between the y and theta equations", "eq. (17)"),
-    ("J", "J", "J", "jet damping parameter", "eq. (18)"),
-    ("B", "B", "B", "thrust moment bias parameter", "eq. (19)"),
-    ("tau1", "tau1", "tau1", "dimensionless launch time", "eq. (24)"),
-    ("thetadot_factor", "thetadot_factor", None,
-     "factor turning a physical yaw rate (dtheta/dt)_1 [rad/s] into thetadot1 = d theta/d tau", "eq. (25)"),
-)
-"""The functions of this target, in order."""
 
 
 def emit(context: CContext) -> TargetCode:
@@ -60,8 +49,8 @@ def emit(context: CContext) -> TargetCode:
     factor = CResult("thetadot_factor", si_unit(Q.thetadot1.dimension / Q.thetadot_t1.dimension),
                      "thetadot1 / (dtheta/dt)_1, the factor of equation (25)")
     routines = [
-        formula_routine(c_name, definitions[key], PRIMARY_INPUTS, result or factor, title, equation)
-        for key, c_name, result, title, equation in ROUTINES
+        formula_routine(f.c.name, definitions[f.record], PRIMARY_INPUTS, f.c.result or factor, f.c.title, f.c.equation)
+        for f in manifest.entries(c_target=NAME)
     ]
     intro = ("Physical rocket data to the report's dimensionless parameters. Arguments are SI values "
              "(kg, m, s; angles in radians, coefficients per radian); each function takes only the "

@@ -31,13 +31,15 @@ from __future__ import annotations
 
 import casadi
 
+from rocket_sym.codegen.manifest import KERNEL, KERNEL_NAMES, expand
 from rocket_sym.codegen.rk8 import rk8_step
 from rocket_sym.codegen.scheme import CHUNK
 
 __all__ = ["library_functions", "layout", "advance_function", "end_state", "forward_derivatives", "FUNCTION_NAMES"]
 
-FUNCTION_NAMES = ("start", "chunk", "span", "observe")
-"""The generated SX functions of every model, in the order they are cached."""
+FUNCTION_NAMES = KERNEL_NAMES
+"""The generated SX functions of every model, in the order they are cached
+(:data:`rocket_sym.codegen.manifest.KERNELS`)."""
 
 
 def layout(states, parameters) -> tuple[str, ...]:
@@ -101,25 +103,29 @@ def library_functions(system) -> dict[str, casadi.Function]:
     for _ in range(CHUNK):
         z_c = step(xi_c, z_c, h, p_c)
         xi_c = xi_c + h
-    chunk = casadi.Function("chunk", [w], [casadi.vertcat(z_c, xi_c, h, p_c)], ["w"], ["w_next"], {"cse": True})
-
     p_in = [casadi.SX.sym(n) for n in parameters]
     z_in = [casadi.SX.sym(n) for n in states]
     tau_start, distance, n_steps = casadi.SX.sym("tau_start"), casadi.SX.sym("distance"), casadi.SX.sym("n_steps")
     xi_start = kin.xi_of_tau(tau_start)
     xi_end = kin.xi_of_tau(kin.tau_of_x(kin.x_of_tau(tau_start) + distance))
-    w0 = casadi.vertcat(*z_in, xi_start, (xi_end - xi_start) / n_steps, *p_in)
-    start = casadi.Function("start", [*p_in, tau_start, *z_in, distance, n_steps], [w0],
-                            [*parameters, "tau_start", *states, "distance", "n_steps"], ["w"])
-    span = casadi.Function("span", [tau_start, distance], [xi_end - xi_start], ["tau_start", "distance"], ["span"])
-
     tau_w = kin.tau_of_xi(w[n_z])
     x_w = kin.x_of_tau(tau_w)
-    observe = casadi.Function(
-        "observe", [w, tau_start], [tau_w, x_w, x_w - kin.x_of_tau(tau_start), *(w[i] for i in range(n_z))],
-        ["w", "tau_start"], ["tau", "x", "distance", *states],
-    )
-    return {"start": start, "chunk": chunk, "span": span, "observe": observe}
+    inputs = {**dict(zip(parameters, p_in)), **dict(zip(states, z_in)), "tau_start": tau_start,
+              "distance": distance, "n_steps": n_steps, "w": w}
+    outputs = {
+        "start": {"w": casadi.vertcat(*z_in, xi_start, (xi_end - xi_start) / n_steps, *p_in)},
+        "chunk": {"w_next": casadi.vertcat(z_c, xi_c, h, p_c)},
+        "span": {"span": xi_end - xi_start},
+        "observe": {"tau": tau_w, "x": x_w, "distance": x_w - kin.x_of_tau(tau_start),
+                    **{n: w[i] for i, n in enumerate(states)}},
+    }
+    functions = {}
+    for name in FUNCTION_NAMES:  # inputs and outputs in the manifest's order
+        names_in = expand(KERNEL[name].inputs, parameters, states)
+        names_out = expand(KERNEL[name].outputs, parameters, states)
+        functions[name] = casadi.Function(name, [inputs[n] for n in names_in], [outputs[name][n] for n in names_out],
+                                          names_in, names_out, {"cse": True} if name == "chunk" else {})
+    return functions
 
 
 def _states_of(functions) -> list[str]:

@@ -1,9 +1,10 @@
 """The generated NumPy modules of the derived formulas the numeric side evaluates (cached on disk).
 
-:func:`parameters_module` prints :func:`rocket_sym.symbolic.formulas.parameter_formulas` and
-:func:`dispersion_module` :func:`rocket_sym.symbolic.formulas.dispersion_formulas` through
-:func:`rocket_sym.codegen.numpy_module.cached_numpy_module`: a warm cache loads them without importing
-SymPy or the symbolic model.
+One module per entry of :data:`rocket_sym.codegen.manifest.RECIPES` (``parameters``, ``dispersion``,
+``burnout``, ``rocket_options``), printed through :func:`rocket_sym.codegen.numpy_module.cached_numpy_module`
+from the records its recipe derives: each function of the manifest (:data:`~rocket_sym.codegen.manifest.FUNCTIONS`)
+under its name, with its argument order.  A warm cache loads them without importing SymPy or the symbolic
+model.
 
 Examples
 --------
@@ -13,35 +14,51 @@ Examples
 
 from __future__ import annotations
 
-from rocket_sym.codegen.names import function_name
+from rocket_sym.codegen import manifest
+from rocket_sym.codegen.models import resolve
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
-__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module",
-           "PARAMETER_FUNCTIONS", "WINDOW_FUNCTIONS"]
-
-WINDOW_FUNCTIONS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
-                    "cross_flow_deviation_window", "cross_flow_dispersion_window", "gust_dispersion_window",
-                    "e_V_window")
-"""The windowed flows' functions of the dispersion module (:data:`rocket_sym.symbolic.formulas.WINDOW_FORMULAS`)."""
-
-PARAMETER_FUNCTIONS = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor", "V_1_for_tau1", "epsilon_for_B")
-"""Functions the parameters module must define (an entry lacking one is regenerated)."""
+__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "formulas_of"]
 
 
-def _formulas(records, rename):
-    return [Formula(rename(r.name), r.arguments, r.expression, r.doc, r.text) for r in records]
+def formulas_of(module: str) -> list[Formula]:
+    """The formulas of one generated module: the manifest's functions, from its recipe's records.
+
+    Parameters
+    ----------
+    module : str
+        A key of :data:`rocket_sym.codegen.manifest.RECIPES`.
+
+    Returns
+    -------
+    list of Formula
+        In the manifest's order, each with its manifest name and argument order.
+
+    Raises
+    ------
+    RuntimeError
+        When the recipe's records and the manifest's functions are not the same set.
+    """
+    from rocket_sym.symbolic.quantities import QUANTITIES
+
+    records = {r.name: r for r in resolve(manifest.RECIPES[module])()}
+    wanted = manifest.entries(module)
+    if set(records) != {e.record for e in wanted}:
+        raise RuntimeError(f"the {module} formulas and the manifest are out of step: derived "
+                           f"{sorted(set(records) - {e.record for e in wanted})} not in the manifest, manifest "
+                           f"{sorted({e.record for e in wanted} - set(records))} not derived")
+    out = []
+    for entry in wanted:
+        r = records[entry.record]
+        symbols = {**{s.name: s for s in r.expression.free_symbols}, **{str(a): a for a in r.arguments}}
+        order = manifest.argument_order(entry, [str(a) for a in r.arguments], [s.name for s in r.expression.free_symbols],
+                                        tuple(QUANTITIES))
+        out.append(Formula(entry.name, tuple(symbols[n] for n in order), r.expression, r.doc, r.text))
+    return out
 
 
-def _parameters():
-    from rocket_sym.symbolic.formulas import parameter_formulas
-
-    return _formulas(parameter_formulas(), str)
-
-
-def _dispersion():
-    from rocket_sym.symbolic.formulas import dispersion_formulas
-
-    return _formulas(dispersion_formulas(), function_name)
+def _module(module: str):
+    return cached_numpy_module(module, lambda: formulas_of(module), expected=[f.name for f in manifest.entries(module)])
 
 
 def parameters_module():
@@ -54,7 +71,7 @@ def parameters_module():
         arguments :data:`rocket_sym.notation.PRIMARY_INPUTS` (SI), and ``V_1_for_tau1`` (``tau1`` in
         place of ``V_1``), ``epsilon_for_B`` (``B`` in place of ``epsilon``).
     """
-    return cached_numpy_module("parameters", _parameters, expected=PARAMETER_FUNCTIONS)
+    return _module("parameters")
 
 
 def dispersion_module():
@@ -65,35 +82,31 @@ def dispersion_module():
     types.ModuleType
         One function per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
         :func:`rocket_sym.codegen.names.function_name`), plus ``e_V(tau1, y_over_x, dy_over_x_dtau1)``,
-        ``time_of_tau(tau, k)``, ``angle_of_attack(theta, ydot, tau)`` and :data:`WINDOW_FUNCTIONS`; keyword arguments named after
-        the report's symbols (SI, angles in radians, results in mils where the formula gives mils).
+        ``angle_of_attack(theta, ydot, tau)``, ``time_of_tau(tau, k)`` and the windowed flows' functions
+        (``cross_flow_w_hat`` ... ``e_V_window``); keyword arguments named after the report's symbols (SI,
+        angles in radians, results in mils where the formula gives mils).
     """
-    return cached_numpy_module("dispersion", _dispersion,
-                               expected=("eq31", "eq43", "roll_reduction", "e_V", "time_of_tau", "angle_of_attack",
-                                         *WINDOW_FUNCTIONS))
-
-
-def _burnout():
-    from rocket_sym.symbolic.formulas import burnout_formulas
-
-    return _formulas(burnout_formulas(), str)
-
-
-def _rocket_options():
-    from rocket_sym.symbolic.formulas import rocket_option_formulas
-
-    return _formulas(rocket_option_formulas(), str)
+    return _module("dispersion")
 
 
 def burnout_module():
-    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.burnout_formulas` (one function per id)."""
-    return cached_numpy_module("burnout", _burnout,
-                               expected=("burnout_tau", "burnout_distance", "burnout_speed", "burnt_mass_fraction",
-                                         "flight_path_angle"))
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.burnout_formulas` (one function per id).
+
+    Returns
+    -------
+    types.ModuleType
+        ``burnout_tau``, ``burnout_distance``, ``burnout_speed``, ``burnt_mass_fraction``, ``flight_path_angle``.
+    """
+    return _module("burnout")
 
 
 def rocket_options_module():
-    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.rocket_option_formulas`:
-    ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``."""
-    return cached_numpy_module("rocket_options", _rocket_options,
-                               expected=("epsilon_from_misalignment", "C_M_alpha_from_margin"))
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.rocket_option_formulas`.
+
+    Returns
+    -------
+    types.ModuleType
+        ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)`` (arguments
+        in the order of :data:`rocket_sym.codegen.manifest.FUNCTIONS`).
+    """
+    return _module("rocket_options")

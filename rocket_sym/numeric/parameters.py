@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.codegen import manifest
 from rocket_sym.codegen.formula_modules import parameters_module
 from rocket_sym.errors import InputError
 from rocket_sym.notation import PRIMARY_INPUTS
@@ -33,8 +34,8 @@ from rocket_sym.notation import PRIMARY_INPUTS
 __all__ = ["Parameters", "rocket_parameters", "launch_speed_for_tau1", "thrust_offset_for_B",
            "generated", "PARAMETER_NAMES"]
 
-PARAMETER_NAMES = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor")
-"""The parameters, one generated function each (:data:`rocket_sym.symbolic.formulas.PARAMETER_NAMES`)."""
+PARAMETER_NAMES = manifest.PARAMETER_NAMES
+"""The parameters, one generated function each (:data:`rocket_sym.codegen.manifest.PARAMETER_NAMES`)."""
 
 generated = parameters_module
 """``generated()``: the generated NumPy module of the parameter formulas

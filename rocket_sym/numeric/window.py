@@ -29,7 +29,7 @@ STATES = ("y", "ydot", "theta", "thetadot")
 
 
 def generated():
-    """The generated formulas of the windowed flows: those of :data:`rocket_sym.codegen.formula_modules.WINDOW_FUNCTIONS`
+    """The generated formulas of the windowed flows: those of :data:`rocket_sym.codegen.manifest.FUNCTIONS`
     (``cross_flow_w_hat``, ``cross_flow_window_length``, ``gust_w_hat``, ``gust_window_length``, the deviations
     in mils, ``e_V_window``), in the one generated module of the dispersion formulas."""
     return formulas()

@@ -2,7 +2,9 @@
 
 The numeric layer evaluates generated code only (no SymPy): what it needs beyond the report's numbered
 equations is derived here, once, as :class:`FormulaRecord` s, and printed to NumPy by
-:mod:`rocket_sym.codegen.formula_modules`: the parameters (5), (8), (17)-(19), (24)-(25) and their
+:mod:`rocket_sym.codegen.formula_modules` under the names and argument orders of the manifest of
+generated functions (:data:`rocket_sym.codegen.manifest.FUNCTIONS`, which checks that it and these
+records are the same set): the parameters (5), (8), (17)-(19), (24)-(25) and their
 inverses V₁(τ₁), ε(B) (:func:`parameter_formulas`), and the dispersion formulas with e_V, the angle of
 attack in the τ variables and (9) solved for t (:func:`dispersion_formulas`).
 """
@@ -18,11 +20,8 @@ from rocket_sym.notation import PRIMARY_INPUTS
 from rocket_sym.symbolic.quantities import Q, S, latex, t, tau
 from rocket_sym.symbolic.scaling import derive_scaling
 
-__all__ = ["FormulaRecord", "PARAMETER_NAMES", "parameter_formulas", "dispersion_formulas", "WINDOW_FORMULAS",
-           "window_formulas_records", "burnout_formulas", "rocket_option_formulas"]
-
-PARAMETER_NAMES = ("lambda_", "k", "K", "J", "B", "tau1", "thetadot_factor")
-"""Keys of :func:`~rocket_sym.symbolic.parameters.parameter_definitions`, one generated function each."""
+__all__ = ["FormulaRecord", "parameter_formulas", "dispersion_formulas", "window_formulas_records",
+           "burnout_formulas", "rocket_option_formulas"]
 
 
 @dataclass(frozen=True)
@@ -57,7 +56,7 @@ def parameter_formulas() -> list[FormulaRecord]:
     Returns
     -------
     list of FormulaRecord
-        :data:`PARAMETER_NAMES`, then ``V_1_for_tau1`` (``tau1`` in place of ``V_1``) and
+        One per :func:`~rocket_sym.symbolic.parameters.parameter_definitions` key, then ``V_1_for_tau1`` (``tau1`` in place of ``V_1``) and
         ``epsilon_for_B`` (``B`` in place of ``epsilon``), each of the arguments
         :data:`rocket_sym.notation.PRIMARY_INPUTS` in order.
 
@@ -70,10 +69,10 @@ def parameter_formulas() -> list[FormulaRecord]:
 
     definitions = symbolic.parameter_definitions()
     args = tuple(getattr(S, n) for n in PRIMARY_INPUTS)
-    notation = {name: getattr(Q, name).notation for name in PARAMETER_NAMES if hasattr(Q, name)}
-    formulas = [FormulaRecord(name, args, definitions[name],
-                              f"{notation.get(name, name)} from the rocket's data (rocket_sym.symbolic.parameters).")
-                for name in PARAMETER_NAMES]
+    formulas = [FormulaRecord(name, args, expression,
+                              f"{getattr(Q, name).notation if hasattr(Q, name) else name} from the rocket's data "
+                              "(rocket_sym.symbolic.parameters).")
+                for name, expression in definitions.items()]
 
     def inverse(target, unknown, name, doc):
         roots = sp.solve(sp.Eq(definitions[target], getattr(S, target)), getattr(S, unknown))
@@ -99,18 +98,16 @@ def dispersion_formulas() -> list[FormulaRecord]:
     list of FormulaRecord
         One per id of :data:`rocket_sym.symbolic.dispersion.DISPERSION_ORDER` (named by
         :func:`rocket_sym.codegen.names.function_name` when generated), then ``e_V``,
-        ``angle_of_attack``, ``time_of_tau``, then the windowed flows' :data:`WINDOW_FORMULAS`.
+        ``angle_of_attack``, ``time_of_tau``, then the windowed flows' (:func:`window_formulas_records`).
 
     Examples
     --------
     >>> names = [f.name for f in dispersion_formulas()]
-    >>> names[-len(WINDOW_FORMULAS) - 3:-len(WINDOW_FORMULAS)]
-    ['e_V', 'angle_of_attack', 'time_of_tau']
-    >>> tuple(names[-len(WINDOW_FORMULAS):]) == WINDOW_FORMULAS
-    True
+    >>> names[-11:-8], names[-1]
+    (['e_V', 'angle_of_attack', 'time_of_tau'], 'e_V_window')
     """
     from rocket_sym.symbolic.derived import solve_unique
-    from rocket_sym.symbolic.dispersion import DISPERSION_ORDER, derive_dispersion
+    from rocket_sym.symbolic.dispersion import derive_dispersion
 
     out = []
     for eq_id, d in derive_dispersion().items():
@@ -142,50 +139,59 @@ def dispersion_formulas() -> list[FormulaRecord]:
                              latex(sp.Eq(S.alpha, alpha))))
     nine = derive_scaling()["9"].equation
     out.append(FormulaRecord("time_of_tau", (tau, S.k), solve_unique(nine, t), "Physical time t from τ (9)."))
-    out.extend(window_formulas_records())
-    if len(out) != len(DISPERSION_ORDER) + 3 + len(WINDOW_FORMULAS):
-        raise DerivationError("dispersion formulas out of step")
-    return out
+    return out + window_formulas_records()
 
 
-WINDOW_FORMULAS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
-                   "cross_flow_deviation_window", "cross_flow_dispersion_window", "gust_dispersion_window",
-                   "e_V_window")
-"""The cross flow and the gust as they act (:mod:`rocket_sym.symbolic.forcing`): ŵ and ℓ_w of each flow,
-the deviations in mils and e_V,w, generated with the dispersion formulas."""
-
-
-def _records(items, doc) -> list[FormulaRecord]:
-    return [FormulaRecord(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, doc(name), latex(rhs))
-            for name, rhs in items]
+def _record(name, rhs, doc, text) -> FormulaRecord:
+    """A record whose arguments are its free symbols by name (the manifest orders them)."""
+    return FormulaRecord(name, tuple(sorted(rhs.free_symbols, key=str)), rhs, doc, text)
 
 
 def window_formulas_records() -> list[FormulaRecord]:
-    """:data:`WINDOW_FORMULAS` as records (from :func:`rocket_sym.symbolic.forcing.window_formulas`)."""
+    """The cross flow and the gust as they act (:mod:`rocket_sym.symbolic.forcing`): ŵ and ℓ_w of each flow,
+    the deviations in mils and e_V,w (from :func:`rocket_sym.symbolic.forcing.window_formulas`).
+
+    Returns
+    -------
+    list of FormulaRecord
+        ``cross_flow_w_hat``, ``cross_flow_window_length``, ``gust_w_hat``, ``gust_window_length``,
+        ``cross_flow_deviation_window``, ``cross_flow_dispersion_window``, ``gust_dispersion_window``,
+        ``e_V_window``.
+    """
     from rocket_sym.symbolic.forcing import derive_forcing, window_formulas
 
     pieces = dict(window_formulas())
     pieces["e_V_window"] = derive_forcing()["e_V_window"].equation.rhs
-    if tuple(pieces) != WINDOW_FORMULAS:
-        raise DerivationError(f"window formulas out of step: {tuple(pieces)}")
-    return _records(pieces.items(), lambda name: f"{name} (rocket_sym.symbolic.forcing): the flow as it acts.")
+    return [_record(name, rhs, f"{name} (rocket_sym.symbolic.forcing): the flow as it acts.", latex(rhs))
+            for name, rhs in pieces.items()]
+
+
+def _derived_records(derived) -> list[FormulaRecord]:
+    return [_record(eq_id, d.equation.rhs, f"{d.title} ({eq_id}).", latex(d.equation)) for eq_id, d in derived.items()]
 
 
 def burnout_formulas() -> list[FormulaRecord]:
-    """τ_b, ℓ_b, V_b, the burnt mass fraction and the flight-path angle (:mod:`rocket_sym.symbolic.burnout`)."""
+    """τ_b, ℓ_b, V_b, the burnt mass fraction and the flight-path angle (:mod:`rocket_sym.symbolic.burnout`).
+
+    Returns
+    -------
+    list of FormulaRecord
+        One per id of :func:`rocket_sym.symbolic.burnout.derive_burnout`.
+    """
     from rocket_sym.symbolic.burnout import derive_burnout
 
-    return [FormulaRecord(eq_id, tuple(sorted(d.equation.rhs.free_symbols, key=str)), d.equation.rhs,
-                          f"{d.title} ({eq_id}).", latex(d.equation)) for eq_id, d in derive_burnout().items()]
+    return _derived_records(derive_burnout())
 
 
 def rocket_option_formulas() -> list[FormulaRecord]:
-    """ε from a thrust misalignment angle and C_Mα from a static margin (:mod:`rocket_sym.symbolic.inputs`)."""
+    """ε from a thrust misalignment angle and C_Mα from a static margin (:mod:`rocket_sym.symbolic.inputs`).
+
+    Returns
+    -------
+    list of FormulaRecord
+        ``thrust_misalignment`` (ε) and ``static_margin`` (C_Mα), the ids of
+        :func:`rocket_sym.symbolic.inputs.derive_inputs`.
+    """
     from rocket_sym.symbolic.inputs import derive_inputs
 
-    out = []
-    for eq_id, name in (("thrust_misalignment", "epsilon_from_misalignment"), ("static_margin", "C_M_alpha_from_margin")):
-        d = derive_inputs()[eq_id]
-        out.append(FormulaRecord(name, tuple(sorted(d.equation.rhs.free_symbols, key=str)), d.equation.rhs,
-                                 f"{d.title} ({eq_id}).", latex(d.equation)))
-    return out
+    return _derived_records(derive_inputs())
