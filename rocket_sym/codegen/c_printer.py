@@ -25,8 +25,9 @@ import re
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.physics.units.systems.si import dimsys_SI
 from sympy.printing.c import C99CodePrinter
+
+from rocket_sym.symbolic.dimensions import SI_UNITS, dimension_text
 
 __all__ = [
     "RocketC99Printer",
@@ -43,9 +44,6 @@ __all__ = [
 ]
 
 C_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
-
-_SI_BASE = (("mass", "kg"), ("length", "m"), ("time", "s"), ("current", "A"),
-            ("temperature", "K"), ("amount_of_substance", "mol"), ("luminous_intensity", "cd"))
 
 
 class RocketC99Printer(C99CodePrinter):
@@ -237,7 +235,8 @@ def si_unit(dimension) -> str:
     Returns
     -------
     str
-        Base units with integer or rational powers; ``"1"`` for a dimensionless quantity.
+        Base units with integer or rational powers; ``"1"`` for a dimensionless quantity
+        (:func:`rocket_sym.symbolic.dimensions.dimension_text`).
 
     Examples
     --------
@@ -245,15 +244,7 @@ def si_unit(dimension) -> str:
     >>> si_unit(mass * length / time**2), si_unit(length / length)
     ('kg m s^-2', '1')
     """
-    powers = {str(d.name): p for d, p in dimsys_SI.get_dimensional_dependencies(dimension).items()}
-    parts = []
-    for base, unit in _SI_BASE:
-        power = powers.get(base, 0)
-        if power == 1:
-            parts.append(unit)
-        elif power != 0:
-            parts.append(f"{unit}^{power}")
-    return " ".join(parts) or "1"
+    return dimension_text(dimension, SI_UNITS)
 
 
 def check_prefix(prefix: str) -> str:

@@ -44,6 +44,8 @@ __all__ = [
     "DefinedDimension",
     "dimension_of",
     "dimension_name",
+    "dimension_text",
+    "SI_UNITS",
     "same_dimension",
     "check_equation",
     "defined_dimensions",
@@ -69,6 +71,54 @@ class DimensionError(ValueError):
         self.terms = tuple(terms)
 
 
+SI_UNITS = {"mass": "kg", "length": "m", "time": "s", "current": "A", "temperature": "K",
+            "amount_of_substance": "mol", "luminous_intensity": "cd"}
+"""The SI base unit of each base dimension (:func:`dimension_text` with ``units=SI_UNITS``)."""
+
+
+def dimension_text(dimension: Dimension, units: dict[str, str] | None = None) -> str:
+    """A dimension as text: by the names of its base dimensions, or in the units given for them.
+
+    The one writer of dimensions as text: :func:`dimension_name` (the derivation report, the dimension
+    checker's messages) and the generated C's units (:func:`rocket_sym.codegen.c_printer.si_unit`).
+
+    Parameters
+    ----------
+    dimension : Dimension
+        A dimension in SI's base dimensions.
+    units : dict of str to str, optional
+        Unit of each base dimension (e.g. :data:`SI_UNITS`): the text is those units separated by spaces
+        with powers ``^n`` (``"kg m s^-2"``).  Without it, the base dimensions' names joined by ``*`` with
+        powers ``**n`` or ``**(p/q)`` (``"mass*length*time**-2"``).
+
+    Returns
+    -------
+    str
+        Base dimensions in the order mass, length, time, ...; ``"1"`` for a dimensionless quantity.
+
+    Examples
+    --------
+    >>> from sympy.physics.units import length, mass, time
+    >>> dimension_text(mass * length / time**2), dimension_text(mass * length / time**2, SI_UNITS)
+    ('mass*length*time**-2', 'kg m s^-2')
+    >>> dimension_text(length**sp.Rational(1, 2)), dimension_text(length / length, SI_UNITS)
+    ('length**(1/2)', '1')
+    """
+    deps = _dependencies(dimension)
+    parts = []
+    for name in sorted(deps, key=lambda n: (_BASE_ORDER.index(n) if n in _BASE_ORDER else 99, n)):
+        exponent = sp.Rational(deps[name])
+        if units is not None:
+            parts.append(units.get(name, name) + ("" if exponent == 1 else f"^{exponent}"))
+        elif exponent == 1:
+            parts.append(name)
+        elif exponent.q == 1:
+            parts.append(f"{name}**{exponent.p}")
+        else:
+            parts.append(f"{name}**({exponent.p}/{exponent.q})")
+    return (" " if units is not None else "*").join(parts) or "1"
+
+
 def dimension_name(dimension: Dimension) -> str:
     """Canonical text of a dimension: ``"1"``, ``"length"``, ``"time**-4"``, ``"mass*length**2"``.
 
@@ -79,8 +129,7 @@ def dimension_name(dimension: Dimension) -> str:
     Returns
     -------
     str
-        Base dimensions in the order mass, length, time, joined by ``*``; exponents other than 1 as
-        ``**n`` (integers) or ``**(p/q)``.
+        :func:`dimension_text` by the base dimensions' names.
 
     Examples
     --------
@@ -88,19 +137,7 @@ def dimension_name(dimension: Dimension) -> str:
     >>> dimension_name(length / time**2)
     'length*time**-2'
     """
-    deps = _dependencies(dimension)
-    if not deps:
-        return "1"
-    parts = []
-    for name in sorted(deps, key=lambda n: (_BASE_ORDER.index(n) if n in _BASE_ORDER else 99, n)):
-        exponent = sp.Rational(deps[name])
-        if exponent == 1:
-            parts.append(name)
-        elif exponent.q == 1:
-            parts.append(f"{name}**{exponent.p}")
-        else:
-            parts.append(f"{name}**({exponent.p}/{exponent.q})")
-    return "*".join(parts)
+    return dimension_text(dimension)
 
 
 def _dependencies(dimension: Dimension) -> dict[str, sp.Rational]:
