@@ -4,7 +4,8 @@ They are fitted to computed trajectories, not derived, so this section uses the 
 section interface (:mod:`derivation`, item 4): :func:`numerical_check` takes its discrepancies from
 :mod:`rocket_sym.report.fits`, which computes each formula's error against the three cases and which
 case it fits best, and compares that with the case its label names.  The printed coefficients come from
-:data:`rocket_sym.report.empirical.PRINTED` (the one place they are held); the LaTeX below is the
+:data:`rocket_sym.report.empirical.PRINTED` (the one place they are held), the form from
+:func:`rocket_sym.symbolic.empirical.empirical_form` (the one place it is built); the LaTeX below is the
 transcription's text.
 
 Examples
@@ -23,10 +24,10 @@ from derivation.check import Discrepancy
 from derivation.printed import PrintedEquation
 from rocket_sym.report.empirical import CASE_WORDS, PRINTED
 from rocket_sym.symbolic.derived import Derived, Step
+from rocket_sym.symbolic.empirical import empirical_form
 from rocket_sym.symbolic.quantities import S
 
-__all__ = ["TITLE", "PRINTED_LATEX", "printed_equations", "derived_equations", "numerical_check",
-           "form"]
+__all__ = ["TITLE", "PRINTED_LATEX", "printed_equations", "derived_equations", "numerical_check"]
 
 TITLE = "Results of computations"
 
@@ -44,34 +45,6 @@ _TITLES = {
 }
 
 
-def form(prefactor, rate, digits: int | None = None) -> sp.Expr:
-    """P(K) exp(R(K) τ₁) with the given coefficients (ascending powers of K) as a SymPy expression.
-
-    Parameters
-    ----------
-    prefactor, rate : sequence of float
-    digits : int, optional
-        Significant digits of the Floats (all when omitted).
-
-    Returns
-    -------
-    sympy.Expr
-
-    Examples
-    --------
-    >>> form([1.0], [-1.0])
-    exp(-tau1)
-    """
-    def number(c):
-        value = sp.Float(c, digits) if digits else sp.Float(c)
-        return sp.Integer(int(c)) if float(c).is_integer() else value
-
-    def poly(coefficients):
-        return sum(number(c) * S.K**i for i, c in enumerate(coefficients))
-
-    return poly(prefactor) * sp.exp(poly(rate) * S.tau1)
-
-
 def printed_equations() -> tuple[PrintedEquation, ...]:
     """(28), (29), (30) as printed, with the report's label in the note.
 
@@ -81,7 +54,7 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
     """
     return tuple(
         PrintedEquation(key, _TITLES[key], PRINTED_LATEX[key],
-                        (S.y_over_x, form(f.prefactor, f.rate)),
+                        (S.y_over_x, empirical_form(f.prefactor, f.rate)),
                         f"label: '{f.label}'")
         for key, f in PRINTED.items())
 
@@ -103,13 +76,13 @@ def derived_equations() -> dict[str, Derived]:
     out = {}
     for key, check in _checks().items():
         f = check.formula
-        refit = sp.Eq(S.y_over_x, form(check.refit.prefactor, check.refit.rate, digits=4))
+        refit = sp.Eq(S.y_over_x, empirical_form(check.refit.prefactor, check.refit.rate, digits=4))
         steps = (
             Step(f"y/x computed by rocket_sym.drift_ratio (J = 0, x − x₁ = 36, K ∈ {{0, .05, .10, .20}}, "
                  f"τ₁ = 0.5 to 3 in steps of .05) for the three cases; the printed form fits the "
                  f"{CASE_WORDS[check.best_fit_case]} case best (root-mean-square of ln(formula/computed): "
                  + ", ".join(f"{c} {e.fine_rms_log_error:.3f}" for c, e in check.errors.items()) + ")",
-                 sp.Eq(S.y_over_x, form(f.prefactor, f.rate))),
+                 sp.Eq(S.y_over_x, empirical_form(f.prefactor, f.rate))),
             Step(f"minimax refit of the same form to that case (maximum relative error "
                  f"{check.refit_errors.fine_max_rel_error:.1%}, printed {check.printed.fine_max_rel_error:.1%})",
                  refit),

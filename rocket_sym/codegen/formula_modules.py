@@ -1,7 +1,7 @@
 """The generated NumPy modules of the derived formulas the numeric side evaluates (cached on disk).
 
 One module per entry of :data:`rocket_sym.codegen.manifest.RECIPES` (``parameters``, ``dispersion``,
-``burnout``, ``rocket_options``), printed through :func:`rocket_sym.codegen.numpy_module.cached_numpy_module`
+``burnout``, ``rocket_options``, ``empirical``), printed through :func:`rocket_sym.codegen.numpy_module.cached_numpy_module`
 from the records its recipe derives: each function of the manifest (:data:`~rocket_sym.codegen.manifest.FUNCTIONS`)
 under its name, with its argument order.  A warm cache loads them without importing SymPy or the symbolic
 model.
@@ -18,7 +18,8 @@ from rocket_sym.codegen import manifest
 from rocket_sym.codegen.models import resolve
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
-__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "formulas_of"]
+__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "empirical_module",
+           "formulas_of"]
 
 
 def formulas_of(module: str) -> list[Formula]:
@@ -27,7 +28,8 @@ def formulas_of(module: str) -> list[Formula]:
     Parameters
     ----------
     module : str
-        A key of :data:`rocket_sym.codegen.manifest.RECIPES`.
+        A key of :data:`rocket_sym.codegen.manifest.RECIPES`; its recipe is imported (with SymPy) and
+        its records derived.
 
     Returns
     -------
@@ -110,3 +112,15 @@ def rocket_options_module():
         in the order of :data:`rocket_sym.codegen.manifest.FUNCTIONS`).
     """
     return _module("rocket_options")
+
+
+def empirical_module():
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.empirical_formulas`.
+
+    Returns
+    -------
+    types.ModuleType
+        ``empirical_form(K, tau1, p0, p1, p2, r0, r1, r2)``, and its plain-text template in
+        ``FORMULA_TEXT["empirical_form"]``.
+    """
+    return _module("empirical")

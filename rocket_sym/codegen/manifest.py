@@ -41,6 +41,7 @@ RECIPES = {
     "dispersion": "rocket_sym.symbolic.formulas:dispersion_formulas",
     "burnout": "rocket_sym.symbolic.formulas:burnout_formulas",
     "rocket_options": "rocket_sym.symbolic.formulas:rocket_option_formulas",
+    "empirical": "rocket_sym.symbolic.formulas:empirical_formulas",
 }
 """Generated NumPy module -> ``"module:function"`` returning its symbolic records (imported, with SymPy,
 only when the module must be generated)."""
@@ -150,6 +151,7 @@ FUNCTIONS: tuple[Generated, ...] = (
                                                        "burnt_mass_fraction", "flight_path_angle")),
     Generated("epsilon_from_misalignment", "rocket_options", "thrust_misalignment", "declared"),
     Generated("C_M_alpha_from_margin", "rocket_options", "static_margin", "declared"),
+    Generated("empirical_form", "empirical", "empirical_form", "stated"),
 )
 """Every generated function of a derived formula, module by module, in the order generated."""
 

@@ -4,7 +4,9 @@ All three have the form
 
     y/x = P(K) exp(R(K) τ1),    P(K) = p0 + p1 K + p2 K²,   R(K) = r0 + r1 K + r2 K²,
 
-with (30) the constant case P = 1, R = −1.  A :class:`PrintedFormula` holds the printed coefficients and
+with (30) the constant case P = 1, R = −1.  The form is built once, in SymPy
+(:func:`rocket_sym.symbolic.empirical.empirical_form`): :func:`evaluate_form` runs its generated NumPy
+code and :func:`form_text` fills its generated text template.  A :class:`PrintedFormula` holds the printed coefficients and
 the words the report attaches to the formula (which figure it represents, for which initial condition).
 :mod:`rocket_sym.report.fits` checks the formulas and the labels against computed trajectories;
 ``derivation/empirical.py`` builds the printed SymPy forms from these same numbers.
@@ -15,13 +17,16 @@ computed in :mod:`rocket_sym.report.fits`, never written here.
 
 from __future__ import annotations
 
+import string
 from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.codegen.formula_modules import empirical_module
+from rocket_sym.errors import InputError
 from rocket_sym.notation import UNIT_CASES
 
-__all__ = ["PrintedFormula", "PRINTED", "evaluate_form", "CASE_WORDS"]
+__all__ = ["PrintedFormula", "PRINTED", "evaluate_form", "form_text", "CASE_WORDS"]
 
 CASE_WORDS = {name: case.words for name, case in UNIT_CASES.items()}
 """The report's three cases (the ``case`` column of ``rocket-sym tables --format csv``), in words."""
@@ -96,9 +101,61 @@ def evaluate_form(prefactor, rate, K, tau1):
     """
     K = np.asarray(K, dtype=float)
     tau1 = np.asarray(tau1, dtype=float)
-    P = np.polynomial.polynomial.polyval(K, np.asarray(prefactor, dtype=float))
-    R = np.polynomial.polynomial.polyval(K, np.asarray(rate, dtype=float))
-    return P * np.exp(R * tau1)
+    p, r = _padded(prefactor), _padded(rate)
+    return np.asarray(empirical_module().empirical_form(K, tau1, *p, *r), dtype=float)
+
+
+def _padded(coefficients) -> list[float]:
+    """The coefficients with zeros up to the generated form's degree (refused beyond it)."""
+    c = [float(v) for v in coefficients]
+    template = empirical_module().FORMULA_TEXT["empirical_form"]
+    degree = sum(1 for _, name, _, _ in string.Formatter().parse(template) if name and name.startswith("p")) - 1
+    if not c or len(c) > degree + 1:
+        raise InputError(f"coefficients: {len(c)} given; P(K) and R(K) take 1 to {degree + 1} (degree <= {degree})")
+    return c + [0.0] * (degree + 1 - len(c))
+
+
+class _SignedTerms(string.Formatter):
+    """Fills the generated text template: ``{p1: K}`` is written ``- 0.36 K``; a missing coefficient, nothing."""
+
+    def __init__(self, digits: int):
+        super().__init__()
+        self.digits = digits
+
+    def get_value(self, key, args, kwargs):
+        return kwargs.get(key)
+
+    def format_field(self, value, format_spec):
+        if value is None:
+            return ""
+        if not format_spec:  # the constant term, first
+            return f"{value:.{self.digits}g}"
+        return f" {'-' if value < 0 else '+'} {abs(value):.{self.digits}g}{format_spec}"
+
+
+def form_text(prefactor, rate, digits: int = 4) -> str:
+    """y/x = P(K) exp(R(K) τ1) with these coefficients as plain text, from the generated template.
+
+    Parameters
+    ----------
+    prefactor, rate : sequence of float
+        Coefficients of P and R in ascending powers of K.
+    digits : int
+        Significant digits of each coefficient.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> form_text([1.043, -0.36, -0.08], [-1.143, 0.90, 0.11])
+    '(1.043 - 0.36 K - 0.08 K^2) exp[(-1.143 + 0.9 K + 0.11 K^2) τ1]'
+    >>> form_text([1.0], [-1.0])
+    '(1) exp[(-1) τ1]'
+    """
+    values = {f"p{i}": float(c) for i, c in enumerate(prefactor)} | {f"r{i}": float(c) for i, c in enumerate(rate)}
+    return _SignedTerms(digits).format(empirical_module().FORMULA_TEXT["empirical_form"], **values)
 
 
 PRINTED: dict[str, PrintedFormula] = {

@@ -24,7 +24,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from rocket_sym.report.empirical import CASE_WORDS, PRINTED, PrintedFormula, evaluate_form
+from rocket_sym.report.empirical import CASE_WORDS, PRINTED, PrintedFormula, evaluate_form, form_text
 from rocket_sym.report import grid
 from rocket_sym.report.figure_catalog import FIGURES
 
@@ -427,17 +427,6 @@ def fits_report() -> dict:
     return {key: check.to_json() for key, check in check_all().items()}
 
 
-def _coefficients(prefactor, rate, digits=4) -> str:
-    def poly(c):
-        terms = [f"{c[0]:.{digits}g}"]
-        for power, value in enumerate(c[1:], start=1):
-            k = "K" if power == 1 else f"K^{power}"
-            terms.append(f"{'-' if value < 0 else '+'} {abs(value):.{digits}g} {k}")
-        return " ".join(terms)
-
-    return f"({poly(prefactor)}) exp[({poly(rate)}) τ1]"
-
-
 def render_markdown(checks: dict[str, FitCheck]) -> str:
     """Markdown summary of :func:`check_all`: one table and a verdict per formula.
 
@@ -465,8 +454,8 @@ def render_markdown(checks: dict[str, FitCheck]) -> str:
     for key, c in checks.items():
         lines += [
             "", f"## ({key})", "",
-            f"- printed: y/x = {_coefficients(c.formula.prefactor, c.formula.rate)}",
-            f"- refit ({c.best_fit_case}): y/x = {_coefficients(c.refit.prefactor, c.refit.rate)}",
+            f"- printed: y/x = {form_text(c.formula.prefactor, c.formula.rate)}",
+            f"- refit ({c.best_fit_case}): y/x = {form_text(c.refit.prefactor, c.refit.rate)}",
             "", c.verdict(),
         ]
     return "\n".join(lines) + "\n"

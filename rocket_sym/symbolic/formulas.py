@@ -21,7 +21,7 @@ from rocket_sym.symbolic.quantities import Q, S, latex, t, tau
 from rocket_sym.symbolic.scaling import derive_scaling
 
 __all__ = ["FormulaRecord", "parameter_formulas", "dispersion_formulas", "window_formulas_records",
-           "burnout_formulas", "rocket_option_formulas"]
+           "burnout_formulas", "rocket_option_formulas", "empirical_formulas"]
 
 
 @dataclass(frozen=True)
@@ -195,3 +195,20 @@ def rocket_option_formulas() -> list[FormulaRecord]:
     from rocket_sym.symbolic.inputs import derive_inputs
 
     return _derived_records(derive_inputs())
+
+
+def empirical_formulas() -> list[FormulaRecord]:
+    """The form P(K) exp(R(K) τ₁) of (28)-(30) with its coefficients as arguments
+    (:func:`rocket_sym.symbolic.empirical.empirical_form`).
+
+    Returns
+    -------
+    list of FormulaRecord
+        ``empirical_form(K, tau1, p0, p1, p2, r0, r1, r2)``; its text is the plain-text template of
+        :func:`rocket_sym.symbolic.empirical.text_template`.
+    """
+    from rocket_sym.symbolic.empirical import coefficient_symbols, empirical_form, text_template
+
+    p, r = coefficient_symbols()
+    return [FormulaRecord("empirical_form", (S.K, S.tau1, *p, *r), empirical_form(horner=True),
+                          "y/x = P(K) exp(R(K) tau1), the form of the empirical formulas (28)-(30).", text_template())]
