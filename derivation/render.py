@@ -133,24 +133,24 @@ def _md_equation(c: EquationCheck) -> list[str]:
     number = _md_number(c.printed.id)
     lines = [f'<a id="{equation_anchor(c.printed.id)}"></a>', "",
              f"### {number} {c.printed.title}", "", "Printed:", "", f"$${c.printed.latex}$$", "",
-             "Derived:", "", f"$${step_latex(c.derived.equation)}$$", ""]
-    if c.derived.steps:
-        lines += ["Steps:", ""]
-        for i, step in enumerate(c.derived.steps, 1):
-            lines += [f"{i}. {step.description}", "", f"   $${step_latex(step.expr)}$$", ""]
-    lines += [_status_line(c), ""]
+             "Derived:", "", f"$${step_latex(c.derived.equation)}$$", "", *_md_steps(c.derived.steps),
+             _status_line(c), ""]
     if c.printed.note:
         lines += [f"*Transcription:* {c.printed.note}", ""]
     lines += [f"*Note:* {c.note}", ""]
     return lines
 
 
+def _md_steps(steps) -> list[str]:
+    """A derivation's steps as a numbered Markdown list (nothing when there are none)."""
+    lines = ["Steps:", ""] if steps else []
+    for i, step in enumerate(steps, 1):
+        lines += [f"{i}. {step.description}", "", f"   $${step_latex(step.expr)}$$", ""]
+    return lines
+
+
 def _md_derived(d, units) -> list[str]:
-    lines = [f"#### `{d.id}` {d.title}", "", f"$${step_latex(d.equation)}$$", ""]
-    if d.steps:
-        lines += ["Steps:", ""]
-        for i, step in enumerate(d.steps, 1):
-            lines += [f"{i}. {step.description}", "", f"   $${step_latex(step.expr)}$$", ""]
+    lines = [f"#### `{d.id}` {d.title}", "", f"$${step_latex(d.equation)}$$", "", *_md_steps(d.steps)]
     unit = (f"homogeneous, dimension `{units.dimension}`" if units.consistent
             else f"**inconsistent**: {units.message}")
     return lines + [f"**Units:** {unit}", ""]
@@ -266,12 +266,7 @@ def latex_document(report: DerivationReport) -> str:
             out.append(rf"\subsection*{{{latex_text(title)}}}")
             for d, units in group:
                 out += [rf"\subsubsection*{{{latex_text(d.id + ' ' + d.title)}}}", r"\[",
-                        step_latex(d.equation), r"\]"]
-                if d.steps:
-                    out.append(r"\begin{enumerate}")
-                    for step in d.steps:
-                        out += [rf"\item {latex_text(step.description)}", r"\[", step_latex(step.expr), r"\]"]
-                    out.append(r"\end{enumerate}")
+                        step_latex(d.equation), r"\]", *_latex_steps(d.steps)]
                 out += [rf"\noindent\textbf{{Units:}} dimension {latex_text(units.dimension)}.", ""]
     out += [r"\section*{Errata}", r"\begin{longtable}{p{0.12\textwidth}p{0.12\textwidth}p{0.66\textwidth}}",
             r"equation & kind & reason \\ \hline"]
@@ -281,17 +276,22 @@ def latex_document(report: DerivationReport) -> str:
     return "\n".join(out)
 
 
+def _latex_steps(steps) -> list[str]:
+    """A derivation's steps as a LaTeX ``enumerate`` (nothing when there are none)."""
+    if not steps:
+        return []
+    items = [line for step in steps
+             for line in (rf"\item {latex_text(step.description)}", r"\[", step_latex(step.expr), r"\]")]
+    return [r"\begin{enumerate}", *items, r"\end{enumerate}"]
+
+
 def _latex_equation(c: EquationCheck) -> list[str]:
     number = f"({c.printed.id})" if c.printed.id.isdigit() else c.printed.id
     kinds = sorted({d.kind for d in c.discrepancies})
     status = "ok" if c.status == "ok" else f"erratum ({', '.join(kinds)})"
     lines = [rf"\subsection*{{{latex_text(number + ' ' + c.printed.title)}}}",
-             r"Printed:", r"\[", c.printed.latex, r"\]", r"Derived:", r"\[", step_latex(c.derived.equation), r"\]"]
-    if c.derived.steps:
-        lines.append(r"\begin{enumerate}")
-        for step in c.derived.steps:
-            lines += [rf"\item {latex_text(step.description)}", r"\[", step_latex(step.expr), r"\]"]
-        lines.append(r"\end{enumerate}")
+             r"Printed:", r"\[", c.printed.latex, r"\]", r"Derived:", r"\[", step_latex(c.derived.equation), r"\]",
+             *_latex_steps(c.derived.steps)]
     units = "consistent" if c.dimensions.consistent else "inconsistent"
     lines += [rf"\noindent\textbf{{Status:}} {latex_text(status)}. \textbf{{Units:}} printed form {units}; "
               rf"derived form dimension {latex_text(c.derived_dimensions.dimension)}.\\",

@@ -26,7 +26,7 @@ Examples
 
 from __future__ import annotations
 
-import importlib
+from rocket_sym.lazy import lazy_attributes
 
 __version__ = "0.1.0"
 
@@ -51,14 +51,4 @@ _LAZY = {
 
 __all__ = sorted(_LAZY)
 
-
-def __getattr__(name):
-    try:
-        module = _LAZY[name]
-    except KeyError:
-        raise AttributeError(f"module 'rocket_sym' has no attribute {name!r}") from None
-    return getattr(importlib.import_module(module), name)
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_attributes(__name__, _LAZY, globals())

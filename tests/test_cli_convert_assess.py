@@ -121,12 +121,18 @@ def test_assess_json_reports_every_error_source(capsys):
     assert doc["grid"] == {"K": "inside", "J": "inside", "tau1": "inside"}
 
 
-def test_assess_outside_the_grid_is_computed_and_said(capsys, tmp_path):
-    text = (DATA / "generic.toml").read_text().replace('speed = "450 knot"', 'speed = "1200 knot"')
-    path = tmp_path / "fast.toml"
-    path.write_text(text)
+def _assess_generic_with(tmp_path, capsys, old, new):
+    """``assess --format json`` of examples/generic.toml with the line ``old`` replaced by ``new``."""
+    text = (DATA / "generic.toml").read_text()
+    assert old in text
+    path = tmp_path / "variant.toml"
+    path.write_text(text.replace(old, new))
     assert main(["assess", str(path), "--format", "json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
+    return json.loads(capsys.readouterr().out)
+
+
+def test_assess_outside_the_grid_is_computed_and_said(capsys, tmp_path):
+    doc = _assess_generic_with(tmp_path, capsys, 'speed = "450 knot"', 'speed = "1200 knot"')
     assert doc["grid"]["tau1"] == "outside"
     assert any("tau1" in w and "outside" in w for w in doc["warnings"])
     assert doc["errors"]["off_axis_thrust"]["mils"] > 0
@@ -147,11 +153,7 @@ def test_assess_runs_on_every_example(name, capsys):
 
 def test_assess_warns_when_the_angle_of_attack_leaves_the_linear_range(capsys, tmp_path):
     """B ≈ 1.85 (ε = .005) drives |α| to about .5 rad: the small-angle model is at risk, and it says so."""
-    text = (DATA / "generic.toml").read_text().replace("thrust_offset = 0.0005", "thrust_offset = 0.005")
-    path = tmp_path / "offset.toml"
-    path.write_text(text)
-    assert main(["assess", str(path), "--format", "json"]) == 0
-    doc = json.loads(capsys.readouterr().out)
+    doc = _assess_generic_with(tmp_path, capsys, "thrust_offset = 0.0005", "thrust_offset = 0.005")
     assert doc["peak_angle_of_attack"]["off-axis thrust"] > 0.3
     assert any(w.startswith("off-axis thrust: the angle of attack reaches") for w in doc["warnings"])
     # The generic file's own disturbances stay within 0.1 rad except the cross flow's θ_F = 0.1 itself.

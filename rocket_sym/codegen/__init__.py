@@ -20,7 +20,7 @@ Examples
 
 from __future__ import annotations
 
-import importlib
+from rocket_sym.lazy import lazy_attributes
 
 _LAZY = {
     "to_casadi": "rocket_sym.codegen.casadi_walker",
@@ -31,14 +31,4 @@ _LAZY = {
 
 __all__ = sorted(_LAZY)
 
-
-def __getattr__(name):
-    try:
-        module = _LAZY[name]
-    except KeyError:
-        raise AttributeError(f"module 'rocket_sym.codegen' has no attribute {name!r}") from None
-    return getattr(importlib.import_module(module), name)
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_attributes(__name__, _LAZY, globals())

@@ -17,7 +17,6 @@ Examples
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import time

@@ -14,11 +14,10 @@ that burns for t_b after launch reaches, by (1) and (9):
 
 from __future__ import annotations
 
-from functools import lru_cache
 
 import sympy as sp
 
-from rocket_sym.symbolic.derived import Derived, Step
+from rocket_sym.symbolic.derived import Derived, Step, derivation_records
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.motion import speed
 from rocket_sym.symbolic.quantities import S, t, tau, x_tau, y_tau
@@ -32,8 +31,17 @@ BURNOUT_ORDER = ("burnout_tau", "burnout_distance", "burnout_speed", "burnt_mass
 """Ids of :func:`derive_burnout`."""
 
 
-@lru_cache(maxsize=None)
-def _derive() -> dict[str, Derived]:
+@derivation_records
+def derive_burnout() -> dict[str, Derived]:
+    """τ, distance, speed and burnt mass fraction at burnout, and the flight-path angle, as :class:`Derived`
+    records keyed by :data:`BURNOUT_ORDER`.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.burnout import derive_burnout
+    >>> derive_burnout()["flight_path_angle"].equation
+    Eq(gamma, ydot/tau)
+    """
     scaling = derive_scaling()
     c = S.k ** sp.Rational(1, 4)
     t1 = S.tau1 / c
@@ -65,20 +73,3 @@ def _derive() -> dict[str, Derived]:
         (Step("(dy/dt)/(dx/dt) by the change of variables", sp.Eq(S.gamma, slope)),
          Step("dx′/dτ = τ (14)", sp.Eq(S.gamma, gamma))), SECTION)
     return out
-
-
-def derive_burnout() -> dict[str, Derived]:
-    """τ, distance, speed and burnt mass fraction at burnout, and the flight-path angle.
-
-    Returns
-    -------
-    dict of str to Derived
-        Keys :data:`BURNOUT_ORDER`.
-
-    Examples
-    --------
-    >>> from rocket_sym.symbolic.burnout import derive_burnout
-    >>> derive_burnout()["flight_path_angle"].equation
-    Eq(gamma, ydot/tau)
-    """
-    return dict(_derive())

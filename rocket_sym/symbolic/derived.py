@@ -8,11 +8,12 @@ the order SymPy produced them, so a reader can follow the derivation.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import sympy as sp
 
-__all__ = ["Step", "Derived"]
+__all__ = ["Step", "Derived", "derivation_records"]
 
 
 @dataclass(frozen=True)
@@ -105,3 +106,33 @@ def solve_unique(equation: sp.Eq, target: sp.Basic) -> sp.Expr:
     if len(solutions) != 1:
         raise ValueError(f"expected one solution for {target}, got {solutions}")
     return solutions[0]
+
+
+def derivation_records(build):
+    """Make ``build`` a module's public ``derive_*`` function: derived once, a fresh dict on every call.
+
+    Parameters
+    ----------
+    build : callable
+        ``build() -> dict of str to Derived``: the derivation (its name and docstring are kept).
+
+    Returns
+    -------
+    callable
+        ``() -> dict of str to Derived``; the records are frozen and shared, the dict is the caller's.
+
+    Examples
+    --------
+    >>> @derivation_records
+    ... def derive_demo():
+    ...     return {"x": Derived("x", "x", sp.Eq(sp.Symbol("x"), 1), sp.Symbol("x"))}
+    >>> d = derive_demo(); d.clear(); list(derive_demo())
+    ['x']
+    """
+    cached = functools.lru_cache(maxsize=None)(build)
+
+    @functools.wraps(build)
+    def records() -> dict:
+        return dict(cached())
+
+    return records

@@ -125,6 +125,7 @@ def dimension_name(dimension: Dimension) -> str:
     Parameters
     ----------
     dimension : Dimension
+        A dimension in SI's base dimensions (as :func:`dimension_of` gives it).
 
     Returns
     -------

@@ -28,12 +28,11 @@ Angles are in radians; mils are 1000 × radians, as in the report.
 
 from __future__ import annotations
 
-from functools import lru_cache
 
 import sympy as sp
 
 from rocket_sym.errors import DerivationError
-from rocket_sym.symbolic.derived import Derived, Step, solve_unique
+from rocket_sym.symbolic.derived import Derived, Step, derivation_records, solve_unique
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.initial import derive_initial
@@ -347,19 +346,10 @@ def _yaw_rate() -> dict[str, Derived]:
     return out
 
 
-@lru_cache(maxsize=None)
-def _derive() -> dict[str, Derived]:
-    found = {**_roll(), **_weathercocking(), **_yaw_rate()}
-    return {key: found[key] for key in DISPERSION_ORDER}
-
-
+@derivation_records
 def derive_dispersion() -> dict[str, Derived]:
-    """The roll argument and equations (31)-(43) as :class:`Derived` records, in the report's order.
-
-    Returns
-    -------
-    dict of str to Derived
-        Keys :data:`DISPERSION_ORDER`.
+    """The roll argument and equations (31)-(43) as :class:`Derived` records keyed by :data:`DISPERSION_ORDER`
+    (the report's order).
 
     Examples
     --------
@@ -367,4 +357,5 @@ def derive_dispersion() -> dict[str, Derived]:
     >>> derive_dispersion()["38"].equation
     Eq(Delta_t, sqrt(2)*sqrt(C)*sqrt(M)/sqrt(T))
     """
-    return dict(_derive())
+    found = {**_roll(), **_weathercocking(), **_yaw_rate()}
+    return {key: found[key] for key in DISPERSION_ORDER}

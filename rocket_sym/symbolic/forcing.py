@@ -51,7 +51,7 @@ from rocket_sym.symbolic.dispersion import MILS_PER_RADIAN, derive_dispersion
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.initial import derive_initial
 from rocket_sym.symbolic.linearise import linearise
-from rocket_sym.symbolic.motion import derive_motion, speed
+from rocket_sym.symbolic.motion import speed
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, y_t, y_tau
 from rocket_sym.symbolic.scaling import derive_scaling, eliminate_C_M_alpha, to_dimensionless
 from rocket_sym.symbolic.system import FirstOrderSystem
@@ -152,18 +152,15 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
         raise ArithmeticError(f"air forcing terms {extra15}, {extra16} are not +Kτŵ and −τŵ")
     eq15 = sp.Eq(yddot, theta_tau + S.K * (tau**2 * theta_tau - tau * (ydot - S.w_hat)))
     eq16 = sp.Eq(thddot + S.J * thdot, -tau**2 * theta_tau + tau * (ydot - S.w_hat) + S.B)
-    out["air_15"] = Derived(
-        "air_15", "(15) in a lateral air velocity", eq15, yddot,
-        (Step("(6) with the air, changed to τ, y′, k (8) and C_Mα (5): minus the report's (15)",
-              sp.Eq(sp.Symbol("difference"), extra15)),
-         Step("= K τ ŵ: the lateral lift of the flow itself", eq15)),
-        SECTION)
-    out["air_16"] = Derived(
-        "air_16", "(16) in a lateral air velocity", eq16, thddot,
-        (Step("(7) with the air, changed the same way: minus the report's (16)",
-              sp.Eq(sp.Symbol("difference"), extra16)),
-         Step("= −τ ŵ: the moment of the flow", eq16)),
-        SECTION)
+    for key, eq, target, change, extra, meaning in (
+            ("15", eq15, yddot, "(6) with the air, changed to τ, y′, k (8) and C_Mα (5)", extra15,
+             "= K τ ŵ: the lateral lift of the flow itself"),
+            ("16", eq16, thddot, "(7) with the air, changed the same way", extra16, "= −τ ŵ: the moment of the flow")):
+        out[f"air_{key}"] = Derived(
+            f"air_{key}", f"({key}) in a lateral air velocity", eq, target,
+            (Step(f"{change}: minus the report's ({key})", sp.Eq(sp.Symbol("difference"), extra)),
+             Step(meaning, eq)),
+            SECTION)
     d21 = sp.Eq(eq16.lhs, eq16.rhs)
     tau_ydot = solve_unique(eq16, ydot) * tau
     substituted = sp.expand(eq15.rhs).subs(tau * ydot, sp.expand(tau_ydot))

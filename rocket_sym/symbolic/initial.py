@@ -15,7 +15,7 @@ from functools import lru_cache
 import sympy as sp
 
 from rocket_sym.errors import DerivationError
-from rocket_sym.symbolic.derived import Derived, Step, solve_unique
+from rocket_sym.symbolic.derived import Derived, Step, derivation_records, solve_unique
 from rocket_sym.symbolic.dimensionless import first_order_system
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, x_t, x_tau, y_t
@@ -78,8 +78,16 @@ def _sets() -> dict[str, dict[str, int]]:
     return sets
 
 
-@lru_cache(maxsize=None)
-def _derive() -> dict[str, Derived]:
+@derivation_records
+def derive_initial() -> dict[str, Derived]:
+    """Equations (23)-(27) and the unnumbered initial-condition results.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.initial import derive_initial
+    >>> derive_initial()["lateral_velocity"].equation
+    Eq(theta1, -ydot_t1/V_1)
+    """
     scaling = derive_scaling()
     k_lambda = scaling["8"].equation.rhs
     out: dict[str, Derived] = {}
@@ -142,15 +150,3 @@ def _derive() -> dict[str, Derived]:
             (Step("(21)-(22) with B = 0 are linear and homogeneous; y₁ = ẏ₁ = 0 by the axes", eq),),
             SECTION)
     return out
-
-
-def derive_initial() -> dict[str, Derived]:
-    """Equations (23)-(27) and the unnumbered initial-condition results.
-
-    Examples
-    --------
-    >>> from rocket_sym.symbolic.initial import derive_initial
-    >>> derive_initial()["lateral_velocity"].equation
-    Eq(theta1, -ydot_t1/V_1)
-    """
-    return dict(_derive())

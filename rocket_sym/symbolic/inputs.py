@@ -11,11 +11,10 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
 
 import sympy as sp
 
-from rocket_sym.symbolic.derived import Derived, Step, solve_unique
+from rocket_sym.symbolic.derived import Derived, Step, derivation_records, solve_unique
 from rocket_sym.symbolic.forces import forces
 from rocket_sym.symbolic.linearise import linearise
 from rocket_sym.symbolic.quantities import S
@@ -28,8 +27,19 @@ INPUT_ORDER = ("thrust_misalignment", "static_margin")
 """Ids of :func:`derive_inputs`."""
 
 
-@lru_cache(maxsize=None)
-def _derive() -> dict[str, Derived]:
+@derivation_records
+def derive_inputs() -> dict[str, Derived]:
+    """ε from a thrust misalignment angle, C_Mα from a static margin, as :class:`Derived` records keyed by
+    :data:`INPUT_ORDER`.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.inputs import derive_inputs
+    >>> derive_inputs()["static_margin"].equation
+    Eq(C_M_alpha, C_N_alpha*h_s)
+    >>> derive_inputs()["thrust_misalignment"].equation
+    Eq(epsilon, delta_T*l_N/L)
+    """
     f = forces()
     T = S.T
     # Thrust vector at δ_T to the axis, applied at (−l_N, 0) in body axes: moment r × F about the c.m.
@@ -62,22 +72,3 @@ def _derive() -> dict[str, Derived]:
          Step("solve for C_Mα (> 0 when the centre of pressure is behind the centre of mass)", C_M)),
         SECTION)
     return {"thrust_misalignment": misalignment, "static_margin": margin}
-
-
-def derive_inputs() -> dict[str, Derived]:
-    """ε from a thrust misalignment angle, C_Mα from a static margin.
-
-    Returns
-    -------
-    dict of str to Derived
-        Keys :data:`INPUT_ORDER`.
-
-    Examples
-    --------
-    >>> from rocket_sym.symbolic.inputs import derive_inputs
-    >>> derive_inputs()["static_margin"].equation
-    Eq(C_M_alpha, C_N_alpha*h_s)
-    >>> derive_inputs()["thrust_misalignment"].equation
-    Eq(epsilon, delta_T*l_N/L)
-    """
-    return dict(_derive())

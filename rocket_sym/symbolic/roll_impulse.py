@@ -16,11 +16,9 @@ the thrust moment".  With X = ΩH/M_T and the roll phase u = Ωt uniform over a 
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import sympy as sp
 
-from rocket_sym.symbolic.derived import Derived, Step
+from rocket_sym.symbolic.derived import Derived, Step, derivation_records
 from rocket_sym.symbolic.dispersion import derive_dispersion
 from rocket_sym.symbolic.quantities import S, t
 
@@ -38,8 +36,16 @@ def _moments(density, X, low, high):
     return total, mean
 
 
-@lru_cache(maxsize=None)
-def _derive() -> dict[str, Derived]:
+@derivation_records
+def derive_roll_impulse() -> dict[str, Derived]:
+    """The distribution of a rolling moment's impulse as :class:`Derived` records.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.roll_impulse import derive_roll_impulse
+    >>> derive_roll_impulse()["roll_impulse_distribution"].equation.rhs
+    1/(pi*sqrt(X_roll)*sqrt(2 - X_roll))
+    """
     X, p, P = S.X_roll, S.p_X, S.P_X
     u = sp.Symbol("u", positive=True)
     out = {}
@@ -117,15 +123,3 @@ def _derive() -> dict[str, Derived]:
          Step("the most probable (non-zero) impulse; M_T/Ω is the mean", mode)),
         SECTION)
     return out
-
-
-def derive_roll_impulse() -> dict[str, Derived]:
-    """The distribution of a rolling moment's impulse as :class:`Derived` records.
-
-    Examples
-    --------
-    >>> from rocket_sym.symbolic.roll_impulse import derive_roll_impulse
-    >>> derive_roll_impulse()["roll_impulse_distribution"].equation.rhs
-    1/(pi*sqrt(X_roll)*sqrt(2 - X_roll))
-    """
-    return dict(_derive())

@@ -305,12 +305,10 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     def plane(target, value):
         return sp.expand(sp.expand(target - value).xreplace(real_nodes))
 
-    re15, im15 = parts(c15)
-    _check_zero(re15 - plane(second["y"], y_acc), "complex (15), y plane")
-    _check_zero(im15 - plane(second["z"], z_acc), "complex (15), z plane")
-    re21, im21 = parts(c21)
-    _check_zero(re21 - plane(second["theta"], theta_acc), "complex (21), θ plane")
-    _check_zero(im21 - plane(second["theta_z"], theta_z_acc), "complex (21), θ_z plane")
+    for eq, number, planes in ((c15, "15", (("y", y_acc), ("z", z_acc))),
+                               (c21, "21", (("theta", theta_acc), ("theta_z", theta_z_acc)))):
+        for part, (name, acceleration) in zip(parts(eq), planes):  # real part: the first plane
+            _check_zero(part - plane(second[name], acceleration), f"complex ({number}), {name} plane")
     # (22) from (15) and (21), as for the planar equations: τ dζ/dτ from (21) into (15).
     zeta_dot = sp.diff(zeta_tau, tau)
     from_21 = _solve_linear(c21, zeta_dot)

@@ -202,24 +202,17 @@ def _derive() -> tuple[dict[str, Derived], sp.Expr]:
         "Transformations")
 
     # (17)-(19): the collected coefficients as the report defines them.
-    K_physical = sp.simplify(K_theta.subs(S.lambda_, yaw_wavelength()))
-    out["17"] = Derived(
-        "17", "Coupling parameter K", sp.Eq(S.K, K_physical), S.K,
-        (Step("coefficient collected in (15)", sp.Eq(S.K, K_theta)),
-         Step("substitute λ (5)", sp.Eq(S.K, K_physical))),
-        "Transformations")
-    J_lambda = sp.simplify(J_k.subs(S.k, k_lambda))
-    out["18"] = Derived(
-        "18", "Jet damping parameter J", sp.Eq(S.J, J_lambda), S.J,
-        (Step("coefficient collected in (16)", sp.Eq(S.J, J_k)),
-         Step("substitute k (8)", sp.Eq(S.J, J_lambda))),
-        "Transformations")
-    B_lambda = sp.simplify(B_k.subs(S.k, k_lambda))
-    out["19"] = Derived(
-        "19", "Thrust moment bias parameter B", sp.Eq(S.B, B_lambda), S.B,
-        (Step("constant collected in (16)", sp.Eq(S.B, B_k)),
-         Step("substitute k (8)", sp.Eq(S.B, B_lambda))),
-        "Transformations")
+    for key, title, symbol, collected, where, substitution, what in (
+            ("17", "Coupling parameter K", S.K, K_theta, "coefficient collected in (15)", (S.lambda_, yaw_wavelength()),
+             "substitute λ (5)"),
+            ("18", "Jet damping parameter J", S.J, J_k, "coefficient collected in (16)", (S.k, k_lambda),
+             "substitute k (8)"),
+            ("19", "Thrust moment bias parameter B", S.B, B_k, "constant collected in (16)", (S.k, k_lambda),
+             "substitute k (8)")):
+        value = sp.simplify(collected.subs(*substitution))
+        out[key] = Derived(key, title, sp.Eq(symbol, value), symbol,
+                           (Step(where, sp.Eq(symbol, collected)), Step(what, sp.Eq(symbol, value))),
+                           "Transformations")
     return out, k_raw
 
 
