@@ -1,7 +1,7 @@
 """The C example of docs/codegen.md, extracted, compiled against the generated library and run.
 
 Its printed K, J, B, tau1 must agree with the NumPy evaluation of the parameter definitions to 1e-13,
-its y/x with ``rk8_drift_ratio`` (the RK8 the C solver is generated from) to 1e-12 and its dispersion with (31) to 1e-13.
+its y/x with ``rocket_sym.drift_ratio`` (the same Taylor kernel) to 1e-14 and its dispersion with (31) to 1e-13.
 """
 
 import re
@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from codegen_c_support import compile_program, make
 
-from rocket_sym.numeric.api import rk8_drift_ratio  # the C solver is the RK8's C
+from rocket_sym import drift_ratio  # the C solver is the same Taylor kernel
 from rocket_sym.codegen.numpy_backend import numpy_function
 from rocket_sym.report.codegen_command import generate
 from rocket_sym.symbolic.dispersion import derive_dispersion
@@ -61,8 +61,8 @@ def test_docs_example_parameters_match_python(example_output):
 
 def test_docs_example_drift_ratio_and_dispersion_match_python(example_output):
     printed, constants = example_output
-    expected = rk8_drift_ratio(printed["K"], printed["J"], 0.0, printed["tau1"], 1.0, 0.0, 36.0)
-    assert printed["y_over_x"] == pytest.approx(expected, rel=1e-12)
+    expected = drift_ratio(printed["K"], printed["J"], 0.0, printed["tau1"], 1.0, 0.0, 36.0)
+    assert printed["y_over_x"] == pytest.approx(expected, rel=1e-14)
     m31 = _value(derive_dispersion()["31"].solved(), {**constants, "y_over_x": printed["y_over_x"]})
     assert printed["m_mils"] == pytest.approx(m31, rel=1e-13)
     assert 0 < printed["m_mils"] < 4  # (31): at most the 4-mil variation itself, as 0 < y/x < 1

@@ -12,7 +12,7 @@ from rocket_sym.cli import main
 from rocket_sym.codegen.c_project import TARGETS, check_targets, generate_c, render_c
 from rocket_sym.codegen.cache import model_key
 from rocket_sym.errors import InputError
-from rocket_sym.report.codegen_command import generate, solver_spec
+from rocket_sym.report.codegen_command import generate
 
 
 @pytest.fixture(scope="module")
@@ -33,8 +33,7 @@ def test_all_targets_are_registered_in_order():
 def test_layout_of_a_full_project(prefixed):
     project, out = prefixed
     assert sorted(project.files) == ["Makefile", "README.md", "drift_ratio_main.c", "pp_dispersion.c",
-                                     "pp_parameters.c", "pp_rocket.h", "pp_solver.c", "pp_solver_casadi.c",
-                                     "pp_solver_casadi.h"]
+                                     "pp_parameters.c", "pp_rocket.h", "pp_solver.c", "pp_taylor.c"]
     assert (out / "libpp_rocket.a").exists() and (out / "drift_ratio").exists()
     assert [p.name for p in project.programs] == ["drift_ratio"]
 
@@ -48,13 +47,13 @@ def test_every_exported_symbol_carries_the_prefix(prefixed):
     symbols = [line.split()[-1] for line in listing.splitlines() if len(line.split()) == 3]
     assert symbols, listing
     assert all(s.startswith("pp_") for s in symbols), [s for s in symbols if not s.startswith("pp_")]
-    assert {"pp_K", "pp_eq43", "pp_drift_ratio", "pp_solver_chunk"} <= set(symbols)
+    assert {"pp_K", "pp_eq43", "pp_drift_ratio", "pp_sensitivities", "pp_check_arguments",
+            "pp_taylor_drift_ratio", "pp_taylor_steps"} <= set(symbols)
 
 
 def test_rocket_sym_written_c_is_warning_free_under_pedantic_c99(prefixed):
     project, out = prefixed
-    ours = [n for n in project.files if n.endswith(".c") and "casadi" not in n]  # CasADi's own C aside
-    for name in ours:
+    for name in [n for n in project.files if n.endswith(".c")]:
         done = subprocess.run([compiler(), "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2",
                                "-I", str(out), "-c", str(out / name), "-o", str(out / (name + ".chk.o"))],
                               capture_output=True, text=True)
@@ -100,8 +99,7 @@ def test_readme_lists_every_function_with_its_signature(prefixed):
 
 def test_files_state_version_and_model_hash_of_the_cache_scheme(prefixed):
     project, _ = prefixed
-    spec = solver_spec()
-    assert project.context.model_hash == model_key(extra_files=spec.source_files)
+    assert project.context.model_hash == model_key()
     for name, text in project.files.items():
         assert f"Model hash: {project.context.model_hash}" in text, name
         assert f"rocket-sym {__version__}" in text, name
@@ -129,11 +127,6 @@ def test_unknown_or_empty_target_is_refused():
         check_targets(["parameters", "fortran"])
     with pytest.raises(InputError, match="no target chosen"):
         check_targets([])
-
-
-def test_solver_without_the_integrator_is_refused():
-    with pytest.raises(InputError, match="solver"):
-        render_c(["solver"])
 
 
 def test_non_empty_directory_needs_force(tmp_path):

@@ -18,8 +18,7 @@ Examples
 
 from __future__ import annotations
 
-from rocket_sym.codegen.c_formulas import formula_routine, formula_target
-from rocket_sym.codegen.c_target import CContext, TargetCode
+from rocket_sym.codegen.c_formulas import formula_emitter, formula_routine
 from rocket_sym.codegen.names import function_name
 
 __all__ = ["emit", "NAME", "EQUATIONS"]
@@ -31,19 +30,8 @@ EQUATIONS = ("31", "32", "33", "34", "35", "36", "37", "38", "39", "40", "41",
 """Ids of the :func:`~rocket_sym.symbolic.dispersion.derive_dispersion` records generated, in order."""
 
 
-def emit(context: CContext) -> TargetCode:
-    """Generate the C functions of equations (31)-(43).
-
-    Parameters
-    ----------
-    context : CContext
-        Prefix and provenance.
-
-    Returns
-    -------
-    TargetCode
-        ``<prefix>dispersion.c``, declarations and README section.
-    """
+def _routines():
+    """The :class:`~rocket_sym.codegen.c_printer.CRoutine` of each record of :data:`EQUATIONS`."""
     from rocket_sym.symbolic.dispersion import derive_dispersion
     from rocket_sym.symbolic.quantities import QUANTITIES
 
@@ -55,8 +43,13 @@ def emit(context: CContext) -> TargetCode:
         equation = f"eq. ({key})" if key.isdigit() else "the variation of eq. (41) with V_1, before (42)"
         routines.append(formula_routine(function_name(key), record.solved(), order, record.solve_for.name,
                                         record.title, equation))
-    intro = ("Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of "
-             "the report's interpretation of results. `y_over_x` is the drift ratio y/x of the case "
-             "(yaw angle, eq. (26), for (31) and (35); yaw rate, eq. (27), for (41)-(43)), e.g. from "
-             "the solver. Other arguments are SI values, angles in radians.")
-    return formula_target(NAME, routines, context, "Dispersion formulas (eqs. (31)-(43))", intro)
+    return routines
+
+
+emit = formula_emitter(
+    NAME, _routines, "Dispersion formulas (eqs. (31)-(43))",
+    "Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of the "
+    "report's interpretation of results. `y_over_x` is the drift ratio y/x of the case (yaw angle, "
+    "eq. (26), for (31) and (35); yaw rate, eq. (27), for (41)-(43)), e.g. from the solver. Other "
+    "arguments are SI values, angles in radians.")
+"""Emitter of the ``dispersion`` target, ``emit(context) -> TargetCode``."""

@@ -19,18 +19,10 @@ Examples
 
 from __future__ import annotations
 
-from rocket_sym.codegen.c_printer import (
-    CArgument,
-    CResult,
-    CRoutine,
-    describe,
-    emit_definition,
-    emit_prototype,
-    si_unit,
-)
+from rocket_sym.codegen.c_printer import CArgument, CResult, CRoutine, describe, emit_definition, si_unit
 from rocket_sym.codegen.c_target import CContext, TargetCode
 
-__all__ = ["formula_routine", "formula_target", "quantity_argument"]
+__all__ = ["formula_routine", "formula_target", "formula_emitter", "quantity_argument"]
 
 
 def quantity_argument(name: str) -> CArgument:
@@ -131,7 +123,7 @@ def formula_target(target: str, routines, context: CContext, heading: str, intro
     ]) + "\n"
     header = "\n\n".join(
         "\n".join(["/* " + describe(r, prefix)[0], *(f" * {line}" for line in describe(r, prefix)[2:]),
-                   " */", emit_prototype(r, prefix)])
+                   " */", r.prototype(prefix)])
         for r in routines
     )
     readme = [f"## {heading}", ""]
@@ -149,3 +141,38 @@ def formula_target(target: str, routines, context: CContext, heading: str, intro
         readme="\n".join(readme),
         routines=tuple(routines),
     )
+
+
+def formula_emitter(target: str, routines, heading: str, intro: str = ""):
+    """The emitter of a formula target (rule 1 of :mod:`rocket_sym.codegen.c_target`).
+
+    Parameters
+    ----------
+    target, heading, intro : str
+        As for :func:`formula_target`.
+    routines : callable
+        ``routines() -> sequence of CRoutine``, called by each ``emit`` (the SymPy work is done only
+        for a target that is chosen).
+
+    Returns
+    -------
+    callable
+        ``emit(context: CContext) -> TargetCode``: :func:`formula_target` of ``routines()``.
+
+    Examples
+    --------
+    >>> from rocket_sym.symbolic.quantities import S
+    >>> emit = formula_emitter("demo", lambda: (formula_routine("m2", 2 * S.M, ("M",), "M", "2 M", "-"),),
+    ...                        "Demo")
+    >>> sorted(emit(CContext("rs_", "0" * 64, "0")).sources)
+    ['rs_demo.c']
+    """
+
+    def emit(context: CContext) -> TargetCode:
+        return formula_target(target, routines(), context, heading, intro)
+
+    emit.__doc__ = (f"Generate the C functions of the target ``{target}``: {heading}.\n\n"
+                    "``context`` (a :class:`~rocket_sym.codegen.c_target.CContext`) gives the prefix and the "
+                    f"provenance; returns the :class:`~rocket_sym.codegen.c_target.TargetCode` of "
+                    f"``<prefix>{target}.c``, its declarations and README section.")
+    return emit

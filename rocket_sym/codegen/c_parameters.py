@@ -18,9 +18,8 @@ Examples
 
 from __future__ import annotations
 
-from rocket_sym.codegen.c_formulas import formula_routine, formula_target
+from rocket_sym.codegen.c_formulas import formula_emitter, formula_routine
 from rocket_sym.codegen.c_printer import CResult, si_unit
-from rocket_sym.codegen.c_target import CContext, TargetCode
 
 __all__ = ["emit", "NAME", "ROUTINES"]
 
@@ -40,31 +39,21 @@ ROUTINES = (
 """The functions of this target, in order."""
 
 
-def emit(context: CContext) -> TargetCode:
-    """Generate the C functions of the dimensionless parameters.
-
-    Parameters
-    ----------
-    context : CContext
-        Prefix and provenance.
-
-    Returns
-    -------
-    TargetCode
-        ``<prefix>parameters.c``, declarations and README section.
-    """
+def _routines():
+    """The :class:`~rocket_sym.codegen.c_printer.CRoutine` of each entry of :data:`ROUTINES`."""
     from rocket_sym.symbolic.parameters import PRIMARY_INPUTS, parameter_definitions
     from rocket_sym.symbolic.quantities import Q
 
     definitions = parameter_definitions()
     factor = CResult("thetadot_factor", si_unit(Q.thetadot1.dimension / Q.thetadot_t1.dimension),
                      "thetadot1 / (dtheta/dt)_1, the factor of equation (25)")
-    routines = [
-        formula_routine(c_name, definitions[key], PRIMARY_INPUTS, result or factor, title, equation)
-        for key, c_name, result, title, equation in ROUTINES
-    ]
-    intro = ("Physical rocket data to the report's dimensionless parameters. Arguments are SI values "
-             "(kg, m, s; angles in radians, coefficients per radian); each function takes only the "
-             "quantities its formula contains.")
-    return formula_target(NAME, routines, context, "Dimensionless parameters (eqs. (5), (8), (17)-(19), "
-                          "(24), (25))", intro)
+    return [formula_routine(c_name, definitions[key], PRIMARY_INPUTS, result or factor, title, equation)
+            for key, c_name, result, title, equation in ROUTINES]
+
+
+emit = formula_emitter(
+    NAME, _routines, "Dimensionless parameters (eqs. (5), (8), (17)-(19), (24), (25))",
+    "Physical rocket data to the report's dimensionless parameters. Arguments are SI values (kg, m, s; "
+    "angles in radians, coefficients per radian); each function takes only the quantities its formula "
+    "contains.")
+"""Emitter of the ``parameters`` target, ``emit(context) -> TargetCode``."""

@@ -1,8 +1,8 @@
 """C99 code for one SymPy expression: the target-independent core of the C generator.
 
 A :class:`CRoutine` describes one C function (name, ordered arguments with their units, result,
-SymPy expression, the report's equation); :func:`emit_definition` and :func:`emit_prototype` print it
-with :class:`RocketC99Printer`, a small subclass of SymPy's ``C99CodePrinter`` that prints the
+SymPy expression, the report's equation); :func:`emit_definition` and :meth:`CRoutine.prototype`
+print it with :class:`RocketC99Printer`, a small subclass of SymPy's ``C99CodePrinter`` that prints the
 constants π and e as numeric literals (``M_PI`` is hidden by ``-std=c99``) and never uses the
 ``M_SQRT2``-style macros, so the code compiles with any C99 compiler and only ``<math.h>``.
 Common subexpressions are hoisted into ``const double`` locals with :func:`sympy.cse`.
@@ -13,7 +13,7 @@ Examples
 >>> x = sp.Symbol("x", positive=True)
 >>> r = CRoutine("twice_pi", (CArgument("x", "m", "a length"),), CResult("y", "m", "the result"),
 ...              2 * sp.pi * x, "(none)", "example")
->>> print(emit_prototype(r, "rs_"))
+>>> print(r.prototype("rs_"))
 double rs_twice_pi(double x);
 >>> RocketC99Printer().doprint(sp.sqrt(2) * sp.pi)
 'sqrt(2)*3.141592653589793'
@@ -34,7 +34,6 @@ __all__ = [
     "CResult",
     "CValue",
     "CRoutine",
-    "emit_prototype",
     "emit_definition",
     "emit_comment",
     "si_unit",
@@ -139,6 +138,10 @@ class CRoutine:
         args = ", ".join(f"double {a.name}" for a in self.arguments) or "void"
         return f"double {prefix}{self.name}({args})"
 
+    def prototype(self, prefix: str) -> str:
+        """The declaration for the header: :meth:`signature` and ``;`` (``double p_one(void);``)."""
+        return self.signature(prefix) + ";"
+
 
 def emit_comment(lines, indent: str = "") -> str:
     """A C block comment of the given lines (``*/`` inside a line is defused).
@@ -152,31 +155,6 @@ def emit_comment(lines, indent: str = "") -> str:
     """
     body = "\n".join(f"{indent} * {line}".rstrip() for line in lines)
     return f"{indent}/*\n{body.replace('*/', '* /')}\n{indent} */"
-
-
-def emit_prototype(routine: CRoutine, prefix: str) -> str:
-    """The prototype of ``routine`` for the header.
-
-    Parameters
-    ----------
-    routine : CRoutine
-        The function.
-    prefix : str
-        The symbol prefix.
-
-    Returns
-    -------
-    str
-        One line ending in ``;``.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> r = CRoutine("one", (), CResult("c", "1", "one"), sp.Integer(1), "-", "one")
-    >>> emit_prototype(r, "p_")
-    'double p_one(void);'
-    """
-    return routine.signature(prefix) + ";"
 
 
 def emit_definition(routine: CRoutine, prefix: str) -> str:

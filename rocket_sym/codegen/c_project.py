@@ -111,7 +111,7 @@ def check_targets(targets) -> tuple[str, ...]:
     return tuple(n for n in TARGETS if n in chosen)
 
 
-def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProject:
+def render_c(targets=None, prefix: str = DEFAULT_PREFIX) -> CProject:
     """Generate the C project as text, without writing it.
 
     Parameters
@@ -120,8 +120,6 @@ def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProjec
         Names from :data:`TARGETS` (all when omitted).
     prefix : str
         Prefix of every exported C symbol and of the header and library names.
-    solver : rocket_sym.codegen.c_solver.SolverSpec, optional
-        The integrator; required by the ``solver`` target.
 
     Returns
     -------
@@ -131,18 +129,14 @@ def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProjec
     Raises
     ------
     InputError
-        Unknown target, bad prefix, or the ``solver`` target without a ``solver``.
+        Unknown target or bad prefix.
     """
     from rocket_sym import __version__
     from rocket_sym.codegen.cache import model_key
 
     chosen = check_targets(targets)
     check_prefix(prefix)
-    if c_solver.NAME in chosen and solver is None:
-        raise InputError("targets (--targets): the 'solver' target needs the integrator (solver=...); use "
-                         "rocket_sym.report.codegen_command.generate, which supplies it")
-    extra = tuple(solver.source_files) if solver is not None else ()
-    context = CContext(prefix, model_key(extra_files=extra), __version__, solver)
+    context = CContext(prefix, model_key(), __version__)
     codes = tuple(TARGETS[name](context) for name in chosen)
     files = {}
     for code in codes:
@@ -155,8 +149,7 @@ def render_c(targets=None, prefix: str = DEFAULT_PREFIX, solver=None) -> CProjec
     return CProject(context, codes, dict(sorted(files.items())))
 
 
-def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool = False,
-               solver=None) -> CProject:
+def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool = False) -> CProject:
     """Generate the C project into directory ``out``.
 
     Parameters
@@ -170,8 +163,6 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
     force : bool
         Write into an existing non-empty directory (files of the same name are overwritten, others
         are left alone).
-    solver : rocket_sym.codegen.c_solver.SolverSpec, optional
-        The integrator, for the ``solver`` target.
 
     Returns
     -------
@@ -187,7 +178,7 @@ def generate_c(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool =
     """
     out = Path(out)
     check_output_directory(out, "codegen", force)
-    project = render_c(targets, prefix, solver)
+    project = render_c(targets, prefix)
     try:
         out.mkdir(parents=True, exist_ok=True)
         for name, text in project.files.items():
@@ -221,9 +212,9 @@ def _makefile(context: CContext, codes) -> str:
         comment,
         "#",
         "# Needs only a C99 compiler, ar and libm.  make CC=clang CFLAGS='-O3' to change them.",
-        "# The default -O2 -std=c99 reproduced rocket-sym's Python values bit for bit (gcc, x86-64):",
-        "# -std=c99 keeps gcc from fusing a*b+c (-ffp-contract=off); -ffast-math or FMA contraction",
-        "# (GNU mode with -march=native, clang's default) change the last digits.",
+        "# The default -O2 -std=c99 is portable (no instruction-set flags); the Taylor kernel's lane loop",
+        "# vectorises with e.g. CFLAGS='-O3 -march=native -fno-trapping-math'.  -std=c99 keeps gcc from",
+        "# fusing a*b+c; fused multiply-adds (as in rocket-sym's own per-CPU builds) change the last bits.",
         "",
         "CC = cc",
         "AR = ar",
@@ -275,10 +266,9 @@ def _readme(context: CContext, codes) -> str:
         "```",
         "",
         f"Every exported symbol starts with `{context.prefix}`. All functions are pure (no global state) "
-        "and reentrant. Floating point: with the default flags (`-O2 -std=c99`, no `-march=native`, no "
-        "`-ffast-math`) the solver returned the same doubles as `rocket_sym.drift_ratio` in rocket-sym's "
-        "tests (gcc on x86-64); the formulas agree with the NumPy evaluation of the same SymPy "
-        "expressions to about 1e-15 relative. Flags that allow fused multiply-add contraction "
+        "and reentrant. Floating point: the formulas agree with the NumPy evaluation of the same SymPy "
+        "expressions to about 1e-15 relative, the solver with `rocket_sym.drift_ratio` to 1e-14 "
+        "(rocket-sym's tests, the Makefile's flags). Flags that allow fused multiply-add contraction "
         "(gcc's GNU mode with `-march=native` on a CPU with FMA, clang's default `-ffp-contract=on` "
         "there) change the last digits; `-std=c99` keeps gcc from contracting.",
         "",

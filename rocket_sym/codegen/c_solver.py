@@ -1,389 +1,481 @@
-"""C target ``solver``: y/(x − x₁) of equations (20)-(22), from CasADi's C generation of the integrator.
+"""C target ``solver``: y/(x − x₁) of equations (20)-(22) on the Taylor kernel, with a status per argument.
 
-The C is CasADi's own code generation (``casadi.CodeGenerator``) of the very functions the Python API
-evaluates — ``start``, ``chunk`` (``CHUNK`` fixed RK8 steps in the blended variable) and ``span`` —
-handed over in a :class:`SolverSpec`.  Around them a short C driver does what
-``rocket_sym.numeric.api.drift_ratio`` does for one case: validate, choose the step count ``N`` from
-the span of the flight and its launch time with the same rule, apply ``chunk`` ``N / CHUNK`` times (the
-``mapaccum`` of the Python side, unrolled into a loop) and divide ``y`` by ``length``.  Every
-exported CasADi function is wrapped under the prefix (``<prefix>solver_chunk``), so two generated
-libraries can be linked into one program.
+The integrator is the Python API's own: the C text of :func:`rocket_sym.codegen.taylor_c.kernel_source`
+(the Taylor-series recurrence SymPy derives from the model, order and step rule of
+:mod:`rocket_sym.codegen.taylor`, structure of arrays) is written into the project as
+``<prefix>taylor.c``, the very text the Python side compiles into its per-ISA libraries (with the
+kernel prefix ``<prefix>taylor_``).  Around it ``<prefix>solver.c`` holds the one-case entry points
+``<prefix>drift_ratio`` and ``<prefix>sensitivities``, which validate every argument against the bounds
+of :mod:`rocket_sym.notation` (the table ``rocket_sym.drift_ratio`` validates with, printed here as a
+C table) and return a status naming the argument refused and how (not a number, below or above the
+accepted range); the program's ``main()`` only maps that status to its message and exit status.
 
 Examples
 --------
->>> spec = SolverSpec(functions={}, rule=STEP_RULE, inputs=("K", "J", "B", "tau1", "theta1", "thetadot1",
-...                   "length"), source_files=())
->>> print(steps_rule_c(spec).splitlines()[0])
-static long long steps_for_span(double span, double tau1)
+>>> low, open_, high, words = interval(CASE["tau1"])
+>>> low, open_, high, words
+(0.1, False, 10.0, '0.1 to 10')
+>>> interval(CASE["length"])[1:]
+(True, 1.7976931348623157e+308, 'finite and > 0')
+>>> c_string("J of (18) is proportional to μ r_e²")
+'"J of (18) is proportional to mu r_e^2"'
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
-from dataclasses import dataclass
-from pathlib import Path
+import json
+import sys
 
 from rocket_sym.codegen.c_printer import emit_comment
 from rocket_sym.codegen.c_target import CContext, CProgram, TargetCode
-from rocket_sym.codegen.scheme import STEP_RULE, StepRule
 from rocket_sym.notation import CASE, CASE_INPUTS
 
-__all__ = ["SolverSpec", "emit", "steps_rule_c", "NAME", "PROGRAM"]
+__all__ = ["emit", "NAME", "PROGRAM", "REASONS", "interval", "c_string", "kernel_prefix"]
 
 NAME = "solver"
 PROGRAM = "drift_ratio"
 
-_CASADI_NAMES = ("start", "chunk", "span")
+REASONS = {"NAN": 1, "BELOW": 2, "ABOVE": 3}
+"""How an argument is refused (its status is ``BAD_ARGUMENT + 4 * index + reason``)."""
 
-_UNITS = {c.name: (c.unit, c.describe()) for c in CASE_INPUTS}
-_K, _J, _TAU1 = CASE["K"], CASE["J"], CASE["tau1"]
-"""Unit and meaning of each case input, for the comments and the README (:mod:`rocket_sym.notation`)."""
+_BAD_ARGUMENT = 16
+_LARGEST = sys.float_info.max
 
-
-@dataclass(frozen=True)
-class SolverSpec:
-    """The integrator to generate C for, as the Python API runs it.
-
-    The accepted ranges of the inputs are read from :mod:`rocket_sym.notation` (the table the Python
-    API validates with), the step rule is the model registration's :class:`~rocket_sym.codegen.scheme.StepRule`.
-
-    Parameters
-    ----------
-    functions : dict of str to casadi.Function
-        ``start(K, J, B, tau1, theta1, thetadot1, length, n_steps) -> w``, ``chunk(w) -> w``
-        (``rule.chunk`` RK8 steps) and ``span(tau_start, distance) -> xi_end - xi1``, SX functions.
-    rule : rocket_sym.codegen.scheme.StepRule
-        The step-count rule.
-    inputs : tuple of str
-        The case inputs in order (``K, J, B, tau1, theta1, thetadot1, length``).
-    source_files : tuple of path-like
-        Source files that built ``functions`` (they enter the model hash).
-    """
-
-    functions: dict
-    rule: StepRule
-    inputs: tuple
-    source_files: tuple
+_ASCII = {"α": "alpha", "μ": "mu", "²": "^2", "₁": "1", "θ": "theta", "τ": "tau", "≥": ">=", "≤": "<="}
+"""The notation's few non-ASCII characters, spelt out for C strings and comments."""
 
 
-def steps_rule_c(spec: SolverSpec) -> str:
-    """C of the step-count rule: ``max(min_steps, ceil(density * span))`` rounded up to a bucket.
-
-    ``density`` is ``core_steps_per_xi`` for ``tau1`` in ``core_tau1`` (closed), else ``steps_per_xi``;
-    the operations are those of :func:`rocket_sym.codegen.scheme.steps_for_span`, in the same
-    order, so the C count equals the Python one.
+def c_string(text: str) -> str:
+    """A C string literal of ``text`` in plain ASCII (the notation's Greek letters spelt out).
 
     Parameters
     ----------
-    spec : SolverSpec
-        The constants of the rule.
+    text : str
+        The text (from :mod:`rocket_sym.notation`).
 
     Returns
     -------
     str
-        A ``static`` C function; -1 when the count exceeds ``spec.rule.max_steps``.
+        The quoted literal, with ``"`` and ``\\`` escaped.
+
+    Raises
+    ------
+    ValueError
+        For a character that has no spelling in ASCII here.
     """
-    low, high = spec.rule.core_tau1
-    return f"""static long long steps_for_span(double span, double tau1)
-{{
-    double density = (tau1 >= {float(low)!r} && tau1 <= {float(high)!r}) ? {float(spec.rule.core_steps_per_xi)!r} : {float(spec.rule.steps_per_xi)!r};
-    double needed = ceil(density * span), quantum;
-    int k;
-    if (!(needed < 9007199254740992.0)) return -1; /* 2^53: beyond any feasible flight */
-    if (needed < {spec.rule.min_steps}.0) needed = {spec.rule.min_steps}.0;
-    k = (int)floor(log2(needed / ({spec.rule.bucket}.0 * {spec.rule.chunk}.0)));
-    if (k < 0) k = 0;
-    quantum = {spec.rule.chunk}.0 * ldexp(1.0, k);
-    needed = ceil(needed / quantum) * quantum;
-    return needed > {spec.rule.max_steps}.0 ? -1 : (long long)needed;
-}}"""
+    spelt = "".join(_ASCII.get(ch, ch) for ch in text)
+    if not spelt.isascii():
+        raise ValueError(f"no ASCII spelling for {sorted(set(ch for ch in spelt if not ch.isascii()))} in {text!r}")
+    return json.dumps(spelt)
 
 
-def _casadi_sources(spec: SolverSpec, context: CContext) -> tuple[str, str]:
-    """CasADi's C for the prefixed wrappers of ``start``, ``chunk`` and ``span``: (source, header)."""
-    import casadi
+def interval(case_input) -> tuple[float, bool, float, str]:
+    """The accepted values of one case input: ``(low, low_open, high, words)``.
 
-    wrapped = []
-    for name in _CASADI_NAMES:
-        f = spec.functions[name]
-        args = f.mx_in()
-        # A call node, not an inlined copy: the generated body of f is CasADi's code for f itself.
-        wrapped.append(casadi.Function(f"{context.prefix}solver_{name}", args, f.call(args),
-                                       f.name_in(), f.name_out()))
-    stem = f"{context.prefix}solver_casadi"
-    generator = casadi.CodeGenerator(stem, {"with_header": True, "prefix": f"{stem}_"})
-    for f in wrapped:
-        generator.add(f)
-    with tempfile.TemporaryDirectory() as tmp:
-        generator.generate(tmp + os.sep)
-        source = (Path(tmp) / f"{stem}.c").read_text()
-        header = (Path(tmp) / f"{stem}.h").read_text()
-    banner = context.banner() + "\n"
-    return banner + source, banner + header
-
-
-def _argument_checks(program: str) -> str:
-    """C of ``main()``'s checks of the parsed arguments, one block per rule of :mod:`rocket_sym.notation`."""
-    checks = (
-        ("!(v[0] >= 0.0)", "K must be >= 0 (K of (17) is proportional to the lift slope), got '%s'", "argv[1]"),
-        ("!(v[1] >= 0.0)", "J must be >= 0 (J of (18) is proportional to mu r_e^2), got '%s'", "argv[2]"),
-        (f"!(v[0] <= {float(_K.high)!r}) || !(v[1] <= {float(_J.high)!r})",
-         f"K must be <= {_K.high:g} and J <= {_J.high:g}: beyond, the integrator's accuracy is not established, "
-         "got K = '%s', J = '%s'", "argv[1], argv[2]"),
-        ("!(v[3] > 0.0)", "tau1 must be > 0 (the launch time of (24)), got '%s'", "argv[4]"),
-        (f"!(v[3] >= {float(_TAU1.low)!r}) || !(v[3] <= {float(_TAU1.high)!r})",
-         f"tau1 must be >= {_TAU1.low:g} and <= {_TAU1.high:g}: outside, the integrator's accuracy is not "
-         "established, got '%s'", "argv[4]"),
-        ("!(v[6] > 0.0)", "length must be > 0 (the distance x - x1 flown), got '%s'", "argv[7]"),
-    )
-    return "\n".join(f"""    if ({condition}) {{
-        fprintf(stderr, "{program}: error: {message}\\n", {args});
-        usage(stderr);
-        return 2;
-    }}""" for condition, message, args in checks)
-
-
-def emit(context: CContext) -> TargetCode:
-    """Generate the solver's C: CasADi's code, the driver, the program and their documentation.
+    Every argument must be finite; ``positive`` makes 0 an open lower bound; an unbounded side is
+    the largest finite double, so ±infinity falls below or above.
 
     Parameters
     ----------
-    context : CContext
-        Prefix and provenance; ``context.solver`` is the :class:`SolverSpec` (the integrator's
-        functions and step rule).
+    case_input : rocket_sym.notation.CaseInput
+        The table's entry.
 
     Returns
     -------
-    TargetCode
-        Sources ``<prefix>solver.c`` and ``<prefix>solver_casadi.c``, the private CasADi header and
-        the program ``drift_ratio``.
+    tuple
+        Lower bound, whether it is excluded, upper bound (all closed but ``low_open``), and the range in
+        words.
     """
-    spec = context.solver
-    if not isinstance(spec, SolverSpec):
-        raise ValueError("the solver target needs context.solver, a SolverSpec of the integrator")
-    if tuple(spec.inputs) != tuple(_UNITS):
-        raise ValueError(f"the solver's inputs {spec.inputs} are not {tuple(_UNITS)}")
-    p, P = context.prefix, context.prefix.upper()
-    casadi_c, casadi_h = _casadi_sources(spec, context)
-    casadi_header = f"{p}solver_casadi.h"
-    args = ", ".join(f"double {n}" for n in spec.inputs)
-    n_state = spec.functions["chunk"].size1_in(0)
+    c = case_input
+    low_open = c.positive and (c.low is None or c.low <= 0)
+    low = 0.0 if low_open else (float(c.low) if c.low is not None else -_LARGEST)
+    high = float(c.high) if c.high is not None else _LARGEST
+    if c.low is not None and c.high is not None:
+        words = f"{c.low:g} to {c.high:g}"
+    else:
+        words = "finite and > 0" if low_open else "finite"
+    return low, low_open, high, words
 
-    header = "\n".join([
-        f"/* Status codes of {p}drift_ratio. */",
-        f"#define {P}OK 0          /* success */",
-        f"#define {P}BAD_INPUT 1   /* an argument is not finite, K or J outside [0, {_K.high:g}], "
-        f"tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}] or length <= 0 */",
-        f"#define {P}TOO_LONG 2    /* the flight needs more than {spec.rule.max_steps} steps */",
-        f"#define {P}FAILURE 3     /* a generated function reported an error */",
-        f"#define {P}NOT_FINITE 4  /* the result overflowed: parameters far outside the model's range */",
-        "",
-        emit_comment([
-            f"{p}drift_ratio: y/(x - x1) at x - x1 = length, equations (20)-(22) integrated from",
-            "tau = tau1 with y = ydot = 0, theta = theta1, thetadot = thetadot1 (fixed-step RK8, the",
-            "same step count and arithmetic as rocket_sym.drift_ratio).",
-            "",
-            *(f"  {i}. {n} [{_UNITS[n][0]}]: {_UNITS[n][1]}" for i, n in enumerate(spec.inputs, 1)),
-            f"  8. y_over_x [1]: output, written on {P}OK (and on {P}NOT_FINITE: the inf or nan).",
-            f"Returns {P}OK, or {P}BAD_INPUT / {P}TOO_LONG / {P}FAILURE (y_over_x untouched) or",
-            f"{P}NOT_FINITE (the fixed-step integration overflowed, e.g. for a huge K).",
-            "Reentrant: all work space is on the stack.",
-        ]),
-        f"int {p}drift_ratio({args}, double *y_over_x);",
-        "",
-        emit_comment([f"{p}drift_ratio_steps: the RK8 step count {p}drift_ratio uses for this flight",
-                      f"(tau1 > 0, length > 0, finite); -1 for invalid input or a count beyond "
-                      f"{spec.rule.max_steps}."]),
-        f"long long {p}drift_ratio_steps(double tau1, double length);",
-        "",
-        emit_comment([f"{p}status_message: a static English description of a status code."]),
-        f"const char *{p}status_message(int status);",
-    ])
 
-    def call(name, inputs, outputs):
-        fn = f"{p}solver_{name}"
-        lines = [f"    const casadi_real *arg[{fn}_SZ_ARG + 1];",
-                 f"    casadi_real *res[{fn}_SZ_RES + 1];",
-                 f"    casadi_int iw[{fn}_SZ_IW + 1];",
-                 f"    casadi_real w[{fn}_SZ_W + 1];",
-                 "    int mem, flag;"]
-        lines += [f"    arg[{i}] = {v};" for i, v in enumerate(inputs)]
-        lines += [f"    res[{i}] = {v};" for i, v in enumerate(outputs)]
-        lines += [f"    mem = {fn}_checkout();",
-                  f"    flag = {fn}(arg, res, iw, w, mem);",
-                  f"    {fn}_release(mem);",
-                  "    return flag;"]
-        return "\n".join(lines)
+def _messages(c) -> dict:
+    """The status message of each way of refusing ``c`` (the value is added by the caller)."""
+    *_, words = interval(c)
+    why_low = c.why_positive if c.positive and (c.low is None or c.low <= 0) else c.why_low
 
-    n_steps_arg = "&n_steps_real"
-    start_inputs = [f"&{n}" for n in spec.inputs] + [n_steps_arg]
-    driver = f"""{context.banner()}
+    def text(how, why):
+        return f"{c.name} {how} the accepted range ({words})" + (f": {why}" if why else "")
 
-#include <math.h>
-#include "{context.header_name}"
-#include "{casadi_header}"
+    return {"NAN": text("is not a number, outside", ""), "BELOW": text("is below", why_low),
+            "ABOVE": text("is above", c.why_high)}
 
-#define STATE_SIZE {n_state}
-#define CHUNK {spec.rule.chunk}
 
-/* The step-count rule of rocket_sym.codegen.scheme.steps_for_span, on the span of xi. */
-{steps_rule_c(spec)}
+def kernel_prefix(prefix: str) -> str:
+    """Prefix of the Taylor kernel's symbols in a project of symbol prefix ``prefix``.
 
-static int finite_positive(double v) {{ return isfinite(v) && v > 0.0; }}
+    Parameters
+    ----------
+    prefix : str
+        The project's prefix (``rs_``).
 
-static int call_span(double tau1, double length, double *span)
+    Returns
+    -------
+    str
+        ``<prefix>taylor_``: for ``rs_`` the prefix of the Python side's library, so the kernel's text is
+        the same.
+    """
+    return f"{prefix}taylor_"
+
+
+def _table(p: str, P: str) -> str:
+    """The bounds table and the status functions, C (file-local table, exported accessors)."""
+    rows = []
+    for c in CASE_INPUTS:
+        low, low_open, high, words = interval(c)
+        m = _messages(c)
+        rows.append(f"    {{{c_string(c.name)}, {c_string(words)}, {low!r}, {int(low_open)}, {high!r},\n"
+                    f"     {{{c_string(m['NAN'])},\n      {c_string(m['BELOW'])},\n      {c_string(m['ABOVE'])}}}}}")
+    args = ", ".join(f"double {c.name}" for c in CASE_INPUTS)
+    return f"""/* The accepted range of each argument (rocket_sym.notation, which rocket_sym.drift_ratio reads):
+   low < v (low_open) or low <= v, v <= high; an unbounded side is the largest finite double, so
+   +-infinity is above or below. */
+static const struct {{
+    const char *name, *range;
+    double low;
+    int low_open;
+    double high;
+    const char *message[3]; /* {P}NAN, {P}BELOW, {P}ABOVE */
+}} ARGUMENTS[{P}N_ARGUMENTS] = {{
+{("," + chr(10)).join(rows)}
+}};
+
+static int check_one(int i, double v)
 {{
-{call("span", ["&tau1", "&length"], ["span"])}
+    if (v != v) return {P}ARGUMENT_STATUS(i, {P}NAN);
+    if (ARGUMENTS[i].low_open ? !(v > ARGUMENTS[i].low) : !(v >= ARGUMENTS[i].low))
+        return {P}ARGUMENT_STATUS(i, {P}BELOW);
+    if (!(v <= ARGUMENTS[i].high)) return {P}ARGUMENT_STATUS(i, {P}ABOVE);
+    return {P}OK;
 }}
 
-static int call_start({args}, double n_steps_real, double *state)
+static int check_all(const double *v)
 {{
-{call("start", start_inputs, ["state"])}
+    int i, status;
+    for (i = 0; i < {P}N_ARGUMENTS; ++i)
+        if ((status = check_one(i, v[i])) != {P}OK) return status;
+    return {P}OK;
 }}
 
-static int call_chunk(const double *state, double *next)
+int {p}check_arguments({args})
 {{
-{call("chunk", ["state"], ["next"])}
+    const double v[{P}N_ARGUMENTS] = {{{", ".join(c.name for c in CASE_INPUTS)}}};
+    return check_all(v);
 }}
 
-long long {p}drift_ratio_steps(double tau1, double length)
+int {p}status_argument(int status)
 {{
-    double span;
-    if (!finite_positive(tau1) || !finite_positive(length)) return -1;
-    if (call_span(tau1, length, &span) != 0 || !isfinite(span)) return -1;
-    return steps_for_span(span, tau1);
+    return status >= {_BAD_ARGUMENT} && status < {P}ARGUMENT_STATUS({P}N_ARGUMENTS, 0) ? (status - {_BAD_ARGUMENT}) / 4 : -1;
 }}
 
-int {p}drift_ratio({args}, double *y_over_x)
+int {p}status_reason(int status)
 {{
-    double state[2][STATE_SIZE];
-    long long n_steps, i;
-    int cur = 0;
-    if (!isfinite(K) || !isfinite(J) || !isfinite(B) || !isfinite(theta1) || !isfinite(thetadot1)
-        || !(K >= 0.0 && K <= {float(_K.high)!r}) || !(J >= 0.0 && J <= {float(_J.high)!r})
-        || !(tau1 >= {float(_TAU1.low)!r} && tau1 <= {float(_TAU1.high)!r})
-        || !finite_positive(tau1) || !finite_positive(length) || y_over_x == 0)
-        return {P}BAD_INPUT;
-    n_steps = {p}drift_ratio_steps(tau1, length);
-    if (n_steps < 0) return {P}TOO_LONG;
-    if (call_start(K, J, B, tau1, theta1, thetadot1, length, (double)n_steps, state[0]) != 0)
-        return {P}FAILURE;
-    for (i = 0; i < n_steps / CHUNK; ++i) {{
-        if (call_chunk(state[cur], state[1 - cur]) != 0) return {P}FAILURE;
-        cur = 1 - cur;
-    }}
-    *y_over_x = state[cur][0] / length;
-    return isfinite(*y_over_x) ? {P}OK : {P}NOT_FINITE;
+    return {p}status_argument(status) >= 0 ? (status - {_BAD_ARGUMENT}) % 4 : 0;
+}}
+
+const char *{p}argument_name(int index)
+{{
+    return index >= 0 && index < {P}N_ARGUMENTS ? ARGUMENTS[index].name : 0;
+}}
+
+const char *{p}argument_range(int index)
+{{
+    return index >= 0 && index < {P}N_ARGUMENTS ? ARGUMENTS[index].range : 0;
 }}
 
 const char *{p}status_message(int status)
 {{
+    const int i = {p}status_argument(status), reason = {p}status_reason(status);
+    if (i >= 0 && reason >= {P}NAN) return ARGUMENTS[i].message[reason - {P}NAN];
     switch (status) {{
     case {P}OK: return "success";
-    case {P}BAD_INPUT: return "bad input: every argument must be finite, 0 <= K <= {_K.high:g}, 0 <= J <= {_J.high:g}, {_TAU1.low:g} <= tau1 <= {_TAU1.high:g} and length > 0";
-    case {P}TOO_LONG: return "the flight is too long: it needs more than {spec.rule.max_steps} integration steps";
-    case {P}FAILURE: return "a generated function reported an error";
-    case {P}NOT_FINITE: return "the result is not finite: the parameters are far outside the model's range";
+    case {P}NULL_OUTPUT: return "the output pointer is null";
+    case {P}TOO_LONG: return "the flight is too long: it needs more than the kernel's limit of integration steps";
+    case {P}NOT_FINITE: return "the result is not finite: it overflowed floating point (scale B, theta1 and thetadot1 down: the motion is linear in them)";
     default: return "unknown status";
     }}
-}}
-"""
-    names = " ".join(spec.inputs)
-    main = f"""{context.banner()}
+}}"""
 
-#include <math.h>
+
+def _entry_points(p: str, P: str, k: str) -> str:
+    """``<prefix>drift_ratio`` and ``<prefix>sensitivities``: check, one case through the kernel."""
+    args = ", ".join(f"double {c.name}" for c in CASE_INPUTS)
+    values = ", ".join(c.name for c in CASE_INPUTS)
+
+    def body(kernel, n_out, out):
+        return f"""{{
+    const double v[{P}N_ARGUMENTS] = {{{values}}};
+    const double *in[{P}N_ARGUMENTS];
+    long long stride[{P}N_ARGUMENTS];
+    double result[{n_out}], *columns[{n_out}];
+    int i, status = check_all(v);
+    if (status != {P}OK) return status;
+    if ({out} == 0) return {P}NULL_OUTPUT;
+    for (i = 0; i < {P}N_ARGUMENTS; ++i) {{
+        in[i] = &v[i];
+        stride[i] = 0;
+    }}
+    for (i = 0; i < {n_out}; ++i) columns[i] = &result[i];
+    if ({k}{kernel}(0, 1, in, stride, columns) != 0) return {P}TOO_LONG;
+    status = {P}OK;
+    for (i = 0; i < {n_out}; ++i) {{
+        {out}[i] = result[i];
+        if (!isfinite(result[i])) status = {P}NOT_FINITE;
+    }}
+    return status;
+}}"""
+
+    return (f"int {p}drift_ratio({args}, double *y_over_x)\n{body('drift_ratio', 1, 'y_over_x')}\n\n"
+            f"int {p}sensitivities({args}, double *values)\n{body('sensitivities', 5, 'values')}\n")
+
+
+def _header(p: str, P: str, k: str) -> str:
+    units = [f"  {i}. {c.name} [{c.unit}]: {c.meaning}; accepted: {interval(c)[3]}"
+             for i, c in enumerate(CASE_INPUTS, 1)]
+    names = ", ".join(c.name for c in CASE_INPUTS)
+    args = ", ".join(f"double {c.name}" for c in CASE_INPUTS)
+    indices = [f"#define {P}ARG_{c.name.upper()} {i}" for i, c in enumerate(CASE_INPUTS)]
+    return "\n".join([
+        f"/* Status codes of {p}drift_ratio, {p}sensitivities and {p}check_arguments. */",
+        f"#define {P}OK 0           /* success */",
+        f"#define {P}NULL_OUTPUT 1  /* the output pointer is null */",
+        f"#define {P}TOO_LONG 2     /* the flight needs more steps than {k}max_steps() */",
+        f"#define {P}NOT_FINITE 4   /* the result overflowed (written all the same) */",
+        f"/* An argument out of range: {P}ARGUMENT_STATUS(index, reason), index {P}ARG_K .. {P}ARG_LENGTH, */",
+        f"/* reason {P}NAN (not a number), {P}BELOW or {P}ABOVE its accepted range (+-inf: below, above). */",
+        f"#define {P}ARGUMENT_STATUS(index, reason) ({_BAD_ARGUMENT} + 4 * (index) + (reason))",
+        *(f"#define {P}{reason} {value}" for reason, value in REASONS.items()),
+        f"#define {P}N_ARGUMENTS {len(CASE_INPUTS)}",
+        *indices,
+        "",
+        emit_comment([
+            f"{p}drift_ratio: y/(x - x1) at x - x1 = length, equations (20)-(22) integrated from tau = tau1",
+            "with y = ydot = 0, theta = theta1, thetadot = thetadot1 by the Taylor kernel of rocket_sym.drift_ratio",
+            f"({p}taylor.c: the same generated C; see the README for its order and step rule).",
+            "",
+            *units,
+            f"  8. y_over_x [1]: output, written on {P}OK (and on {P}NOT_FINITE: the inf or nan).",
+            f"Returns {P}OK, {P}ARGUMENT_STATUS(index, reason) for the first argument out of range (in the",
+            f"order {names}), {P}NULL_OUTPUT or {P}TOO_LONG (output untouched), or {P}NOT_FINITE.",
+            "Reentrant: all work space is on the stack.",
+        ]),
+        f"int {p}drift_ratio({args}, double *y_over_x);",
+        "",
+        emit_comment([f"{p}sensitivities: values[0] = y/(x - x1) as {p}drift_ratio gives it, values[1..4] its",
+                      "derivatives with respect to tau1, K, J and B (the variational equations integrated by",
+                      f"the same Taylor series); the same arguments and statuses as {p}drift_ratio."]),
+        f"int {p}sensitivities({args}, double *values);",
+        "",
+        emit_comment([f"{p}check_arguments: the status {p}drift_ratio would return for these arguments' ranges",
+                      f"({P}OK or {P}ARGUMENT_STATUS(index, reason)), without integrating."]),
+        f"int {p}check_arguments({args});",
+        "",
+        emit_comment([f"{p}status_argument: the index of the argument a status refuses ({P}ARG_K ..), else -1;",
+                      f"{p}status_reason: its reason ({P}NAN, {P}BELOW, {P}ABOVE), else 0;",
+                      f"{p}argument_name, {p}argument_range: an argument's name and accepted range in words",
+                      "(null for an index out of range);",
+                      f"{p}status_message: a static English description of a status (an argument's names it,",
+                      "its accepted range and why)."]),
+        f"int {p}status_argument(int status);",
+        f"int {p}status_reason(int status);",
+        f"const char *{p}argument_name(int index);",
+        f"const char *{p}argument_range(int index);",
+        f"const char *{p}status_message(int status);",
+        "",
+        emit_comment([f"The Taylor kernel itself ({p}taylor.c), for batches: case c of input k read at",
+                      f"in[k][c * stride[k]] ({names}; stride 0: one value for all cases), output j",
+                      f"written to out[j][c]; no argument check (use {p}check_arguments). Returns 0, or 1 + the",
+                      f"index of a case whose flight is invalid or longer than {k}max_steps() steps.",
+                      f"{k}steps: the steps of one flight (-1: tau1 or length not finite and > 0)."]),
+        f"long long {k}drift_ratio(long long first, long long n, const double *const *in, const long long *stride,",
+        "                         double *const *out);",
+        f"long long {k}sensitivities(long long first, long long n, const double *const *in,",
+        "                         const long long *stride, double *const *out);",
+        f"long long {k}steps(double tau1, double length);",
+        f"int {k}lanes(void);",
+        f"int {k}order(void);",
+        f"long long {k}max_steps(void);",
+    ])
+
+
+def _main(context: CContext) -> str:
+    p, P = context.prefix, context.prefix.upper()
+    names = " ".join(c.name for c in CASE_INPUTS)
+    n = len(CASE_INPUTS)
+    return f"""{context.banner()}
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "{context.header_name}"
 
-static const char *const NAMES[7] = {{{", ".join(f'"{n}"' for n in spec.inputs)}}};
-
 static void usage(FILE *out)
 {{
     fputs("usage: {PROGRAM} {names}\\n"
           "  prints y/(x - x1) at x - x1 = length (units of lambda/2pi), equations (20)-(22)\\n"
-          "  from tau = tau1 > 0 with y = ydot = 0, theta = theta1 [rad], thetadot = thetadot1.\\n",
+          "  from tau = tau1 with y = ydot = 0, theta = theta1 [rad], thetadot = thetadot1.\\n",
           out);
 }}
 
 int main(int argc, char **argv)
 {{
-    double v[7], y_over_x;
+    double v[{n}], y_over_x;
     int i, status;
     if (argc == 2 && (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0)) {{
         usage(stdout);
         return 0;
     }}
-    if (argc != 8) {{
-        fprintf(stderr, "{PROGRAM}: error: expected 7 arguments, got %d\\n", argc - 1);
+    if (argc != {n + 1}) {{
+        fprintf(stderr, "{PROGRAM}: error: expected {n} arguments, got %d\\n", argc - 1);
         usage(stderr);
         return 2;
     }}
-    for (i = 0; i < 7; ++i) {{
+    for (i = 0; i < {n}; ++i) {{
         char *end;
         v[i] = strtod(argv[i + 1], &end);
-        if (end == argv[i + 1] || *end != '\\0' || !isfinite(v[i])) {{
-            fprintf(stderr, "{PROGRAM}: error: %s must be a finite number, got '%s'\\n", NAMES[i], argv[i + 1]);
+        if (end == argv[i + 1] || *end != '\\0') {{
+            fprintf(stderr, "{PROGRAM}: error: %s must be a number (%s), got '%s'\\n", {p}argument_name(i),
+                    {p}argument_range(i), argv[i + 1]);
             usage(stderr);
             return 2;
         }}
     }}
-{_argument_checks(PROGRAM)}
+    /* The library checks every argument against the one bounds table; here its status becomes words. */
     status = {p}drift_ratio(v[0], v[1], v[2], v[3], v[4], v[5], v[6], &y_over_x);
+    if ({p}status_argument(status) >= 0) {{
+        fprintf(stderr, "{PROGRAM}: error: %s, got '%s'\\n", {p}status_message(status),
+                argv[1 + {p}status_argument(status)]);
+        usage(stderr);
+        return 2;
+    }}
+    if (status == {P}TOO_LONG) {{
+        const long long steps = {p}taylor_steps(v[3], v[{n - 1}]); /* -1: beyond 2^53 */
+        fprintf(stderr, "{PROGRAM}: error: length = '%s' is too long a flight from tau1 = '%s': it needs ", argv[{n}],
+                argv[4]);
+        if (steps < 0) fprintf(stderr, "more than 2^53 integration steps");
+        else fprintf(stderr, "%lld integration steps", steps);
+        fprintf(stderr, ", more than the limit of %lld\\n", {p}taylor_max_steps());
+        return 2;
+    }}
     if (status != {P}OK) {{
         fprintf(stderr, "{PROGRAM}: error: %s\\n", {p}status_message(status));
-        return (status == {P}BAD_INPUT || status == {P}TOO_LONG) ? 2 : 1;
+        return 1;
     }}
     printf("%.17g\\n", y_over_x);
     return 0;
 }}
 """
-    readme = "\n".join([
+
+
+def _readme(p: str, P: str, k: str) -> str:
+    from rocket_sym.codegen.taylor import MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP
+
+    args = ", ".join(f"double {c.name}" for c in CASE_INPUTS)
+    names = " ".join(c.name for c in CASE_INPUTS)
+    return "\n".join([
         "## Trajectory solver (eqs. (20)-(22))",
         "",
-        "CasADi's C generation of the integrator that `rocket_sym.drift_ratio` evaluates (fixed-step "
-        f"RK8 in the blended variable xi = tau^2/2 + 2 tau, {spec.rule.chunk} steps per `chunk` call), with "
-        f"the step count chosen as in Python: N = max({spec.rule.min_steps}, ceil(d * span)) rounded up to a "
-        f"multiple of {spec.rule.chunk}·2^k, 2^k the largest power of two not above N/({spec.rule.bucket}·{spec.rule.chunk}), "
-        f"where span is the growth of xi over the flight and the step density d is "
-        f"{float(spec.rule.core_steps_per_xi)!r} for {float(spec.rule.core_tau1[0])!r} <= tau1 <= "
-        f"{float(spec.rule.core_tau1[1])!r}, {float(spec.rule.steps_per_xi)!r} otherwise.",
+        f"Integrator: the Taylor-series kernel of `rocket_sym.drift_ratio` (`{p}taylor.c`, the same C text "
+        "rocket-sym generates from the SymPy model and compiles for the Python API: the recurrence of the "
+        "Taylor coefficients derived from the right-hand side, the case index innermost). Each flight is cut "
+        f"into n = max({MIN_STEPS}, ceil((xi_end - xi1) / {XI_PER_STEP!r})) steps equal in the blended "
+        "variable xi = x + 2 tau (the yaw phase advances by about one radian per unit of xi at most), each "
+        f"step one Taylor series of order {ORDER} in tau; flights needing more than {MAX_STEPS} steps are "
+        "refused. Relative error within 3.3e-11 over the accepted range (tau1 0.1 to 10, K and J 0 to 2, "
+        "up to 100 yaw cycles; rocket-sym's docs/numerics.md). Agreement with Python (rocket-sym's tests, "
+        "built with this Makefile's flags): bit for bit with the Python side's library of the same arithmetic "
+        "(`ROCKET_SYM_ISA=generic`, no fused multiply-adds) on the report's 288 cases and random cases across "
+        "the accepted range (gcc, x86-64); with `rocket_sym.drift_ratio` on a CPU whose library fuses "
+        "multiply-adds, within 1e-14 relative on the 288 cases and 1e-13 of the size of the separate effects "
+        "of B, theta1 and thetadot1 on random flights up to 100 yaw cycles (the last bits, accumulated over "
+        "the steps).",
         "",
         f"### `int {p}drift_ratio({args}, double *y_over_x)`",
         "",
-        "| # | argument | unit | meaning |",
-        "|---|---|---|---|",
-        *(f"| {i} | `{n}` | {_UNITS[n][0]} | {_UNITS[n][1]} |" for i, n in enumerate(spec.inputs, 1)),
-        "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length |",
+        "| # | argument | unit | meaning | accepted |",
+        "|---|---|---|---|---|",
+        *(f"| {i} | `{c.name}` | {c.unit} | {c.meaning} | {interval(c)[3]} |" for i, c in enumerate(CASE_INPUTS, 1)),
+        "| 8 | `y_over_x` | 1 | output: y/(x - x1) at x - x1 = length | |",
         "",
-        f"Returns `{P}OK` (0), `{P}BAD_INPUT` (1: non-finite argument, K or J outside "
-        f"[0, {_K.high:g}], tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}] or length <= 0), "
-        f"`{P}TOO_LONG` (2), `{P}FAILURE` (3) or `{P}NOT_FINITE` (4: the integration overflowed, e.g. "
-        f"for a huge K; `y_over_x` then holds the inf or nan); "
-        f"`{p}status_message(status)` describes each. Reentrant.",
+        f"Every argument is checked against its accepted range (the bounds table of `rocket_sym.notation`, "
+        f"which the Python API reads too). Returns `{P}OK` (0); for the first argument out of range "
+        f"`{P}ARGUMENT_STATUS(index, reason)`, index `{P}ARG_K` (0) to `{P}ARG_LENGTH` (6) and reason "
+        f"`{P}NAN`, `{P}BELOW` or `{P}ABOVE` (infinities are below or above), which "
+        f"`{p}status_argument(status)` and `{p}status_reason(status)` take apart; `{P}NULL_OUTPUT` (1), "
+        f"`{P}TOO_LONG` (2: more than `{k}max_steps()` steps) or `{P}NOT_FINITE` (4: the result "
+        "overflowed, e.g. for theta1 = 1e308; it is written all the same). "
+        f"`{p}status_message(status)` describes each (for an argument: its name, accepted range and why); "
+        f"`{p}argument_name(i)` and `{p}argument_range(i)` give the table's words. Reentrant.",
         "",
-        f"### `long long {p}drift_ratio_steps(double tau1, double length)`",
+        f"### `int {p}sensitivities({args}, double *values)`",
         "",
-        "The RK8 step count the solver takes for this flight (-1 for invalid input).",
+        "values[0] = y/(x - x1), values[1..4] = its derivatives with respect to tau1, K, J and B (the "
+        "variational equations, integrated by the same Taylor series); arguments and statuses as "
+        f"`{p}drift_ratio`.",
+        "",
+        f"### `int {p}check_arguments({args})`",
+        "",
+        f"The status `{p}drift_ratio` would return for the arguments' ranges, without integrating.",
+        "",
+        f"### Batches: `{k}drift_ratio`, `{k}sensitivities`, `{k}steps`",
+        "",
+        f"The kernel's own entry points (declared in the header): `{k}drift_ratio(first, n, in, stride, out)` "
+        "runs cases `first` to `first + n - 1`, input k of case c read at `in[k][c * stride[k]]` (stride 0 "
+        "for a value shared by all cases), output j written to `out[j][c]`; cases go in blocks of "
+        "`RS_LANES` (8 unless defined when compiling), vectorised by the compiler when the build allows "
+        f"it (e.g. `make CFLAGS='-O3 -march=native -fno-trapping-math'`). No argument check: use "
+        f"`{p}check_arguments` first.",
         "",
         f"### Program `{PROGRAM} {names}`",
         "",
-        "Prints y/(x - x1) with 17 significant digits (the double exactly). Exit status 0 on success, "
-        "2 with a usage message for a wrong argument count, a non-number, a non-finite value, "
-        f"K or J outside [0, {_K.high:g}], tau1 outside [{_TAU1.low:g}, {_TAU1.high:g}], length <= 0 or a "
-        "flight too long to integrate; "
-        "1 with a message when "
-        "the result is not finite.",
+        "Prints y/(x - x1) with 17 significant digits. Exit status 0 on success; 2 with a message and the "
+        "usage for a wrong argument count, a non-number, an argument outside its accepted range (the "
+        "message, from the library's status, names the argument, its value and the accepted range) or a "
+        "flight too long to integrate; 1 with a message when the result is not finite.",
         "",
     ])
+
+
+def emit(context: CContext) -> TargetCode:
+    """Generate the solver's C: the Taylor kernel, the checked entry points, the program, their docs.
+
+    Parameters
+    ----------
+    context : CContext
+        The symbol prefix (the kernel's symbols get ``<prefix>taylor_``) and the provenance of the files.
+
+    Returns
+    -------
+    TargetCode
+        Sources ``<prefix>taylor.c`` (the kernel) and ``<prefix>solver.c`` (bounds table, checks, one-case
+        entry points) and the program ``drift_ratio``.
+    """
+    from rocket_sym.codegen.taylor_c import kernel_source
+
+    p, P = context.prefix, context.prefix.upper()
+    k = kernel_prefix(p)
+    kernel = f"{context.banner()}\n\n{kernel_source(k)}"
+    driver = f"""{context.banner()}
+
+#include <math.h>
+#include "{context.header_name}"
+
+{_table(p, P)}
+
+{_entry_points(p, P, k)}"""
     return TargetCode(
         name=NAME,
-        sources={f"{p}solver.c": driver, f"{p}solver_casadi.c": casadi_c},
-        header=header,
-        readme=readme,
-        private_headers={casadi_header: casadi_h},
-        program_sources={f"{PROGRAM}_main.c": main},
-        programs=(CProgram(PROGRAM, f"{PROGRAM}_main.c", f"{PROGRAM} {names}"),),
+        sources={f"{p}solver.c": driver, f"{p}taylor.c": kernel},
+        header=_header(p, P, k),
+        readme=_readme(p, P, k),
+        program_sources={f"{PROGRAM}_main.c": _main(context)},
+        programs=(CProgram(PROGRAM, f"{PROGRAM}_main.c", f"{PROGRAM} {' '.join(c.name for c in CASE_INPUTS)}"),),
     )

@@ -3,7 +3,7 @@
 Rules for an emitter (one target per module, registered in :data:`rocket_sym.codegen.c_project.TARGETS`):
 
 1. It is a function ``emit(context: CContext) -> TargetCode``; it writes no files and reads what it
-   needs beyond the symbolic model from the context (the solver reads ``context.solver``).
+   needs beyond the symbolic model from the context.
 2. Every C symbol it defines with external linkage starts with ``context.prefix``; file-local helpers
    are ``static``.
 3. Its sources include only ``<math.h>``, ``<stdio.h>``, ``<stdlib.h>``, ``<string.h>``, the public
@@ -41,14 +41,11 @@ class CContext:
         The model hash (:func:`rocket_sym.codegen.cache.model_key`) stated in every file.
     version : str
         The rocket-sym version that wrote the files.
-    solver : rocket_sym.codegen.c_solver.SolverSpec, optional
-        The integrator's CasADi functions, for the ``solver`` target.
     """
 
     prefix: str
     model_hash: str
     version: str
-    solver: object = None
 
     @property
     def stem(self) -> str:

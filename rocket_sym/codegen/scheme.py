@@ -16,8 +16,8 @@ power of two, at most ``1/bucket`` more steps than needed).  The density depends
 is smallest, ``steps_per_xi`` outside (the error at small τ₁ comes from the start of the flight, at
 large τ₁ from the faster yaw phase per unit of ξ).  Longer flights get proportionally more steps; for
 the planar model the relative error is at most about 5e-10 in the core range and within 1e-9 over the
-tested range, τ₁ from 0.1 to 10 and up to 100 yaw cycles (``docs/numerics.md``).  The generated C
-reads the same :class:`StepRule` (:func:`rocket_sym.codegen.c_solver.steps_rule_c`).
+tested range, τ₁ from 0.1 to 10 and up to 100 yaw cycles (``docs/numerics.md``).  (The generated C
+program runs the Taylor kernel and its own step rule, :mod:`rocket_sym.codegen.taylor`.)
 
 Examples
 --------

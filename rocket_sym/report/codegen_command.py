@@ -1,8 +1,8 @@
 """``rocket-sym codegen --out DIR``: write the standalone C project (sources, header, Makefile, README).
 
-The C generator lives in :mod:`rocket_sym.codegen.c_project`; the trajectory solver's C comes from the
-integrator's own CasADi functions (:func:`rocket_sym.numeric.integrator.generated`), which this module
-hands to it (``codegen`` may not import ``numeric``: the layering of ``docs/architecture.md``).
+The C generator lives in :mod:`rocket_sym.codegen.c_project`; the trajectory solver's C is the Taylor
+kernel the Python API runs (:func:`rocket_sym.codegen.taylor_c.kernel_source`), generated in ``codegen``
+itself, so this module only parses the command's arguments.
 
 Examples
 --------
@@ -14,43 +14,13 @@ Examples
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from rocket_sym.codegen.c_project import DEFAULT_PREFIX, check_targets, generate_c
-from rocket_sym.codegen.c_solver import SolverSpec
 
-__all__ = ["run", "generate", "solver_spec"]
-
-
-def solver_spec() -> SolverSpec:
-    """The integrator the Python API runs, as the C generator's :class:`SolverSpec`.
-
-    Returns
-    -------
-    SolverSpec
-        ``start`` (the report's case, :func:`rocket_sym.codegen.planar.case_start`), ``chunk`` and
-        ``span`` of the planar model's generated functions and its registration's step rule.
-
-    Examples
-    --------
-    >>> solver_spec().rule.chunk
-    4
-    """
-    from rocket_sym.codegen import flight, kernels, planar, scheme
-    from rocket_sym.codegen.models import MODELS
-    from rocket_sym.numeric import integrator
-
-    functions = integrator.generated()
-    return SolverSpec(
-        functions={"start": planar.case_start(functions), "chunk": functions["chunk"], "span": functions["span"]},
-        rule=MODELS[integrator.MODEL].steps,
-        inputs=integrator.CASE_INPUTS,
-        source_files=tuple(Path(m.__file__) for m in (flight, kernels, planar, scheme)),
-    )
+__all__ = ["run", "generate"]
 
 
 def generate(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool = False):
-    """Generate the C project for ``targets`` into ``out``, supplying the integrator when needed.
+    """Generate the C project for ``targets`` into ``out`` (:func:`rocket_sym.codegen.c_project.generate_c`).
 
     Parameters
     ----------
@@ -68,9 +38,7 @@ def generate(out, targets=None, prefix: str = DEFAULT_PREFIX, *, force: bool = F
     rocket_sym.codegen.c_project.CProject
         What was written.
     """
-    chosen = check_targets(targets)
-    spec = solver_spec() if "solver" in chosen else None
-    return generate_c(out, chosen, prefix, force=force, solver=spec)
+    return generate_c(out, check_targets(targets), prefix, force=force)
 
 
 def run(args) -> int:
