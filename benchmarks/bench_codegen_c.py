@@ -2,7 +2,8 @@
 
 Generates the ``solver`` target into a temporary directory, builds it with ``make`` at the Makefile's
 flags (``-O2 -std=c99``), with ``-march=native`` added, and with ``-O2 -march=native`` in the
-compiler's default GNU mode (where gcc contracts ``a*b + c`` into fused multiply-adds), and measures for each build: time per
+compiler's default GNU mode (where gcc contracts ``a*b + c`` into fused multiply-adds), and with ``-O3
+-march=native -fno-trapping-math`` (the Taylor kernel's lane loop vectorised), and measures for each build: time per
 case of ``rs_drift_ratio`` (a C loop over the 288 cases, repeated), how many values are bit-identical to
 the single-case ``rocket_sym.drift_ratio`` and the largest relative difference.  Also the time to
 generate and to build.
@@ -77,7 +78,8 @@ def main() -> int:
         generate(out, targets=["solver"])
         result["generate_seconds"] = time.perf_counter() - start
         builds = (("O2_std_c99", "-O2 -std=c99"), ("O2_std_c99_march_native", "-O2 -std=c99 -march=native"),
-                  ("O2_gnu_march_native", "-O2 -march=native"))
+                  ("O2_gnu_march_native", "-O2 -march=native"),
+                  ("O3_gnu_march_native_vectorised", "-O3 -march=native -fno-trapping-math"))
         for label, cflags in builds:
             program, build_seconds = _build(out, cflags)
             done = subprocess.run([str(program)], input="\n".join(" ".join(map(repr, c)) for c in cases),

@@ -309,7 +309,9 @@ def test_program_links_neither_python_nor_casadi(built):
     sources = [p for p in out.iterdir() if p.suffix in {".c", ".h"}]
     for path in sources:
         includes = {line.split()[1] for line in path.read_text().splitlines() if line.startswith("#include")}
-        assert includes <= {"<math.h>", "<stdio.h>", "<stdlib.h>", "<string.h>", '"rs_rocket.h"'}, (path.name, includes)
+        allowed = {"<math.h>", "<stdio.h>", "<stdlib.h>", "<string.h>", '"rs_rocket.h"'}
+        allowed |= {'"rs_taylor.c"'} if path.name == "rs_solver.c" else set()  # the kernel for one lane
+        assert includes <= allowed, (path.name, includes)
     if shutil.which("ldd") is None:
         pytest.skip("no ldd to list the program's shared libraries")
     linked = subprocess.run(["ldd", str(out / "drift_ratio")], capture_output=True, text=True).stdout

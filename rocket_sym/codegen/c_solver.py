@@ -24,6 +24,7 @@ Examples
 from __future__ import annotations
 
 import json
+import re
 import sys
 
 from rocket_sym.codegen.c_printer import emit_comment
@@ -455,22 +456,34 @@ def emit(context: CContext) -> TargetCode:
     Returns
     -------
     TargetCode
-        Sources ``<prefix>taylor.c`` (the kernel) and ``<prefix>solver.c`` (bounds table, checks, one-case
-        entry points) and the program ``drift_ratio``.
+        Sources ``<prefix>taylor.c`` (the kernel, for batches) and ``<prefix>solver.c`` (bounds table,
+        checks, and the one-case entry points on the same kernel text compiled for one lane) and the
+        program ``drift_ratio``.
     """
     from rocket_sym.codegen.taylor_c import kernel_source
 
     p, P = context.prefix, context.prefix.upper()
-    k = kernel_prefix(p)
-    kernel = f"{context.banner()}\n\n{kernel_source(k)}"
+    k, one = kernel_prefix(p), f"{p}taylor1_"
+    source = kernel_source(k)
+    exported = re.findall(rf"^(?:long long|int) {k}(\w+)\(", source, re.M)
+    kernel = f"{context.banner()}\n\n{source}"
     driver = f"""{context.banner()}
 
 #include <math.h>
 #include "{context.header_name}"
 
+/* The one-case entry points run the kernel of {p}taylor.c compiled here for blocks of one case
+   (RS_LANES 1: a block of more lanes would integrate the one case once per lane); its exported
+   names become {one}* so that they do not clash with those of {p}taylor.o (the batch kernel). */
+#undef RS_LANES
+#define RS_LANES 1
+{chr(10).join(f"#define {k}{name} {one}{name}" for name in exported)}
+#include "{p}taylor.c"
+{chr(10).join(f"#undef {k}{name}" for name in exported)}
+
 {_table(p, P)}
 
-{_entry_points(p, P, k)}"""
+{_entry_points(p, P, one)}"""
     return TargetCode(
         name=NAME,
         sources={f"{p}solver.c": driver, f"{p}taylor.c": kernel},
