@@ -2,7 +2,7 @@
 
 One SymPy-free table read by every layer that shows or checks them: the API's validation
 (:mod:`rocket_sym.numeric.api`, the planar registration's bounds in :mod:`rocket_sym.codegen.models`),
-the command line's help (:mod:`rocket_sym.cli`), the generated C's comments and README
+the command line's help (:mod:`rocket_sym.cli`), the generated C's bounds table, comments and README
 (:mod:`rocket_sym.codegen.c_solver`) and the rocket-file reader (:mod:`rocket_sym.numeric.rocket`).
 Each entry names the SymPy quantity it stands for (:data:`rocket_sym.symbolic.quantities.Q`), and
 ``tests/test_notation.py`` checks each rocket field's pint dimension against that quantity's dimension.

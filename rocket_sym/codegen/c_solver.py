@@ -433,7 +433,8 @@ def _readme(p: str, P: str, k: str) -> str:
         "for a value shared by all cases), output j written to `out[j][c]`; cases go in blocks of "
         "`RS_LANES` (8 unless defined when compiling), vectorised by the compiler when the build allows "
         f"it (e.g. `make CFLAGS='-O3 -march=native -fno-trapping-math'`). No argument check: use "
-        f"`{p}check_arguments` first.",
+        f"`{p}check_arguments` first. (The one-case entry points run the same kernel compiled for one lane, "
+        f"`{p}taylor1_*` in `{p}solver.c`.)",
         "",
         f"### Program `{PROGRAM} {names}`",
         "",
