@@ -20,27 +20,15 @@ Examples
 from __future__ import annotations
 
 from rocket_sym.codegen import manifest
-from rocket_sym.codegen.c_formulas import formula_routine, formula_target
-from rocket_sym.codegen.c_target import CContext, TargetCode
+from rocket_sym.codegen.c_formulas import formula_emitter, formula_routine
 
 __all__ = ["emit", "NAME"]
 
 NAME = "dispersion"
 
 
-def emit(context: CContext) -> TargetCode:
-    """Generate the C functions of equations (31)-(43).
-
-    Parameters
-    ----------
-    context : CContext
-        Prefix and provenance.
-
-    Returns
-    -------
-    TargetCode
-        ``<prefix>dispersion.c``, declarations and README section.
-    """
+def _routines():
+    """The :class:`~rocket_sym.codegen.c_printer.CRoutine` of each manifest entry of this target."""
     from rocket_sym.symbolic.dispersion import derive_dispersion
     from rocket_sym.symbolic.quantities import QUANTITIES
 
@@ -52,8 +40,13 @@ def emit(context: CContext) -> TargetCode:
         order = manifest.argument_order(f, (), [s.name for s in expression.free_symbols], tuple(QUANTITIES))
         routines.append(formula_routine(f.c.name, expression, order, f.c.result or record.solve_for.name,
                                         f.c.title or record.title, f.c.equation))
-    intro = ("Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of "
-             "the report's interpretation of results. `y_over_x` is the drift ratio y/x of the case "
-             "(yaw angle, eq. (26), for (31) and (35); yaw rate, eq. (27), for (41)-(43)), e.g. from "
-             "the solver. Other arguments are SI values, angles in radians.")
-    return formula_target(NAME, routines, context, "Dispersion formulas (eqs. (31)-(43))", intro)
+    return routines
+
+
+emit = formula_emitter(
+    NAME, _routines, "Dispersion formulas (eqs. (31)-(43))",
+    "Dispersions m and deviations in mils (1000 x radians), and the intermediate quantities of the "
+    "report's interpretation of results. `y_over_x` is the drift ratio y/x of the case (yaw angle, "
+    "eq. (26), for (31) and (35); yaw rate, eq. (27), for (41)-(43)), e.g. from the solver. Other "
+    "arguments are SI values, angles in radians.")
+"""Emitter of the ``dispersion`` target, ``emit(context) -> TargetCode``."""
