@@ -180,3 +180,58 @@ def test_sensitivities_agree_with_finite_differences_and_the_casadi_ad():
         assert np.max(np.abs(row - other) / (np.abs(other) + 1e-2)) < 1e-8
     numpy_rows = taylor.evaluate(taylor.kernel("numpy"), cols, kind="sensitivities")
     np.testing.assert_allclose(numpy_rows, s, rtol=1e-12, atol=1e-13)
+
+
+def test_the_kernels_check_refuses_what_validate_refuses_naming_the_same_field():
+    # A plain batch (float64 arrays of one shape, Python floats) is checked inside the compiled kernel
+    # (taylor.evaluate's bounds) instead of by validate; a refused value must still give validate's
+    # message, wherever it sits (first case, a later block, the second thread's half of a large batch).
+    from rocket_sym.errors import InputError
+    from rocket_sym.numeric.api import _accepted, drift_ratio
+
+    if not taylor.kernel().compiled:
+        pytest.skip("no C compiler: the NumPy kernel has no check of its own")
+    n = 2 * taylor.PARALLEL_MIN_CASES + 5
+    base = {"K": np.full(n, 0.1), "J": np.full(n, 0.2), "B": np.ones(n), "tau1": np.full(n, 1.0),
+            "theta1": np.zeros(n), "thetadot1": np.zeros(n), "length": np.full(n, 36.0)}
+    bad_values = {"K": (2.0000001, -1e-300, np.nan), "J": (np.inf,), "B": (np.nan, -np.inf),
+                  "tau1": (0.0999999, 10.000001, 0.0), "theta1": (np.inf,), "thetadot1": (np.nan,),
+                  "length": (0.0, -1.0, np.inf)}
+    for name, values in bad_values.items():
+        for value in values:
+            for index in (0, 17, n - 1):
+                arrays = {k: v.copy() for k, v in base.items()}
+                arrays[name][index] = value
+                with pytest.raises(InputError) as fast:
+                    drift_ratio(**arrays)
+                with pytest.raises(InputError) as general:  # lists: not a plain batch, validate alone
+                    drift_ratio(**{k: v.tolist() for k, v in arrays.items()})
+                assert str(fast.value) == str(general.value), (name, value, index)
+                assert name in str(fast.value)
+    # The closed ranges' ends are accepted, by both paths alike.
+    edges = {k: v[:4].copy() for k, v in base.items()}
+    edges["K"][:] = (0.0, 2.0, 0.0, 2.0)
+    edges["J"][:] = (2.0, 0.0, 0.0, 2.0)
+    edges["tau1"][:] = (0.1, 10.0, 0.1, 10.0)
+    assert np.array_equal(drift_ratio(**edges), drift_ratio(**{k: v.tolist() for k, v in edges.items()}))
+    # The index the kernel reports is the first refused case.
+    cols = [np.ascontiguousarray(base[k]) for k in NAMES]
+    cols[3] = cols[3].copy()
+    for bad, first in (([3000, 8000], 3000), ([8000], 8000), ([700, 701], 700)):
+        cols[3][:] = 1.0
+        cols[3][bad] = 20.0
+        with pytest.raises(taylor.Invalid) as err:
+            taylor.evaluate(taylor.kernel(), cols, bounds=_accepted())
+        assert err.value.index == first
+
+
+def test_plain_and_general_inputs_give_identical_results():
+    from rocket_sym.numeric.api import drift_ratio, sensitivities
+
+    a = case_arrays(report_cases())
+    plain = drift_ratio(**a)
+    general = drift_ratio(**{k: v.tolist() for k, v in a.items()})  # through validate
+    assert np.array_equal(plain, general)
+    assert drift_ratio(0.05, 0.0, 0.0, 1.0, 1.0) == drift_ratio(0.05, 0, 0, [1.0], theta1=1)[0]
+    s_plain, s_general = sensitivities(**a), sensitivities(**{k: v.tolist() for k, v in a.items()})
+    assert all(np.array_equal(getattr(s_plain, f), getattr(s_general, f)) for f in ("y_over_x", "d_K", "d_tau1"))

@@ -9,7 +9,9 @@ step grid, a C99 file with no dependency but ``<math.h>``:
   read with a stride (0 for a value shared by all cases), so nothing is broadcast in memory;
 * ``<prefix>sensitivities(first, n, in, stride, out)``: the same with the derivatives of y/(x − x₁)
   with respect to τ₁, K, J and B, from the variational equations integrated alongside
-  (:func:`~rocket_sym.codegen.taylor.sensitivity_spec`).
+  (:func:`~rocket_sym.codegen.taylor.sensitivity_spec`);
+* ``<prefix>first_invalid(first, n, in, stride, low, high)``: the first case with an input outside its
+  accepted range or not finite (the Python API's validation of a batch in one pass, no copy).
 
 The cases are taken in blocks of ``RS_LANES`` (a macro, set per instruction-set level when the file is
 compiled).  Inside a block, the step loop is outside and the loop over the lanes inside it: its body
@@ -212,6 +214,39 @@ long long {prefix}steps(double tau1, double length)
 }}
 
 {kernels}
+/* 0, or 1 + the index of the first case of first .. first + n - 1 with an input that is not finite or
+   lies outside [low[k], high[k]] (the accepted ranges, from the caller), read as the kernels read them.
+   Cases are checked in chunks without a branch per value, so that the loop vectorises. */
+long long {prefix}first_invalid(long long first, long long n, const double *const *in, const long long *stride,
+                                const double *low, const double *high)
+{{
+    long long start, c;
+    int k;
+    for (start = first; start < first + n; start += 512) {{
+        const long long stop = first + n - start < 512 ? first + n : start + 512;
+        int bad = 0;
+        for (k = 0; k < {len(CASE_INPUTS)}; ++k) {{
+            const double *p = in[k], lo = low[k], hi = high[k];
+            const long long s = stride[k];
+            if (s == 0) {{
+                bad |= !(p[0] >= lo && p[0] <= hi && p[0] - p[0] == 0.0);
+            }} else if (s == 1) {{
+                for (c = start; c < stop; ++c) bad |= !(p[c] >= lo && p[c] <= hi && p[c] - p[c] == 0.0);
+            }} else {{
+                for (c = start; c < stop; ++c)
+                    bad |= !(p[c * s] >= lo && p[c * s] <= hi && p[c * s] - p[c * s] == 0.0);
+            }}
+        }}
+        if (!bad) continue;
+        for (c = start; c < stop; ++c)
+            for (k = 0; k < {len(CASE_INPUTS)}; ++k) {{
+                const double v = in[k][c * stride[k]];
+                if (!(v >= low[k] && v <= high[k] && v - v == 0.0)) return c + 1;
+            }}
+    }}
+    return 0;
+}}
+
 /* Cases per block this library was compiled with. */
 int {prefix}lanes(void) {{ return RS_LANES; }}
 

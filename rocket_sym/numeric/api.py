@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from functools import cache
 
 import numpy as np
 
@@ -177,10 +178,68 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     >>> round(drift_ratio(K=0.2, J=0.1, B=1.0, tau1=2.0), 3)  # Table 8, off-axis thrust
     0.278
     """
-    case = validate(K, J, B, tau1, theta1, thetadot1, length)
-    result = _taylor(case, "drift_ratio").reshape(case.shape)
-    _refuse_non_finite("y/(x - x1)", result, case)
+    args = (K, J, B, tau1, theta1, thetadot1, length)
+    flat, shape = _kernel_run(args, "drift_ratio")
+    result = flat.reshape(shape)
+    if not np.isfinite(result).all():
+        _refuse_non_finite("y/(x - x1)", result, validate(*args))
     return float(result) if result.ndim == 0 else result
+
+
+@cache
+def _accepted() -> tuple:
+    """``(low, high)`` of each case input for the kernel's own check, from :mod:`rocket_sym.notation` (the
+    ranges :func:`validate` enforces: ``> 0`` as the smallest positive double, unbounded as ±inf)."""
+    low = [c.low if c.low is not None else -np.inf for c in CASE_INPUTS]
+    low = [max(v, np.nextafter(0.0, 1.0)) if c.positive else v for v, c in zip(low, CASE_INPUTS)]
+    high = [c.high if c.high is not None else np.inf for c in CASE_INPUTS]
+    if tuple(c.name for c in CASE_INPUTS) != tuple(_ARGUMENTS):
+        raise RuntimeError("the case inputs of rocket_sym.notation and of the kernels are not in one order")
+    return np.array(low), np.array(high)
+
+
+def _plain_batch(args):
+    """The inputs as the kernel reads them when they are a plain batch, else None.
+
+    Plain: each argument a Python float or int (one value for every case) or a C-contiguous float64
+    array, the arrays all of one non-empty shape.  Such a batch is handed to the kernel as it is (no
+    copy, no broadcast) and checked there (:func:`rocket_sym.numeric.taylor.evaluate`'s ``bounds``); any
+    other goes through :func:`validate`.
+    """
+    shape, inputs = None, []
+    for a in args:
+        kind = type(a)
+        if kind is np.ndarray and a.dtype == np.float64 and a.flags.c_contiguous:
+            if shape is None:
+                shape = a.shape
+            elif a.shape != shape:
+                return None
+            inputs.append(a.reshape(-1))
+        elif kind is float or (kind is int and -2**53 <= a <= 2**53):
+            inputs.append(np.array([a], dtype=np.float64))
+        else:
+            return None
+    shape = () if shape is None else shape
+    n = math.prod(shape)
+    return (inputs, n, shape) if n else None
+
+
+def _kernel_run(args, kind: str):
+    """The Taylor kernel ``kind`` on the seven arguments: flat outputs and the broadcast shape.
+
+    A plain batch (:func:`_plain_batch`) is checked by the compiled kernel itself in the same call;
+    a refused one, and any other input, goes through :func:`validate` (which names the field and value).
+    """
+    k = taylor.kernel()
+    plain = _plain_batch(args) if k.compiled else None
+    if plain is not None:
+        inputs, n, shape = plain
+        try:
+            return taylor.evaluate(k, inputs, n=n, kind=kind, bounds=_accepted()), shape
+        except (taylor.Invalid, taylor.TooLong):
+            pass  # validate and _taylor below say which field and value
+    case = validate(*args)
+    return _taylor(case, kind), case.shape
 
 
 def _taylor(case: Case, kind: str) -> np.ndarray:
@@ -503,8 +562,8 @@ def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sens
     >>> round(s.y_over_x, 3), round(s.d_B, 3)  # linear in B: d(y/x)/dB = y/x at B = 1
     (0.234, 0.234)
     """
-    case = validate(K, J, B, tau1, theta1, thetadot1, length)
-    values = [v.reshape(case.shape) for v in _taylor(case, "sensitivities")]
+    flat, shape = _kernel_run((K, J, B, tau1, theta1, thetadot1, length), "sensitivities")
+    values = [v.reshape(shape) for v in flat]
     return Sensitivities(*[float(v) if v.ndim == 0 else v for v in values])
 
 

@@ -48,7 +48,7 @@ from rocket_sym.codegen import cache as disk
 from rocket_sym.numeric.batch import threads
 
 __all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "cpu_level", "Kernel", "kernel", "evaluate",
-           "TooLong"]
+           "TooLong", "Invalid"]
 
 PREFIX = "rs_taylor_"
 
@@ -78,7 +78,7 @@ _REQUIRES = {
 PARALLEL_MIN_CASES = 4096
 """Batches from this size on are shared out among threads; below, one thread is faster."""
 
-_FORMAT = 2
+_FORMAT = 3
 """Version of the cache entry's layout (part of its key)."""
 
 OUTPUTS = {"drift_ratio": ("y_over_x",), "sensitivities": ("y_over_x", "d_tau1", "d_K", "d_J", "d_B")}
@@ -153,6 +153,8 @@ class Kernel:
         The ctypes function ``steps(tau1, length)``, or the NumPy module's ``steps``.
     max_steps : int
         The most steps of a flight the kernels take (longer flights are refused, :class:`TooLong`).
+    first_invalid : object
+        The ctypes function ``first_invalid(first, n, in, stride, low, high)`` (None for NumPy).
     """
 
     level: str
@@ -161,6 +163,7 @@ class Kernel:
     function: object
     steps: object
     max_steps: int
+    first_invalid: object = None
 
     @property
     def compiled(self) -> bool:
@@ -208,7 +211,11 @@ def _load_library(lib, level: str) -> Kernel:
     lanes, order = getattr(lib, f"{PREFIX}lanes"), getattr(lib, f"{PREFIX}order")
     max_steps = getattr(lib, f"{PREFIX}max_steps")
     max_steps.restype = ctypes.c_longlong
-    return Kernel(level, int(lanes()), int(order()), functions, steps, int(max_steps()))
+    first_invalid = getattr(lib, f"{PREFIX}first_invalid")
+    first_invalid.restype = ctypes.c_longlong
+    first_invalid.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
+                              ctypes.c_void_p, ctypes.c_void_p]
+    return Kernel(level, int(lanes()), int(order()), functions, steps, int(max_steps()), first_invalid)
 
 
 def _numpy_kernel(directory: Path) -> Kernel:
@@ -280,12 +287,25 @@ def _notice(reason: str) -> None:
           file=sys.stderr)
 
 
-def _run(function, pointers, strides, outputs, start: int, stop: int) -> int:
+def _run(function, check, pointers, strides, outputs, bounds, start: int, stop: int) -> int:
+    """One part of a batch: its cases checked (when ``check``: -1 - the first invalid index), then integrated."""
+    if check is not None:
+        bad = check(start, stop - start, pointers, strides, *bounds)
+        if bad:
+            return -bad
     return int(function(start, stop - start, pointers, strides, outputs))
 
 
+class Invalid(Exception):
+    """Raised by :func:`evaluate` (with ``bounds``) for a case with an input outside them or not finite."""
+
+    def __init__(self, index: int):
+        super().__init__(index)
+        self.index = index
+
+
 def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
-             kind: str = "drift_ratio") -> np.ndarray:
+             kind: str = "drift_ratio", bounds=None) -> np.ndarray:
     """y/(x − x₁) (or it and its derivatives) of a batch of cases.
 
     Parameters
@@ -294,13 +314,17 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
         From :func:`kernel`.
     inputs : sequence of numpy.ndarray
         ``K, J, B, tau1, theta1, thetadot1, length``: contiguous 1-D float64 arrays, each of length
-        ``n`` or 1 (one value for every case), valid (see :func:`rocket_sym.numeric.api.validate`).
+        ``n`` or 1 (one value for every case), valid (see :func:`rocket_sym.numeric.api.validate`)
+        unless ``bounds`` is given.
     n : int, optional
         The batch size (the longest input's length by default).
     parallel : bool
         Share batches of ``PARALLEL_MIN_CASES`` cases or more out among :func:`threads` threads.
     kind : {"drift_ratio", "sensitivities"}
         Which kernel (:data:`OUTPUTS`).
+    bounds : tuple of numpy.ndarray, optional
+        ``(low, high)``, one float64 value per input: the compiled kernel first checks every case
+        (finite, within ``[low, high]``) in the same pass over the parts (no copy, no NumPy reduction).
 
     Returns
     -------
@@ -312,6 +336,8 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
     ------
     TooLong
         With the index of a case whose flight needs more steps than the kernel takes.
+    Invalid
+        With the index of the first case outside ``bounds`` (compiled kernels only).
     """
     n = max(a.size for a in inputs) if n is None else n
     out = np.empty((len(OUTPUTS[kind]), n))
@@ -331,19 +357,24 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
     for a in inputs:
         if a.dtype != np.float64 or a.ndim != 1 or not a.flags.c_contiguous or a.size not in (1, n):
             raise ValueError("inputs must be contiguous 1-D float64 arrays of length n or 1")
-    pointers = (ctypes.c_void_p * len(inputs))(*(a.ctypes.data for a in inputs))
-    strides = (ctypes.c_longlong * len(inputs))(*(0 if a.size == 1 and n != 1 else 1 for a in inputs))
-    outputs = (ctypes.c_void_p * len(out))(*(row.ctypes.data for row in out))
+    pointers = (ctypes.c_void_p * len(inputs))(*[a.ctypes.data for a in inputs])
+    strides = (ctypes.c_longlong * len(inputs))(*[0 if a.size == 1 else 1 for a in inputs])
+    outputs = (ctypes.c_void_p * len(out))(*[row.ctypes.data for row in out])
+    check = None if bounds is None else k.first_invalid
+    limits = () if bounds is None else tuple(b.ctypes.data for b in bounds)
     function = k.function[kind]
     parts = threads() if parallel and n >= PARALLEL_MIN_CASES else 1
     if parts == 1:
-        status = [_run(function, pointers, strides, outputs, 0, n)]
+        status = [_run(function, check, pointers, strides, outputs, limits, 0, n)]
     else:
         size = -(-n // parts // k.lanes) * k.lanes
-        bounds = [(start, min(n, start + size)) for start in range(0, n, size)]
-        with ThreadPoolExecutor(max_workers=len(bounds)) as pool:
-            status = list(pool.map(lambda b: _run(function, pointers, strides, outputs, *b), bounds))
-    bad = [s for s in status if s]
-    if bad:
-        raise TooLong(min(bad) - 1)
+        ranges = [(start, min(n, start + size)) for start in range(0, n, size)]
+        with ThreadPoolExecutor(max_workers=len(ranges)) as pool:
+            status = list(pool.map(lambda b: _run(function, check, pointers, strides, outputs, limits, *b),
+                                   ranges))
+    if any(status):
+        invalid = [-s for s in status if s < 0]
+        if invalid:
+            raise Invalid(min(invalid) - 1)
+        raise TooLong(min(s for s in status if s > 0) - 1)
     return result
