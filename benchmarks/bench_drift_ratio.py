@@ -1,14 +1,17 @@
-"""Speed and accuracy of rocket_sym.drift_ratio against a SciPy solve_ivp loop, side by side; prints JSON.
+"""Speed and accuracy of rocket_sym.drift_ratio (the Taylor kernel) beside the previous kernel (the RK8) and a
+SciPy solve_ivp loop, side by side in one run; prints JSON.
 
-Measured in one run on the same cases:
+Measured in one run on the same cases, the user's path (``drift_ratio``, the generated Taylor kernel) and
+the previous kernel (``rk8_drift_ratio``, the CasADi-generated fixed-step RK8) in interleaved rounds
+(min and median; the machine may be shared, so compare the ratios of one run):
 
-* the report's 288 cases: the generated RK8 integrator (warm: cache on disk, functions loaded) against
-  a SciPy ``solve_ivp`` (DOP853, rtol 1e-10, atol 1e-12) loop on the lambdified SymPy right-hand side;
-  errors of both against a tight reference (DOP853, rtol 1e-13);
+* the report's 288 cases (warm: cache on disk, libraries loaded), on one thread as the API runs them,
+  against a SciPy ``solve_ivp`` (DOP853, rtol 1e-10, atol 1e-12) loop on the lambdified SymPy
+  right-hand side; errors of all three against a tight reference (DOP853, rtol 1e-13);
 * 1e5 random cases (K in [0, 0.3], J in [0, 0.6], tau1 in [0.3, 4], B and initial values in [-1, 1]):
   the SciPy loop is timed on a sample and scaled;
-* 1e6 random cases (ours only);
-* sensitivities of the 288 cases (forward AD) against the value;
+* 1e6 random cases (Taylor and RK8);
+* sensitivities of the 288 cases (Taylor variational equations; the RK8's CasADi AD) against the value;
 * the wall time of a warm ``rocket-sym tables`` process.
 
 Run: ``python benchmarks/bench_drift_ratio.py [--quick]``.
@@ -30,7 +33,8 @@ from scipy.integrate import solve_ivp
 
 from rocket_sym.numeric import integrator as rk
 from rocket_sym.numeric import api
-from rocket_sym.numeric.api import drift_ratio, sensitivities
+from rocket_sym.numeric import taylor
+from rocket_sym.numeric.api import drift_ratio, rk8_drift_ratio, rk8_sensitivities, sensitivities
 from rocket_sym.report.grid import LENGTH, case_arrays, report_cases
 from rocket_sym.symbolic.dimensionless import first_order_system
 
@@ -67,15 +71,6 @@ def scipy_loop(arrays, rtol, index=None):
     return np.array(out)
 
 
-def best_time(function, repeats):
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        best = min(best, time.perf_counter() - start)
-    return best
-
-
 def random_cases(n, seed):
     rng = np.random.default_rng(seed)
     return {"K": rng.uniform(0, 0.3, n), "J": rng.uniform(0, 0.6, n), "tau1": rng.uniform(0.3, 4, n),
@@ -93,6 +88,26 @@ def scaled_error(values, reference, arrays, index):
     return float(np.max(np.abs(values - reference) / scale))
 
 
+def rounds(functions, repeats):
+    """Interleaved rounds: every function once per round; min and median seconds of each."""
+    times = {name: [] for name in functions}
+    for _ in range(repeats):
+        for name, function in functions.items():
+            start = time.perf_counter()
+            function()
+            times[name].append(time.perf_counter() - start)
+    return {name: {"min": min(t), "median": float(np.median(t))} for name, t in times.items()}
+
+
+def side_by_side(arrays, repeats):
+    """``drift_ratio`` (Taylor) and ``rk8_drift_ratio`` on the same cases, interleaved; their ratio."""
+    timing = rounds({"taylor": lambda: drift_ratio(**arrays), "rk8": lambda: rk8_drift_ratio(**arrays)},
+                    repeats)
+    timing["rk8_over_taylor_min"] = timing["rk8"]["min"] / timing["taylor"]["min"]
+    timing["rk8_over_taylor_median"] = timing["rk8"]["median"] / timing["taylor"]["median"]
+    return timing
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller samples")
@@ -100,56 +115,55 @@ def main() -> None:
     result = {"machine": machine()}
 
     arrays = case_arrays(report_cases())
-    drift_ratio(**arrays)  # warm: load or build the compiled functions
-    ours = drift_ratio(**arrays)
-    t_ours = best_time(lambda: drift_ratio(**arrays), 50)
+    ours, previous = drift_ratio(**arrays), rk8_drift_ratio(**arrays)  # warm: libraries loaded
+    timing = side_by_side(arrays, 500)
     start = time.perf_counter()
     loop = scipy_loop(arrays, 1e-10)
     t_loop = time.perf_counter() - start
     tight = scipy_loop(arrays, 1e-13)
     result["report_288"] = {
-        "rocket_sym_seconds": t_ours, "scipy_dop853_loop_seconds": t_loop, "ratio": t_loop / t_ours,
-        "rocket_sym_max_rel_error": float(np.max(np.abs(ours - tight) / np.abs(tight))),
+        "seconds": timing, "scipy_dop853_loop_seconds": t_loop,
+        "scipy_over_taylor": t_loop / timing["taylor"]["median"],
+        "taylor_max_rel_error": float(np.max(np.abs(ours - tight) / np.abs(tight))),
+        "rk8_max_rel_error": float(np.max(np.abs(previous - tight) / np.abs(tight))),
         "scipy_loop_max_rel_error": float(np.max(np.abs(loop - tight) / np.abs(tight))),
-        "n_steps": sorted({int(n) for n, _ in api._groups(api.validate(**arrays))}),
-        "targets": {"seconds": 2e-3, "ratio": 2000, "max_rel_error": 1e-9},
+        "taylor_steps": sorted({taylor.kernel().step_count(t, LENGTH) for t in arrays["tau1"]}),
+        "rk8_steps": sorted({int(n) for n, _ in api._groups(api.validate(**arrays))}),
+        "targets": {"taylor_median_seconds": 1e-4, "max_rel_error": 1e-9},
     }
-    # The compiled function alone, one thread and two (the API uses one thread below THREAD_MIN_CASES).
-    (n_steps, _), = api._groups(api.validate(**arrays))
-    single = rk.compiled_drift_ratio(n_steps).function
-    rows = api.validate(**arrays).rows()
-    for label, mapped in (("serial", single.map(288)), ("threads", single.map(288, "thread", rk.threads()))):
-        mapped(*rows)
-        result["report_288"][f"kernel_{label}_seconds"] = best_time(lambda: mapped(*rows), 50)
-    result["report_288"]["ns_per_case_step_serial"] = (
-        result["report_288"]["kernel_serial_seconds"] / 288 / n_steps * 1e9)
-    t_sens = best_time(lambda: sensitivities(**arrays), 5)
-    result["report_288"]["sensitivities_seconds"] = t_sens
-    result["report_288"]["sensitivities_over_value"] = t_sens / t_ours
+    k = taylor.kernel()
+    columns = api.validate(**arrays).kernel_inputs()
+    kernel_alone = rounds({"one_thread": lambda: taylor.evaluate(k, columns, parallel=False)}, 500)
+    case_steps = sum(k.step_count(t, LENGTH) for t in arrays["tau1"])
+    result["report_288"]["taylor_kernel_alone_seconds"] = kernel_alone["one_thread"]
+    result["report_288"]["taylor_ns_per_case_step"] = kernel_alone["one_thread"]["min"] / case_steps * 1e9
+    result["report_288"]["python_fraction_min"] = 1 - kernel_alone["one_thread"]["min"] / timing["taylor"]["min"]
+    sens = rounds({"taylor": lambda: sensitivities(**arrays), "rk8_casadi_ad": lambda: rk8_sensitivities(**arrays)},
+                  5 if options.quick else 20)
+    result["report_288"]["sensitivities_seconds"] = sens
+    result["report_288"]["sensitivities_over_value_min"] = sens["taylor"]["min"] / timing["taylor"]["min"]
 
     n = 100_000
     big = random_cases(n, 1)
-    drift_ratio(**big)
-    start = time.perf_counter()
     values = drift_ratio(**big)
-    t_big = time.perf_counter() - start
+    result["random_1e5"] = {"seconds": side_by_side(big, 3 if options.quick else 7)}
     sample = np.arange(0, n, n // (100 if options.quick else 400))
     start = time.perf_counter()
     loop = scipy_loop(big, 1e-10, sample)
     t_sample = time.perf_counter() - start
     tight = scipy_loop(big, 1e-13, sample)
-    result["random_1e5"] = {
-        "rocket_sym_seconds": t_big, "scipy_loop_sample": int(sample.size),
-        "scipy_loop_seconds_scaled": t_sample * n / sample.size, "ratio": t_sample * n / sample.size / t_big,
-        "rocket_sym_max_scaled_error": scaled_error(values[sample], tight, big, sample),
+    result["random_1e5"].update({
+        "scipy_loop_sample": int(sample.size), "scipy_loop_seconds_scaled": t_sample * n / sample.size,
+        "scipy_over_taylor": t_sample * n / sample.size / result["random_1e5"]["seconds"]["taylor"]["median"],
+        "taylor_max_scaled_error": scaled_error(values[sample], tight, big, sample),
+        "rk8_max_scaled_error": scaled_error(rk8_drift_ratio(**{k: v[sample] for k, v in big.items()}), tight,
+                                             big, sample),
         "scipy_loop_max_scaled_error": scaled_error(loop, tight, big, sample),
-    }
+    })
 
     huge = random_cases(1_000_000, 2)
-    drift_ratio(**{k: v[:1000] for k, v in huge.items()})
-    start = time.perf_counter()
-    drift_ratio(**huge)
-    result["random_1e6"] = {"rocket_sym_seconds": time.perf_counter() - start, "target_seconds": 5.0}
+    result["random_1e6"] = {"seconds": side_by_side(huge, 3 if options.quick else 5),
+                            "target_taylor_seconds": 0.25, "threads": rk.threads()}
 
     command = [sys.executable, "-m", "rocket_sym.cli", "tables", "--format", "csv"]
     subprocess.run(command, check=True, capture_output=True)

@@ -3,7 +3,8 @@
 Same random cases for all (K in [0, 0.3], J in [0, 0.6], tau1 in [0.3, 4], B, theta1, thetadot1 in
 [-1, 1], x - x1 = 36).  Each round times every method once, in turn, on its own sample (slow peers on a
 few cases), and the time is scaled to 1e6 cases; the JSON gives the minimum and median over the
-rounds and each method's ratio to rocket-sym's end-to-end ``drift_ratio`` measured in the same rounds.
+rounds and each method's ratios (of the minima, of the medians) to rocket-sym's end-to-end ``drift_ratio``
+measured in the same rounds.
 Methods: rocket-sym ``drift_ratio`` (the Taylor kernel, 1e6 cases, two threads), the kernel alone
 (one thread, for ns per case-step), the previous kernel (CasADi-generated RK8 through the same
 batching), numba and JAX (the same RK8; optional ``bench`` extra), heyoka (adaptive Taylor, batch mode,
@@ -100,7 +101,9 @@ def attainable_rate(level):
         error = disk.compile_shared_library(source, library, disk.find_compiler(), flags)
         if error:
             return None
-        lib = ctypes.CDLL(str(library))
+        lib = disk.load_ctypes_library(library)  # the cache's layout: a content-named file and its manifest
+        if lib is None:
+            return None
         lib.rs_peak.restype = ctypes.c_double
         lib.rs_peak.argtypes = [ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
         lanes = int(dict(f.split("=") for f in flags if f.startswith("-DRS_LANES")).get("-DRS_LANES", 8))
@@ -152,10 +155,12 @@ def main():
 
     reference = peers.scipy_loop(rtol=1e-13)(sample(big, 20))
     ours = statistics.median(times["rocket_sym_drift_ratio"])
+    ours_min = min(times["rocket_sym_drift_ratio"])
     table = {}
     for name, series in times.items():
         table[name] = {"sample": runners[name][1]["K"].size, "seconds_per_1e6_min": min(series),
                        "seconds_per_1e6_median": statistics.median(series),
+                       "min_over_rocket_sym": min(series) / ours_min,
                        "median_over_rocket_sym": statistics.median(series) / ours,
                        "max_abs_error_first_20": float(np.max(np.abs(values[name][:20] - reference))),
                        "build_seconds": build_seconds[name]}
