@@ -53,16 +53,19 @@ def test_markdown_shows_the_budget_beside_the_monte_carlo(capsys):
     assert "`weathercocking_dispersion`" in text and "Rests on:" in text
 
 
-@pytest.mark.parametrize("model, words", [("rolling", "rolling two-plane model"), ("full", "fuller planar model"),
-                                          ("nonsense", "unknown model")])
-def test_models_not_available_are_refused_with_what_is_missing(model, words, capsys):
-    from rocket_sym.codegen.models import MODELS as REGISTERED
-
-    if model in REGISTERED:  # the generator has it (issue 10's rolling model), the sampler not yet
-        words = "no sampler"
-    assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "10", "--model", model]) == 2
+def test_an_unknown_model_is_refused_with_the_models_available(capsys):
+    assert main(["montecarlo", str(DATA / "generic.toml"), "--samples", "10", "--model", "nonsense"]) == 2
     err = capsys.readouterr().err
-    assert words in err and "available: linear" in err and "Traceback" not in err
+    assert "unknown model" in err and "available: linear, rolling, full" in err and "Traceback" not in err
+
+
+def test_the_rolling_model_says_how_it_gets_the_two_planes(capsys):
+    doc = _json(capsys, "--samples", "40", "--sobol-samples", "0", "--model", "rolling")
+    assert doc["model"] == "rolling" and "one integration of the two-plane rolling model" in doc["planes"]
+    assert doc["samples"] == 40 and doc["chunk_size"] == 1024
+    # the budget is the same first-order prediction from assess's sources, whatever the model
+    assert doc["linear_budget_mils"] == pytest.approx(3.695, abs=0.001)
+    assert any("assumption 1" in a for a in doc["assumptions"])
 
 
 @pytest.mark.parametrize("args, words", [(["--samples", "1"], "--samples"), (["--seed", "-1"], "--seed"),

@@ -65,22 +65,36 @@ def test_budget_terms_equal_assess_for_each_source_alone():
                                                                                  rel=1e-6)
     assert abs(got["disturbances.aircraft_speed_variation"][1]) == pytest.approx(
         wc["mils_from_dV_A_over_V_A"], rel=1e-6)
-    assert got["disturbances.gust_speed"][0] == pytest.approx(errors["gust_dispersion"].mils, rel=1e-12)
-    rolled = errors["off_axis_thrust_rolled"].inputs  # the report's heuristic, as the planar model applies it
-    assert budget.off_axis_mils == pytest.approx(rolled["report_heuristic_mils"], rel=1e-12)
+    # the sources assess's total takes, as assess prints them: the gust as it acts, the two-plane rolled error
+    assert got["disturbances.gust_speed"][0] == pytest.approx(errors["gust_dispersion_window"].mils, rel=1e-12)
+    assert budget.off_axis_mils == pytest.approx(errors["off_axis_thrust_rolled"].mils, rel=1e-12)
+    assert errors["off_axis_thrust_rolled"].mils == pytest.approx(1.86, abs=0.005)  # not the heuristic's 0.98
+    # weathercocking below the pointing direction; the cross flow as it acts, against the (upward) flow
+    assert errors["cross_flow_deviation_window"].inputs["direction"] == "against the flow"
     assert budget.mean[1] == pytest.approx(-errors["weathercocking_deviation"].mils
-                                           + errors["cross_flow_deviation"].mils, rel=1e-12)
+                                           - errors["cross_flow_deviation_window"].mils, rel=1e-12)
+    assert round(errors["cross_flow_deviation_window"].mils, 1) == 12.3
 
 
-def test_launch_speed_variation_is_more_than_assess_counts():
-    # assess's cross-flow dispersion varies (41) alone with V₁; τ₁ ∝ V₁ moves the weathercocking y/x too,
-    # the other way here: the first-order total is smaller than the cross flow's part.
-    rocket = load_rocket(DATA / "generic.toml")
+def test_launch_speed_variation_is_the_window_and_the_weathercocking_together():
+    # assess's windowed cross-flow dispersion varies the cross flow alone with V₁ (e_V,w); τ₁ ∝ V₁ moves the
+    # weathercocking's y/x too.  The budget's derivative is both: checked against the integrator's own
+    # sensitivity d(y/x)/dτ₁ of the θ₁ = 1 case and assess's signed windowed deviation times e_V,w.
+    from rocket_sym.numeric.api import sensitivities
     from rocket_sym.numeric.assessment import assess
 
-    alone = {e.id: e for e in assess(rocket).errors}["cross_flow_dispersion_slope"].mils
-    total = abs(linear_budget(build_model(rocket)).contributions["disturbances.launch_speed_variation"][1])
-    assert total < 0.5 * alone
+    rocket = load_rocket(DATA / "generic.toml")
+    a = assess(rocket)
+    window = {e.id: e for e in a.errors}["cross_flow_dispersion_window"]
+    p, d = a.parameters, rocket.disturbances
+    slope = float(sensitivities(p.K, p.J, 0.0, p.tau1, theta1=1.0).d_tau1)
+    weathercocking = 1000 * d.aircraft_angle_of_attack * p.tau1 * slope
+    signed_deviation = -{e.id: e for e in a.errors}["cross_flow_deviation_window"].mils  # against the flow
+    cross_flow = signed_deviation * window.inputs["e_V_w"]
+    expected = d.launch_speed_variation * (weathercocking + cross_flow)
+    total = linear_budget(build_model(rocket)).contributions["disturbances.launch_speed_variation"][1]
+    assert total == pytest.approx(expected, rel=1e-4)
+    assert abs(total) > abs(window.mils)  # the two move the same way here
 
 
 class _Toy:

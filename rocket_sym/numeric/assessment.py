@@ -32,7 +32,7 @@ from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, s
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
-           "peak_angles", "assess"]
+           "peak_angles", "assess", "situation_of", "evaluate_sources", "total_sources"]
 
 GRID = {"K": (0.0, 0.2), "J": (0.0, 0.5), "tau1": (0.5, 3.0)}
 """The report's grid: K ∈ {0, .05, .10, .20}, J ∈ {0, ..., .50}, τ₁ ∈ {.5, 1, 2, 3}."""
@@ -270,6 +270,51 @@ class Assessment:
         return "\n".join(lines)
 
 
+def situation_of(rocket) -> Situation:
+    """What every error source of ``assess`` is evaluated on: parameters, unit cases, roll, burnout.
+
+    The roll heuristic R_Ω (kept for comparison) is taken over the distance flown with thrust (to burnout
+    when it comes before x − x₁ = 36); the two-plane model (:func:`rocket_sym.numeric.roll_error.rolled_error`)
+    runs when the file gives a roll rate or a trim angle.  ``assess`` and the Monte Carlo's linear budget
+    (:mod:`rocket_sym.numeric.linear_budget`) both start from it.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    Situation
+        At x − x₁ = 36 (``at`` None).
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> from rocket_sym.numeric.rocket import load_rocket
+    >>> s = situation_of(load_rocket(files("rocket_sym.data") / "generic.toml"))
+    >>> round(s.rolled.mils, 2), round(s.roll.reduction, 1)
+    (1.86, 40.1)
+    """
+    p = rocket_parameters(rocket)
+    drift = drift_ratios(p.K, p.J, p.tau1)
+    d = rocket.disturbances
+    roll = None
+    burn = burnout(rocket, p)
+    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
+    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
+    if d.roll_rate:  # the report's heuristic R_Ω, kept for comparison (the error is the two-plane model's)
+        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
+    rolled = None
+    if d.roll_rate or rocket.trim_angle:
+        from rocket_sym.numeric.roll_error import rolled_error  # the two-plane model (CasADi) only when asked
+
+        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
+        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
+                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
+                              trim_angle=rocket.trim_angle)
+    return Situation(rocket, p, drift, roll, rolled, burn)
+
+
 def assess(rocket) -> Assessment:
     """Predicted deviations and dispersions of a rocket, in mils.
 
@@ -287,9 +332,9 @@ def assess(rocket) -> Assessment:
     -------
     Assessment
     """
-    p = rocket_parameters(rocket)
-    drift = drift_ratios(p.K, p.J, p.tau1)
-    d = rocket.disturbances
+    situation = situation_of(rocket)
+    p, drift, roll, rolled, burn = (situation.parameters, situation.drift, situation.roll, situation.rolled,
+                                    situation.burnout)
     warnings = list(rocket.notices)
     grid = {}
     for name, (low, high) in GRID.items():
@@ -299,30 +344,14 @@ def assess(rocket) -> Assessment:
         if not inside:
             warnings.append(f"{name} = {value:.4g} is outside the report's grid [{low}, {high}]: computed "
                             "all the same (the equations hold; the report's tables and fits do not cover it)")
-
-    roll = None
-    burn = burnout(rocket, p)
-    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
-    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
-    if d.roll_rate:  # the report's heuristic R_Ω, kept for comparison (the error is the two-plane model's)
-        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
-    rolled = None
-    if d.roll_rate or rocket.trim_angle:
-        from rocket_sym.numeric.roll_error import rolled_error  # the two-plane model (CasADi) only when asked
-
-        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
-        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
-                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
-                              trim_angle=rocket.trim_angle)
-    situation = Situation(rocket, p, drift, roll, rolled, burn)
-    errors, source_warnings = _evaluate_sources(situation)
+    errors, source_warnings = evaluate_sources(situation)
     warnings.extend(source_warnings)
     at_burnout = {}
     if burn is not None:
         # The same table, with the unit cases taken at burnout: their y/x and their flight-path angle.
         at_b = drift_ratios_at_burnout(p.K, p.J, p.tau1, burn.tau_b, drift.off_axis_thrust_one_cycle)
         for key, drift_b in at_b.items():
-            for e in _evaluate_sources(Situation(rocket, p, drift_b, roll, rolled, burn, key))[0]:
+            for e in evaluate_sources(Situation(rocket, p, drift_b, roll, rolled, burn, key))[0]:
                 at_burnout.setdefault(e.id, {})[key] = e.mils
     peaks = _peak_angles(situation)
     end_speed = burn.speed if burn is not None else float(
@@ -340,20 +369,43 @@ def assess(rocket) -> Assessment:
     return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled, burn, at_burnout, found, combined)
 
 
+def total_sources(ids) -> tuple[tuple, tuple]:
+    """The sources the total combines, one per physical cause: (dispersion ids, deviation ids).
+
+    With a roll rate the off-axis thrust is the two-plane model's; the cross flow and the gust as they act
+    where ``assess`` computed them; a trim asymmetry is a cause of its own.
+
+    Parameters
+    ----------
+    ids : collection of str
+        The ids of the sources evaluated.
+
+    Returns
+    -------
+    dispersion, deviation : tuple of str
+
+    Examples
+    --------
+    >>> total_sources({"off_axis_thrust", "off_axis_thrust_rolled", "gust_dispersion"})[0]
+    ('off_axis_thrust_rolled', 'weathercocking_dispersion', 'cross_flow_dispersion_slope', 'gust_dispersion')
+    """
+    off_axis = "off_axis_thrust_rolled" if "off_axis_thrust_rolled" in ids else "off_axis_thrust"
+    dispersion = (off_axis, "weathercocking_dispersion",
+                  "cross_flow_dispersion_window" if "cross_flow_dispersion_window" in ids else
+                  "cross_flow_dispersion_slope",
+                  "gust_dispersion_window" if "gust_dispersion_window" in ids else "gust_dispersion")
+    if "trim" in ids:  # a body-fixed trim asymmetry (issue 10) is a cause of its own
+        dispersion += ("trim",)
+    deviation = ("weathercocking_deviation",
+                 "cross_flow_deviation_window" if "cross_flow_deviation_window" in ids else "cross_flow_deviation",
+                 "yaw_rate_deviation")
+    return dispersion, deviation
+
+
 def _total(errors, at_burnout: dict, roll, burn) -> dict:
     """The total of :func:`rocket_sym.numeric.budget.total`: one source per physical cause."""
     mils = {e.id: e.mils for e in errors}
-    # With a roll rate the off-axis-thrust error is the two-plane model's (valid at any roll rate).
-    off_axis = "off_axis_thrust_rolled" if "off_axis_thrust_rolled" in mils else "off_axis_thrust"
-    dispersion = (off_axis, "weathercocking_dispersion",
-                  "cross_flow_dispersion_window" if "cross_flow_dispersion_window" in mils else
-                  "cross_flow_dispersion_slope",
-                  "gust_dispersion_window" if "gust_dispersion_window" in mils else "gust_dispersion")
-    if "trim" in mils:  # a body-fixed trim asymmetry (issue 10) is a cause of its own
-        dispersion += ("trim",)
-    deviation = ("weathercocking_deviation",
-                 "cross_flow_deviation_window" if "cross_flow_deviation_window" in mils else "cross_flow_deviation",
-                 "yaw_rate_deviation")
+    dispersion, deviation = total_sources(mils)
     if burn is None:
         out = total(mils, dispersion, deviation)
         out["evaluated_at"] = "x − x₁ = 36"
@@ -370,11 +422,24 @@ def _total(errors, at_burnout: dict, roll, burn) -> dict:
     return out
 
 
-def _evaluate_sources(situation: Situation) -> tuple[list, list]:
-    """Every source of :data:`SOURCES` whose needs the rocket meets, evaluated on ``situation``."""
+def evaluate_sources(situation: Situation, ids=None) -> tuple[list, list]:
+    """Every source of :data:`~rocket_sym.numeric.error_sources.SOURCES` whose needs the rocket meets.
+
+    Parameters
+    ----------
+    situation : Situation
+        From :func:`situation_of` (or at burnout).
+    ids : collection of str, optional
+        Only these sources (default: all).
+
+    Returns
+    -------
+    errors : list of ErrorEstimate
+    warnings : list of str
+    """
     errors, warnings = [], []
     for source in SOURCES:
-        if not satisfied(source.needs, situation.rocket):
+        if not satisfied(source.needs, situation.rocket) or (ids is not None and source.id not in ids):
             continue
         inputs = source.inputs(situation)
         title = source.title(situation) if callable(source.title) else source.title

@@ -84,17 +84,20 @@ class Budget:
 
 ROLES = {
     "weathercocking_deviation": "vertical, below",
+    "cross_flow_deviation_window": "cross_flow",
     "cross_flow_deviation": "cross_flow",
     "yaw_rate_deviation": "initial_yaw_rate",
+    "off_axis_thrust_rolled": "thrust_offset",
     "off_axis_thrust": "thrust_offset",
+    "gust_dispersion_window": "gust",
     "gust_dispersion": "gust",
 }
-"""``assess``'s sources the budget uses: a deviation in a direction (``direction.*`` of the ``[uncertainty]``
-table; uniform makes it a ring), or the gust's per-plane 1σ.  With a roll rate the off-axis error is the
-report's heuristic ``off_axis_thrust_rolled`` (B y/x / R_Ω, R_Ω = Ω t_r), which the planar Monte Carlo
-model applies too; ``assess``'s rolled record now gives the two-plane rolling model's value (issue 10),
-the prediction for ``--model rolling``, not for this one.  The other records (one yaw cycle, (42) with
-e_V = 1, the slope form) are alternative readings of the same sources, not more of them."""
+"""How each of ``assess``'s sources enters the budget: a deviation in a direction (``direction.*`` of the
+``[uncertainty]`` table; uniform makes it a ring), or the gust's per-plane 1σ.  Of these the budget takes
+those ``assess``'s total takes (:func:`rocket_sym.numeric.assessment.total_sources`): the cross flow and the
+gust as they act (the windowed model) where they are computed, and with a roll rate the off-axis error of the
+two-plane rolling model (not the report's R_Ω heuristic).  The dispersions of (35) and (42) are not added:
+they are the deviations' response to the variations, which the budget differentiates itself."""
 
 
 def _perturbed(model, x: dict, j: int):
@@ -120,7 +123,12 @@ def _perturbed(model, x: dict, j: int):
 
 
 def source_sizes(rocket) -> dict:
-    """``{source id: mils}`` of the sources of :data:`ROLES` that apply to ``rocket``, by ``assess``'s records.
+    """``{source id: signed mils}`` of the sources the budget takes, by ``assess``'s own records.
+
+    The rocket's situation is :func:`rocket_sym.numeric.assessment.situation_of` (as ``assess``), its
+    sources :func:`~rocket_sym.numeric.assessment.evaluate_sources`, the choice among them
+    :func:`~rocket_sym.numeric.assessment.total_sources`.  A windowed deviation is signed by its record's
+    ``direction`` (against the flow: negative along the flow's direction).
 
     Parameters
     ----------
@@ -130,31 +138,16 @@ def source_sizes(rocket) -> dict:
     -------
     dict
     """
-    from rocket_sym.numeric.assessment import drift_ratios
-    from rocket_sym.numeric.dispersion import roll_effect
-    from rocket_sym.numeric.error_sources import SOURCES, Situation, satisfied
-    from rocket_sym.numeric.parameters import rocket_parameters
+    from rocket_sym.numeric.assessment import evaluate_sources, situation_of, total_sources
 
-    p = rocket_parameters(rocket)
-    roll_rate = rocket.disturbances.roll_rate
-    roll = roll_effect(roll_rate, p.k_per_s4, p.tau1) if roll_rate else None
-
-    class _Situation(Situation):
-        """The same evaluation, with the generated module looked up once (the budget evaluates ~20 rockets)."""
-
-        def formula(self, name: str, inputs: dict) -> float:
-            return float(getattr(module, name)(**inputs))
-
-    module = formulas()
-    situation = _Situation(rocket, p, drift_ratios(p.K, p.J, p.tau1), roll)
+    errors = {e.id: e for e in evaluate_sources(situation_of(rocket), ROLES)[0]}
+    dispersion, deviation = total_sources(errors)
     sizes = {}
-    for source in SOURCES:
-        if source.id in ROLES and satisfied(source.needs, rocket):
-            sizes[source.id] = float(source.size(situation, source.inputs(situation)))
-    if roll is not None and "off_axis_thrust" in sizes:  # the report's heuristic, as the planar model
-        sizes["off_axis_thrust"] = abs(situation.formula(
-            "off_axis_thrust_rolled", {"B": p.B, "y_over_x": situation.drift.off_axis_thrust,
-                                       "roll_reduction": roll.reduction}))
+    for source in (*deviation, *dispersion):
+        if source in errors and source in ROLES:
+            e = errors[source]
+            against = str(e.inputs.get("direction", "")).startswith("against")
+            sizes[source] = -e.mils if against else e.mils
     return sizes
 
 

@@ -47,11 +47,18 @@ import numpy as np
 
 from rocket_sym.numeric.linear_budget import Budget, linear_budget
 
-__all__ = ["CHUNK", "BINS", "SPAN", "Plan", "ChunkResult", "Result", "make_plan", "chunk_seed", "run_chunk",
+__all__ = ["CHUNK", "CHUNKS", "SOBOL_SAMPLES", "BINS", "SPAN", "Plan", "ChunkResult", "Result", "make_plan", "chunk_seed", "run_chunk",
            "Reducer", "run", "SCATTER_POINTS"]
 
 CHUNK = 2**14
-"""Samples per chunk (fixed, independent of the workers: the random streams are per chunk)."""
+"""Samples per chunk of the linear model (fixed, independent of the workers: the random streams are per chunk)."""
+
+CHUNKS = {"linear": CHUNK, "rolling": 2**10, "full": 2**8}
+"""Samples per chunk of each model (fixed per model: a rolled flight costs about 0.6 ms, a fuller one a few
+ms, so smaller chunks keep the workers busy and the progress bar moving)."""
+
+SOBOL_SAMPLES = {"linear": 8192, "rolling": 1024, "full": 256}
+"""Default base samples of the Sobol estimators per model (each costs k + 1 more flights, k factors)."""
 
 BINS = 256
 """Bins per axis of the 2-D histogram (CEP, ellipse fractions, histograms)."""
@@ -110,7 +117,7 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
     seed : int
         >= 0.
     sobol_samples : int, optional
-        Default ``min(samples, 8192)``; 0 for none.
+        Default ``min(samples, SOBOL_SAMPLES[model.kind])`` (8192 for the linear model); 0 for none.
     budget : Budget, optional
         :func:`~rocket_sym.numeric.linear_budget.linear_budget` of ``model`` when omitted.
 
@@ -122,9 +129,11 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
     sigma = np.sqrt(np.clip(np.diag(budget.covariance), 0, None))
     floor = max(1e-3, 0.25 * float(sigma.max()))
     half = tuple(float(max(SPAN * s, floor)) for s in sigma)
-    sobol = min(samples, 8192) if sobol_samples is None else min(samples, sobol_samples)
+    kind = getattr(model, "kind", "linear")
+    default = SOBOL_SAMPLES[kind]
+    sobol = min(samples, default) if sobol_samples is None else min(samples, sobol_samples)
     return Plan(model, int(samples), int(seed), int(sobol), tuple(float(c) for c in budget.mean), half,
-                budget=budget)
+                chunk=CHUNKS[kind], budget=budget)
 
 
 def chunk_seed(seed: int, index: int) -> np.random.SeedSequence:

@@ -45,14 +45,15 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.notation import FIELD_TABLES, PRIMARY_INPUTS
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.dispersion import formulas
 from rocket_sym.numeric.parameters import generated
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
 
@@ -124,6 +125,11 @@ class Model:
         Fixed directions (rad from the vertical) of the directed disturbances; None where uniform.
     rocket : Rocket
         The nominal rocket (SI floats; the linear budget evaluates ``assess``'s records on it).
+    kind : str
+        The model each sample is flown by: ``"linear"``, ``"rolling"`` or ``"full"``
+        (:data:`rocket_sym.numeric.flights.FLIGHTS`).
+    extras : dict
+        What that model computes once per run (:func:`rocket_sym.numeric.flights.prepare`).
     """
 
     name: str
@@ -133,6 +139,8 @@ class Model:
     factors: tuple
     directions: dict
     rocket: object = None
+    kind: str = "linear"
+    extras: dict = field(default_factory=dict)
 
     @property
     def columns(self) -> int:
@@ -221,6 +229,8 @@ class Model:
     def impact(self, variates: np.ndarray, first_index: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Impact angles from the pointing direction, mils, horizontal u and vertical w.
 
+        Each sample is flown by the model :attr:`kind` names (:data:`rocket_sym.numeric.flights.FLIGHTS`).
+
         Parameters
         ----------
         variates : numpy.ndarray
@@ -232,15 +242,12 @@ class Model:
         -------
         u, w : numpy.ndarray
         """
-        from rocket_sym.numeric.api import drift_ratio
+        from rocket_sym.numeric.flights import FLIGHTS
 
-        c = self.cases(variates, first_index)
-        y_over_x = drift_ratio(c["K"], c["J"], c["B"], c["tau1"], theta1=c["theta1"], thetadot1=c["thetadot1"],
-                               length=REFERENCE_LENGTH).reshape(2, -1)
-        return MILS_PER_RADIAN * y_over_x[0], MILS_PER_RADIAN * (y_over_x[1] - c["alpha"])
+        return FLIGHTS[self.kind](self, self.cases(variates, first_index))
 
     def cases(self, variates: np.ndarray, first_index: int = 0) -> dict:
-        """The integrator's cases of the samples: both planes (horizontal first), and α_A.
+        """Every sample's parameters and disturbances, ready for a model (SI floats and the report's units).
 
         Parameters
         ----------
@@ -252,45 +259,47 @@ class Model:
         Returns
         -------
         dict
-            ``K, J, B, tau1, theta1, thetadot1`` of ``2n`` cases (the horizontal planes, then the
-            vertical ones) and ``alpha`` (α_A of each sample, rad).
+            ``primary`` (the SI inputs), ``K, J, B, tau1, lambda_, k, factor`` (θ̇₁ of (25) per rad/s),
+            ``alpha`` (α_A, rad), ``theta1``, ``thetadot1`` ((2, n): u, w; θ₁ = α_A in the vertical, the
+            yaw rate at firing in its direction), ``thrust_direction`` (φ of the off-axis thrust, rad),
+            ``omega_hat`` (ω̂ = Ω k^(−1/4), 0 without roll), ``cross_flow`` and ``gust`` (None, or the window's
+            ``length`` ℓ_w and per plane (2, n) ``theta_F`` or the gust's velocity ``v``), ``impulse`` ((2, n): the θ̇₁ of (40) and (43)
+            in the short-window limit, −τ₁ŵΔτ along the flow).
         """
         x = self.inputs(variates)
         vals, d = x["primary"], x["disturbances"]
         _check_positive(vals, first_index)
         p, f = generated(), formulas()
         lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
-        K, J, B = p.K(**vals), p.J(**vals), p.B(**vals)
         n = variates.shape[1]
-        theta1 = np.zeros((2, n))
-        thetadot1 = np.zeros((2, n))
-        b = np.zeros((2, n))
-        alpha = np.zeros(n)
+        c = {"primary": vals, "K": p.K(**vals), "J": p.J(**vals), "B": p.B(**vals), "tau1": tau1, "lambda_": lam,
+             "k": k, "factor": p.thetadot_factor(**vals), "alpha": np.zeros(n), "theta1": np.zeros((2, n)),
+             "thetadot1": np.zeros((2, n)), "impulse": np.zeros((2, n)),
+             "thrust_direction": x["angles"]["thrust_offset"], "omega_hat": np.zeros(n),
+             "cross_flow": None, "gust": None}
         if d["aircraft_angle_of_attack"] is not None:
             v = x["variations"]
             ratio = (f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0 + v["weight_factor_variation"],
                             rho_a=1.0 + v["air_density_variation"], V_A=1.0 + v["aircraft_speed_variation"])
                      / f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0, rho_a=1.0, V_A=1.0))
-            alpha = d["aircraft_angle_of_attack"] * ratio
-            theta1[1] = alpha
+            c["alpha"] = d["aircraft_angle_of_attack"] * ratio
+            c["theta1"][1] = c["alpha"]
         if d["cross_flow_angle"] is not None and d["cross_flow_distance"] is not None:
-            rate = f.eq40(C=d["cross_flow_distance"], lambda_=lam, tau1=tau1, theta_F=d["cross_flow_angle"])
-            thetadot1 += rate * _unit(x["angles"]["cross_flow"])
+            direction = _unit(x["angles"]["cross_flow"])
+            theta_F = d["cross_flow_angle"]
+            c["cross_flow"] = {"length": f.cross_flow_window_length(C=d["cross_flow_distance"], lambda_=lam,
+                                                                   tau1=tau1), "theta_F": theta_F * direction}
+            c["impulse"] -= f.eq40(C=d["cross_flow_distance"], lambda_=lam, tau1=tau1, theta_F=theta_F) * direction
         if d["gust_velocity"] is not None and d["gust_length"] is not None:
-            per_speed = f.gust_yaw_rate(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam, v=1.0)
-            thetadot1 += per_speed * d["gust_velocity"]
+            c["gust"] = {"length": f.gust_window_length(G=d["gust_length"], lambda_=lam) + np.zeros(n),
+                         "v": d["gust_velocity"]}
+            c["impulse"] -= f.gust_yaw_rate(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam,
+                                            v=1.0) * d["gust_velocity"]
         if d["initial_yaw_rate"] is not None:
-            rate = p.thetadot_factor(**vals) * d["initial_yaw_rate"]
-            thetadot1 += rate * _unit(x["angles"]["initial_yaw_rate"])
-        if np.any(vals["epsilon"] != 0):
-            size = B
-            if d["roll_rate"] is not None:
-                t_ref = f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1)
-                size = B / f.roll_reduction(Omega=d["roll_rate"], t_ref=t_ref)
-            b += size * _unit(x["angles"]["thrust_offset"])
-        return {"K": np.concatenate([K, K]), "J": np.concatenate([J, J]), "B": b.ravel(),
-                "tau1": np.concatenate([tau1, tau1]), "theta1": theta1.ravel(), "thetadot1": thetadot1.ravel(),
-                "alpha": alpha}
+            c["thetadot1"] += c["factor"] * d["initial_yaw_rate"] * _unit(x["angles"]["initial_yaw_rate"])
+        if d["roll_rate"] is not None:
+            c["omega_hat"] = d["roll_rate"] * c["factor"]  # ω̂ = Ω k^(−1/4): the factor of (25)
+        return c
 
 
 def _unit(angle: np.ndarray) -> np.ndarray:
@@ -314,7 +323,7 @@ def _check_positive(vals: dict, first_index: int) -> None:
                              f"outside its range; reduce its σ")
 
 
-def build_model(rocket, uncertainty=None) -> Model:
+def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None) -> Model:
     """The sampling model of a rocket and its ``[uncertainty]`` table.
 
     Parameters
@@ -322,6 +331,11 @@ def build_model(rocket, uncertainty=None) -> Model:
     rocket : Rocket
     uncertainty : Uncertainty, optional
         :func:`~rocket_sym.numeric.uncertainty.uncertainty_of` of ``rocket`` when omitted.
+    kind : str
+        ``"linear"``, ``"rolling"`` or ``"full"``: the model each sample is flown by.
+    full_model : FullModel, optional
+        For ``"full"``: instead of :func:`~rocket_sym.numeric.full_rocket.full_model_of` of the rocket (e.g.
+        with the report's assumptions restored by :func:`~rocket_sym.numeric.full_rocket.restore`).
 
     Returns
     -------
@@ -371,8 +385,11 @@ def build_model(rocket, uncertainty=None) -> Model:
     disturbances = {name: getattr(d, name) for name in _DISTURBANCE_VALUES}
     disturbances["roll_rate"] = d.roll_rate or None  # Ω = 0: no roll, as in assess
     disturbances["gust_speed"] = d.gust_speed
-    return Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
-                 dict(u.directions), rocket)
+    from rocket_sym.numeric.flights import prepare
+
+    model = Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
+                  dict(u.directions), rocket, kind)
+    return dataclasses.replace(model, extras=prepare(model, full_model))
 
 
 def pint_sample(rocket, model: Model, variates: np.ndarray, j: int):

@@ -8,7 +8,9 @@ each plane's when the dispersion is round), ``dispersion_by_plane_mils``, ``corr
 (the first-order prediction of ``dispersion_mils``), ``linear_budget`` (the same statistics predicted, with
 the sources), ``difference`` (Monte Carlo − budget), ``sampling_error`` (1σ of the estimates), ``shares``
 (``{factor: {"first_order", "total", "linear"}}``: Sobol indices and the budget's share of the variance),
-``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``workers``, ``assumptions``, ``warnings``,
+``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``workers``, ``planes`` (how the model gives the
+two planes), ``assumptions``, ``warnings``, ``expansion_error_mils`` (linear: its expansions against exact
+flights on the first samples), ``full_model`` (full: the range, the gravity drop removed, the data's notes),
 ``uncertainty``, ``inputs`` (every input in SI, as ``assess``), ``rocket``.  The computation is :mod:`rocket_sym.numeric.montecarlo`.
 """
 
@@ -20,7 +22,10 @@ from pathlib import Path
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.flights import PLANES_NOTE, expansion_error
+from rocket_sym.numeric.full_rocket import full_model_of
 from rocket_sym.numeric.linear_budget import cep_of_normal, ellipse, linear_budget
+from rocket_sym.numeric.assessment import assess, total_sources
 from rocket_sym.numeric.montecarlo import make_plan, run as run_montecarlo
 from rocket_sym.numeric.rocket import load_rocket
 from rocket_sym.numeric.sampling import PLANES, build_model, pint_sample
@@ -29,48 +34,57 @@ from rocket_sym.report.output import json_text, output_directory, write_file
 
 __all__ = ["MODELS", "montecarlo_document", "render_markdown", "write_figures", "check_conversion", "run"]
 
-MODELS = {"linear": "the report's planar linear model (20)-(22), two planes"}
-"""Models ``--model`` accepts; the rolling and fuller ones are refused until they exist."""
-
-_MISSING = {
-    "rolling": "the rolling two-plane model (issue 10) is not in this version of rocket-sym",
-    "full": "the fuller planar model (burnout, drag, damping) is not in this version of rocket-sym",
+MODELS = {
+    "linear": "the report's planar linear model (20)-(22), two planes",
+    "rolling": "the two-plane rolling model (issue 10), one complex integration per sample",
+    "full": "the fuller planar model (burnout, drag, damping, gravity), one flight per plane",
 }
+"""Models ``--model`` accepts (:data:`rocket_sym.numeric.flights.FLIGHTS`)."""
 
-def _missing(model: str) -> str:
-    """Why ``--model`` cannot run ``model``: not registered with the generator, or no sampler for it yet."""
-    from rocket_sym.codegen.models import MODELS as REGISTERED
-
-    if model not in _MISSING:
-        return f"unknown model {model!r}"
-    if model in REGISTERED:
-        return (f"the {model} model is registered with the generator, but the Monte Carlo has no sampler for "
-                "its initial conditions yet")
-    return _MISSING[model]
-
-
-ASSUMPTIONS = (
-    "the report's seven assumptions (planar yaw in each of two independent planes, lift and static moment "
-    "only, linear forces, constant thrust, mass and inertia, jet damping, thrust throughout the flight)",
-    "the two planes are the same model: it is symmetric under rotation about the flight direction",
-    "with a roll rate the off-axis thrust error is divided by the report's heuristic R_Ω = Ω t_r (t_r the "
-    "first yaw cycle): the planar model has no roll. `assess` computes it with the two-plane model instead "
-    "(larger: for examples/generic.toml 1.86 mils against 0.98), and takes the cross flow as it acts; the "
-    "Monte Carlo's budget uses (41)-(43)",
+COMMON_ASSUMPTIONS = (
+    "the sources `assess`'s total takes: the cross flow and the gust as they act (the windowed model), with a "
+    "roll rate the off-axis thrust of the two-plane rolling model; the yaw rate at firing and α_A's variations "
+    "by (32)",
     "inputs independent and normal (directions uniform), as the rocket file gives them",
 )
+
+ASSUMPTIONS = {
+    "linear": ("the report's seven assumptions (planar yaw in each of two independent planes, lift and static "
+               "moment only, linear forces, constant thrust, mass and inertia, jet damping, thrust throughout "
+               "the flight), to x − x₁ = 36 (`assess`'s total is at burnout when the file gives a burn time)",
+               "the windowed responses and the rolled drift per unit B are second-order expansions about the "
+               "nominal rocket (checked on the first samples: `expansion_error_mils`)"),
+    "rolling": ("the report's assumptions 2-7 (assumption 1, planar yaw, is dropped: the two planes are coupled "
+                "by the roll and the gyroscopic term σ = I_x/I), to x − x₁ = 36",
+                "the cross flow and the gust added by superposition of the planar windowed flights (exact for "
+                "σ = 0)"),
+    "full": ("the fuller model's own data (`[full_model]`: burnout, drag, pitch damping, gravity, mass and "
+             "inertia falling with the burn), each plane flown alone to the nominal range 36 λ/2π (not coupled)",
+             "the cross flow and the gust as the short-window impulses −(40), −(43) on θ̇₁ (the fuller model has "
+             "no air-velocity forcing); with a roll rate the thrust offset scaled and turned by the two-plane "
+             "model's ρ/(y/x)_B at the nominal rocket (the fuller model has no roll)"),
+}
+"""What each model rests on, beside :data:`COMMON_ASSUMPTIONS`."""
 
 _ASSESS_SOURCES = {
     "disturbances.weight_factor_variation": ("weathercocking_dispersion", "mils_from_dW_over_W"),
     "disturbances.air_density_variation": ("weathercocking_dispersion", "mils_from_drho_over_rho"),
     "disturbances.aircraft_speed_variation": ("weathercocking_dispersion", "mils_from_dV_A_over_V_A"),
-    "disturbances.launch_speed_variation": ("cross_flow_dispersion_slope", None),
-    "disturbances.gust_speed": ("gust_dispersion", None),
+    "disturbances.launch_speed_variation": ("cross_flow_dispersion_window", None),
+    "disturbances.gust_speed": ("gust_dispersion_window", None),
+    "direction.thrust_offset": ("off_axis_thrust_rolled", None),
 }
-"""Factor -> ``assess``'s error id (and input key) giving the same source's 1σ alone."""
+"""Factor -> ``assess``'s error id (and input key) giving the same source's 1σ alone (without the window or
+the roll: the record of the report's formula)."""
+
+_FALLBACK = {"cross_flow_dispersion_window": "cross_flow_dispersion_slope", "gust_dispersion_window": "gust_dispersion",
+             "off_axis_thrust_rolled": "off_axis_thrust"}
 
 CHECKED_SAMPLES = 3
 """Samples of every run converted through pint as well, and compared with the vectorised conversion."""
+
+EXPANSION_SAMPLES = 32
+"""Samples of every linear run flown exactly as well (windows, rolled drift), against the expansions."""
 
 
 def check_conversion(rocket, model, variates: np.ndarray, count: int = CHECKED_SAMPLES) -> float:
@@ -116,7 +130,6 @@ def check_conversion(rocket, model, variates: np.ndarray, count: int = CHECKED_S
 
 
 def _assess_values(rocket) -> tuple[dict, list]:
-    from rocket_sym.numeric.assessment import assess
 
     a = assess(rocket)
     return {e.id: e for e in a.errors}, list(a.warnings)
@@ -132,7 +145,7 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     rocket : Rocket
     samples, seed : int
     model : str
-        ``"linear"``.
+        ``"linear"``, ``"rolling"`` or ``"full"`` (:data:`MODELS`).
     backend, workers, client, progress, on_result
         As :func:`rocket_sym.numeric.montecarlo.run`.
     sobol_samples : int, optional
@@ -144,18 +157,31 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     result : Result
     """
     if model not in MODELS:
-        raise InputError(f"--model {model}: {_missing(model)}; available: {', '.join(MODELS)}")
+        raise InputError(f"--model {model}: unknown model; available: {', '.join(MODELS)}")
     if samples < 2:
         raise InputError(f"--samples must be >= 2, got {samples}")
     if seed < 0:
         raise InputError(f"--seed must be >= 0, got {seed}")
-    m = build_model(rocket)
+    m = build_model(rocket, kind=model)
     budget = linear_budget(m)
     plan = make_plan(m, samples, seed, sobol_samples, budget)
-    check_conversion(rocket, m, m.draw(np.random.default_rng(np.random.SeedSequence(seed)), CHECKED_SAMPLES))
+    first = m.draw(np.random.default_rng(np.random.SeedSequence(seed)), EXPANSION_SAMPLES)
+    check_conversion(rocket, m, first, CHECKED_SAMPLES)
+    expansion = expansion_error(m, first) if model == "linear" else {}
     result = run_montecarlo(plan, backend, workers, client, progress, on_result, budget)
     errors, warnings = _assess_values(rocket)
-    return _document(rocket, result, errors, warnings, backend, workers), result
+    doc = _document(rocket, result, errors, warnings, backend, workers)
+    if model == "linear":
+        doc["expansion_error_mils"] = expansion
+        worst = max(expansion.values(), default=0.0)
+        if worst > 0.01 * budget.dispersion:
+            doc["warnings"].append(f"the linear model's expansions (windows, rolled drift) differ from the exact "
+                                   f"flights by up to {worst:.3g} mils on {EXPANSION_SAMPLES} samples, over 1 % "
+                                   "of the dispersion: --model rolling flies them exactly")
+    if model == "full":
+        doc["full_model"] = {"range_m": m.extras["range"], "gravity_drop_removed_mils": 1000 * m.extras["drop"]
+                             / m.extras["range"], "notes": full_model_of(rocket)[1]}
+    return doc, result
 
 
 def _planes(vector) -> dict:
@@ -186,25 +212,15 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
                  "mils_1sigma": _planes(contribution) if contribution is not None else None,
                  "ring_radius_mils": budget.ring_radius.get(f.name, 0.0),
                  "share": budget.variance_shares.get(f.name, 0.0), "assess": None}
-        if f.name in _ASSESS_SOURCES and _ASSESS_SOURCES[f.name][0] in errors:
+        if f.name in _ASSESS_SOURCES:
             error_id, key = _ASSESS_SOURCES[f.name]
-            e = errors[error_id]
-            entry["assess"] = {"id": error_id, "mils": e.inputs[key] if key else e.mils}
-        if f.name == "direction.thrust_offset":
-            rolled = errors.get("off_axis_thrust_rolled")
-            if rolled is not None and "report_heuristic_mils" in rolled.inputs:
-                # the planar model's roll is the report's heuristic; assess gives it beside the two-plane value
-                entry["assess"] = {"id": "off_axis_thrust_rolled (report_heuristic_mils)",
-                                   "mils": rolled.inputs["report_heuristic_mils"],
-                                   "two_plane_model_mils": rolled.mils}
-            elif rolled is not None:
-                entry["assess"] = {"id": "off_axis_thrust_rolled", "mils": rolled.mils}
-            elif "off_axis_thrust" in errors:
-                entry["assess"] = {"id": "off_axis_thrust", "mils": errors["off_axis_thrust"].mils}
+            error_id = error_id if error_id in errors else _FALLBACK.get(error_id, error_id)
+            if error_id in errors:
+                e = errors[error_id]
+                entry["assess"] = {"id": error_id, "mils": e.inputs[key] if key else e.mils}
         sources.append(entry)
     mean_sources = {k: {"mils": errors[k].mils, "formula": errors[k].formula}
-                    for k in ("weathercocking_deviation", "cross_flow_deviation", "yaw_rate_deviation")
-                    if k in errors}
+                    for k in total_sources(errors)[1] if k in errors}
     shares = {f.name: {"first_order": result.sobol.get(f.name, {}).get("first_order"),
                        "total": result.sobol.get(f.name, {}).get("total"),
                        "linear": budget.variance_shares.get(f.name, 0.0)} for f in result.plan.model.factors}
@@ -223,13 +239,6 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
                      f"({difference / budget.dispersion:+.2%}), beyond its sampling error "
                      f"({error_of_sigma:.2g} mils): first-order propagation misses that much "
                      "(second-order terms of the inputs' effects)")
-    rolled = errors.get("off_axis_thrust_rolled")
-    if rolled is not None and "report_heuristic_mils" in rolled.inputs:
-        h = rolled.inputs["report_heuristic_mils"]
-        if abs(rolled.mils - h) > 0.1 * h:
-            notes.append(f"the rolled off-axis thrust error is the report's heuristic here, {h:.3g} mils "
-                         f"(B y/x / R_Ω); assess's two-plane rolling model gives {rolled.mils:.3g} mils: this "
-                         "linear planar Monte Carlo does not integrate the roll (--model rolling would)")
     shift = result.mean - budget.mean
     error_of_mean = sigma / math.sqrt(n)
     for plane, d, e in zip(PLANES, shift, error_of_mean):
@@ -245,7 +254,7 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         notes.append(f"{result.outside} samples fall outside the histogram (±8 budget σ): the CEP and the "
                      "ellipse fractions count them as far away")
     return {
-        "rocket": rocket.name, "model": "linear", "samples": n, "seed": result.plan.seed,
+        "rocket": rocket.name, "model": result.plan.model.kind, "samples": n, "seed": result.plan.seed,
         "mean_deviation_mils": _planes(result.mean),
         "dispersion_mils": dispersion,
         "dispersion_by_plane_mils": _planes(sigma),
@@ -277,7 +286,8 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         "sobol_samples": result.sobol_samples,
         "chunks": result.plan.chunks, "chunk_size": result.plan.chunk, "backend": backend,
         "workers": workers if backend != "serial" else 1,
-        "assumptions": list(ASSUMPTIONS),
+        "planes": PLANES_NOTE[result.plan.model.kind],
+        "assumptions": [*ASSUMPTIONS[result.plan.model.kind], *COMMON_ASSUMPTIONS],
         "warnings": notes,
         "uncertainty": uncertainty_of(rocket).to_dict(),
         "inputs": rocket.to_dict(),
@@ -342,7 +352,7 @@ def render_markdown(doc: dict) -> str:
         alone = "—" if s["assess"] is None else f"{s['assess']['mils']:.3g} (`{s['assess']['id']}`)"
         lines.append(f"| `{s['factor']}` | {one} | {alone} | {share['linear']:.3f} | "
                      f"{_fmt(share['first_order'], '.3f')} | {_fmt(share['total'], '.3f')} |")
-    lines += ["", "Rests on: " + "; ".join(doc["assumptions"]) + "."]
+    lines += ["", f"Two planes: {doc['planes']}.", "", "Rests on: " + "; ".join(doc["assumptions"]) + "."]
     if doc["warnings"]:
         lines += ["", "## Warnings", ""] + [f"- {w}" for w in doc["warnings"]]
     return "\n".join(lines) + "\n"
