@@ -270,51 +270,6 @@ class Assessment:
         return "\n".join(lines)
 
 
-def situation_of(rocket) -> Situation:
-    """What every error source of ``assess`` is evaluated on: parameters, unit cases, roll, burnout.
-
-    The roll heuristic R_Ω (kept for comparison) is taken over the distance flown with thrust (to burnout
-    when it comes before x − x₁ = 36); the two-plane model (:func:`rocket_sym.numeric.roll_error.rolled_error`)
-    runs when the file gives a roll rate or a trim angle.  ``assess`` and the Monte Carlo's linear budget
-    (:mod:`rocket_sym.numeric.linear_budget`) both start from it.
-
-    Parameters
-    ----------
-    rocket : Rocket
-
-    Returns
-    -------
-    Situation
-        At x − x₁ = 36 (``at`` None).
-
-    Examples
-    --------
-    >>> from importlib.resources import files
-    >>> from rocket_sym.numeric.rocket import load_rocket
-    >>> s = situation_of(load_rocket(files("rocket_sym.data") / "generic.toml"))
-    >>> round(s.rolled.mils, 2), round(s.roll.reduction, 1)
-    (1.86, 40.1)
-    """
-    p = rocket_parameters(rocket)
-    drift = drift_ratios(p.K, p.J, p.tau1)
-    d = rocket.disturbances
-    roll = None
-    burn = burnout(rocket, p)
-    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
-    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
-    if d.roll_rate:  # the report's heuristic R_Ω, kept for comparison (the error is the two-plane model's)
-        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
-    rolled = None
-    if d.roll_rate or rocket.trim_angle:
-        from rocket_sym.numeric.roll_error import rolled_error  # the two-plane model (CasADi) only when asked
-
-        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
-        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
-                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
-                              trim_angle=rocket.trim_angle)
-    return Situation(rocket, p, drift, roll, rolled, burn)
-
-
 def assess(rocket) -> Assessment:
     """Predicted deviations and dispersions of a rocket, in mils.
 
@@ -367,6 +322,51 @@ def assess(rocket) -> Assessment:
     warnings.extend(c.message for c in found if not c.ok and c.id != "peak_angle_of_attack")
     combined = _total(errors, at_burnout, roll, burn)
     return Assessment(p, drift, errors, roll, grid, warnings, peaks, rolled, burn, at_burnout, found, combined)
+
+
+def situation_of(rocket) -> Situation:
+    """What every error source of ``assess`` is evaluated on: parameters, unit cases, roll, burnout.
+
+    The roll heuristic R_Ω (kept for comparison) is taken over the distance flown with thrust (to burnout
+    when it comes before x − x₁ = 36); the two-plane model (:func:`rocket_sym.numeric.roll_error.rolled_error`)
+    runs when the file gives a roll rate or a trim angle.  ``assess`` and the Monte Carlo's linear budget
+    (:mod:`rocket_sym.numeric.linear_budget`) both start from it.
+
+    Parameters
+    ----------
+    rocket : Rocket
+
+    Returns
+    -------
+    Situation
+        At x − x₁ = 36 (``at`` None).
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> from rocket_sym.numeric.rocket import load_rocket
+    >>> s = situation_of(load_rocket(files("rocket_sym.data") / "generic.toml"))
+    >>> round(s.rolled.mils, 2), round(s.roll.reduction, 1)
+    (1.86, 40.1)
+    """
+    p = rocket_parameters(rocket)
+    drift = drift_ratios(p.K, p.J, p.tau1)
+    d = rocket.disturbances
+    roll = None
+    burn = burnout(rocket, p)
+    # With burnout before 36, the yaw frequency of (4) stops growing there: the resonance band ends there.
+    flown = REFERENCE_LENGTH if burn is None else min(REFERENCE_LENGTH, burn.distance)
+    if d.roll_rate:  # the report's heuristic R_Ω, kept for comparison (the error is the two-plane model's)
+        roll = roll_effect(d.roll_rate, p.k_per_s4, p.tau1, length=flown)
+    rolled = None
+    if d.roll_rate or rocket.trim_angle:
+        from rocket_sym.numeric.roll_error import rolled_error  # the two-plane model (CasADi) only when asked
+
+        # ω̂ = Ω k^(-1/4): the factor of (25) (roll_rate_dimensionless); σ = I_x/I (0 without I_x).
+        rolled = rolled_error(p.K, p.J, p.B, p.tau1, (d.roll_rate or 0.0) * p.thetadot_factor_s,
+                              inertia_ratio=rocket.axial_inertia / rocket.transverse_inertia,
+                              trim_angle=rocket.trim_angle)
+    return Situation(rocket, p, drift, roll, rolled, burn)
 
 
 def total_sources(ids) -> tuple[tuple, tuple]:

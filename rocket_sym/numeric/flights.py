@@ -48,7 +48,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.dispersion import REFERENCE_LENGTH
 
 __all__ = ["FLIGHTS", "Expansion", "prepare", "expansion_error", "PLANES_NOTE", "RELATIVE_STEP"]
 
@@ -177,7 +177,7 @@ def prepare(model, full_model=None) -> dict:
 
 def _window_terms(c: dict, responses: dict) -> np.ndarray:
     """(2, n) y/x of the cross flow and the gust as they act, by the generated formulas ``assess`` uses."""
-    f = formulas()
+    f = c["formulas"]
     out = np.zeros((2, len(c["tau1"])))
     if c["cross_flow"] is not None:
         out += f.cross_flow_deviation_window(theta_F=c["cross_flow"]["theta_F"], tau1=c["tau1"],
@@ -207,20 +207,8 @@ def _rolled(model, c: dict, exact: bool) -> np.ndarray:
     return np.stack([d.imag, d.real])
 
 
-def linear(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
-    """The planar linear model: two Taylor-kernel cases per sample, the windows, the rolled off-axis thrust.
-
-    Parameters
-    ----------
-    model : Model
-    c : dict
-        :meth:`~rocket_sym.numeric.sampling.Model.cases`.
-
-    Returns
-    -------
-    u, w : numpy.ndarray
-        Mils.
-    """
+def _linear(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The planar linear model: two Taylor-kernel cases per sample, the windows, the rolled off-axis thrust."""
     from rocket_sym.numeric.api import drift_ratio
 
     rolled = "rolled" in model.extras
@@ -234,20 +222,8 @@ def linear(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
     return MILS * y[0], MILS * (y[1] - c["alpha"])
 
 
-def rolling(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
-    """The two-plane rolling model per sample (one complex integration), the windows added exactly.
-
-    Parameters
-    ----------
-    model : Model
-    c : dict
-        :meth:`~rocket_sym.numeric.sampling.Model.cases`.
-
-    Returns
-    -------
-    u, w : numpy.ndarray
-        Mils.
-    """
+def _rolling(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The two-plane rolling model per sample (one complex integration), the windows added exactly."""
     from rocket_sym.numeric.rolling import rolling_drift
 
     # The report's plane (real axis) is the vertical; roll turns +y (vertical) toward +z (horizontal).
@@ -279,20 +255,8 @@ def _prepare_full(model, nominal, scalar, sigma, rolled, full_model) -> dict:
 _FULL_COLUMNS = ("rho_a", "A", "D", "L", "C_N_alpha", "C_M_alpha", "M", "I", "r_e")
 
 
-def full(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
-    """The fuller planar model: a vertical flight with gravity and a horizontal one without, per sample.
-
-    Parameters
-    ----------
-    model : Model
-    c : dict
-        :meth:`~rocket_sym.numeric.sampling.Model.cases`.
-
-    Returns
-    -------
-    u, w : numpy.ndarray
-        Mils.
-    """
+def _full(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The fuller planar model: a vertical flight with gravity and a horizontal one without, per sample."""
     from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
 
     x = model.extras
@@ -352,5 +316,7 @@ def _unit(angle):
     return np.stack([np.sin(angle), np.cos(angle)])
 
 
-FLIGHTS = {"linear": linear, "rolling": rolling, "full": full}
-"""Model name (``--model``) -> the function flying a chunk of samples."""
+FLIGHTS = {"linear": _linear, "rolling": _rolling, "full": _full}
+"""Model name (``--model``) -> the function flying a chunk of samples: ``f(model, c) -> (u, w)``, with ``model``
+the :class:`~rocket_sym.numeric.sampling.Model` and ``c`` its
+:meth:`~rocket_sym.numeric.sampling.Model.cases` of the chunk; u, w the impact angles in mils."""

@@ -1,22 +1,24 @@
 """The linear error budget: the first-order prediction of a Monte Carlo's statistics from ``assess``'s sources.
 
-The mean deviation (sight correction) is the sum of ``assess``'s deviations, each in its direction:
-weathercocking (31) with Δα_A → α_A (vertical, below the pointing direction), the cross flow (41) and the
-yaw rate at firing, evaluated by ``assess``'s own records (:data:`rocket_sym.numeric.error_sources.SOURCES`,
-:data:`ROLES` says which and how each enters) at the unit cases' y/x (θ₁ = 1, θ̇₁ = 1, B = 1, from the
-integrator at the rocket's K, J, τ₁).  That sum, as a function of every random input, is
-differentiated by central differences (step ``STEP`` standard deviations): each input's 1σ moves the
-mean by J σ, and independent inputs add their covariances,
+The sources are ``assess``'s own records, the same numbers ``assess`` prints: the rocket's situation is
+:func:`rocket_sym.numeric.assessment.situation_of`, the records
+:func:`~rocket_sym.numeric.assessment.evaluate_sources`, and of them the budget takes those ``assess``'s total
+takes (:func:`~rocket_sym.numeric.assessment.total_sources`; :data:`ROLES` says how each enters): the
+weathercocking deviation (31) with Δα_A → α_A (vertical, below the pointing direction), the cross flow as it
+acts (``cross_flow_deviation_window``, signed by its record's direction: against the flow), the yaw rate at
+firing, the off-axis thrust (with a roll rate the two-plane model's ``off_axis_thrust_rolled``) and the gust
+as it acts (``gust_dispersion_window``).  Their sum, as a function of every random input, is differentiated
+by central differences (step ``STEP`` standard deviations): each input's 1σ moves the mean by J σ, and
+independent inputs add their covariances,
 
     Σ = Σ_j (J_j σ_j)(J_j σ_j)ᵀ + (m²/2) I + g² I,
 
-where the last two are the sources that point in a random direction: the off-axis thrust error m
-(``off_axis_thrust_error``, or ``off_axis_thrust_rolled`` with a roll rate) uniform in roll angle, a ring
-whose variance in each plane is m²/2 (its own σ adds (J_m σ)²/2), and the gust (43), whose two components
-are normal with 1σ g each.  The variations ΔW′/W′, Δρ_a/ρ_a, ΔV_A/V_A enter through (34), the linear form,
-where the Monte Carlo uses (32) itself; for them J σ is exactly ``assess``'s (35) per variation, for
-ΔV₁/V₁ it is ``assess``'s ``cross_flow_dispersion_slope`` plus what ``assess`` does not count (τ₁ ∝ V₁
-moves every y/x, the weathercocking's too).
+where the last two are the sources that point in a random direction: the off-axis thrust error m uniform in
+roll angle, a ring whose variance in each plane is m²/2 (its own σ adds (J_m σ)²/2), and the gust, whose two
+components are normal with 1σ g each.  The variations ΔW′/W′, Δρ_a/ρ_a, ΔV_A/V_A enter through (34), the
+linear form, where the Monte Carlo uses (32) itself; for them J σ is exactly ``assess``'s (35) per
+variation; for ΔV₁/V₁ it is ``assess``'s ``cross_flow_dispersion_window`` (e_V,w) plus what ``assess`` does
+not count (τ₁ ∝ V₁ moves every y/x, the weathercocking's too).
 
 Examples
 --------
@@ -24,8 +26,8 @@ Examples
 >>> from rocket_sym.numeric.rocket import load_rocket
 >>> from rocket_sym.numeric.sampling import build_model
 >>> b = linear_budget(build_model(load_rocket(files("rocket_sym.data") / "generic.toml")))
->>> round(float(b.mean[1]), 1)  # weathercocking (31) below the pointing direction, cross flow (41) above it
--14.5
+>>> round(float(b.mean[1]), 1)  # weathercocking (31) and the cross flow as it acts, both below
+-44.2
 """
 
 from __future__ import annotations
@@ -122,6 +124,19 @@ def _perturbed(model, x: dict, j: int):
                                disturbances=dataclasses.replace(rocket.disturbances, **disturbances))
 
 
+def _situation_class():
+    from rocket_sym.numeric.error_sources import Situation
+    from rocket_sym.numeric.sampling import generated_modules
+
+    class _Situation(Situation):
+        """``assess``'s situation, with the generated formulas looked up once (the budget evaluates ~20 rockets)."""
+
+        def formula(self, name: str, inputs: dict) -> float:
+            return float(getattr(generated_modules()[1], name)(**inputs))
+
+    return _Situation
+
+
 def source_sizes(rocket) -> dict:
     """``{source id: signed mils}`` of the sources the budget takes, by ``assess``'s own records.
 
@@ -133,14 +148,18 @@ def source_sizes(rocket) -> dict:
     Parameters
     ----------
     rocket : Rocket
+        The nominal rocket, or one with an input moved by the central differences.
 
     Returns
     -------
     dict
+        Weathercocking positive below the pointing direction; the others along their own direction.
     """
     from rocket_sym.numeric.assessment import evaluate_sources, situation_of, total_sources
 
-    errors = {e.id: e for e in evaluate_sources(situation_of(rocket), ROLES)[0]}
+    s = situation_of(rocket)
+    s = _situation_class()(**{f.name: getattr(s, f.name) for f in dataclasses.fields(s)})
+    errors = {e.id: e for e in evaluate_sources(s, ROLES)[0]}
     dispersion, deviation = total_sources(errors)
     sizes = {}
     for source in (*deviation, *dispersion):

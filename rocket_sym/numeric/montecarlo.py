@@ -33,7 +33,7 @@ Examples
 >>> result = run(make_plan(build_model(load_rocket(files("rocket_sym.data") / "generic.toml")),
 ...                        samples=2000, seed=1, sobol_samples=0))
 >>> result.samples, round(result.mean[1])
-(2000, -15)
+(2000, -44)
 """
 
 from __future__ import annotations

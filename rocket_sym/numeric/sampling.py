@@ -11,25 +11,21 @@ pint), writes it as strings with their units and reads it through the same pint-
 :func:`~rocket_sym.numeric.rocket.rocket_from_dict` as ``convert``, and the tests (and every run, on its
 first samples) check that the two agree to 1e-12.
 
-**Model (``linear``: the report's planar model, (20)-(22)).**  Per sample, the generated parameter
-functions give λ, k, K, J, B, τ₁ and the θ̇₁ factor of (25); the disturbances give the initial conditions
-of each of the two planes through the rocket's axis (vertical: the aircraft's plane of symmetry;
-horizontal), and the generated integrator gives y/(x − x₁) in each plane:
+**Per sample.**  The generated parameter functions give λ, k, K, J, B, τ₁ and the θ̇₁ factor of (25)
+(:meth:`Model.cases`); the disturbances give each plane's initial conditions and forcing (vertical: the
+aircraft's plane of symmetry; horizontal):
 
 * weathercocking: θ₁ = α_A in the vertical plane, α_A varied through (32) by the sampled ΔW′/W′,
   Δρ_a/ρ_a, ΔV_A/V_A (exactly, not only to the first order of (34)); the velocity is α_A below the
   pointing direction, so the impact is y/x − α_A from it (the reading of (31));
-* cross flow: θ̇₁ of (40) at the sample's C, λ, θ_F, τ₁, in its direction;
-* gust: θ̇₁ of (43)'s ``gust_yaw_rate`` for each component of a gust velocity, 1σ = v each;
+* cross flow and gust: their windows (ℓ_w at the sample's C or G, λ, τ₁) and per plane θ_F or the gust's
+  velocity (1σ = v per component), flown as they act; and their short-window impulses −(40), −(43) on θ̇₁;
 * yaw rate at firing: θ̇₁ = factor (25) × (dθ/dt)₁, in its direction;
-* off-axis thrust: B (19), in the misalignment's direction (uniform in roll angle by default); with a
-  roll rate Ω, divided by R_Ω = Ω t_r (t_r the first yaw cycle), as ``assess`` does: the planar model
-  has no roll (``--model rolling`` integrates it).
+* off-axis thrust: B (19) at its roll angle (uniform by default), and ω̂ = Ω k^(−1/4) with a roll rate.
 
-The planar linear model is symmetric under rotation about the flight direction: a disturbance turned by
-an angle φ turns the deviation by φ, with the same size.  So the horizontal plane is the same model as the
-vertical one, with its own initial conditions, and each sample is two integrations.  The launch speed
-V₁ = V_A (1 + ΔV₁/V₁) changes τ₁ (24), so every y/x, not only the cross flow's.
+The model named by :attr:`Model.kind` flies them (:mod:`rocket_sym.numeric.flights`: ``linear``,
+``rolling``, ``full``, and how each gives the two planes).  The launch speed V₁ = V_A (1 + ΔV₁/V₁) changes
+τ₁ (24), so every y/x, not only the cross flow's.
 
 Examples
 --------
@@ -46,6 +42,7 @@ Examples
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -57,7 +54,7 @@ from rocket_sym.numeric.dispersion import formulas
 from rocket_sym.numeric.parameters import generated
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
 
-__all__ = ["Factor", "Model", "build_model", "pint_sample", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
+__all__ = ["Factor", "Model", "build_model", "pint_sample", "generated_modules", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
 
 MILS_PER_RADIAN = 1000.0
 """The report's mil, 1/1000 radian (``rocket_sym.symbolic.dispersion.MILS_PER_RADIAN``)."""
@@ -259,7 +256,7 @@ class Model:
         Returns
         -------
         dict
-            ``primary`` (the SI inputs), ``K, J, B, tau1, lambda_, k, factor`` (θ̇₁ of (25) per rad/s),
+            ``formulas`` (the generated dispersion module), ``primary`` (the SI inputs), ``K, J, B, tau1, lambda_, k, factor`` (θ̇₁ of (25) per rad/s),
             ``alpha`` (α_A, rad), ``theta1``, ``thetadot1`` ((2, n): u, w; θ₁ = α_A in the vertical, the
             yaw rate at firing in its direction), ``thrust_direction`` (φ of the off-axis thrust, rad),
             ``omega_hat`` (ω̂ = Ω k^(−1/4), 0 without roll), ``cross_flow`` and ``gust`` (None, or the window's
@@ -269,10 +266,10 @@ class Model:
         x = self.inputs(variates)
         vals, d = x["primary"], x["disturbances"]
         _check_positive(vals, first_index)
-        p, f = generated(), formulas()
+        p, f = generated_modules()
         lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
         n = variates.shape[1]
-        c = {"primary": vals, "K": p.K(**vals), "J": p.J(**vals), "B": p.B(**vals), "tau1": tau1, "lambda_": lam,
+        c = {"formulas": f, "primary": vals, "K": p.K(**vals), "J": p.J(**vals), "B": p.B(**vals), "tau1": tau1, "lambda_": lam,
              "k": k, "factor": p.thetadot_factor(**vals), "alpha": np.zeros(n), "theta1": np.zeros((2, n)),
              "thetadot1": np.zeros((2, n)), "impulse": np.zeros((2, n)),
              "thrust_direction": x["angles"]["thrust_offset"], "omega_hat": np.zeros(n),
@@ -300,6 +297,21 @@ class Model:
         if d["roll_rate"] is not None:
             c["omega_hat"] = d["roll_rate"] * c["factor"]  # ω̂ = Ω k^(−1/4): the factor of (25)
         return c
+
+
+@functools.cache
+def generated_modules():
+    """The generated parameter and dispersion modules, looked up once per process.
+
+    Each lookup through the disk cache re-hashes the model's sources to find its entry (about 10 ms idle,
+    40 ms under load), more than a chunk of 16384 samples spends in the Taylor kernel; the modules are
+    verified when first loaded and do not change while the process runs.
+
+    Returns
+    -------
+    parameters, dispersion : module
+    """
+    return generated(), formulas()
 
 
 def _unit(angle: np.ndarray) -> np.ndarray:
