@@ -14,7 +14,9 @@ the load average is printed at the start and the end):
   (one complex flight), and ``benchmarks/full_model.py``'s SciPy flight of the dimensional equations
   (full: the vertical plane, with gravity); each with the largest difference from the generated integrator;
 * ``end_to_end``: a ``rocket-sym montecarlo`` process of ``--end-to-end`` linear samples (default 1e6; the
-  target is 10 s on a 2-core machine), without and with the default Sobol indices.
+  target is 10 s on a 2-core machine), without and with the default Sobol indices, and (a what-if) with the
+  installed distributions' versions looked up once per process instead of at every generated-module lookup
+  (``rocket_sym.codegen.cache.model_key``).
 
 Run: ``python benchmarks/bench_montecarlo.py [--quick]``.
 """
@@ -128,8 +130,15 @@ def _scipy_full(model, c, n: int) -> dict:
             "max_difference_over_max_y": float(np.max(np.abs(ours - theirs)) / np.max(np.abs(ours)))}
 
 
-def _process(samples: int, sobol: int | None) -> dict:
-    args = [sys.executable, "-m", "rocket_sym.cli", "montecarlo", str(files("rocket_sym.data") / "generic.toml"),
+_MEMOISED = ("import functools, sys; import rocket_sym.codegen.cache as c; c._version = functools.cache(c._version); "
+             "from rocket_sym.cli import main; sys.exit(main(sys.argv[1:]))")
+"""The command line with the installed distributions' versions looked up once per process (a what-if: each
+lookup of a generated module re-hashes its cache key, and importlib.metadata's version lookups are most of it)."""
+
+
+def _process(samples: int, sobol: int | None, memoised: bool = False) -> dict:
+    start_args = [sys.executable, "-c", _MEMOISED] if memoised else [sys.executable, "-m", "rocket_sym.cli"]
+    args = [*start_args, "montecarlo", str(files("rocket_sym.data") / "generic.toml"),
             "--samples", str(samples), "--seed", "1", "--format", "json"]
     if sobol is not None:
         args += ["--sobol-samples", str(sobol)]
@@ -200,7 +209,9 @@ def main() -> None:
         r["speed_up_2_over_1"] = r["dask_1"]["seconds"] / r["dask_2"]["seconds"]
     if "linear" in plans:
         report["end_to_end_linear"] = {"without_sobol": _process(args.end_to_end, 0),
-                                       "with_default_sobol": _process(args.end_to_end, None), "target_seconds": 10.0}
+                                       "with_default_sobol": _process(args.end_to_end, None),
+                                       "with_default_sobol_versions_memoised": _process(args.end_to_end, None, True),
+                                       "target_seconds": 10.0}
     report["load_average_at_end"] = os.getloadavg()
     print(json.dumps(report, indent=2))
 

@@ -53,6 +53,14 @@ def test_a_local_cluster_gives_the_serial_bits(client, plan, serial):
     _same(serial, mc.run(plan, backend="dask", client=client))
 
 
+@pytest.mark.parametrize("kind, samples, chunk", [("rolling", 48, 16), ("full", 12, 4)])
+def test_the_rolling_and_fuller_models_give_the_serial_bits_on_two_workers(client, plan, kind, samples, chunk):
+    model = build_model(load_rocket(DATA / "generic.toml"), kind=kind)
+    small = dataclasses.replace(mc.make_plan(model, samples, seed=6, sobol_samples=chunk, budget=plan.budget),
+                                chunk=chunk)
+    _same(mc.run(small, budget=plan.budget), mc.run(small, backend="dask", client=client, budget=plan.budget))
+
+
 def test_a_worker_killed_mid_run_has_its_chunks_recomputed(client, plan, serial):
     killed = []
 
