@@ -11,25 +11,21 @@ pint), writes it as strings with their units and reads it through the same pint-
 :func:`~rocket_sym.numeric.rocket.rocket_from_dict` as ``convert``, and the tests (and every run, on its
 first samples) check that the two agree to 1e-12.
 
-**Model (``linear``: the report's planar model, (20)-(22)).**  Per sample, the generated parameter
-functions give λ, k, K, J, B, τ₁ and the θ̇₁ factor of (25); the disturbances give the initial conditions
-of each of the two planes through the rocket's axis (vertical: the aircraft's plane of symmetry;
-horizontal), and the generated integrator gives y/(x − x₁) in each plane:
+**Per sample.**  The generated parameter functions give λ, k, K, J, B, τ₁ and the θ̇₁ factor of (25)
+(:meth:`Model.cases`); the disturbances give each plane's initial conditions and forcing (vertical: the
+aircraft's plane of symmetry; horizontal):
 
 * weathercocking: θ₁ = α_A in the vertical plane, α_A varied through (32) by the sampled ΔW′/W′,
   Δρ_a/ρ_a, ΔV_A/V_A (exactly, not only to the first order of (34)); the velocity is α_A below the
   pointing direction, so the impact is y/x − α_A from it (the reading of (31));
-* cross flow: θ̇₁ of (40) at the sample's C, λ, θ_F, τ₁, in its direction;
-* gust: θ̇₁ of (43)'s ``gust_yaw_rate`` for each component of a gust velocity, 1σ = v each;
+* cross flow and gust: their windows (ℓ_w at the sample's C or G, λ, τ₁) and per plane θ_F or the gust's
+  velocity (1σ = v per component), flown as they act; and their short-window impulses −(40), −(43) on θ̇₁;
 * yaw rate at firing: θ̇₁ = factor (25) × (dθ/dt)₁, in its direction;
-* off-axis thrust: B (19), in the misalignment's direction (uniform in roll angle by default); with a
-  roll rate Ω, divided by R_Ω = Ω t_r (t_r the first yaw cycle), as ``assess`` does: the planar model
-  has no roll (``--model rolling`` integrates it).
+* off-axis thrust: B (19) at its roll angle (uniform by default), and ω̂ = Ω k^(−1/4) with a roll rate.
 
-The planar linear model is symmetric under rotation about the flight direction: a disturbance turned by
-an angle φ turns the deviation by φ, with the same size.  So the horizontal plane is the same model as the
-vertical one, with its own initial conditions, and each sample is two integrations.  The launch speed
-V₁ = V_A (1 + ΔV₁/V₁) changes τ₁ (24), so every y/x, not only the cross flow's.
+The model named by :attr:`Model.kind` flies them (:mod:`rocket_sym.numeric.flights`: ``linear``,
+``rolling``, ``full``, and how each gives the two planes).  The launch speed V₁ = V_A (1 + ΔV₁/V₁) changes
+τ₁ (24), so every y/x, not only the cross flow's.
 
 Examples
 --------
@@ -45,18 +41,20 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from rocket_sym.errors import InputError
 from rocket_sym.notation import FIELD_TABLES, PRIMARY_INPUTS
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.dispersion import formulas
 from rocket_sym.numeric.parameters import generated
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
 
-__all__ = ["Factor", "Model", "build_model", "pint_sample", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
+__all__ = ["Factor", "Model", "build_model", "pint_sample", "generated_modules", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
 
 MILS_PER_RADIAN = 1000.0
 """The report's mil, 1/1000 radian (``rocket_sym.symbolic.dispersion.MILS_PER_RADIAN``)."""
@@ -124,6 +122,11 @@ class Model:
         Fixed directions (rad from the vertical) of the directed disturbances; None where uniform.
     rocket : Rocket
         The nominal rocket (SI floats; the linear budget evaluates ``assess``'s records on it).
+    kind : str
+        The model each sample is flown by: ``"linear"``, ``"rolling"`` or ``"full"``
+        (:data:`rocket_sym.numeric.flights.FLIGHTS`).
+    extras : dict
+        What that model computes once per run (:func:`rocket_sym.numeric.flights.prepare`).
     """
 
     name: str
@@ -133,6 +136,8 @@ class Model:
     factors: tuple
     directions: dict
     rocket: object = None
+    kind: str = "linear"
+    extras: dict = field(default_factory=dict)
 
     @property
     def columns(self) -> int:
@@ -221,6 +226,8 @@ class Model:
     def impact(self, variates: np.ndarray, first_index: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Impact angles from the pointing direction, mils, horizontal u and vertical w.
 
+        Each sample is flown by the model :attr:`kind` names (:data:`rocket_sym.numeric.flights.FLIGHTS`).
+
         Parameters
         ----------
         variates : numpy.ndarray
@@ -232,15 +239,12 @@ class Model:
         -------
         u, w : numpy.ndarray
         """
-        from rocket_sym.numeric.api import drift_ratio
+        from rocket_sym.numeric.flights import FLIGHTS
 
-        c = self.cases(variates, first_index)
-        y_over_x = drift_ratio(c["K"], c["J"], c["B"], c["tau1"], theta1=c["theta1"], thetadot1=c["thetadot1"],
-                               length=REFERENCE_LENGTH).reshape(2, -1)
-        return MILS_PER_RADIAN * y_over_x[0], MILS_PER_RADIAN * (y_over_x[1] - c["alpha"])
+        return FLIGHTS[self.kind](self, self.cases(variates, first_index))
 
     def cases(self, variates: np.ndarray, first_index: int = 0) -> dict:
-        """The integrator's cases of the samples: both planes (horizontal first), and α_A.
+        """Every sample's parameters and disturbances, ready for a model (SI floats and the report's units).
 
         Parameters
         ----------
@@ -252,45 +256,62 @@ class Model:
         Returns
         -------
         dict
-            ``K, J, B, tau1, theta1, thetadot1`` of ``2n`` cases (the horizontal planes, then the
-            vertical ones) and ``alpha`` (α_A of each sample, rad).
+            ``formulas`` (the generated dispersion module), ``primary`` (the SI inputs), ``K, J, B, tau1, lambda_, k, factor`` (θ̇₁ of (25) per rad/s),
+            ``alpha`` (α_A, rad), ``theta1``, ``thetadot1`` ((2, n): u, w; θ₁ = α_A in the vertical, the
+            yaw rate at firing in its direction), ``thrust_direction`` (φ of the off-axis thrust, rad),
+            ``omega_hat`` (ω̂ = Ω k^(−1/4), 0 without roll), ``cross_flow`` and ``gust`` (None, or the window's
+            ``length`` ℓ_w and per plane (2, n) ``theta_F`` or the gust's velocity ``v``), ``impulse`` ((2, n): the θ̇₁ of (40) and (43)
+            in the short-window limit, −τ₁ŵΔτ along the flow).
         """
         x = self.inputs(variates)
         vals, d = x["primary"], x["disturbances"]
         _check_positive(vals, first_index)
-        p, f = generated(), formulas()
+        p, f = generated_modules()
         lam, k, tau1 = p.lambda_(**vals), p.k(**vals), p.tau1(**vals)
-        K, J, B = p.K(**vals), p.J(**vals), p.B(**vals)
         n = variates.shape[1]
-        theta1 = np.zeros((2, n))
-        thetadot1 = np.zeros((2, n))
-        b = np.zeros((2, n))
-        alpha = np.zeros(n)
+        c = {"formulas": f, "primary": vals, "K": p.K(**vals), "J": p.J(**vals), "B": p.B(**vals), "tau1": tau1, "lambda_": lam,
+             "k": k, "factor": p.thetadot_factor(**vals), "alpha": np.zeros(n), "theta1": np.zeros((2, n)),
+             "thetadot1": np.zeros((2, n)), "impulse": np.zeros((2, n)),
+             "thrust_direction": x["angles"]["thrust_offset"], "omega_hat": np.zeros(n),
+             "cross_flow": None, "gust": None}
         if d["aircraft_angle_of_attack"] is not None:
             v = x["variations"]
             ratio = (f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0 + v["weight_factor_variation"],
                             rho_a=1.0 + v["air_density_variation"], V_A=1.0 + v["aircraft_speed_variation"])
                      / f.eq32(C_N_alpha_A=1.0, S=1.0, W_prime=1.0, rho_a=1.0, V_A=1.0))
-            alpha = d["aircraft_angle_of_attack"] * ratio
-            theta1[1] = alpha
+            c["alpha"] = d["aircraft_angle_of_attack"] * ratio
+            c["theta1"][1] = c["alpha"]
         if d["cross_flow_angle"] is not None and d["cross_flow_distance"] is not None:
-            rate = f.eq40(C=d["cross_flow_distance"], lambda_=lam, tau1=tau1, theta_F=d["cross_flow_angle"])
-            thetadot1 += rate * _unit(x["angles"]["cross_flow"])
+            direction = _unit(x["angles"]["cross_flow"])
+            theta_F = d["cross_flow_angle"]
+            c["cross_flow"] = {"length": f.cross_flow_window_length(C=d["cross_flow_distance"], lambda_=lam,
+                                                                   tau1=tau1), "theta_F": theta_F * direction}
+            c["impulse"] -= f.eq40(C=d["cross_flow_distance"], lambda_=lam, tau1=tau1, theta_F=theta_F) * direction
         if d["gust_velocity"] is not None and d["gust_length"] is not None:
-            per_speed = f.gust_yaw_rate(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam, v=1.0)
-            thetadot1 += per_speed * d["gust_velocity"]
+            c["gust"] = {"length": f.gust_window_length(G=d["gust_length"], lambda_=lam) + np.zeros(n),
+                         "v": d["gust_velocity"]}
+            c["impulse"] -= f.gust_yaw_rate(G=d["gust_length"], M=vals["M"], T=vals["T"], lambda_=lam,
+                                            v=1.0) * d["gust_velocity"]
         if d["initial_yaw_rate"] is not None:
-            rate = p.thetadot_factor(**vals) * d["initial_yaw_rate"]
-            thetadot1 += rate * _unit(x["angles"]["initial_yaw_rate"])
-        if np.any(vals["epsilon"] != 0):
-            size = B
-            if d["roll_rate"] is not None:
-                t_ref = f.flight_time(ell=ONE_YAW_CYCLE, k=k, tau1=tau1)
-                size = B / f.roll_reduction(Omega=d["roll_rate"], t_ref=t_ref)
-            b += size * _unit(x["angles"]["thrust_offset"])
-        return {"K": np.concatenate([K, K]), "J": np.concatenate([J, J]), "B": b.ravel(),
-                "tau1": np.concatenate([tau1, tau1]), "theta1": theta1.ravel(), "thetadot1": thetadot1.ravel(),
-                "alpha": alpha}
+            c["thetadot1"] += c["factor"] * d["initial_yaw_rate"] * _unit(x["angles"]["initial_yaw_rate"])
+        if d["roll_rate"] is not None:
+            c["omega_hat"] = d["roll_rate"] * c["factor"]  # ω̂ = Ω k^(−1/4): the factor of (25)
+        return c
+
+
+@functools.cache
+def generated_modules():
+    """The generated parameter and dispersion modules, looked up once per process.
+
+    Each lookup through the disk cache re-hashes the model's sources to find its entry (about 10 ms idle,
+    40 ms under load), more than a chunk of 16384 samples spends in the Taylor kernel; the modules are
+    verified when first loaded and do not change while the process runs.
+
+    Returns
+    -------
+    parameters, dispersion : module
+    """
+    return generated(), formulas()
 
 
 def _unit(angle: np.ndarray) -> np.ndarray:
@@ -314,7 +335,7 @@ def _check_positive(vals: dict, first_index: int) -> None:
                              f"outside its range; reduce its σ")
 
 
-def build_model(rocket, uncertainty=None) -> Model:
+def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None) -> Model:
     """The sampling model of a rocket and its ``[uncertainty]`` table.
 
     Parameters
@@ -322,6 +343,11 @@ def build_model(rocket, uncertainty=None) -> Model:
     rocket : Rocket
     uncertainty : Uncertainty, optional
         :func:`~rocket_sym.numeric.uncertainty.uncertainty_of` of ``rocket`` when omitted.
+    kind : str
+        ``"linear"``, ``"rolling"`` or ``"full"``: the model each sample is flown by.
+    full_model : FullModel, optional
+        For ``"full"``: instead of :func:`~rocket_sym.numeric.full_rocket.full_model_of` of the rocket (e.g.
+        with the report's assumptions restored by :func:`~rocket_sym.numeric.full_rocket.restore`).
 
     Returns
     -------
@@ -371,8 +397,11 @@ def build_model(rocket, uncertainty=None) -> Model:
     disturbances = {name: getattr(d, name) for name in _DISTURBANCE_VALUES}
     disturbances["roll_rate"] = d.roll_rate or None  # Ω = 0: no roll, as in assess
     disturbances["gust_speed"] = d.gust_speed
-    return Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
-                 dict(u.directions), rocket)
+    from rocket_sym.numeric.flights import prepare
+
+    model = Model(rocket.name, dict(rocket.symbol_values()), radii, disturbances, tuple(factors),
+                  dict(u.directions), rocket, kind)
+    return dataclasses.replace(model, extras=prepare(model, full_model))
 
 
 def pint_sample(rocket, model: Model, variates: np.ndarray, j: int):
