@@ -60,3 +60,27 @@ def test_markdown_and_bad_file(tmp_path, capsys):
         'burn_time = "1.4 s"', 'burn_time = "1.4 m"'))
     assert main(["validate", str(bad)]) == 2
     assert "full_model.burn_time" in capsys.readouterr().err
+
+
+def test_assumptions_without_data_are_not_modelled_never_zero(generic_json):
+    # generic.toml gives no thrust curve and no Mach tables: assumptions 3 and 4 cannot be questioned.
+    for key in ("3_coefficients", "4_constant_thrust"):
+        assert "no data" in generic_json["not_modelled"][key] and "[full_model]" in generic_json["not_modelled"][key]
+        for s in generic_json["sources"].values():
+            if s["fuller_mils"] is None:
+                continue
+            e = s["effects"][key]
+            assert e["mils"] is None and e["percent"] is None and e["modelled"] is False
+            assert key not in s["modelled_assumptions"]
+    # What the file does give is modelled, with a number.
+    s = generic_json["sources"]["off_axis_thrust"]
+    assert s["effects"]["2_drag"]["modelled"] and "2_drag" in s["modelled_assumptions"]
+    assert "own path" in generic_json["angle_of_attack_basis"]
+
+
+def test_markdown_says_not_modelled_with_what_to_give(capsys):
+    assert main(["validate", str(files("rocket_sym.data") / "generic.toml")]) == 0
+    text = capsys.readouterr().out
+    assert "not modelled (no data: give thrust_curve" in text
+    row = next(line for line in text.splitlines() if line.startswith("| `off_axis_thrust` |"))
+    assert row.count("not modelled (no data)") == 2  # 3_coefficients and 4_constant_thrust, not "+0"

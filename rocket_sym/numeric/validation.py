@@ -33,7 +33,7 @@ import numpy as np
 from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
 
-__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP"]
+__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP", "NO_DATA", "ANGLE_OF_ATTACK_BASIS"]
 
 SLOPE_STEP = 1e-3
 """Relative change of V₁ for the derivative of the cross-flow deviation (the slope row)."""
@@ -41,6 +41,52 @@ SLOPE_STEP = 1e-3
 _NOT_PLANAR = {"off_axis_thrust_rolled": "roll is outside the planar model (assumption 1)",
                "cross_flow_dispersion": "(42) takes the report's e_V = 1, a formula's assumption, not the model's: "
                                         "see cross_flow_dispersion_slope"}
+
+
+# --- assumptions the rocket file gives no data to question -------------------------------------------
+NO_DATA = {
+    "2_drag": "give drag_coefficient",
+    "2_damping": "give pitch_damping",
+    "3_coefficients": "give Mach tables of C_Nα, C_Mα, C_D",
+    "4_constant_thrust": "give thrust_curve (a .eng or .rse file)",
+    "5_constant_mass": "give burn_time or propellant_mass",
+    "7_thrust_throughout": "give burn_time or thrust_curve",
+    "gravity": "the file sets gravity = 0, the report's",
+}
+"""Per assumption: what ``[full_model]`` must give for the fuller model to question it.  When restoring an
+assumption leaves the rocket's fuller model unchanged, its effect is not modelled (``mils`` None, never 0)."""
+
+
+def not_modelled(key: str) -> dict:
+    """The effect entry of an assumption the rocket file gives no data to question.
+
+    Parameters
+    ----------
+    key : str
+        A key of :data:`~rocket_sym.numeric.full_rocket.ASSUMPTIONS`.
+
+    Returns
+    -------
+    dict
+        ``{"mils": None, "percent": None, "modelled": False, "reason": "no data: give ... in [full_model]"}``.
+
+    Examples
+    --------
+    >>> not_modelled("4_constant_thrust")["reason"]
+    'no data: give thrust_curve (a .eng or .rse file) in [full_model]'
+    """
+    what = NO_DATA.get(key, "give the data it needs")
+    reason = what if what.startswith("the file") else f"no data: {what} in [full_model]"
+    return {"mils": None, "percent": None, "modelled": False, "reason": reason}
+
+
+ANGLE_OF_ATTACK_BASIS = (
+    "the largest |θ − atan(ẏ/ẋ)| of the fuller flight, the angle between the body and the rocket's own path "
+    "(the air at rest); the cross flow and the gust are flown as their equivalent initial yaw rates (40) and "
+    "(43), the impulse limit of the flow, so their angle is that of the yaw the impulse starts, not the angle "
+    "to the moving air while the rocket is in the flow (the fuller model has no wind; the windowed linear model "
+    "of assess has the flow as it acts)")
+"""What ``largest_angle_of_attack_rad`` measures."""
 
 
 @dataclass(frozen=True)
@@ -63,7 +109,8 @@ class SourceValidation:
                "restored_minus_linear": None if self.restored is None else self.restored - self.linear,
                "fuller_minus_linear_percent": None if self.fuller is None or not self.linear
                else 100 * (self.fuller - self.linear) / self.linear,
-               "effects": self.effects, "largest_angle_of_attack_rad": self.alpha_max}
+               "effects": self.effects, "largest_angle_of_attack_rad": self.alpha_max,
+               "modelled_assumptions": [k for k, e in self.effects.items() if e.get("modelled", True)]}
         if self.note:
             out["note"] = self.note
         return out
@@ -82,7 +129,11 @@ class Validation:
     def to_dict(self) -> dict:
         return {"rocket": self.rocket, "assumptions": dict(ASSUMPTIONS),
                 "sources": {k: s.to_dict() for k, s in self.sources.items()}, "verdict": self.verdict,
-                "largest_angle_of_attack_rad": self.largest_angle_of_attack, "notes": self.notes}
+                "largest_angle_of_attack_rad": self.largest_angle_of_attack,
+                "angle_of_attack_basis": ANGLE_OF_ATTACK_BASIS,
+                "not_modelled": {k: e["reason"] for s in self.sources.values() for k, e in s.effects.items()
+                                 if not e.get("modelled", True)},
+                "notes": self.notes}
 
 
 def _cases(rocket, assessment):
@@ -204,6 +255,8 @@ def validate(rocket) -> Validation:
     configs.update({k: restore(model, k) for k in ASSUMPTIONS})
     values = {}
     for name, m in configs.items():
+        if name in ASSUMPTIONS and m == model:
+            continue  # not modelled for this rocket: nothing to fly
         results, nominal = _fly(m, cases, angles=name == "fuller")
         values[name] = {s: _mils(s, cases, results, nominal, dv) for s in cases}
     sources = {}
@@ -215,12 +268,11 @@ def validate(rocket) -> Validation:
         fuller, alpha = values["fuller"][e.id]
         effects = {}
         for key in ASSUMPTIONS:
-            restored_value = values[key][e.id][0]
             if configs[key] == model:
-                effects[key] = {"mils": 0.0, "percent": 0.0, "note": "already the report's for this rocket"}
+                effects[key] = not_modelled(key)
                 continue
-            effect = fuller - restored_value
-            effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None}
+            effect = fuller - values[key][e.id][0]
+            effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None, "modelled": True}
         sources[e.id] = SourceValidation(e.id, e.title, e.mils, fuller, values["restored"][e.id][0], effects, alpha)
     largest = max((s.alpha_max for s in sources.values() if s.alpha_max is not None), default=0.0)
     return Validation(rocket.name, sources, notes, _verdict(sources), largest)
@@ -237,8 +289,9 @@ def _verdict(sources) -> str:
     lines.append(f"the linear theory is within 5 % of the fuller model on {len(within)} of {len(compared)} "
                  f"error sources; the largest difference is {off:+.1f} % ({worst.id})")
     for s in compared:
-        if abs(s.fuller / s.linear - 1) > 0.05 and s.effects:
-            key, effect = max(s.effects.items(), key=lambda kv: abs(kv[1]["mils"]))
+        modelled = {k: e for k, e in s.effects.items() if e["mils"] is not None}
+        if abs(s.fuller / s.linear - 1) > 0.05 and modelled:
+            key, effect = max(modelled.items(), key=lambda kv: abs(kv[1]["mils"]))
             lines.append(f"{s.id}: linear {s.linear:.3g} mils, fuller {s.fuller:.3g} mils; the largest single "
                          f"cause is {ASSUMPTIONS[key]} ({effect['mils']:+.3g} mils)")
     return "; ".join(lines)

@@ -2,9 +2,11 @@
 
 JSON keys (stable): ``rocket``, ``assumptions`` ({key: the report's assumption it restores}), ``sources``
 ({source id of ``assess``: {"title", "linear_mils", "fuller_mils", "restored_mils",
-"restored_minus_linear", "fuller_minus_linear_percent", "effects": {assumption: {"mils", "percent"}},
-"largest_angle_of_attack_rad"}}), ``verdict`` (str), ``largest_angle_of_attack_rad``, ``notes`` (what the
-rocket file does not give and what stands in for it).  The computation is
+"restored_minus_linear", "fuller_minus_linear_percent", "effects": {assumption: {"mils", "percent",
+"modelled"[, "reason"]}}, "largest_angle_of_attack_rad", "modelled_assumptions"}}), ``verdict`` (str),
+``largest_angle_of_attack_rad``, ``angle_of_attack_basis`` (what that angle is), ``not_modelled``
+({assumption: why the file gives no data to question it}; its effects are ``null``, never 0), ``notes``
+(what the rocket file does not give and what stands in for it).  The computation is
 :func:`rocket_sym.numeric.validation.validate`.
 """
 
@@ -63,14 +65,24 @@ def render_markdown(doc: dict) -> str:
         cells = []
         for k in keys:
             e = s["effects"].get(k)
-            cells.append("—" if e is None else f"{e['mils']:+.3g} ({_fmt(e['percent'], '+.1f')} %)")
+            if e is None:
+                cells.append("—")
+            elif e["mils"] is None:
+                cells.append("not modelled (no data)" if e.get("reason", "").startswith("no data") else "not modelled")
+            else:
+                cells.append(f"{e['mils']:+.3g} ({_fmt(e['percent'], '+.1f')} %)")
         lines.append(f"| `{sid}` | {_fmt(s['linear_mils'])} | {_fmt(s['fuller_mils'])} | "
                      f"{_fmt(s['fuller_minus_linear_percent'], '+.1f')} | {_fmt(s['restored_mils'])} | "
                      + " | ".join(cells) + " |")
-    lines += ["", "Assumptions: " + "; ".join(f"`{k}` {v}" for k, v in doc["assumptions"].items()), "",
+    lines += ["", "Assumptions: " + "; ".join(f"`{k}` {v}" for k, v in doc["assumptions"].items()), ""]
+    if doc.get("not_modelled"):
+        lines += ["Not modelled for this rocket (restoring them would change nothing, so their effect is not "
+                  "known, not zero): " + "; ".join(f"`{k}`: not modelled ({v})"
+                                                   for k, v in doc["not_modelled"].items()) + ".", ""]
+    lines += [
               f"**Verdict:** {doc['verdict']}.", "",
               f"Largest angle of attack reached (fuller model, any source): "
-              f"{doc['largest_angle_of_attack_rad']:.3g} rad."]
+              f"{doc['largest_angle_of_attack_rad']:.3g} rad: {doc['angle_of_attack_basis']}."]
     skipped = {k: s["note"] for k, s in doc["sources"].items() if s.get("note")}
     if skipped:
         lines += ["", "Not flown: " + "; ".join(f"`{k}`: {v}" for k, v in skipped.items()) + "."]
