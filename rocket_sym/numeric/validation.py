@@ -33,7 +33,8 @@ import numpy as np
 from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
 
-__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP", "NO_DATA", "ANGLE_OF_ATTACK_BASIS"]
+__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP", "NO_DATA", "ANGLE_OF_ATTACK_BASIS",
+           "fly_to_range"]
 
 SLOPE_STEP = 1e-3
 """Relative change of V₁ for the derivative of the cross-flow deviation (the slope row)."""
@@ -184,6 +185,47 @@ def _cases(rocket, assessment):
     return cases
 
 
+def fly_to_range(model, speed, theta1, thetadot1, X, parameters=None, record=False):
+    """:func:`~rocket_sym.numeric.full.integrate` to the range X, with a thrust throughout cut after X.
+
+    A thrust that never stops makes the integrator's last piece open-ended, and its bound of the yaw
+    frequency (for the step rule) then takes the speed reached after a minute of thrust: far more steps
+    than a flight to X needs.  The same flight with the (constant) thrust stopping at a time t_c after
+    every case has passed X is the same flight up to X.  t_c is 1.5 times the time to X of the slowest
+    case without drag or gravity, (√(V₁² + 2aX) − V₁)/a with a = T/M (a bound for the step rule only, not
+    a model equation), doubled until every case ends before it (checked, so the cut never shows).
+
+    Parameters
+    ----------
+    model : FullModel
+    speed, theta1, thetadot1 : array_like
+        As for :func:`~rocket_sym.numeric.full.integrate`.
+    X : float
+        The range, m.
+    parameters : numpy.ndarray, optional
+    record : bool
+
+    Returns
+    -------
+    FullFlight
+    """
+    if model.thrust_curve is not None or math.isfinite(model.t_b):
+        return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters, record=record)
+    i_tb = PARAMETER_NAMES.index("t_b")
+    p = np.tile(model.vector(), (np.size(speed), 1)) if parameters is None else np.array(parameters, float)
+    v = float(np.min(speed))
+    a = float(np.min(p[:, PARAMETER_NAMES.index("T")] / p[:, PARAMETER_NAMES.index("M")]))
+    cut = 1.5 * ((math.sqrt(v * v + 2 * a * X) - v) / a if a > 0 else X / v)
+    for _ in range(6):
+        p[:, i_tb] = cut
+        flight = integrate(model.with_changes(t_b=cut), speed, theta1, thetadot1, end=("range", X), parameters=p,
+                           record=record)
+        if np.all(flight.t < cut):
+            return flight
+        cut *= 2
+    raise ArithmeticError(f"the flights did not reach x = {X} m within {cut / 2:.4g} s")
+
+
 def _fly(model, cases, angles=False):
     """Fly every case and the nominal flights: {(source, label): (y, alpha_max or None, X)} and nominal y."""
     flights = [(src, *c) for src, group in cases.items() for c in group]
@@ -197,13 +239,13 @@ def _fly(model, cases, angles=False):
         rate = np.array([f[5] for f in here] + [0.0])
         params = np.tile(base, (len(here) + 1, 1))
         params[:, i_eps] = [f[6] for f in here] + [0.0]
-        out = integrate(model, speeds, theta, rate, end=("range", X), parameters=params)
+        out = fly_to_range(model, speeds, theta, rate, X, parameters=params)
         nominal[X] = float(out.y[-1])
         for j, f in enumerate(here):
             alpha = None
             if angles:  # the flight sampled along, for its largest angle of attack
-                alpha = float(integrate(model, speeds[j], theta[j], rate[j], end=("range", X),
-                                        parameters=params[j:j + 1], record=True).alpha_max[0])
+                alpha = float(fly_to_range(model, speeds[j:j + 1], theta[j], rate[j], X, parameters=params[j:j + 1],
+                                           record=True).alpha_max[0])
             results[(f[0], f[1])] = (float(out.y[j]), alpha, X)
     return results, nominal
 

@@ -1,0 +1,59 @@
+"""The claims table of conclusions 1-2: the verdict rule can fail, and the numbers are validate's."""
+
+import math
+from importlib.resources import files
+
+import pytest
+
+from rocket_sym.numeric.conclusions import (CLAIMS, FACTORS, NEGLIGIBLE, STRONG, Series, sweep_errors,
+                                            verdict)
+from rocket_sym.numeric.parameters import rocket_parameters
+from rocket_sym.numeric.rocket import load_rocket
+
+CLAIM = {c.key: c for c in CLAIMS}
+S = (0.5, 1.0, 2.0)
+
+
+def test_a_claim_of_direction_holds_fails_or_holds_only_where_from_the_numbers():
+    falling, rising = (30.0, 20.0, 10.0), (10.0, 20.0, 30.0)
+    c = CLAIM["1_stability"]  # the off-axis error should fall as C_M_alpha grows
+    assert verdict(c, [Series("a", "off_axis_thrust", S, falling)]).word == "holds"
+    assert verdict(c, [Series("a", "off_axis_thrust", S, rising)]).word == "fails"
+    mixed = verdict(c, [Series("a", "off_axis_thrust", S, falling), Series("b", "off_axis_thrust", S, rising),
+                        Series("c", "off_axis_thrust", S, (30.0, 20.0, 25.0))])
+    assert mixed.word == "holds only where" and (mixed.steps_for, mixed.steps) == (3, 6)
+    assert "whole sweep: off_axis_thrust on a" in mixed.text and "off_axis_thrust on c for s in 0.5–1" in mixed.text
+    assert "on b" not in mixed.text
+    # The opposite claim on the same numbers: low static stability for the other errors.
+    assert verdict(CLAIM["2_low_stability"], [Series("a", "cross_flow", S, falling)]).word == "fails"
+    assert verdict(CLAIM["2_low_stability"], [Series("a", "cross_flow", S, rising)]).word == "holds"
+
+
+def test_a_change_below_the_negligible_threshold_is_not_for_the_claim():
+    tiny = (10.0, 10.0 * (1 - NEGLIGIBLE / 2), 10.0 * (1 - NEGLIGIBLE))
+    assert verdict(CLAIM["2_inertia"], [Series("a", "gust", S, tiny)]).word == "fails"
+
+
+def test_no_strong_influence_fails_on_a_strong_influence():
+    c = CLAIM["2_thrust_to_mass"]
+    weak = tuple(10.0 * s ** (STRONG / 2) for s in S)
+    strong = tuple(10.0 * s ** (2 * STRONG) for s in S)
+    assert verdict(c, [Series("a", "gust", S, weak)]).word == "holds"
+    assert verdict(c, [Series("a", "gust", S, strong)]).word == "fails"
+    assert verdict(c, []).word == "not tested"
+
+
+def test_the_unswept_point_is_validates_fuller_value():
+    # Two ways: the sweep's middle point (s = 1) is the fuller value `validate` reports.
+    from rocket_sym.numeric.validation import validate
+
+    rocket = load_rocket(files("rocket_sym.data") / "generic.toml")
+    X = 36 * rocket_parameters(rocket).lambda_m / (2 * math.pi)
+    errors = sweep_errors(rocket, FACTORS["inertia"], X)
+    v = validate(rocket).sources
+    assert errors["off_axis_thrust"][2] == pytest.approx(v["off_axis_thrust"].fuller, rel=1e-9)
+    assert errors["weathercocking"][2] == pytest.approx(v["weathercocking_deviation"].fuller, rel=1e-9)
+    assert errors["cross_flow"][2] == pytest.approx(v["cross_flow_deviation"].fuller, rel=1e-9)
+    assert errors["gust"][2] == pytest.approx(v["gust_dispersion"].fuller, rel=1e-9)
+    # A larger inertia: a longer yaw wavelength, so a smaller cross-flow impulse (40) and error.
+    assert errors["cross_flow"][0] > errors["cross_flow"][2] > errors["cross_flow"][4]
