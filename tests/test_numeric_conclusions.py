@@ -22,8 +22,10 @@ def test_a_claim_of_direction_holds_fails_or_holds_only_where_from_the_numbers()
     mixed = verdict(c, [Series("a", "off_axis_thrust", S, falling), Series("b", "off_axis_thrust", S, rising),
                         Series("c", "off_axis_thrust", S, (30.0, 20.0, 25.0))])
     assert mixed.word == "holds only where" and (mixed.steps_for, mixed.steps) == (3, 6)
-    assert "whole sweep: off_axis_thrust on a" in mixed.text and "off_axis_thrust on c for s in 0.5–1" in mixed.text
+    assert "for off_axis_thrust on a;" in mixed.text and "off_axis_thrust on c only for s in 0.5–1" in mixed.text
     assert "on b" not in mixed.text
+    nowhere = verdict(c, [Series("a", "off_axis_thrust", S, falling), Series("a", "gust", S, rising)])
+    assert nowhere.text.endswith("for off_axis_thrust on every rocket; not for gust on any rocket")
     # The opposite claim on the same numbers: low static stability for the other errors.
     assert verdict(CLAIM["2_low_stability"], [Series("a", "cross_flow", S, falling)]).word == "fails"
     assert verdict(CLAIM["2_low_stability"], [Series("a", "cross_flow", S, rising)]).word == "holds"
@@ -57,3 +59,18 @@ def test_the_unswept_point_is_validates_fuller_value():
     assert errors["gust"][2] == pytest.approx(v["gust_dispersion"].fuller, rel=1e-9)
     # A larger inertia: a longer yaw wavelength, so a smaller cross-flow impulse (40) and error.
     assert errors["cross_flow"][0] > errors["cross_flow"][2] > errors["cross_flow"][4]
+
+
+def test_markdown_lays_out_every_claim_with_its_numbers():
+    from rocket_sym.report.conclusions import render_markdown, summary_line
+
+    c = CLAIM["1_stability"]
+    v = verdict(c, [Series("a.toml", "off_axis_thrust", S, (30.0, 20.0, 10.0))]).to_dict()
+    doc = {"claims": {c.key: {"claim": c.text, "conclusion": 1, "factor": c.factor, "direction": -1, **v}},
+           "factors": {c.factor: {"label": FACTORS[c.factor].label, "values": list(S)}}, "rockets": ["a.toml"],
+           "skipped": [], "rule": "the rule"}
+    text = render_markdown(doc)
+    assert "| 1 | high static stability lessens the off-axis-thrust error |" in text and "**holds**" in text
+    assert "| -67 % | 1/1 |" not in text and "| -67 % | 2/2 |" in text  # moved 30 -> 10, two steps
+    assert "| `a.toml` | off_axis_thrust | 30 | 20 | 10 |" in text
+    assert summary_line(doc) == "1 claims: 1 hold, 0 hold only where the numbers say, 0 fail"

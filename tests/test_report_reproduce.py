@@ -27,7 +27,7 @@ def test_everything_is_written(report_dir):
     out, _ = report_dir
     for name in ("index.md", "derivation.md", "derivation.json", "derivation.tex", "tables.md", "tables.csv",
                  "tables.json", "tables.tex", "examples.md", "examples.json", "fits.md", "fits.json",
-                 "validation.md", "validation.json"):
+                 "validation.md", "validation.json", "conclusions.md", "conclusions.json"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "figures").glob("fig*.png"))) == 13
 

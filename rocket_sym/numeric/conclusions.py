@@ -212,25 +212,51 @@ def verdict(claim: Claim, series) -> Verdict:
     -------
     Verdict
     """
-    whole, partly, n_for, n = [], [], 0, 0
+    steps, n_for, n = {}, 0, 0
     for s in series:
         ok = [_step_for(claim, s.values[i], s.values[i + 1], s.mils[i], s.mils[i + 1])
               for i in range(len(s.values) - 1)]
+        steps[(s.source, s.rocket)] = (s, ok)
         n_for, n = n_for + sum(ok), n + len(ok)
-        if all(ok):
-            whole.append(f"{s.source} on {s.rocket}")
-        elif any(ok):
-            where = ", ".join(f"{s.values[i]:g}–{s.values[i + 1]:g}" for i, o in enumerate(ok) if o)
-            partly.append(f"{s.source} on {s.rocket} for s in {where}")
     if n == 0:
         return Verdict("not tested", "no example rocket gives the data to test it", 0, 0, list(series))
     if n_for == n:
         return Verdict("holds", f"holds ({n} of {n} steps)", n_for, n, list(series))
     if n_for == 0:
         return Verdict("fails", f"fails (0 of {n} steps)", n_for, n, list(series))
-    where = "; ".join(([f"over the whole sweep: {', '.join(whole)}"] if whole else []) + partly)
-    return Verdict("holds only where", f"holds only where ({n_for} of {n} steps): {where}", n_for, n,
+    return Verdict("holds only where", f"holds only where ({n_for} of {n} steps): {_where(steps)}", n_for, n,
                    list(series))
+
+
+def _ranges(values, ok) -> str:
+    """The ranges of s over which consecutive steps are for the claim: ``"0.5–1.41, 2–4"``."""
+    out, start = [], None
+    for i, o in enumerate(ok + [False]):
+        if o and start is None:
+            start = i
+        if not o and start is not None:
+            out.append(f"{values[start]:g}–{values[i]:g}")
+            start = None
+    return ", ".join(out)
+
+
+def _where(steps) -> str:
+    """Where a claim holds, source by source: on every rocket, on some, over part of a sweep, or not at all."""
+    sources = list(dict.fromkeys(src for src, _ in steps))
+    everywhere = [src for src in sources if all(all(ok) for (x, _), (_, ok) in steps.items() if x == src)]
+    nowhere = [src for src in sources if not any(any(ok) for (x, _), (_, ok) in steps.items() if x == src)]
+    parts = [f"for {', '.join(everywhere)} on every rocket"] if everywhere else []
+    for src in sources:
+        if src in everywhere or src in nowhere:
+            continue
+        for (x, rocket), (s, ok) in steps.items():
+            if x == src and all(ok):
+                parts.append(f"for {src} on {rocket}")
+            elif x == src and any(ok):
+                parts.append(f"for {src} on {rocket} only for s in {_ranges(s.values, ok)}")
+    if nowhere:
+        parts.append(f"not for {', '.join(nowhere)} on any rocket")
+    return "; ".join(parts)
 
 
 # --- the fuller-model numbers ------------------------------------------------------------------------
@@ -335,7 +361,8 @@ def example_rockets() -> dict:
     from rocket_sym.numeric.rocket import load_rocket
 
     rockets, seen = {}, []
-    for path in sorted(p for p in files("rocket_sym.data").iterdir() if p.name.endswith(".toml")):
+    paths = (p for p in files("rocket_sym.data").iterdir() if p.name.endswith(".toml"))
+    for path in sorted(paths, key=lambda p: (p.name.endswith("-si.toml"), p.name)):
         r = load_rocket(path)
         key = (tuple(sorted(r.symbol_values().items())), r.disturbances, tuple(sorted(r.full_model.items())))
         if key not in seen:  # ffar-mk4-si.toml is ffar-mk4.toml in SI units

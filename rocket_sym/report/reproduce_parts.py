@@ -201,8 +201,23 @@ def _validation(out: Path, progress):
                       "\n".join(lines), status=status)
 
 
+def _conclusions(out: Path, progress):
+    from rocket_sym.numeric.conclusions import conclusions_table
+    from rocket_sym.report.conclusions import CAPTION, render_markdown, summary_line
+
+    doc = conclusions_table()
+    write_file(out / "conclusions.md", render_markdown(doc))
+    write_file(out / "conclusions.json", json_text(doc, indent=2, ensure_ascii=False) + "\n")
+    rows = [[str(c["conclusion"]), c["claim"], f"{c['steps_for']}/{c['steps']}", c["text"]]
+            for c in doc["claims"].values()]
+    lines = [CAPTION + f" (rule: {doc['rule']}; the numbers in conclusions.md):", "",
+             table(["conclusion", "claim", "steps for", "verdict"], rows)]
+    return PartResult("The report's conclusions tested", ["conclusions.md", "conclusions.json"], "\n".join(lines),
+                      status=summary_line(doc))
+
+
 def parts():
     """The numeric parts, in the order of the index."""
 
     return [Part("tables", _tables), Part("figures", _figures), Part("examples", _examples),
-            Part("fits", _fits), Part("validation", _validation)]
+            Part("fits", _fits), Part("validation", _validation), Part("conclusions", _conclusions)]
