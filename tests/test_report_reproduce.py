@@ -27,7 +27,8 @@ def test_everything_is_written(report_dir):
     out, _ = report_dir
     for name in ("index.md", "derivation.md", "derivation.json", "derivation.tex", "tables.md", "tables.csv",
                  "tables.json", "tables.tex", "examples.md", "examples.json", "fits.md", "fits.json",
-                 "validation.md", "validation.json", "conclusions.md", "conclusions.json"):
+                 "validation.md", "validation.json", "conclusions.md", "conclusions.json", "linear_band.json",
+                 "figures/linear_within_5_percent.png"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "figures").glob("fig*.png"))) == 13
 
@@ -41,7 +42,8 @@ def test_index_links_resolve_and_show_the_figures_inline(report_dir):
     assert not missing
     from rocket_sym.report.rolling import FIGURE_STEMS
 
-    assert index.count("![") == 16 + len(FIGURE_STEMS)  # figures 1-13, the (28)-(30) error plots, the rolling rocket's
+    # figures 1-13, the (28)-(30) error plots, the rolling rocket's, where the linear theory is within 5 %
+    assert index.count("![") == 17 + len(FIGURE_STEMS)
 
 
 def test_index_reports_what_matched_from_the_computation(report_dir):

@@ -197,8 +197,18 @@ def _validation(out: Path, progress):
                      f"{doc['largest_angle_of_attack_rad']:.3g} rad{missing} (see validation.md).")
     status = (f"{len(documents)} rockets; the linear theory within {max(worst.values()):.1f} % of the fuller "
               "model on every source flown" if worst else f"{len(documents)} rockets, no source flown")
-    return PartResult("The linear theory against the fuller model", ["validation.md", "validation.json"],
-                      "\n".join(lines), status=status)
+    from rocket_sym.report.linear_band import caption, write_band_figure
+
+    path, band = write_band_figure(out / "figures", "png")
+    write_file(out / "linear_band.json", json_text(
+        {**{k: v for k, v in band.items() if k != "panels"},
+         "panels": {k: p.to_dict() for k, p in band["panels"].items()}}, indent=2, ensure_ascii=False) + "\n")
+    image = str(path.relative_to(out))
+    lines += ["", f"Where the linear y/x stays within 5 % of the fuller model's: [{path.stem}]({image}) "
+              "(numbers in linear_band.json)."]
+    return PartResult("The linear theory against the fuller model",
+                      ["validation.md", "validation.json", image, "linear_band.json"], "\n".join(lines),
+                      images=[image], captions=[caption(band)], status=status)
 
 
 def _conclusions(out: Path, progress):
