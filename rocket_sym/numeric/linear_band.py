@@ -11,8 +11,8 @@ others at the report's values:
   t_b = (τ_b − τ₁)/k^¼; constant mass (assumption 5 kept), the jet damping stopping with the thrust;
 * ``drag``: C_D from 0 to 1;
 * ``gravity``: g from 0 to 2 g₀, level launch (δ = 0: gravity across the yaw plane);
-* ``size``: the disturbance δ of the unit cases from 1e-4 to 1 (the report's unit cases at full size) (the other panels use
-  :data:`SMALL`).
+* ``size``: the disturbance δ of the unit cases from 1e-4 to 1 (the report's unit cases at full size;
+  the other panels use :data:`SMALL`).
 
 For each the three unit cases are flown, scaled by δ: θ₁ = δ; θ̇₁ = δ (the report's dimensionless rate,
 (25)); B = δ (the thrust offset ε that gives it by (19)).  The fuller y/x is Δy/X at X = 36 λ/2π, Δy

@@ -69,7 +69,18 @@ def render_markdown(doc: dict) -> str:
 
 
 def summary_line(doc: dict) -> str:
-    """``"9 claims: 5 hold, 4 hold only where ..., 0 fail"`` from the verdicts."""
+    """The contents line: how many claims hold, hold only where, fail, counted from the verdicts.
+
+    Parameters
+    ----------
+    doc : dict
+        :func:`rocket_sym.numeric.conclusions.conclusions_table`'s document.
+
+    Returns
+    -------
+    str
+        ``"9 claims: 5 hold, 4 hold only where the numbers say, 0 fail"``.
+    """
     words = [c["verdict"] for c in doc["claims"].values()]
     return (f"{len(words)} claims: {words.count('holds')} hold, {words.count('holds only where')} hold only "
             f"where the numbers say, {words.count('fails')} fail")

@@ -46,12 +46,13 @@ def caption(data: dict) -> str:
 
 
 def band_figure(data: dict):
-    """The four-panel figure (a matplotlib ``Figure``).
+    """The four-panel figure: per panel the three cases' ratio, the band shaded, the boundaries dotted.
 
     Parameters
     ----------
     data : dict
-        :func:`~rocket_sym.numeric.linear_band.band_panels`'s result.
+        The panels (``data["panels"]``) and the rocket's name and K, J, τ₁, as
+        :func:`~rocket_sym.numeric.linear_band.band_panels` returns them.
 
     Returns
     -------
