@@ -74,12 +74,12 @@ def summary_line(doc: dict) -> str:
     Parameters
     ----------
     doc : dict
-        :func:`rocket_sym.numeric.conclusions.conclusions_table`'s document.
+        The claims table; only each claim's ``"verdict"`` is read.
 
     Returns
     -------
     str
-        ``"9 claims: 5 hold, 4 hold only where the numbers say, 0 fail"``.
+        For example ``"9 claims: 5 hold, 4 hold only where the numbers say, 0 fail"``.
     """
     words = [c["verdict"] for c in doc["claims"].values()]
     return (f"{len(words)} claims: {words.count('holds')} hold, {words.count('holds only where')} hold only "
