@@ -197,12 +197,37 @@ def _validation(out: Path, progress):
                      f"{doc['largest_angle_of_attack_rad']:.3g} rad{missing} (see validation.md).")
     status = (f"{len(documents)} rockets; the linear theory within {max(worst.values()):.1f} % of the fuller "
               "model on every source flown" if worst else f"{len(documents)} rockets, no source flown")
-    return PartResult("The linear theory against the fuller model", ["validation.md", "validation.json"],
-                      "\n".join(lines), status=status)
+    from rocket_sym.report.linear_band import caption, write_band_figure
+
+    path, band = write_band_figure(out / "figures", "png")
+    write_file(out / "linear_band.json", json_text(
+        {**{k: v for k, v in band.items() if k != "panels"},
+         "panels": {k: p.to_dict() for k, p in band["panels"].items()}}, indent=2, ensure_ascii=False) + "\n")
+    image = str(path.relative_to(out))
+    lines += ["", f"Where the linear y/x stays within 5 % of the fuller model's: [{path.stem}]({image}) "
+              "(numbers in linear_band.json)."]
+    return PartResult("The linear theory against the fuller model",
+                      ["validation.md", "validation.json", image, "linear_band.json"], "\n".join(lines),
+                      images=[image], captions=[caption(band)], status=status)
+
+
+def _conclusions(out: Path, progress):
+    from rocket_sym.numeric.conclusions import conclusions_table
+    from rocket_sym.report.conclusions import CAPTION, render_markdown, summary_line
+
+    doc = conclusions_table()
+    write_file(out / "conclusions.md", render_markdown(doc))
+    write_file(out / "conclusions.json", json_text(doc, indent=2, ensure_ascii=False) + "\n")
+    rows = [[str(c["conclusion"]), c["claim"], f"{c['steps_for']}/{c['steps']}", c["text"]]
+            for c in doc["claims"].values()]
+    lines = [CAPTION + f" (rule: {doc['rule']}; the numbers in conclusions.md):", "",
+             table(["conclusion", "claim", "steps for", "verdict"], rows)]
+    return PartResult("The report's conclusions tested", ["conclusions.md", "conclusions.json"], "\n".join(lines),
+                      status=summary_line(doc))
 
 
 def parts():
     """The numeric parts, in the order of the index."""
 
     return [Part("tables", _tables), Part("figures", _figures), Part("examples", _examples),
-            Part("fits", _fits), Part("validation", _validation)]
+            Part("fits", _fits), Part("validation", _validation), Part("conclusions", _conclusions)]

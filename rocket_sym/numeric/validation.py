@@ -33,7 +33,8 @@ import numpy as np
 from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
 
-__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP"]
+__all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP", "NO_DATA", "ANGLE_OF_ATTACK_BASIS",
+           "fly_to_range"]
 
 SLOPE_STEP = 1e-3
 """Relative change of V₁ for the derivative of the cross-flow deviation (the slope row)."""
@@ -41,6 +42,52 @@ SLOPE_STEP = 1e-3
 _NOT_PLANAR = {"off_axis_thrust_rolled": "roll is outside the planar model (assumption 1)",
                "cross_flow_dispersion": "(42) takes the report's e_V = 1, a formula's assumption, not the model's: "
                                         "see cross_flow_dispersion_slope"}
+
+
+# --- assumptions the rocket file gives no data to question -------------------------------------------
+NO_DATA = {
+    "2_drag": "give drag_coefficient",
+    "2_damping": "give pitch_damping",
+    "3_coefficients": "give Mach tables of C_Nα, C_Mα, C_D",
+    "4_constant_thrust": "give thrust_curve (a .eng or .rse file)",
+    "5_constant_mass": "give burn_time or propellant_mass",
+    "7_thrust_throughout": "give burn_time or thrust_curve",
+    "gravity": "the file sets gravity = 0, the report's",
+}
+"""Per assumption: what ``[full_model]`` must give for the fuller model to question it.  When restoring an
+assumption leaves the rocket's fuller model unchanged, its effect is not modelled (``mils`` None, never 0)."""
+
+
+def not_modelled(key: str) -> dict:
+    """The effect entry of an assumption the rocket file gives no data to question.
+
+    Parameters
+    ----------
+    key : str
+        A key of :data:`~rocket_sym.numeric.full_rocket.ASSUMPTIONS`.
+
+    Returns
+    -------
+    dict
+        ``{"mils": None, "percent": None, "modelled": False, "reason": "no data: give ... in [full_model]"}``.
+
+    Examples
+    --------
+    >>> not_modelled("4_constant_thrust")["reason"]
+    'no data: give thrust_curve (a .eng or .rse file) in [full_model]'
+    """
+    what = NO_DATA.get(key, "give the data it needs")
+    reason = what if what.startswith("the file") else f"no data: {what} in [full_model]"
+    return {"mils": None, "percent": None, "modelled": False, "reason": reason}
+
+
+ANGLE_OF_ATTACK_BASIS = (
+    "the largest |θ − atan(ẏ/ẋ)| of the fuller flight, the angle between the body and the rocket's own path "
+    "(the air at rest); the cross flow and the gust are flown as their equivalent initial yaw rates (40) and "
+    "(43), the impulse limit of the flow, so their angle is that of the yaw the impulse starts, not the angle "
+    "to the moving air while the rocket is in the flow (the fuller model has no wind; the windowed linear model "
+    "of assess has the flow as it acts)")
+"""What ``largest_angle_of_attack_rad`` measures."""
 
 
 @dataclass(frozen=True)
@@ -63,7 +110,8 @@ class SourceValidation:
                "restored_minus_linear": None if self.restored is None else self.restored - self.linear,
                "fuller_minus_linear_percent": None if self.fuller is None or not self.linear
                else 100 * (self.fuller - self.linear) / self.linear,
-               "effects": self.effects, "largest_angle_of_attack_rad": self.alpha_max}
+               "effects": self.effects, "largest_angle_of_attack_rad": self.alpha_max,
+               "modelled_assumptions": [k for k, e in self.effects.items() if e.get("modelled", True)]}
         if self.note:
             out["note"] = self.note
         return out
@@ -82,7 +130,11 @@ class Validation:
     def to_dict(self) -> dict:
         return {"rocket": self.rocket, "assumptions": dict(ASSUMPTIONS),
                 "sources": {k: s.to_dict() for k, s in self.sources.items()}, "verdict": self.verdict,
-                "largest_angle_of_attack_rad": self.largest_angle_of_attack, "notes": self.notes}
+                "largest_angle_of_attack_rad": self.largest_angle_of_attack,
+                "angle_of_attack_basis": ANGLE_OF_ATTACK_BASIS,
+                "not_modelled": {k: e["reason"] for s in self.sources.values() for k, e in s.effects.items()
+                                 if not e.get("modelled", True)},
+                "notes": self.notes}
 
 
 def _cases(rocket, assessment):
@@ -133,6 +185,47 @@ def _cases(rocket, assessment):
     return cases
 
 
+def fly_to_range(model, speed, theta1, thetadot1, X, parameters=None, record=False):
+    """:func:`~rocket_sym.numeric.full.integrate` to the range X, with a thrust throughout cut after X.
+
+    A thrust that never stops makes the integrator's last piece open-ended, and its bound of the yaw
+    frequency (for the step rule) then takes the speed reached after a minute of thrust: far more steps
+    than a flight to X needs.  The same flight with the (constant) thrust stopping at a time t_c after
+    every case has passed X is the same flight up to X.  t_c is 1.5 times the time to X of the slowest
+    case without drag or gravity, (√(V₁² + 2aX) − V₁)/a with a = T/M (a bound for the step rule only, not
+    a model equation), doubled until every case ends before it (checked, so the cut never shows).
+
+    Parameters
+    ----------
+    model : FullModel
+    speed, theta1, thetadot1 : array_like
+        As for :func:`~rocket_sym.numeric.full.integrate`.
+    X : float
+        The range, m.
+    parameters : numpy.ndarray, optional
+    record : bool
+
+    Returns
+    -------
+    FullFlight
+    """
+    if model.thrust_curve is not None or math.isfinite(model.t_b):
+        return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters, record=record)
+    i_tb = PARAMETER_NAMES.index("t_b")
+    p = np.tile(model.vector(), (np.size(speed), 1)) if parameters is None else np.array(parameters, float)
+    v = float(np.min(speed))
+    a = float(np.min(p[:, PARAMETER_NAMES.index("T")] / p[:, PARAMETER_NAMES.index("M")]))
+    cut = 1.5 * ((math.sqrt(v * v + 2 * a * X) - v) / a if a > 0 else X / v)
+    for _ in range(6):
+        p[:, i_tb] = cut
+        flight = integrate(model.with_changes(t_b=cut), speed, theta1, thetadot1, end=("range", X), parameters=p,
+                           record=record)
+        if np.all(flight.t < cut):
+            return flight
+        cut *= 2
+    raise ArithmeticError(f"the flights did not reach x = {X} m within {cut / 2:.4g} s")
+
+
 def _fly(model, cases, angles=False):
     """Fly every case and the nominal flights: {(source, label): (y, alpha_max or None, X)} and nominal y."""
     flights = [(src, *c) for src, group in cases.items() for c in group]
@@ -146,13 +239,13 @@ def _fly(model, cases, angles=False):
         rate = np.array([f[5] for f in here] + [0.0])
         params = np.tile(base, (len(here) + 1, 1))
         params[:, i_eps] = [f[6] for f in here] + [0.0]
-        out = integrate(model, speeds, theta, rate, end=("range", X), parameters=params)
+        out = fly_to_range(model, speeds, theta, rate, X, parameters=params)
         nominal[X] = float(out.y[-1])
         for j, f in enumerate(here):
             alpha = None
             if angles:  # the flight sampled along, for its largest angle of attack
-                alpha = float(integrate(model, speeds[j], theta[j], rate[j], end=("range", X),
-                                        parameters=params[j:j + 1], record=True).alpha_max[0])
+                alpha = float(fly_to_range(model, speeds[j:j + 1], theta[j], rate[j], X, parameters=params[j:j + 1],
+                                           record=True).alpha_max[0])
             results[(f[0], f[1])] = (float(out.y[j]), alpha, X)
     return results, nominal
 
@@ -204,6 +297,8 @@ def validate(rocket) -> Validation:
     configs.update({k: restore(model, k) for k in ASSUMPTIONS})
     values = {}
     for name, m in configs.items():
+        if name in ASSUMPTIONS and m == model:
+            continue  # not modelled for this rocket: nothing to fly
         results, nominal = _fly(m, cases, angles=name == "fuller")
         values[name] = {s: _mils(s, cases, results, nominal, dv) for s in cases}
     sources = {}
@@ -215,12 +310,11 @@ def validate(rocket) -> Validation:
         fuller, alpha = values["fuller"][e.id]
         effects = {}
         for key in ASSUMPTIONS:
-            restored_value = values[key][e.id][0]
             if configs[key] == model:
-                effects[key] = {"mils": 0.0, "percent": 0.0, "note": "already the report's for this rocket"}
+                effects[key] = not_modelled(key)
                 continue
-            effect = fuller - restored_value
-            effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None}
+            effect = fuller - values[key][e.id][0]
+            effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None, "modelled": True}
         sources[e.id] = SourceValidation(e.id, e.title, e.mils, fuller, values["restored"][e.id][0], effects, alpha)
     largest = max((s.alpha_max for s in sources.values() if s.alpha_max is not None), default=0.0)
     return Validation(rocket.name, sources, notes, _verdict(sources), largest)
@@ -237,8 +331,9 @@ def _verdict(sources) -> str:
     lines.append(f"the linear theory is within 5 % of the fuller model on {len(within)} of {len(compared)} "
                  f"error sources; the largest difference is {off:+.1f} % ({worst.id})")
     for s in compared:
-        if abs(s.fuller / s.linear - 1) > 0.05 and s.effects:
-            key, effect = max(s.effects.items(), key=lambda kv: abs(kv[1]["mils"]))
+        modelled = {k: e for k, e in s.effects.items() if e["mils"] is not None}
+        if abs(s.fuller / s.linear - 1) > 0.05 and modelled:
+            key, effect = max(modelled.items(), key=lambda kv: abs(kv[1]["mils"]))
             lines.append(f"{s.id}: linear {s.linear:.3g} mils, fuller {s.fuller:.3g} mils; the largest single "
                          f"cause is {ASSUMPTIONS[key]} ({effect['mils']:+.3g} mils)")
     return "; ".join(lines)
