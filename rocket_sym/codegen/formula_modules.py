@@ -16,7 +16,7 @@ from __future__ import annotations
 from rocket_sym.codegen.names import function_name
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
-__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module",
+__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "fuller_module",
            "PARAMETER_FUNCTIONS", "WINDOW_FUNCTIONS"]
 
 WINDOW_FUNCTIONS = ("cross_flow_w_hat", "cross_flow_window_length", "gust_w_hat", "gust_window_length",
@@ -97,3 +97,29 @@ def rocket_options_module():
     ``epsilon_from_misalignment(L, delta_T, l_N)``, ``C_M_alpha_from_margin(C_N_alpha, h_s)``."""
     return cached_numpy_module("rocket_options", _rocket_options,
                                expected=("epsilon_from_misalignment", "C_M_alpha_from_margin"))
+
+
+FULLER_FUNCTIONS = ("isa_temperature", "isa_density", "isa_altitude", "isa_stratosphere_density",
+                    "isa_stratosphere_altitude", "speed_of_sound", "mach_segment_intercept", "mach_segment_slope")
+"""Functions of :func:`fuller_module`."""
+
+
+def _fuller():
+    from rocket_sym.symbolic.atmosphere import atmosphere_formulas
+    from rocket_sym.symbolic.full import mach_table_formulas
+
+    return _formulas([*atmosphere_formulas(), *mach_table_formulas()], str)
+
+
+def fuller_module():
+    """The generated NumPy module of the fuller model's inputs: the standard atmosphere and a Mach table's segment.
+
+    Returns
+    -------
+    types.ModuleType
+        :func:`rocket_sym.symbolic.atmosphere.atmosphere_formulas` (``isa_temperature(h_alt)``,
+        ``isa_density(h_alt)``, ``isa_altitude(rho_a)``, the stratosphere's two, ``speed_of_sound(T_air)``;
+        SI) and :func:`rocket_sym.symbolic.full.mach_table_formulas` (``mach_segment_intercept``,
+        ``mach_segment_slope`` of ``C_k, C_k1, Ma_k, Ma_k1``).
+    """
+    return cached_numpy_module("fuller", _fuller, expected=FULLER_FUNCTIONS)

@@ -14,6 +14,15 @@ speed bounded by all the impulse so far on the lightest mass), so the generator'
 radian) serves any rocket.  A flight to a range X ends in the piece where x passes X: the time to X from the
 piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``.
 
+**Mach tables.** A coefficient given as a table of the Mach number Ma = V/a_s is piecewise linear in Ma:
+on one segment of the table it is C₀ + (dC/dMa) Ma, and the generated system takes C₀ and dC/dMa as
+parameters (:func:`rocket_sym.symbolic.full.derive_mach_table`), so the table is data, not code: one
+compiled integrator serves every table.  A piece of flight ends where Ma reaches a point of the table
+(found by regula falsi on the time, to ``MACH_TOLERANCE``) and the next piece takes the next segment's
+line: no integration step straddles a kink of the table, and the fixed-step scheme keeps its order.
+Outside the table the end values hold; the flight's Mach range is returned (``mach_min``, ``mach_max``)
+so that a caller can say so.
+
 Examples
 --------
 >>> model = FullModel.report(M=8.39, I=1.016, L=1.28, A=3.83e-3, D=0.0699, T=5783.0, C_N_alpha=8.0,
@@ -70,7 +79,8 @@ class FullModel:
     delta : float
         Dive angle below the horizon at launch, rad; the yaw plane is vertical, y up.
     a_s : float
-        Speed of sound, m/s (used by Mach tables only).
+        Speed of sound, m/s (the Mach number V/a_s of the tables; from the atmosphere at launch,
+        :mod:`rocket_sym.numeric.atmosphere`).
     s_m : float
         1: the mass falls with the propellant burnt; 0: constant mass (assumption 5).
     T : float
@@ -83,7 +93,8 @@ class FullModel:
         ``(times_s, flows_kg_per_s)``: the propellant flow the mass loses, when it is not η T(t) (the
         thrust continued beyond burnout while the propellant is spent).
     C_N_alpha_table, C_M_alpha_table, C_D_table : tuple or None
-        ``(mach_numbers, values)``; None: the constants.
+        ``(mach_numbers, values)``: piecewise linear in Ma = V/a_s, held at the end values outside the
+        table; None: the constant of the same name (which the linear theory uses).
     """
 
     rho_a: float
@@ -170,6 +181,10 @@ class FullModel:
             return float(max(self.thrust_curve[1]))
         return self.T
 
+    def has_mach_tables(self) -> bool:
+        """Whether any coefficient is given as a table of the Mach number."""
+        return any(t is not None for t in (self.C_N_alpha_table, self.C_M_alpha_table, self.C_D_table))
+
     def largest_C_M_alpha(self) -> float:
         """The largest C_Mα, constant or over the table."""
         if self.C_M_alpha_table is not None:
@@ -207,6 +222,9 @@ class FullFlight:
     steps : dict or None
         With ``record=True``: ``t, x, y, vx, vy, theta, q, m`` of the first case at launch and after every
         integration step (arrays).
+    mach_min, mach_max : numpy.ndarray or None
+        The smallest and largest Mach number V/a_s of each flight at the ends of its pieces (and, for the
+        first flight with ``record=True``, over its samples).
     """
 
     t: np.ndarray
@@ -219,6 +237,8 @@ class FullFlight:
     m: np.ndarray
     alpha_max: np.ndarray | None
     steps: dict | None = None
+    mach_min: np.ndarray | None = None
+    mach_max: np.ndarray | None = None
 
     @property
     def speed(self) -> np.ndarray:
@@ -239,11 +259,17 @@ class FullFlight:
 
 
 _GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
-_GENERATOR_CONSTANTS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "C_M_q", "M", "I",
+_GENERATOR_CONSTANTS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "a_s", "C_M_q", "M", "I",
                         "kappa_I", "eta", "r_e", "g", "delta", "s_m")
+_COEFFICIENTS = (("C_N_alpha", "dC_N_dMa"), ("C_M_alpha", "dC_M_dMa"), ("C_D", "dC_D_dMa"))
 NEWTON_TOLERANCE = 1e-11
 """Relative tolerance on the range at the end of a flight to a range (Newton on the last piece's time)."""
 NEWTON_ITERATIONS = 12
+MACH_TOLERANCE = 1e-12
+"""Tolerance on the Mach number where a flight crosses a point of a Mach table (the piece ends there)."""
+MACH_ITERATIONS = 40
+MAX_MACH_CROSSINGS = 64
+"""Crossings of table points allowed within one piece of thrust (a flight oscillating about a point)."""
 
 
 def _piece(curve, t0, t1):
@@ -257,9 +283,52 @@ def _piece(curve, t0, t1):
     return values[k] - slope * times[k], slope
 
 
-def _pieces_params(model: FullModel, p, t0, t1):
+class _MachTable:
+    """The model's Mach tables on their common points: per segment j (−1 below, n − 1 above) C₀ and dC/dMa.
+
+    Each table is piecewise linear on the union of the tables' points (np.interp there is exact), and
+    held at its end values outside (dC/dMa = 0); the lines come from the generated
+    ``mach_segment_intercept`` and ``mach_segment_slope`` (:func:`rocket_sym.symbolic.full.derive_mach_table`).
+    """
+
+    def __init__(self, model: "FullModel"):
+        from rocket_sym.codegen.formula_modules import fuller_module
+
+        tables = {"C_N_alpha": model.C_N_alpha_table, "C_M_alpha": model.C_M_alpha_table, "C_D": model.C_D_table}
+        tables = {k: (np.asarray(v[0], float), np.asarray(v[1], float)) for k, v in tables.items() if v is not None}
+        self.points = np.unique(np.concatenate([mach for mach, _ in tables.values()]))
+        generated = fuller_module()
+        self.lines = {}
+        for name, (mach, values) in tables.items():
+            at = np.interp(self.points, mach, values)
+            ends = dict(C_k=at[:-1], C_k1=at[1:], Ma_k=self.points[:-1], Ma_k1=self.points[1:])
+            self.lines[name] = (np.concatenate([[at[0]], generated.mach_segment_intercept(**ends), [at[-1]]]),
+                                np.concatenate([[0.0], generated.mach_segment_slope(**ends), [0.0]]))
+
+    def segment(self, mach):
+        """The segment of each Mach number: −1 below the first point, n − 1 at or above the last."""
+        return np.searchsorted(self.points, mach, side="right") - 1
+
+    def bounds(self, segment):
+        """Lower and upper Mach number of each segment (±inf outside the table)."""
+        padded = np.concatenate([[-np.inf], self.points, [np.inf]])
+        return padded[segment + 1], padded[segment + 2]
+
+    def parameters(self, segment) -> dict:
+        """C₀ and dC/dMa of each tabulated coefficient on the given segments."""
+        out = {}
+        for (name, slope_name) in _COEFFICIENTS:
+            if name in self.lines:
+                out[name], out[slope_name] = (a[segment + 1] for a in self.lines[name])
+        return out
+
+
+def _pieces_params(model: FullModel, p, t0, t1, table=None, segment=None):
     """The generator's parameters (arrays over the cases) for the piece (t0, t1) of the flight."""
     params = {n: p[:, PARAMETER_NAMES.index(n)] for n in _GENERATOR_CONSTANTS}
+    params.update({slope: np.zeros(len(p)) for _, slope in _COEFFICIENTS})
+    if table is not None:
+        params.update(table.parameters(segment))
     if model.thrust_curve is not None:
         T0, T1 = _piece(model.thrust_curve, t0, t1)
         thrust = (np.full(len(p), T0), np.full(len(p), T1))
@@ -296,6 +365,53 @@ def _omega(model, wave, v_launch, m_min, t_end):
     """A bound of the yaw frequency (rad/s) up to ``t_end``: all the impulse so far on the lightest mass."""
     v_bound = v_launch + model.impulse(t_end) / max(m_min, 1e-300) + model.g * t_end
     return max(wave * v_bound, 1e-6)
+
+
+def _subset(params, mask):
+    return {k: v[mask] for k, v in params.items()}
+
+
+def _to_range(params, omega, tc, zc, value, limit):
+    """Newton on the time from tc to x = ``value`` (ẋ is the derivative), at most ``limit``: (dt, state)."""
+    dt = np.maximum((value - zc[0]) / zc[2], 0.0)
+    for _ in range(NEWTON_ITERATIONS):
+        dt = np.minimum(dt, limit)
+        z_try = _run(params, omega, tc, zc, dt)
+        miss = z_try[0] - value
+        if np.all(np.abs(miss) <= NEWTON_TOLERANCE * value):
+            return dt, z_try
+        dt = dt - miss / z_try[2]
+    raise ArithmeticError(f"the end at x = {value} m was not found in {NEWTON_ITERATIONS} iterations")
+
+
+def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
+    """The time from tc where the Mach number V/a_s reaches ``boundary`` within (0, dt_end): (dt, state).
+
+    Regula falsi with the Illinois modification on the bracket [0, dt_end] (Ma − boundary changes sign on
+    it); the flight's Mach number with the segment's own coefficients is smooth in the time.
+    """
+    lo, hi = np.zeros_like(dt_end), dt_end.copy()
+    f_lo = np.hypot(zc[2], zc[3]) / a_s - boundary
+    f_hi = mach_end - boundary
+    side = np.zeros(dt_end.size, int)
+    dt, z_try = hi.copy(), None
+    for _ in range(MACH_ITERATIONS):
+        dt = np.clip(hi - f_hi * (hi - lo) / (f_hi - f_lo), lo, hi)
+        z_try = _run(params, omega, tc, zc, dt)
+        f = np.hypot(z_try[2], z_try[3]) / a_s - boundary
+        if np.all(np.abs(f) <= MACH_TOLERANCE):
+            return dt, z_try
+        low_side = np.sign(f) == np.sign(f_lo)
+        # Illinois: halve the function value kept at the end that stays twice in a row.
+        f_hi = np.where(low_side & (side == 1), f_hi / 2, f_hi)
+        f_lo = np.where(~low_side & (side == -1), f_lo / 2, f_lo)
+        lo, f_lo = np.where(low_side, dt, lo), np.where(low_side, f, f_lo)
+        hi, f_hi = np.where(low_side, hi, dt), np.where(low_side, f_hi, f)
+        side = np.where(low_side, 1, -1)
+    raise ArithmeticError(f"the crossing of Mach {float(boundary[0]):.6g} was not found in {MACH_ITERATIONS} "
+                          "iterations")
+
+
 def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 1000.0), parameters=None,
               record=False):
     """Integrate flights of the fuller model from launch to a range or a time.
@@ -340,11 +456,10 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
         raise InputError("speed (the launching speed V1) must be finite and > 0 m/s")
     n = speed.size
     p = np.tile(model.vector(), (n, 1)) if parameters is None else np.asarray(parameters, float).reshape(n, -1)
-    if any(t is not None for t in (model.C_N_alpha_table, model.C_M_alpha_table, model.C_D_table)):
-        raise InputError("Mach-number tables are derived (rocket_sym.symbolic.full.specialise) but the generated "
-                         "integrator takes constant coefficients: give C_Nα, C_Mα, C_D as numbers")
+    table = _MachTable(model) if model.has_mach_tables() else None
     z = np.vstack([np.zeros(n), np.zeros(n), speed.ravel(), np.zeros(n), theta1.ravel(), thetadot1.ravel(),
                    p[:, PARAMETER_NAMES.index("M")]])
+    a_s = p[:, PARAMETER_NAMES.index("a_s")]
     wave = math.sqrt(max(model.largest_C_M_alpha(), 0.0) * model.rho_a * model.A * model.D
                      / (2 * max(model.smallest_inertia(), 1e-300)))  # rad of yaw phase per metre
     m_min = model.M - model.mass_lost()
@@ -352,55 +467,66 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
     trace = [np.concatenate([[0.0], z[:, 0]])] if record else None
     t_now = np.zeros(n)
     done = np.zeros(n, bool)
+    mach = speed.ravel() / a_s
+    segment = table.segment(mach) if table is not None else None
+    mach_range = [mach.copy(), mach.copy()]
     breaks = [b for b in model.breakpoints() if kind == "range" or b < value]
     pieces = list(zip([0.0] + breaks, breaks + [value if kind == "time" else math.inf]))
     for t0, t1 in pieces:
-        active = np.flatnonzero(~done)
-        if not active.size:
-            break
-        params = _pieces_params(model, p[active], t0, t1)
         last = not math.isfinite(t1)
-        omega = np.full(active.size, _omega(model, wave, v_launch, m_min, t1 if not last else t0 + 60.0))
-        zc = z[:, active]
-        if not last:
-            z_end = _run(params, omega, np.full(active.size, t0), zc, np.full(active.size, t1 - t0))
-            crossing = (z_end[0] >= value) if kind == "range" else np.zeros(active.size, bool)
-            keep = ~crossing
-            if record and active[0] == 0 and keep[0]:
-                _run(params, omega[:1], np.full(1, t0), zc[:, :1], np.full(1, t1 - t0), trace)
-            z[:, active[keep]] = z_end[:, keep]
-            t_now[active[keep]] = t1
-            if not crossing.any():
-                continue
-            which = active[crossing]
-            params = {k: v[crossing] for k, v in params.items()}
-            omega = omega[crossing]
-            zc = zc[:, crossing]
-        else:
-            which = active
-        # The flight reaches x = value in this piece: Newton on the time from the piece's start.
-        dt = np.maximum((value - zc[0]) / zc[2], 0.0)
-        limit = (t1 - t0) if not last else math.inf
-        for _ in range(NEWTON_ITERATIONS):
-            dt = np.minimum(dt, limit)
-            z_try = _run(params, omega, np.full(which.size, t0), zc, dt)
-            miss = z_try[0] - value
-            if np.all(np.abs(miss) <= NEWTON_TOLERANCE * value):
+        omega_piece = _omega(model, wave, v_launch, m_min, t1 if not last else t0 + 60.0)
+        pending = ~done
+        for _ in range(MAX_MACH_CROSSINGS):
+            idx = np.flatnonzero(pending)
+            if not idx.size:
                 break
-            dt = dt - miss / z_try[2]
+            params = _pieces_params(model, p[idx], t0, t1, table, None if table is None else segment[idx])
+            omega = np.full(idx.size, omega_piece)
+            zc, tc = z[:, idx], t_now[idx]
+            if last:
+                dt, z_end = np.full(idx.size, math.inf), np.empty_like(zc)
+                reach = np.ones(idx.size, bool)
+            else:
+                dt = t1 - tc
+                z_end = _run(params, omega, tc, zc, dt)
+                reach = (z_end[0] >= value) if kind == "range" else np.zeros(idx.size, bool)
+            if reach.any():  # the flight reaches x = value in this piece
+                dt[reach], z_end[:, reach] = _to_range(_subset(params, reach), omega[reach], tc[reach],
+                                                       zc[:, reach], value, dt[reach])
+            crossing = np.zeros(idx.size, bool)
+            if table is not None:
+                mach_end = np.hypot(z_end[2], z_end[3]) / a_s[idx]
+                low, high = table.bounds(segment[idx])
+                up, down = mach_end > high + MACH_TOLERANCE, mach_end < low - MACH_TOLERANCE
+                crossing = up | down
+                if crossing.any():  # end the piece where Ma reaches the table's point: no step on a kink
+                    boundary = np.where(up, high, low)[crossing]
+                    dt[crossing], z_end[:, crossing] = _to_mach(
+                        _subset(params, crossing), omega[crossing], tc[crossing], zc[:, crossing], dt[crossing],
+                        mach_end[crossing], boundary, a_s[idx][crossing])
+                    segment[idx[crossing]] += np.where(up, 1, -1)[crossing]
+                    reach &= ~crossing
+            if record and idx[0] == 0:
+                _run(_subset(params, slice(0, 1)), omega[:1], tc[:1], zc[:, :1], dt[:1], trace)
+            z[:, idx] = z_end
+            t_now[idx] = np.where(crossing | reach, tc + dt, t1)
+            done[idx[reach]] = True
+            pending[idx[~crossing]] = False
+            speed_now = np.hypot(z_end[2], z_end[3]) / a_s[idx]
+            mach_range[0][idx] = np.minimum(mach_range[0][idx], speed_now)
+            mach_range[1][idx] = np.maximum(mach_range[1][idx], speed_now)
         else:
-            raise ArithmeticError(f"the end at x = {value} m was not found in {NEWTON_ITERATIONS} iterations")
-        if record and which[0] == 0:
-            _run(params, omega[:1], np.full(1, t0), zc[:, :1], dt[:1], trace)
-        z[:, which] = z_try
-        t_now[which] = t0 + dt
-        done[which] = True
-        if not last and done.all():
+            raise ArithmeticError(f"more than {MAX_MACH_CROSSINGS} crossings of the Mach table's points in one "
+                                  f"piece of thrust ({t0:.6g} s to {t1:.6g} s)")
+        if done.all():
             break
     alpha_max = steps = None
     if record:
         rows = np.array(trace)
         steps = {name: rows[:, i] for i, name in enumerate(("t", "x", "y", "vx", "vy", "theta", "q", "m"))}
         alpha_max = np.array([np.max(np.abs(rows[:, 5] - np.arctan(rows[:, 4] / rows[:, 3])))])
+        first = np.hypot(rows[:, 3], rows[:, 4]) / a_s[0]
+        mach_range[0][0] = min(mach_range[0][0], first.min())
+        mach_range[1][0] = max(mach_range[1][0], first.max())
     return FullFlight(t=t_now, x=z[0], y=z[1], vx=z[2], vy=z[3], theta=z[4], q=z[5], m=z[6], alpha_max=alpha_max,
-                      steps=steps)
+                      steps=steps, mach_min=mach_range[0], mach_max=mach_range[1])

@@ -52,7 +52,7 @@ from rocket_sym.symbolic.linearise import linearise
 from rocket_sym.symbolic.motion import derive_motion
 from rocket_sym.symbolic.quantities import FUNCTION_LATEX, S, t, theta_t, x_t, y_t
 
-__all__ = ["FullSystem", "generator_system", "GENERATOR_PARAMETERS", "GENERATOR_STATES", "derive_full", "full_system", "specialise", "check_units", "FUNCTIONS", "STATES",
+__all__ = ["FullSystem", "generator_system", "derive_mach_table", "mach_table_formulas", "MACH_TABLE_ORDER", "GENERATOR_PARAMETERS", "GENERATOR_STATES", "derive_full", "full_system", "specialise", "check_units", "FUNCTIONS", "STATES",
            "PARAMETERS", "FORMS", "linear_limit"]
 
 SECTION = "The fuller planar equations (beyond assumptions 2-7)"
@@ -435,8 +435,79 @@ def specialise(system: FullSystem, thrust=None, C_N_alpha=None, C_M_alpha=None, 
     return FullSystem(system.independent, system.states, system.parameters, tuple(rhs), system.x)
 
 
-GENERATOR_PARAMETERS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "C_M_q", "M", "I",
-                        "kappa_I", "eta", "r_e", "g", "delta", "s_m", "T0", "T1", "mu0", "mu1", "omega_s")
+MACH_TABLE_ORDER = ("mach_segment",)
+"""Ids of :func:`derive_mach_table`."""
+
+
+@lru_cache(maxsize=None)
+def _mach_segment():
+    """A table's piecewise-linear interpolant on one segment, collected in Ma: C₀ + (dC/dMa) Ma."""
+    between = S.C_k + (S.C_k1 - S.C_k) * (S.Ma - S.Ma_k) / (S.Ma_k1 - S.Ma_k)
+    slope = sp.simplify(sp.diff(between, S.Ma))
+    intercept = sp.factor(sp.simplify(between.subs(S.Ma, 0)))
+    line = S.C_0 + S.dC_dMa * S.Ma
+    if sp.simplify(between - line.subs({S.C_0: intercept, S.dC_dMa: slope})) != 0:
+        raise ArithmeticError("the segment's line is not the interpolant")
+    return between, intercept, slope, line
+
+
+def derive_mach_table() -> dict[str, Derived]:
+    """How a Mach-number table enters the generated integrator: one segment at a time, linear in Ma.
+
+    Between two points of a table the coefficient is C_k + (C_{k+1} − C_k)(Ma − Ma_k)/(Ma_{k+1} − Ma_k),
+    which is C₀ + (dC/dMa) Ma: the generator's system (:func:`generator_system`) takes C₀ and dC/dMa of
+    each coefficient as parameters, and the integrator (:mod:`rocket_sym.numeric.full`) ends a piece of
+    flight where Ma crosses a point of the table, so that no step straddles a kink.
+
+    Returns
+    -------
+    dict of str to Derived
+        ``mach_segment``.
+
+    Examples
+    --------
+    >>> derive_mach_table()["mach_segment"].equation.rhs
+    C_0 + Ma*dC_dMa
+    """
+    between, intercept, slope, line = _mach_segment()
+    eq = sp.Eq(S.C_Ma, line)
+    return {"mach_segment": Derived(
+        "mach_segment", "A Mach-number table on one segment, as the integrator takes it", eq, S.C_Ma,
+        (Step("linear between the table's points k and k + 1 (held at the end values outside the table)",
+              sp.Eq(S.C_Ma, between)),
+         Step("its slope", sp.Eq(S.dC_dMa, slope)),
+         Step("its line extended to Ma = 0", sp.Eq(S.C_0, intercept)),
+         Step("collected in Ma: the parameters C₀, dC/dMa of one piece of the generated integrator", eq)),
+        SECTION)}
+
+
+def mach_table_formulas() -> list:
+    """``mach_segment_intercept`` (C₀) and ``mach_segment_slope`` (dC/dMa) of a segment, for generation.
+
+    Returns
+    -------
+    list of rocket_sym.symbolic.formulas.FormulaRecord
+        Both of the arguments ``(C_k, C_k1, Ma_k, Ma_k1)``.
+
+    Examples
+    --------
+    >>> [r.name for r in mach_table_formulas()]
+    ['mach_segment_intercept', 'mach_segment_slope']
+    """
+    from rocket_sym.symbolic.formulas import FormulaRecord
+    from rocket_sym.symbolic.quantities import latex
+
+    _, intercept, slope, _ = _mach_segment()
+    arguments = (S.C_k, S.C_k1, S.Ma_k, S.Ma_k1)
+    return [FormulaRecord("mach_segment_intercept", arguments, intercept, "C₀ of a table's segment (mach_segment).",
+                          latex(sp.Eq(S.C_0, intercept))),
+            FormulaRecord("mach_segment_slope", arguments, slope, "dC/dMa of a table's segment (mach_segment).",
+                          latex(sp.Eq(S.dC_dMa, slope)))]
+
+
+GENERATOR_PARAMETERS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "dC_N_dMa", "dC_M_dMa",
+                        "dC_D_dMa", "a_s", "C_M_q", "M", "I", "kappa_I", "eta", "r_e", "g", "delta", "s_m", "T0", "T1",
+                        "mu0", "mu1", "omega_s")
 """Parameters of the generator's form (:func:`generator_system`), in order."""
 
 GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
@@ -449,7 +520,8 @@ def generator_system():
 
     One piece of a flight between two breakpoints of the thrust: there T(t) = T₀ + T₁ t and the propellant
     flow μ(t) = μ₀ + μ₁ t are linear (every piece of a piecewise-linear curve; the constant thrust before
-    and after burnout), the coefficients constant.  The time is scaled, τ = ω_s t, by a rate ω_s at least
+    and after burnout), and each coefficient is linear in the Mach number V/a_s, C₀ + (dC/dMa) Ma (one
+    segment of a table, :func:`derive_mach_table`; dC/dMa = 0 for a constant).  The time is scaled, τ = ω_s t, by a rate ω_s at least
     the yaw frequency over the piece, τ = 1 + ω_s t (τ > 0 from launch), so that the yaw phase advances by
     at most about one radian per unit of τ and the generator's step rule in ξ = x + 2τ with x = τ serves
     every rocket; a piece of Δt seconds is a ``distance`` of ω_s Δt.
@@ -469,8 +541,11 @@ def generator_system():
     time_form = full_system("time")
     T0, T1, mu0, mu1 = sp.symbols("T0 T1 mu0 mu1", real=True)
     omega_s = sp.Symbol("omega_s", positive=True)
+    # On one segment of a Mach table each coefficient is C₀ + (dC/dMa) Ma (derive_mach_table); without a
+    # table dC/dMa = 0 and C₀ is the constant.
     pieces = {thrust_of: lambda a: T0 + T1 * a, mass_flow_of: lambda a: mu0 + mu1 * a,
-              C_N_of: lambda a: S.C_N_alpha, C_M_of: lambda a: S.C_M_alpha, C_D_of: lambda a: S.C_D}
+              C_N_of: lambda a: S.C_N_alpha + S.dC_N_dMa * a, C_M_of: lambda a: S.C_M_alpha + S.dC_M_dMa * a,
+              C_D_of: lambda a: S.C_D + S.dC_D_dMa * a}
     states = tuple(sp.Symbol(n, real=True) for n in GENERATOR_STATES)
     rename = dict(zip(time_form.states, states))
     rhs = []
@@ -478,7 +553,7 @@ def generator_system():
         expr = expr.replace(lambda n: isinstance(n, sp.Function) and n.func in pieces,
                             lambda n: pieces[n.func](n.args[0]))
         rhs.append((expr.subs(rename, simultaneous=True) / omega_s).subs(t, (tau - 1) / omega_s))
-    named = {**{n: getattr(S, n) for n in PARAMETERS if hasattr(S, n)},
+    named = {**{n: getattr(S, n) for n in (*PARAMETERS, "dC_N_dMa", "dC_M_dMa", "dC_D_dMa")},
              "T0": T0, "T1": T1, "mu0": mu0, "mu1": mu1, "omega_s": omega_s}
     parameters = tuple(named[n] for n in GENERATOR_PARAMETERS)
     return GeneratorSystem("full", tau, states, parameters, tuple(rhs), tau)

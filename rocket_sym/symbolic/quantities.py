@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from types import SimpleNamespace
 
 import sympy as sp
-from sympy.physics.units import Dimension, length, mass, time
+from sympy.physics.units import Dimension, length, mass, temperature, time
 from sympy.printing.latex import LatexPrinter
 
 __all__ = [
@@ -285,6 +285,37 @@ _DECLARED = [
     _q("t_b", "t_b", "t_b", time, "burning time, from launch to burnout", "fuller model"),
     _q("m_p", "m_p", "m_p", mass, "mass of the propellant burnt from launch to burnout", "fuller model"),
     _q("I_b", "I_b", "I_b", mass * length**2, "transverse inertia at burnout", "fuller model"),
+    _q("dC_N_dMa", "dC_Nα/dMa", r"\frac{d C_{N_\alpha}}{d \mathrm{Ma}}", DIMENSIONLESS,
+       "slope of C_Nα with the Mach number on one segment of a table", "fuller model", sign="real"),
+    _q("dC_M_dMa", "dC_Mα/dMa", r"\frac{d C_{M_\alpha}}{d \mathrm{Ma}}", DIMENSIONLESS,
+       "slope of C_Mα with the Mach number on one segment of a table", "fuller model", sign="real"),
+    _q("dC_D_dMa", "dC_D/dMa", r"\frac{d C_D}{d \mathrm{Ma}}", DIMENSIONLESS,
+       "slope of C_D with the Mach number on one segment of a table", "fuller model", sign="real"),
+    _q("C_Ma", "C(Ma)", r"C(\mathrm{Ma})", DIMENSIONLESS, "a coefficient (C_Nα, C_Mα or C_D) at the Mach number Ma",
+       "fuller model", sign="real"),
+    _q("Ma_k", "Ma_k", r"\mathrm{Ma}_k", DIMENSIONLESS, "Mach number of a table's point k", "fuller model"),
+    _q("Ma_k1", "Ma_k+1", r"\mathrm{Ma}_{k+1}", DIMENSIONLESS, "Mach number of a table's point k + 1",
+       "fuller model"),
+    _q("C_k", "C_k", "C_k", DIMENSIONLESS, "a coefficient's value at a table's point k", "fuller model", sign="real"),
+    _q("C_k1", "C_k+1", "C_{k+1}", DIMENSIONLESS, "a coefficient's value at a table's point k + 1", "fuller model",
+       sign="real"),
+    _q("C_0", "C_0", "C_0", DIMENSIONLESS, "a coefficient's segment line extended to Ma = 0", "fuller model",
+       sign="real"),
+    _q("dC_dMa", "dC/dMa", r"\frac{dC}{d\mathrm{Ma}}", DIMENSIONLESS, "a coefficient's slope on a table's segment",
+       "fuller model", sign="real"),
+    # --- the standard atmosphere at launch (ISA troposphere and lower stratosphere; symbolic/atmosphere.py) ---
+    _q("h_alt", "h_a", "h_a", length, "altitude of the launch above mean sea level", "Atmosphere", sign="real"),
+    _q("T_air", "T_a", "T_a", temperature, "air temperature at launch", "Atmosphere"),
+    _q("p_air", "p_a", "p_a", mass / (length * time**2), "air pressure at launch", "Atmosphere"),
+    _q("T_0", "T_0", "T_0", temperature, "ISA sea-level temperature, 288.15 K", "Atmosphere"),
+    _q("p_0", "p_0", "p_0", mass / (length * time**2), "ISA sea-level pressure, 101325 Pa", "Atmosphere"),
+    _q("L_T", "L_T", "L_T", temperature / length, "ISA temperature lapse rate of the troposphere, 0.0065 K/m",
+       "Atmosphere"),
+    _q("R_air", "R_a", "R_a", length**2 / (time**2 * temperature), "specific gas constant of dry air, 287.05287 J/(kg K)",
+       "Atmosphere"),
+    _q("g_0", "g_0", "g_0", length / time**2, "standard gravity of the ISA, 9.80665 m/s²", "Atmosphere"),
+    _q("gamma_air", "γ_a", r"\gamma_a", DIMENSIONLESS, "ratio of specific heats of air, 1.4", "Atmosphere"),
+    _q("h_11", "h_11", "h_{11}", length, "ISA tropopause altitude, 11000 m", "Atmosphere"),
     # --- beyond the report: the cross flow and the gust as forcing terms of (21)-(22) (issue 11) ---
     _q("w", "w", "w", length / time,
        "lateral velocity of the air (cross flow or gust) where the rocket is", "Forcing by the air",
