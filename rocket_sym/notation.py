@@ -208,9 +208,15 @@ ROCKET_FIELDS = (
 
 LAUNCH_FIELDS = (
     _field("speed", "V₁", "V_1", "[length]/[time]", "m/s", "a speed", '"450 knot"', required=False),
-    _field("air_density", "ρ_a", "rho_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
+    _field("air_density", "ρ_a", "rho_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"',
+           required=False),
+    _field("altitude", "h_a", "h_alt", "[length]", "m", "an altitude above mean sea level", '"3000 ft"',
+           required=False, sign="any"),
+    _field("air_temperature", "T_a", "T_air", "[temperature]", "K", "a temperature in kelvin", '"268 K"',
+           required=False),
 )
-"""Fields of ``[launch]``."""
+"""Fields of ``[launch]``: ``air_density`` or ``altitude`` (or both); the standard atmosphere supplies the rest
+(:mod:`rocket_sym.numeric.atmosphere`)."""
 
 DISTURBANCE_FIELDS = (
     _field("aircraft_angle_of_attack", "α_A", "alpha_A", example='"0.04 rad"', **_OPTIONAL, **_ANGLE),

@@ -12,7 +12,7 @@ from rocket_sym.symbolic.quantities import QUANTITIES
 from sympy.physics.units.systems.si import dimsys_SI
 
 FIELDS = [(table, f) for table, fields in FIELD_TABLES.items() for f in fields]
-PINT_BASE = {"[mass]": "mass", "[length]": "length", "[time]": "time"}
+PINT_BASE = {"[mass]": "mass", "[length]": "length", "[time]": "time", "[temperature]": "temperature"}
 
 
 def _pint(dimension: str) -> dict:

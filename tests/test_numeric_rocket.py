@@ -14,7 +14,7 @@ from rocket_sym.errors import InputError
 from rocket_sym.numeric.rocket import load_rocket, rocket_from_dict, unit_registry
 
 DATA = files("rocket_sym.data")
-EXAMPLES = ("generic.toml", "ffar-mk4.toml", "ffar-mk4-si.toml", "zuni.toml", "hvar.toml")
+EXAMPLES = ("generic.toml", "generic-mach.toml", "ffar-mk4.toml", "ffar-mk4-si.toml", "zuni.toml", "hvar.toml")
 
 
 def generic() -> dict:

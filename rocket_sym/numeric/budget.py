@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import burnout_module
 
-__all__ = ["ASSUMPTIONS", "MASS_FRACTION_LIMIT", "SOUND_SPEED_SEA_LEVEL", "Burnout", "burnout", "Check",
+__all__ = ["ASSUMPTIONS", "MASS_FRACTION_LIMIT", "Burnout", "burnout", "Check",
            "checks", "total", "generated"]
 
 ASSUMPTIONS = {
@@ -52,9 +52,6 @@ ASSUMPTIONS = {
 
 MASS_FRACTION_LIMIT = 0.10
 """Burnt mass fraction beyond which assumption 5 (constant mass and inertia) is warned about."""
-
-SOUND_SPEED_SEA_LEVEL = 340.3
-"""m/s, ISA sea level; the Mach band 0.8-1.2 of the speed check is taken against it (lower at altitude)."""
 
 TRANSONIC = (0.8, 1.2)
 
@@ -201,13 +198,16 @@ def checks(rocket, p, burn: Burnout | None, peak_angles: dict, large_angle: floa
         "peak_angle_of_attack", (3,), worst[1], large_angle, "rad", worst[1] <= large_angle,
         f"largest angle of attack {worst[1]:.3g} rad" + (f" ({worst[0]})" if worst[0] else "")
         + f" (limit {large_angle} rad): the forces are linear in α only for small α. " + _named((3,))))
-    mach = (rocket.launch.speed / SOUND_SPEED_SEA_LEVEL, end_speed / SOUND_SPEED_SEA_LEVEL)
+    from rocket_sym.numeric.atmosphere import launch_atmosphere
+
+    a_s = launch_atmosphere(rocket.launch).speed_of_sound  # the standard atmosphere of the launch's air
+    mach = (rocket.launch.speed / a_s, end_speed / a_s)
     crosses = mach[0] < TRANSONIC[1] and mach[1] > TRANSONIC[0]
     measured = (3, 7) if burn is None else (3,)  # without a burn time the speed is that of endless thrust
     out.append(Check(
-        "speed_reached", measured, end_speed, TRANSONIC[0] * SOUND_SPEED_SEA_LEVEL, "m/s", not crosses,
+        "speed_reached", measured, end_speed, TRANSONIC[0] * a_s, "m/s", not crosses,
         f"speed from {rocket.launch.speed:.4g} m/s at launch to {end_speed:.4g} m/s at {end_label} (Mach "
-        f"{mach[0]:.2f} to {mach[1]:.2f} at sea level)" + (": through the transonic range, where C_Nα and C_Mα "
+        f"{mach[0]:.2f} to {mach[1]:.2f} at the launch's speed of sound {a_s:.4g} m/s)" + (": through the transonic range, where C_Nα and C_Mα "
                                                            "are not constants. " if crosses else ". ")
         + _named(measured)))
     return out

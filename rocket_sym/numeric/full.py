@@ -292,18 +292,30 @@ class _MachTable:
     """
 
     def __init__(self, model: "FullModel"):
-        from rocket_sym.codegen.formula_modules import fuller_module
-
         tables = {"C_N_alpha": model.C_N_alpha_table, "C_M_alpha": model.C_M_alpha_table, "C_D": model.C_D_table}
         tables = {k: (np.asarray(v[0], float), np.asarray(v[1], float)) for k, v in tables.items() if v is not None}
-        self.points = np.unique(np.concatenate([mach for mach, _ in tables.values()]))
+        self._tables = tables
+        self._lines(np.unique(np.concatenate([mach for mach, _ in tables.values()])))
+        # A point where no coefficient's line changes is no kink: the flight need not stop there (a constant
+        # table then flies exactly as the constant).
+        kink = np.zeros(self.points.size, bool)
+        for intercept, slope in self.lines.values():
+            kink |= (intercept[1:] != intercept[:-1]) | (slope[1:] != slope[:-1])
+        if not kink.all():
+            self._lines(self.points[kink])
+
+    def _lines(self, points):
+        from rocket_sym.codegen.formula_modules import fuller_module
+
         generated = fuller_module()
-        self.lines = {}
-        for name, (mach, values) in tables.items():
-            at = np.interp(self.points, mach, values)
-            ends = dict(C_k=at[:-1], C_k1=at[1:], Ma_k=self.points[:-1], Ma_k1=self.points[1:])
+        self.points, self.lines = points, {}
+        for name, (mach, values) in self._tables.items():
+            at = np.interp(points, mach, values) if points.size else np.interp([mach[0]], mach, values)
+            ends = dict(C_k=at[:-1], C_k1=at[1:], Ma_k=points[:-1], Ma_k1=points[1:])
             self.lines[name] = (np.concatenate([[at[0]], generated.mach_segment_intercept(**ends), [at[-1]]]),
                                 np.concatenate([[0.0], generated.mach_segment_slope(**ends), [0.0]]))
+            if not points.size:  # constant: one segment
+                self.lines[name] = (at[:1], np.zeros(1))
 
     def segment(self, mach):
         """The segment of each Mach number: −1 below the first point, n − 1 at or above the last."""

@@ -21,10 +21,7 @@ import math
 from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.thrust_curve import load_thrust_curve
 
-__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "full_trajectory", "SPEED_OF_SOUND"]
-
-SPEED_OF_SOUND = 340.3
-"""m/s; only Mach tables use it (the rocket file does not carry tables yet)."""
+__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "full_trajectory", "mach_coverage", "freeze_tables"]
 
 ASSUMPTIONS = {
     "2_drag": "assumption 2: no drag",
@@ -92,20 +89,101 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
             flow = (curve.times, tuple(rate * f for f in curve.thrusts))
         else:
             flow = ((0.0, t_b), (rate * T, rate * T))
+    drag_table = rocket.mach_table is not None and "drag_coefficient" in rocket.mach_table.columns
     for key, what in (("drag_coefficient", "no drag"), ("pitch_damping", "no aerodynamic damping")):
-        if key not in data:
+        if key not in data and not (key == "drag_coefficient" and drag_table):
             notes.append(f"full_model.{key} not given: {what}")
+    from rocket_sym.numeric.atmosphere import launch_atmosphere
+
+    air = launch_atmosphere(rocket.launch)
+    notes.append(f"air at launch: {air.basis}")
+    tables = _tables(rocket, air.speed_of_sound, notes)
     model = FullModel(
         rho_a=v["rho_a"], A=v["A"], D=v["D"], L=v["L"], epsilon=v["epsilon"], C_N_alpha=v["C_N_alpha"],
         C_M_alpha=v["C_M_alpha"], C_D=data.get("drag_coefficient", 0.0), C_M_q=data.get("pitch_damping", 0.0),
         M=M, I=I, kappa_I=(I - I_b) / burnt if burnt else 0.0, eta=eta, r_e=v["r_e"],
-        g=data.get("gravity", STANDARD_GRAVITY), delta=data.get("dive_angle", 0.0), a_s=SPEED_OF_SOUND,
+        g=data.get("gravity", STANDARD_GRAVITY), delta=data.get("dive_angle", 0.0), a_s=air.speed_of_sound,
         s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
-        mass_flow_curve=flow)
+        mass_flow_curve=flow, **tables)
     return model, notes
 
 
-def restore(model: FullModel, key: str) -> FullModel:
+def _tables(rocket, a_s, notes) -> dict:
+    """The Mach tables as FullModel fields, with a note on each beside the constant the linear theory uses."""
+    from rocket_sym.numeric.mach_table import MODEL_NAMES
+
+    table = rocket.mach_table
+    if table is None:
+        return {}
+    mach = rocket.launch.speed / a_s
+    constants = {"CN_alpha": rocket.CN_alpha, "CM_alpha": rocket.CM_alpha,
+                 "drag_coefficient": rocket.full_model.get("drag_coefficient", 0.0)}
+    out = {}
+    for column, values in table.columns.items():
+        out[f"{MODEL_NAMES[column]}_table"] = (table.mach, values)
+        at_launch = table.value_at(column, mach)
+        where = "full_model.drag_coefficient" if column == "drag_coefficient" else f"rocket.{column}"
+        differs = abs(at_launch - constants[column]) > 1e-9 * max(abs(at_launch), 1.0)
+        notes.append(f"full_model.mach_table.{column}: {at_launch:.4g} at the launch Mach {mach:.3f}"
+                     + (f"; the linear theory uses {where} = {constants[column]:.4g}"
+                        f" ({100 * (constants[column] / at_launch - 1) if at_launch else math.inf:+.1f} %)"
+                        if differs and column != "drag_coefficient" else ""))
+    lo, hi = table.mach[0], table.mach[-1]
+    if not lo <= mach <= hi:
+        notes.append(f"warning: the launch Mach {mach:.3f} lies outside the table's {lo:g} to {hi:g}: the "
+                     "coefficients are held at the table's end values there")
+    return out
+
+
+def mach_coverage(model: FullModel, flight) -> list[str]:
+    """A warning for each flight of ``flight`` whose Mach range leaves the model's tables (empty otherwise).
+
+    Parameters
+    ----------
+    model : FullModel
+    flight : FullFlight
+        Its ``mach_min`` and ``mach_max``.
+
+    Returns
+    -------
+    list of str
+    """
+    if not model.has_mach_tables() or flight.mach_min is None:
+        return []
+    points = [t[0] for t in (model.C_N_alpha_table, model.C_M_alpha_table, model.C_D_table) if t is not None]
+    lo, hi = min(p[0] for p in points), max(p[-1] for p in points)
+    low, high = float(min(flight.mach_min)), float(max(flight.mach_max))
+    if lo <= low and high <= hi:
+        return []
+    return [f"warning: the flight reaches Mach {low:.3f} to {high:.3f}, beyond the Mach table's {lo:g} to {hi:g}: "
+            "outside it the coefficients are held at the table's end values (an extrapolation; extend the table)"]
+
+
+def freeze_tables(model: FullModel, speed: float) -> FullModel:
+    """The model with each Mach table replaced by its value at the launch Mach ``speed``/a_s (assumption 3).
+
+    Parameters
+    ----------
+    model : FullModel
+    speed : float
+        Launching speed V₁, m/s.
+
+    Returns
+    -------
+    FullModel
+    """
+    import numpy as np
+
+    mach = speed / model.a_s
+    frozen = {}
+    for name in ("C_N_alpha", "C_M_alpha", "C_D"):
+        table = getattr(model, f"{name}_table")
+        if table is not None:
+            frozen[name] = float(np.interp(mach, *table))
+    return model.with_changes(C_N_alpha_table=None, C_M_alpha_table=None, C_D_table=None, **frozen)
+
+
+def restore(model: FullModel, key: str, speed: float | None = None) -> FullModel:
     """The model with one of the report's assumptions put back (``"all"``: every one).
 
     Parameters
@@ -113,6 +191,10 @@ def restore(model: FullModel, key: str) -> FullModel:
     model : FullModel
     key : str
         A key of :data:`ASSUMPTIONS`, or ``"all"``.
+    speed : float, optional
+        Launching speed V₁, m/s: ``"3_coefficients"`` freezes Mach tables at the launch Mach V₁/a_s
+        (:func:`freeze_tables`); without it, the constants the linear theory uses replace them (as
+        ``"all"`` always does, so that every assumption restored is the linear theory's rocket).
 
     Returns
     -------
@@ -127,6 +209,8 @@ def restore(model: FullModel, key: str) -> FullModel:
     if key == "2_damping":
         return model.with_changes(C_M_q=0.0)
     if key == "3_coefficients":
+        if speed is not None:
+            return freeze_tables(model, speed)
         return model.with_changes(C_N_alpha_table=None, C_M_alpha_table=None, C_D_table=None)
     if key == "4_constant_thrust":
         if model.thrust_curve is None:

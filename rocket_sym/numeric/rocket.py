@@ -104,6 +104,7 @@ _HINTS = {
     "[mass]*[length]**2": " (e.g. slug*ft**2, lb*ft**2 or kg*m**2)",
     "[mass]/[length]**3": " (e.g. slug/ft**3 or kg/m**3)",
     "1/[time]": " (e.g. rev/s, rad/s, rpm)",
+    "[temperature]": " (in kelvin, e.g. \"288.15 K\": pint does not multiply offset units such as degC)",
 }
 
 
@@ -159,6 +160,12 @@ class Rocket:
         fixed in the body; it rotates with roll (:mod:`rocket_sym.symbolic.rolling`).  0 when not given.
     axial_inertia : float
         I_x, kg m², about the roll axis (the gyroscopic term σ = I_x/I); 0 when not given.
+    full_model : dict
+        The ``[full_model]`` scalars in SI.
+    thrust_curve : str or None
+        The thrust curve's file, beside the rocket file.
+    mach_table : rocket_sym.numeric.mach_table.MachTable or None
+        ``[full_model.mach_table]``, checked.
     """
 
     name: str
@@ -191,6 +198,7 @@ class Rocket:
     axial_inertia: float = 0.0
     full_model: dict = field(default_factory=dict)
     thrust_curve: str | None = None
+    mach_table: object = None
 
     def __repr__(self) -> str:
         shown = []
@@ -292,11 +300,20 @@ class Launch:
     speed : float
         V₁, m/s.
     air_density : float
-        ρ_a, kg/m³.
+        ρ_a, kg/m³ (given, or the standard atmosphere's at ``altitude``).
+    altitude : float or None
+        h_a, m above mean sea level, when given (:mod:`rocket_sym.numeric.atmosphere`).
+    air_temperature : float or None
+        T_a, K, when given (the speed of sound then comes from it).
+    air_density_from_altitude : bool
+        True when the file gives the altitude and not the density.
     """
 
     speed: float
     air_density: float
+    altitude: float | None = None
+    air_temperature: float | None = None
+    air_density_from_altitude: bool = False
 
 
 @dataclass(frozen=True)
@@ -402,7 +419,7 @@ def _table(data: dict, name: str, required: bool, given_notices: list) -> tuple[
     raw, notices = renamed(name, raw)
     given_notices.extend(notices)
     known = {f.key: f for f in FIELD_TABLES[name]}
-    extra = {"rocket": ("name",), "full_model": ("thrust_curve",)}.get(name, ())
+    extra = {"rocket": ("name",), "full_model": ("thrust_curve", "mach_table")}.get(name, ())
     for key in raw:
         if key not in known and key not in extra:
             raise _unknown("field", f"{name}.", key, [*known, *extra])
@@ -483,9 +500,20 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
             if key in full_model:
                 rocket = {**rocket, key: full_model[key]}
                 break
+    mach_table = None
+    if "mach_table" in (data.get("full_model") or {}):
+        from rocket_sym.numeric.mach_table import read_mach_table
+
+        mach_table = read_mach_table(data["full_model"]["mach_table"], "drag_coefficient" in full_model)
     chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
     disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
     launch = {**launch, "speed": chosen["launch_speed"]}
+    if "air_density" not in launch:  # the standard atmosphere at the altitude gives it (or refuses)
+        from rocket_sym.numeric.atmosphere import atmosphere
+
+        launch["air_density"] = atmosphere(altitude=launch.get("altitude")).density
+        launch["air_density_from_altitude"] = True
+        chosen["origin"] = {**chosen["origin"], "launch.air_density": "(the ISA density at launch.altitude)"}
     name = data["rocket"].get("name", source)
     if not isinstance(name, str):
         raise InputError(f"rocket.name = {name!r} must be a string")
@@ -511,6 +539,7 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         axial_inertia=rocket.get("axial_inertia", 0.0),
         full_model=full_model,
         thrust_curve=curve,
+        mach_table=mach_table,
     )
     if "uncertainty" not in data:
         return built

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
-from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, restore
+from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, mach_coverage, restore
 
 __all__ = ["Validation", "SourceValidation", "validate", "SLOPE_STEP"]
 
@@ -201,7 +201,11 @@ def validate(rocket) -> Validation:
     model, notes = full_model_of(rocket)
     cases = _cases(rocket, assessment)
     configs = {"fuller": model, "restored": restore(model, "all")}
-    configs.update({k: restore(model, k) for k in ASSUMPTIONS})
+    # Assumption 3 with Mach tables: the coefficients frozen at the launch Mach (full_rocket.freeze_tables).
+    configs.update({k: restore(model, k, speed=rocket.launch.speed) for k in ASSUMPTIONS})
+    if cases and model.has_mach_tables():  # does the flight stay within the tables?
+        longest = max(c[1] for group in cases.values() for c in group)
+        notes = notes + mach_coverage(model, integrate(model, rocket.launch.speed, end=("range", longest)))
     values = {}
     for name, m in configs.items():
         results, nominal = _fly(m, cases, angles=name == "fuller")
