@@ -1,7 +1,7 @@
 """The generated NumPy modules of the derived formulas the numeric side evaluates (cached on disk).
 
 One module per entry of :data:`rocket_sym.codegen.manifest.RECIPES` (``parameters``, ``dispersion``,
-``burnout``, ``rocket_options``, ``empirical``), printed through :func:`rocket_sym.codegen.numpy_module.cached_numpy_module`
+``burnout``, ``rocket_options``, ``empirical``, ``fuller``), printed through :func:`rocket_sym.codegen.numpy_module.cached_numpy_module`
 from the records its recipe derives: each function of the manifest (:data:`~rocket_sym.codegen.manifest.FUNCTIONS`)
 under its name, with its argument order.  A warm cache loads them without importing SymPy or the symbolic
 model.
@@ -18,7 +18,7 @@ from rocket_sym.codegen import manifest
 from rocket_sym.codegen.models import resolve
 from rocket_sym.codegen.numpy_module import Formula, cached_numpy_module
 
-__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "empirical_module",
+__all__ = ["parameters_module", "dispersion_module", "burnout_module", "rocket_options_module", "empirical_module", "fuller_module",
            "formulas_of"]
 
 
@@ -124,3 +124,17 @@ def empirical_module():
         ``FORMULA_TEXT["empirical_form"]``.
     """
     return _module("empirical")
+
+
+def fuller_module():
+    """The generated NumPy module of :func:`rocket_sym.symbolic.formulas.fuller_formulas`: the fuller model's inputs.
+
+    Returns
+    -------
+    types.ModuleType
+        :func:`rocket_sym.symbolic.atmosphere.atmosphere_formulas` (``isa_temperature(h_alt)``,
+        ``isa_density(h_alt)``, ``isa_altitude(rho_a)``, the stratosphere's two, ``speed_of_sound(T_air)``;
+        SI) and :func:`rocket_sym.symbolic.full.mach_table_formulas` (``mach_segment_intercept``,
+        ``mach_segment_slope`` of ``C_k, C_k1, Ma_k, Ma_k1``).
+    """
+    return _module("fuller")

@@ -42,6 +42,7 @@ RECIPES = {
     "burnout": "rocket_sym.symbolic.formulas:burnout_formulas",
     "rocket_options": "rocket_sym.symbolic.formulas:rocket_option_formulas",
     "empirical": "rocket_sym.symbolic.formulas:empirical_formulas",
+    "fuller": "rocket_sym.symbolic.formulas:fuller_formulas",
 }
 """Generated NumPy module -> ``"module:function"`` returning its symbolic records (imported, with SymPy,
 only when the module must be generated)."""
@@ -152,6 +153,9 @@ FUNCTIONS: tuple[Generated, ...] = (
     Generated("epsilon_from_misalignment", "rocket_options", "thrust_misalignment", "declared"),
     Generated("C_M_alpha_from_margin", "rocket_options", "static_margin", "declared"),
     Generated("empirical_form", "empirical", "empirical_form", "stated"),
+    *(Generated(i, "fuller", i, "stated") for i in ("isa_temperature", "isa_density", "isa_altitude",
+                                                    "isa_stratosphere_density", "isa_stratosphere_altitude",
+                                                    "speed_of_sound", "mach_segment_intercept", "mach_segment_slope")),
 )
 """Every generated function of a derived formula, module by module, in the order generated."""
 

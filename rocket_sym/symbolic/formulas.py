@@ -212,3 +212,18 @@ def empirical_formulas() -> list[FormulaRecord]:
     p, r = coefficient_symbols()
     return [FormulaRecord("empirical_form", (S.K, S.tau1, *p, *r), empirical_form(horner=True),
                           "y/x = P(K) exp(R(K) tau1), the form of the empirical formulas (28)-(30).", text_template())]
+
+
+def fuller_formulas() -> list[FormulaRecord]:
+    """The fuller model's generated inputs: the standard atmosphere and a Mach table's segment.
+
+    Returns
+    -------
+    list of FormulaRecord
+        :func:`rocket_sym.symbolic.atmosphere.atmosphere_formulas` then
+        :func:`rocket_sym.symbolic.full.mach_table_formulas`.
+    """
+    from rocket_sym.symbolic.atmosphere import atmosphere_formulas
+    from rocket_sym.symbolic.full import mach_table_formulas
+
+    return [*atmosphere_formulas(), *mach_table_formulas()]
