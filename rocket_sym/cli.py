@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import math
 import os
 import sys
 
@@ -17,7 +18,7 @@ from rocket_sym.codegen.progress import QUIET_ENV
 from rocket_sym.errors import InputError
 from rocket_sym.notation import CASE_INPUTS
 
-__all__ = ["main", "build_parser", "COMMANDS"]
+__all__ = ["main", "build_parser", "join_negative_numbers", "COMMANDS"]
 
 COMMANDS: dict[str, str] = {
     "reproduce": "rocket_sym.report.reproduce",
@@ -37,12 +38,66 @@ COMMANDS: dict[str, str] = {
 """Sub-command name -> module providing ``run(args) -> int``."""
 
 
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def join_negative_numbers(argv: list[str]) -> list[str]:
+    """``--opt -1e308`` as ``--opt=-1e308``, so that argparse takes a negative number for a value.
+
+    argparse reads a token that starts with ``-`` as an option unless it looks like ``-1`` or ``-.5``
+    (no exponent, no ``-inf``, no ``-nan``): ``--roll-rate -1e308`` would fail with "expected one
+    argument".  Every command's values that start with ``-`` are numbers (no positional argument is
+    one), so a long option followed by anything ``float`` reads is joined to it; ``--opt=value`` is
+    argparse's own form and works for every option.  Tokens after ``--`` are left alone.
+
+    Parameters
+    ----------
+    argv : list of str
+        The arguments.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> join_negative_numbers(["trajectory", "--roll-rate", "-1e308", "--K", "-.5", "--B", "1"])
+    ['trajectory', '--roll-rate=-1e308', '--K=-.5', '--B', '1']
+    >>> join_negative_numbers(["--", "--x", "-1"])
+    ['--', '--x', '-1']
+    """
+    out, i = [], 0
+    while i < len(argv):
+        token = argv[i]
+        if token == "--":
+            return out + argv[i:]
+        following = argv[i + 1] if i + 1 < len(argv) else None
+        if (token.startswith("--") and "=" not in token and following is not None
+                and following.startswith("-") and _is_number(following)):
+            out.append(f"{token}={following}")
+            i += 2
+        else:
+            out.append(token)
+            i += 1
+    return out
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse with the program's name in every error and exit status 2 (argparse's own)."""
+    """argparse with the program's name in every error, exit status 2 (argparse's own), and negative
+    numbers in any form as option values (:func:`join_negative_numbers`)."""
 
     def error(self, message):  # noqa: D102 - argparse hook
         self.print_usage(sys.stderr)
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+    def parse_known_args(self, args=None, namespace=None):  # noqa: D102 - argparse hook
+        args = sys.argv[1:] if args is None else list(args)
+        return super().parse_known_args(join_negative_numbers(args), namespace)
 
 
 def _number(name):
@@ -51,6 +106,8 @@ def _number(name):
             value = float(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{name} must be a finite number, got {text!r}")
         return value
 
     convert.__name__ = name
@@ -168,7 +225,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="I_x/I, the gyroscopic term (with --roll-rate; default 0)")
     p.add_argument("--trim", type=_number("--trim"), default=0.0,
                    help="body-fixed trim angle, rad, in the thrust offset's direction (with --roll-rate)")
-    p.add_argument("--points", type=int, default=361, help="number of output points, >= 2 (default 361)")
+    p.add_argument("--points", type=_integer("--points"), default=361, help="number of output points, >= 2 (default 361)")
     _formats(p, ["csv", "json"], "csv", "csv one row per sample, json the arrays (stable keys)")
 
     p = command("examples", "the report's worked numerical examples",

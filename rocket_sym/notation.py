@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROCKET_FIELDS",
            "LAUNCH_FIELDS", "DISTURBANCE_FIELDS", "AIRCRAFT_FIELDS", "FULL_MODEL_FIELDS", "FIELD_TABLES",
+           "FIELD_RELATIONS",
            "PRIMARY_INPUTS",
            "UnitCase", "UNIT_CASES"]
 
@@ -143,6 +144,12 @@ class Field:
         ``"positive"``, ``"nonnegative"`` or ``"any"``.
     why : str
         Why the sign matters, added to the message when it is wrong.
+    limit : float or None
+        Hard limit: the largest |value| (in ``si_unit``) for which the report's linear theory, and any model
+        of rocket-sym, means anything; beyond it the value is refused, not warned about (the soft limits,
+        checks of the report's assumptions that warn with numbers, are :mod:`rocket_sym.numeric.budget`'s).
+    why_limit : str
+        Why, for the message.
     """
 
     key: str
@@ -155,10 +162,24 @@ class Field:
     required: bool
     sign: str
     why: str
+    limit: float | None = None
+    why_limit: str = ""
 
 
-def _field(key, symbol, quantity, dimension, si_unit, kind, example, *, required=True, sign="positive", why=""):
-    return Field(key, symbol, quantity, dimension, si_unit, kind, example, required, sign, why)
+def _field(key, symbol, quantity, dimension, si_unit, kind, example, *, required=True, sign="positive", why="",
+           limit=None, why_limit=""):
+    return Field(key, symbol, quantity, dimension, si_unit, kind, example, required, sign, why, limit, why_limit)
+
+
+_MISALIGNMENT = dict(limit=0.2, why_limit="a misalignment of 0.2 rad (11°) makes a side force of a fifth of the "
+                                          "thrust; every model here is linear in the misalignment, and real ones "
+                                          "are below 0.01 rad")
+_LARGE_ANGLE = dict(limit=1.0, why_limit="the forces are linear in the angle of attack only for small angles "
+                                         "(assumption 3): at 1 rad sin α departs from α by 16 % and the flow "
+                                         "has long separated")
+_VARIATION = dict(limit=1.0, why_limit="a 1σ relative variation of 100 % makes the quantity negative one round "
+                                       "in six; the report's first-order propagation (34)-(42) needs it small")
+_DIVE = dict(limit=1.5707963267948966, why_limit="90° is a vertical dive; beyond it the aircraft is inverted")
 
 
 _ANGLE = dict(dimension="", si_unit="rad", kind="an angle (a bare number is radians)")
@@ -191,14 +212,16 @@ ROCKET_FIELDS = (
            "the burning surface about the centre of mass)", '"0.8 ft"', **_OPTIONAL),
     _field("jet_damping_radius", "r_e", "r_e", "[length]", "m", "a length", '"1.83 ft"', **_OPTIONAL),
     _field("thrust_offset", "ε", "epsilon", "", "", "a dimensionless ratio (moment arm / L)", "0.0005",
-           required=False, sign="any"),
+           required=False, sign="any", limit=0.2,
+           why_limit="ε is the thrust line's moment arm over the length L: 0.2 is a misalignment of 0.2 rad acting "
+                     "over the whole length, and every model here is linear in it (real rockets: 1e-4 to 1e-3)"),
     # The rolling rocket (rocket_sym.symbolic.rolling): the trim is a property of the rocket as built (a fin
     # misalignment, a bent body), like the thrust offset, so it belongs in [rocket]; so does the roll inertia.
-    _field("trim_angle", "δ_t", "delta_t", example='"0.002 rad"', **_OPTIONAL, **_ANGLE),
+    _field("trim_angle", "δ_t", "delta_t", example='"0.002 rad"', **_OPTIONAL, **_ANGLE, **_MISALIGNMENT),
     _field("axial_inertia", "I_x", "I_x", "[mass]*[length]**2", "kg*m**2", "a moment of inertia (mass × length²)",
            '"0.005 slug*ft**2"', **_OPTIONAL),
     _field("thrust_misalignment_angle", "δ_T", "delta_T", "", "rad", "an angle (a bare number is radians)",
-           '"0.1 deg"', required=False, sign="any"),
+           '"0.1 deg"', required=False, sign="any", **_MISALIGNMENT),
     _field("nozzle_exit_distance", "l_N", "l_N", "[length]", "m", "a length (centre of mass back to the "
            "nozzle exit)", '"2.0 ft"', required=False),
     _field("burn_time", "t_b", "t_b", "[time]", "s", "a time (from launch to burnout)", '"1.5 s"', required=False),
@@ -209,18 +232,20 @@ ROCKET_FIELDS = (
 LAUNCH_FIELDS = (
     _field("speed", "V₁", "V_1", "[length]/[time]", "m/s", "a speed", '"450 knot"', required=False),
     _field("air_density", "ρ_a", "rho_a", "[mass]/[length]**3", "kg/m**3", "a density", '"0.0020 slug/ft**3"'),
+    _field("dive_angle", "δ", "delta", "", "rad", "an angle below the horizon (a bare number is radians)",
+           '"30 deg"', required=False, sign="any", **_DIVE),
 )
 """Fields of ``[launch]``."""
 
 DISTURBANCE_FIELDS = (
-    _field("aircraft_angle_of_attack", "α_A", "alpha_A", example='"0.04 rad"', **_OPTIONAL, **_ANGLE),
-    _field("weight_factor_variation", "ΔW′/W′", "dW_over_W", example="0.10", **_OPTIONAL, **_RATIO),
-    _field("air_density_variation", "Δρ_a/ρ_a", "drho_over_rho", example="0.0", **_OPTIONAL, **_RATIO),
-    _field("aircraft_speed_variation", "ΔV_A/V_A", "dV_A_over_V_A", example="0.05", **_OPTIONAL, **_RATIO),
-    _field("cross_flow_angle", "θ_F", "theta_F", example='"0.1 rad"', **_OPTIONAL, **_ANGLE),
+    _field("aircraft_angle_of_attack", "α_A", "alpha_A", example='"0.04 rad"', **_OPTIONAL, **_ANGLE, **_LARGE_ANGLE),
+    _field("weight_factor_variation", "ΔW′/W′", "dW_over_W", example="0.10", **_OPTIONAL, **_RATIO, **_VARIATION),
+    _field("air_density_variation", "Δρ_a/ρ_a", "drho_over_rho", example="0.0", **_OPTIONAL, **_RATIO, **_VARIATION),
+    _field("aircraft_speed_variation", "ΔV_A/V_A", "dV_A_over_V_A", example="0.05", **_OPTIONAL, **_RATIO, **_VARIATION),
+    _field("cross_flow_angle", "θ_F", "theta_F", example='"0.1 rad"', **_OPTIONAL, **_ANGLE, **_LARGE_ANGLE),
     _field("cross_flow_distance", "C", "C", dimension="[length]", si_unit="m", kind="a length",
            example='"12 ft"', required=False),
-    _field("launch_speed_variation", "ΔV₁/V₁", "dV1_over_V1", example="0.10", **_OPTIONAL, **_RATIO),
+    _field("launch_speed_variation", "ΔV₁/V₁", "dV1_over_V1", example="0.10", **_OPTIONAL, **_RATIO, **_VARIATION),
     _field("gust_speed", "v", "v", dimension="[length]/[time]", si_unit="m/s", kind="a speed",
            example='"10 ft/s"', **_OPTIONAL),
     _field("gust_length", "G", "G", dimension="[length]", si_unit="m", kind="a length", example='"20 ft"',
@@ -236,28 +261,42 @@ AIRCRAFT_FIELDS = (
     _field("weight", "W", "W", "[mass]*[length]/[time]**2", "N", "a force (the gross weight)", '"12000 lbf"'),
     _field("wing_area", "S", "S", "[length]**2", "m**2", "an area", '"300 ft**2"'),
     _field("CN_alpha", "C_Nα_A", "C_N_alpha_A", "", "1/rad", "a lift coefficient per radian", "4.5"),
-    _field("dive_angle", "δ", "delta", "", "rad", "an angle (a bare number is radians)", '"30 deg"', sign="any"),
+    _field("dive_angle", "δ", "delta", "", "rad", "an angle (deprecated here: launch.dive_angle is its place)",
+           '"30 deg"', required=False, sign="any", **_DIVE),
     _field("acceleration", "a", "a", "[length]/[time]**2", "m/s**2",
            "an acceleration normal to the flight path, pull-out positive (\"2 * gravity\" or \"20 ft/s**2\"; "
            "pint's g is the gram)", '"0 ft/s**2"', sign="any"),
     _field("speed", "V_A", "V_A", "[length]/[time]", "m/s", "a speed", '"450 knot"'),
 )
-"""Fields of ``[aircraft]`` (optional table; all its fields required when present): α_A by (32)-(33), and
-the launch speed V₁ defaults to V_A."""
+"""Fields of ``[aircraft]`` (optional table; all its fields required when present, the dive angle in
+``[launch]``): α_A by (32)-(33), and the launch speed V₁ defaults to V_A."""
 
 FULL_MODEL_FIELDS = (
     _field("drag_coefficient", "C_D", "C_D", example="0.35", **_OPTIONAL, **_RATIO),
     _field("pitch_damping", "C_mq + C_mα̇", "C_M_q", "", "1/rad",
            "a coefficient per radian per unit q D/(2V), negative = damping", "-20.0", required=False, sign="any"),
-    _field("burn_time", "t_b", "t_b", "[time]", "s", "a time", '"1.5 s"', required=False),
-    _field("propellant_mass", "m_p", "m_p", "[mass]", "kg", "a mass", '"8 lb"', **_OPTIONAL),
+    _field("burn_time", "t_b", "t_b", "[time]", "s", "a time (deprecated here: rocket.burn_time is its place)",
+           '"1.5 s"', required=False),
+    _field("propellant_mass", "m_p", "m_p", "[mass]", "kg", "a mass (deprecated here: rocket.propellant_mass is "
+           "its place)", '"8 lb"', **_OPTIONAL),
     _field("burnout_inertia", "I_b", "I_b", "[mass]*[length]**2", "kg*m**2", "a moment of inertia (mass × length²)",
            '"0.6 slug*ft**2"', required=False),
-    _field("dive_angle", "δ", "delta", example='"30 deg"', required=False, sign="any", **_ANGLE),
+    _field("dive_angle", "δ", "delta", "", "rad", "an angle (deprecated here: launch.dive_angle is its place)",
+           '"30 deg"', required=False, sign="any", **_DIVE),
     _field("gravity", "g", "g", "[length]/[time]**2", "m/s**2", "an acceleration", '"9.80665 m/s**2"', **_OPTIONAL),
 )
 """Fields of ``[full_model]`` (optional; and ``thrust_curve``, a .eng/.rse file beside the rocket file): the data
 of the fuller model (:mod:`rocket_sym.numeric.full_rocket`) that the report's assumptions 2-7 leave out."""
+
+FIELD_RELATIONS = (
+    ("rocket.nozzle_exit_distance", "rocket.length", 1.0, "the nozzle exit lies within the rocket"),
+    ("rocket.jet_exit_distance", "rocket.length", 1.0, "R_e is measured from the centre of mass within the rocket"),
+    ("rocket.jet_damping_radius", "rocket.length", 1.0, "r_e² = R_e² − R_B² with R_e within the rocket"),
+    ("rocket.reference_diameter", "rocket.length", 1.0, "a rocket longer than wide: the model is a slender body's"),
+    ("rocket.axial_inertia", "rocket.transverse_inertia", 2.0,
+     "for any rigid body of revolution I_x <= I_y + I_z = 2 I (perpendicular axes)"),
+)
+"""Hard limits between fields: ``(field, other, factor, why)``, the field must be <= factor × the other (SI)."""
 
 FIELD_TABLES = {"rocket": ROCKET_FIELDS, "launch": LAUNCH_FIELDS, "disturbances": DISTURBANCE_FIELDS,
                 "aircraft": AIRCRAFT_FIELDS, "full_model": FULL_MODEL_FIELDS}

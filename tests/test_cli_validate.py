@@ -59,4 +59,4 @@ def test_markdown_and_bad_file(tmp_path, capsys):
     bad.write_text((files("rocket_sym.data") / "generic.toml").read_text().replace(
         'burn_time = "1.4 s"', 'burn_time = "1.4 m"'))
     assert main(["validate", str(bad)]) == 2
-    assert "full_model.burn_time" in capsys.readouterr().err
+    assert "rocket.burn_time" in capsys.readouterr().err

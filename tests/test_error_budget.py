@@ -8,6 +8,7 @@ import math
 import tomllib
 from importlib.resources import files
 
+import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
@@ -52,14 +53,19 @@ def test_total_is_the_root_sum_of_squares_of_the_sources_it_names(capsys):
     def mils(n):
         return doc["errors"][n]["at_burnout"]["flight_path_angle"] if at_burnout else doc["errors"][n]["mils"]
 
-    assert t["dispersion_mils"] == pytest.approx(math.sqrt(sum(mils(n) ** 2 for n in names)), rel=1e-14)
+    ring = t["statistics"]["magnitude_uniform_direction"]
+    assert set(ring) | set(t["statistics"]["one_sigma"]) == set(names) and "off_axis_thrust_rolled" in ring
+    # a magnitude of uniform direction counts m²/2 in a plane; a 1σ source its σ²
+    assert t["dispersion_mils"] == pytest.approx(
+        math.sqrt(sum(mils(n) ** 2 / (2 if n in ring else 1) for n in names)), rel=1e-14)
     assert t["deviation_mils"] == pytest.approx(sum(abs(mils(n)) for n in t["sources"]["deviation"]), rel=1e-14)
     assert all(doc["errors"][n]["kind"] == "deviation" for n in t["sources"]["deviation"])
     # one source per cause: never both (42) and the computed slope; with a roll rate the off-axis thrust is
     # the two-plane model's rolled error (valid at any roll rate: no heuristic resonance band), not both
     assert "cross_flow_dispersion" not in names
     assert doc["roll"]["roll_rate"] > 0 and "off_axis_thrust_rolled" in names and "off_axis_thrust" not in names
-    assert "one standard deviation" in t["rule"] and "root sum of squares" in t["rule"]
+    assert "one standard deviation" in t["rule"] and "magnitude/√2" in t["rule"] and "1σ per plane" in t["rule"]
+    assert "Not a CEP" in t["rule"]
 
 
 def test_burnout_by_hand_and_errors_at_burnout_by_an_independent_integration():
@@ -78,8 +84,31 @@ def test_burnout_by_hand_and_errors_at_burnout_by_an_independent_integration():
         assert a.at_burnout["weathercocking_deviation"][key] == pytest.approx(1000 * (1 - yaw) * alpha, rel=1e-8)
     assert a.total["evaluated_at"] == "burnout (flight-path angle)"
     names = a.total["sources"]["dispersion"]
+    ring = a.total["statistics"]["magnitude_uniform_direction"]
     assert a.total["dispersion_mils"] == pytest.approx(
-        math.sqrt(sum(a.at_burnout[n]["flight_path_angle"] ** 2 for n in names)), rel=1e-14)
+        math.sqrt(sum(a.at_burnout[n]["flight_path_angle"] ** 2 / (2 if n in ring else 1) for n in names)),
+        rel=1e-14)
+
+
+def test_total_per_plane_sigma_by_a_tiny_monte_carlo():
+    """Sample what the total says: magnitudes in a direction uniform in roll, 1σ sources normal in the plane.
+
+    The per-plane standard deviation of 200 000 samples matches total()'s σ = √(Σσᵢ² + Σmⱼ²/2) to its
+    sampling error (relative 1/√(2N) ≈ 0.16 %; 1 % allowed); treating the magnitude as 1σ (the old rule)
+    is 40 % off.
+    """
+    from rocket_sym.numeric.budget import UNIFORM_DIRECTION, total
+
+    errors = {"off_axis_thrust_rolled": 3.0, "trim": 1.5, "gust_dispersion_window": 0.8,
+              "weathercocking_dispersion": 1.2}
+    assert {"off_axis_thrust_rolled", "trim"} <= set(UNIFORM_DIRECTION)
+    t = total(errors, list(errors), [])
+    rng = np.random.default_rng(1965)
+    n = 200_000
+    plane = sum(m * np.cos(rng.uniform(0, 2 * np.pi, n)) for k, m in errors.items() if k in UNIFORM_DIRECTION)
+    plane = plane + sum(s * rng.standard_normal(n) for k, s in errors.items() if k not in UNIFORM_DIRECTION)
+    assert t["dispersion_mils"] == pytest.approx(float(np.std(plane)), rel=0.01)
+    assert math.sqrt(sum(v**2 for v in errors.values())) > 1.3 * float(np.std(plane))
 
 
 def test_checks_name_the_assumptions_they_measure():
@@ -104,7 +133,7 @@ def test_warnings_of_the_long_burn_and_without_burn_time():
     assert any("assumption 5" in w and "35.7 %" in w for w in long_burn.warnings)
     assert any("transonic" in w and "assumption 3" in w for w in long_burn.warnings)
     data = generic()
-    del data["full_model"]["burn_time"]  # no burn time anywhere: the report's thrust throughout
+    del data["rocket"]["burn_time"]  # no burn time anywhere: the report's thrust throughout
     plain = assess(rocket_from_dict(data))
     assert plain.burnout is None and plain.total["evaluated_at"] == "x − x₁ = 36"
     speed = {c.id: c for c in plain.checks}["speed_reached"]

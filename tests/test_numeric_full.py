@@ -182,7 +182,7 @@ def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
     rows = "\n".join(f"{t:.4f} {5782.7 if t < 1.4 else 0.0:.1f}" for t in times)
     eng.write_text(f"M5370 70 1280 0 3.49 8.39 TEST\n{rows}\n")
     toml = (files("rocket_sym.data") / "generic.toml").read_text().replace(
-        'burn_time = "1.4 s"', 'thrust_curve = "motor.eng"')
+        'burn_time = "1.4 s"', '# burn_time = "1.4 s"').replace('[full_model]', '[full_model]\nthrust_curve = "motor.eng"')
     (tmp_path / "r.toml").write_text(toml)
     rocket = load_rocket(tmp_path / "r.toml")
     from rocket_sym.numeric.full_rocket import full_model_of, restore

@@ -171,7 +171,8 @@ def test_new_field_unknown_neighbour_exits_2_naming_it(field, tmp_path, capsys):
     (lambda d: d["rocket"].update(nozzle_flow_radius="2 ft"), "rocket.nozzle_flow_radius and rocket.jet_exit_distance"),
     (lambda d: d.update(aircraft=dict(AIRCRAFT)), "aircraft_angle_of_attack given together with [aircraft]"),
     (lambda d: d.update(aircraft={k: v for k, v in AIRCRAFT.items() if k != "wing_area"}), "aircraft.wing_area"),
-    (lambda d: d.update(aircraft={**AIRCRAFT, "dive_angle": "180 deg"}) or d["disturbances"].pop(
+    (lambda d: d.update(aircraft={**AIRCRAFT, "dive_angle": "80 deg", "acceleration": "-30 ft/s**2"})
+     or d["disturbances"].pop(
         "aircraft_angle_of_attack"), "W′ = W(cos δ + a/g) must be > 0"),
     (lambda d: d["launch"].pop("speed"), "launch.speed"),
     (lambda d: d["rocket"].pop("CM_alpha"), "rocket.CM_alpha (or rocket.static_margin)"),

@@ -25,10 +25,12 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from rocket_sym.errors import InputError
 from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
+from rocket_sym.numeric.input_limits import MAX_ANGLE_OF_ATTACK, SOFT_ANGLE_OF_ATTACK
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
@@ -37,8 +39,9 @@ __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", 
 GRID = {"K": (0.0, 0.2), "J": (0.0, 0.5), "tau1": (0.5, 3.0)}
 """The report's grid: K ∈ {0, .05, .10, .20}, J ∈ {0, ..., .50}, τ₁ ∈ {.5, 1, 2, 3}."""
 
-LARGE_ANGLE = 0.1
-"""Angle (rad) beyond which the small-angle linearisation is at risk (the report's forces are linear)."""
+LARGE_ANGLE = SOFT_ANGLE_OF_ATTACK
+"""Angle (rad) beyond which the small-angle linearisation is at risk (the report's forces are linear): warned
+about; beyond :data:`~rocket_sym.numeric.input_limits.MAX_ANGLE_OF_ATTACK` the rocket is refused."""
 
 
 @dataclass(frozen=True)
@@ -325,6 +328,7 @@ def assess(rocket) -> Assessment:
             for e in _evaluate_sources(Situation(rocket, p, drift_b, roll, rolled, burn, key))[0]:
                 at_burnout.setdefault(e.id, {})[key] = e.mils
     peaks = _peak_angles(situation)
+    _refuse_absurd_angles(peaks, rocket)
     end_speed = burn.speed if burn is not None else float(
         generated().burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=float(
             formulas().flight_time(ell=REFERENCE_LENGTH, k=p.k_per_s4, tau1=p.tau1))))
@@ -383,6 +387,20 @@ def _evaluate_sources(situation: Situation) -> tuple[list, list]:
         if source.warnings is not None:
             warnings.extend(source.warnings(situation, inputs))
     return errors, warnings
+
+
+def _refuse_absurd_angles(peaks: dict, rocket) -> None:
+    """InputError when a disturbance drives the angle of attack beyond the hard limit, naming its fields."""
+    needs = {d.label: d.needs for d in DISTURBANCES} | {"trim": ("trim_angle",)}
+    for label, angle in peaks.items():
+        if angle > MAX_ANGLE_OF_ATTACK:
+            names = [n.split("!=")[0].strip() for need in needs.get(label, ()) for n in need.split("|")]
+            names = [n if "." in n else f"rocket.{n}" for n in names]
+            given = ", ".join(f"{n} = {rocket.given[n]!r}" if n in rocket.given else n for n in names)
+            raise InputError(f"{given} drives the angle of attack to {angle:.3g} rad along the flight ({label}): "
+                             f"beyond the hard limit of {MAX_ANGLE_OF_ATTACK:g} rad no model here holds (the "
+                             "forces are linear in α only for small angles, assumption 3; assess warns from "
+                             f"{SOFT_ANGLE_OF_ATTACK:g} rad); expected a disturbance that much smaller")
 
 
 def _peak_angles(situation: Situation) -> dict:

@@ -18,12 +18,21 @@ speed reached                          3, 7          the speed at the evaluation
                                                      C_Mα change; always reported as a number
 =====================================  ============  ==============================================
 
-**Total.**  The ``[disturbances]`` values are read as one standard deviation of round-to-round variation
-(α_A's variations, ΔV₁/V₁, v; θ_F and C are the mean flow); each dispersion source is then 1σ in mils and,
-being caused by independent physical variations, they combine as the root sum of squares.  Deviations are
+**Total.**  Two kinds of dispersion source, combined by what their inputs are:
+
+* **1σ sources**: the ``[disturbances]`` variations are one standard deviation of round-to-round variation
+  (α_A's variations, ΔV₁/V₁, v; θ_F and C are the mean flow), so these sources' mils are 1σ in their plane;
+* **magnitude sources** (:data:`UNIFORM_DIRECTION`): the thrust offset ε and the trim δ_t are nominal
+  magnitudes whose direction is uniform in roll angle from round to round; an error of fixed size m in a
+  direction φ uniform on the circle has, in any plane, the component m cos φ with variance m²/2: σ = m/√2.
+
+Being independent causes, they combine as σ = √(Σ σᵢ² + Σ mⱼ²/2): the **1σ per plane** of the error, with
+each 1σ source counted wholly in the plane considered (exact in its own plane, an upper bound in the other).
+It is not a CEP: the magnitude sources make a ring, not a normal distribution (``rocket-sym montecarlo``
+samples the same sources in their directions and gives the CEP and the ellipses).  Deviations are
 systematic (sight corrections); their signs depend on the installation, which the file does not give, so
 they are summed in magnitude (an upper bound of the combined correction).  :func:`total` names the sources
-it uses and the rule.
+it uses, which are which, and the rule.
 """
 
 from __future__ import annotations
@@ -33,7 +42,7 @@ from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import burnout_module
 
-__all__ = ["ASSUMPTIONS", "MASS_FRACTION_LIMIT", "SOUND_SPEED_SEA_LEVEL", "Burnout", "burnout", "Check",
+__all__ = ["ASSUMPTIONS", "UNIFORM_DIRECTION", "MASS_FRACTION_LIMIT", "SOUND_SPEED_SEA_LEVEL", "Burnout", "burnout", "Check",
            "checks", "total", "generated"]
 
 ASSUMPTIONS = {
@@ -49,6 +58,10 @@ ASSUMPTIONS = {
     7: "The thrust force continues to act throughout the entire flight, or at least for several yaw cycles.",
 }
 """The report's seven assumptions ("Approach to the mechanical analysis"), verbatim."""
+
+UNIFORM_DIRECTION = ("off_axis_thrust", "off_axis_thrust_one_cycle", "off_axis_thrust_rolled", "trim")
+"""Error sources given as a magnitude whose direction is uniform in roll angle (the thrust offset ε, the trim
+δ_t: properties of the rocket as built, in a random roll position): their per-plane σ is the magnitude/√2."""
 
 MASS_FRACTION_LIMIT = 0.10
 """Burnt mass fraction beyond which assumption 5 (constant mass and inertia) is warned about."""
@@ -214,7 +227,8 @@ def checks(rocket, p, burn: Burnout | None, peak_angles: dict, large_angle: floa
 
 
 def total(errors: dict, dispersion_ids, deviation_ids) -> dict:
-    """Root sum of squares of the independent dispersions; sum of the deviations' magnitudes.
+    """Per-plane 1σ of the independent dispersions (1σ sources, and magnitudes of uniform direction over √2);
+    sum of the deviations' magnitudes.
 
     Parameters
     ----------
@@ -228,16 +242,31 @@ def total(errors: dict, dispersion_ids, deviation_ids) -> dict:
     -------
     dict
         ``{"dispersion_mils", "deviation_mils", "sources": {"dispersion": [...], "deviation": [...]},
-        "rule": str}``.
+        "statistics": {"one_sigma": [...], "magnitude_uniform_direction": [...]}, "rule": str}``;
+        ``dispersion_mils`` is the per-plane 1σ.
+
+    Examples
+    --------
+    >>> t = total({"off_axis_thrust": 2.0, "gust_dispersion": 1.0}, ["off_axis_thrust", "gust_dispersion"], [])
+    >>> round(t["dispersion_mils"], 6) == round(math.sqrt(2.0**2 / 2 + 1.0**2), 6), t["statistics"]["one_sigma"]
+    (True, ['gust_dispersion'])
     """
     disp = [i for i in dispersion_ids if i in errors]
     dev = [i for i in deviation_ids if i in errors]
+    ring = [i for i in disp if i in UNIFORM_DIRECTION]
+    normal = [i for i in disp if i not in UNIFORM_DIRECTION]
     return {
-        "dispersion_mils": math.sqrt(sum(errors[i] ** 2 for i in disp)),
+        "dispersion_mils": math.sqrt(sum(errors[i] ** 2 for i in normal) + sum(errors[i] ** 2 / 2 for i in ring)),
         "deviation_mils": sum(abs(errors[i]) for i in dev),
         "sources": {"dispersion": disp, "deviation": dev},
-        "rule": "dispersion: the [disturbances] values are one standard deviation, so each dispersion source "
-                "is 1σ in mils; the sources named are independent causes, combined as the root sum of squares "
-                "(1σ of the total). deviation: the systematic sight corrections named, summed in magnitude "
-                "(their signs depend on the installation; an upper bound).",
+        "statistics": {"one_sigma": normal, "magnitude_uniform_direction": ring},
+        "rule": "dispersion: the 1σ per plane of the total. The sources from the [disturbances] variations "
+                f"({', '.join(normal) or 'none here'}) are 1σ in their plane (the values are one standard "
+                "deviation); the sources given as a nominal magnitude whose direction is uniform in roll angle "
+                f"({', '.join(ring) or 'none here'}: the thrust offset, the trim) have σ = magnitude/√2 in any "
+                "plane (m cos φ, φ uniform on the circle). Independent causes: σ = √(Σ σᵢ² + Σ mⱼ²/2), each 1σ "
+                "source counted wholly in the plane considered (exact in its plane, an upper bound in the "
+                "other). Not a CEP: the magnitudes make a ring, not a normal distribution (rocket-sym "
+                "montecarlo gives the CEP and ellipses). deviation: the systematic sight corrections named, "
+                "summed in magnitude (their signs depend on the installation; an upper bound).",
     }

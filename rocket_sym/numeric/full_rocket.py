@@ -1,6 +1,7 @@
 """A rocket file's data for the fuller model, and the report's assumptions restored one at a time.
 
-:func:`full_model_of` reads ``[rocket]``, ``[launch]`` and the optional ``[full_model]`` table
+:func:`full_model_of` reads ``[rocket]`` (with the burn time and propellant), ``[launch]`` (with the dive
+angle) and the optional ``[full_model]`` table
 (:data:`rocket_sym.numeric.rocket.FULL_MODEL_FIELDS`) into a :class:`~rocket_sym.numeric.full.FullModel`,
 with a note for every value that is not given and what stands in for it.  :data:`ASSUMPTIONS` lists the
 report's assumptions the fuller model drops, and :func:`restore` puts one (or all) of them back.
@@ -56,19 +57,19 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     if curve is not None:
         notes.extend(curve.notes)
         T, t_b = curve.average_thrust, curve.burn_time
-        if "burn_time" in data:
-            notes.append(f"full_model.burn_time ignored: the thrust curve burns {t_b:.4g} s")
+        if rocket.burn_time is not None:
+            notes.append(f"rocket.burn_time ignored by the fuller model: the thrust curve burns {t_b:.4g} s")
     else:
         T = v["T"]
-        t_b = data.get("burn_time", math.inf)
-        if "burn_time" not in data:
-            notes.append("full_model.burn_time not given: the thrust acts throughout (assumption 7 kept)")
-    propellant = data.get("propellant_mass")
+        t_b = rocket.burn_time if rocket.burn_time is not None else math.inf
+        if rocket.burn_time is None:
+            notes.append("rocket.burn_time not given: the thrust acts throughout (assumption 7 kept)")
+    propellant = rocket.propellant_mass
     if propellant is None and curve is not None and curve.propellant_mass is not None:
         propellant = curve.propellant_mass
     if propellant is None and math.isfinite(t_b) and v["mu"] > 0:
         propellant = v["mu"] * t_b
-        notes.append(f"full_model.propellant_mass not given: μ t_b = {propellant:.4g} kg")
+        notes.append(f"rocket.propellant_mass not given: μ t_b = {propellant:.4g} kg")
     if propellant is None:
         notes.append("no propellant mass (no burn time or mass flow): constant mass (assumption 5 kept)")
     impulse = curve.total_impulse if curve is not None else T * t_b
@@ -76,7 +77,7 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     if propellant is not None and propellant >= M:
         from rocket_sym.errors import InputError
 
-        raise InputError(f"full_model.propellant_mass = {propellant:.6g} kg is not below the mass {M:.6g} kg")
+        raise InputError(f"the propellant mass {propellant:.6g} kg is not below the mass {M:.6g} kg")
     burnt = propellant or 0.0
     if "burnout_inertia" in data:
         I_b = data["burnout_inertia"]
@@ -99,7 +100,7 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         rho_a=v["rho_a"], A=v["A"], D=v["D"], L=v["L"], epsilon=v["epsilon"], C_N_alpha=v["C_N_alpha"],
         C_M_alpha=v["C_M_alpha"], C_D=data.get("drag_coefficient", 0.0), C_M_q=data.get("pitch_damping", 0.0),
         M=M, I=I, kappa_I=(I - I_b) / burnt if burnt else 0.0, eta=eta, r_e=v["r_e"],
-        g=data.get("gravity", STANDARD_GRAVITY), delta=data.get("dive_angle", 0.0), a_s=SPEED_OF_SOUND,
+        g=data.get("gravity", STANDARD_GRAVITY), delta=rocket.launch.dive_angle or 0.0, a_s=SPEED_OF_SOUND,
         s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
         mass_flow_curve=flow)
     return model, notes

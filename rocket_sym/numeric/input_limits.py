@@ -31,7 +31,8 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 
 __all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
-           "MAX_POINTS", "check_quantity_text", "check_magnitude", "read_rocket_text"]
+           "MAX_POINTS", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
+           "check_relations", "read_rocket_text"]
 
 MAX_CHARS = 100
 """Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
@@ -53,6 +54,14 @@ MAX_FILE_BYTES = 1_000_000
 
 MAX_POINTS = 100_000
 """Most points of one ``trajectory`` (each point holds six floats; the integration adds a state per point)."""
+
+MAX_ANGLE_OF_ATTACK = 1.0
+"""rad: the hard limit of the largest angle of attack a rocket's disturbances cause along the flight
+(``assess`` refuses the rocket beyond it, naming the fields; it warns from 0.1 rad, the soft limit of
+assumption 3): at 1 rad sin α departs from α by 16 %, and no model here holds."""
+
+SOFT_ANGLE_OF_ATTACK = 0.1
+"""rad: from here ``assess`` warns, with the number, that the small-angle linearisation is at risk."""
 
 _POWER = re.compile(r"(\*\*|\^)\s*(\(\s*)?([-+]?\s*)(\d+(\.\d*)?|\.\d+)?")
 _DIGITS = re.compile(r"\d+")
@@ -142,6 +151,73 @@ in size, the range rocket-sym computes with
     if value != 0 and not low <= abs(value) <= high:
         raise InputError(f"{where} = {raw!r} is {value:.6g} {unit or ''}".rstrip() + f": outside {low:g} to "
                          f"{high:g} {unit + ' ' if unit else ''}in size, the range rocket-sym computes with")
+
+
+def check_limit(where: str, raw, value: float, field) -> None:
+    """Refuse a value beyond its field's hard limit (:attr:`rocket_sym.notation.Field.limit`).
+
+    Parameters
+    ----------
+    where : str
+        The field (``"rocket.thrust_offset"``).
+    raw : object
+        As written, for the message.
+    value : float
+        In SI.
+    field : rocket_sym.notation.Field
+        Its entry of the bounds table.
+
+    Raises
+    ------
+    InputError
+        Naming the field, the value, the limit and why.
+
+    Examples
+    --------
+    >>> from rocket_sym.notation import ROCKET_FIELDS
+    >>> offset = next(f for f in ROCKET_FIELDS if f.key == "thrust_offset")
+    >>> check_limit("rocket.thrust_offset", 0.5, 0.5, offset)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.thrust_offset = 0.5 is beyond the hard limit: expected |ε| <= 0.2 (ε is ...
+    """
+    if field.limit is not None and abs(value) > field.limit:
+        unit = f" {field.si_unit}" if field.si_unit else ""
+        shown = "" if isinstance(raw, (int, float)) else f" ({value:.6g}{unit})"
+        raise InputError(f"{where} = {raw!r}{shown} is beyond the hard limit: expected |{field.symbol}| <= "
+                         f"{field.limit:.6g}{unit} ({field.why_limit})")
+
+
+def check_relations(values: dict, given: dict) -> None:
+    """Refuse fields beyond their hard limits relative to other fields (:data:`rocket_sym.notation.FIELD_RELATIONS`).
+
+    Parameters
+    ----------
+    values : dict
+        ``{"rocket.length": 1.28, ...}``, SI.
+    given : dict
+        ``{"rocket.length": "4.2 ft", ...}``: as written, for the message.
+
+    Raises
+    ------
+    InputError
+        Naming both fields.
+
+    Examples
+    --------
+    >>> check_relations({"rocket.length": 1.0, "rocket.nozzle_exit_distance": 2.0},
+    ...                 {"rocket.length": "1 m", "rocket.nozzle_exit_distance": "2 m"})
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.nozzle_exit_distance = '2 m' is more than rocket.length = '1 m' (expected <= 1 × rocket.length: the nozzle exit lies within the rocket)
+    """
+    from rocket_sym.notation import FIELD_RELATIONS
+
+    for name, other, factor, why in FIELD_RELATIONS:
+        if name in values and other in values and values[name] > factor * values[other]:
+            times = "" if factor == 1 else f"{factor:g} × "
+            raise InputError(f"{name} = {given.get(name, values[name])!r} is more than {times}{other} = "
+                             f"{given.get(other, values[other])!r} (expected <= {factor:g} × {other}: {why})")
 
 
 def read_rocket_text(path) -> str:

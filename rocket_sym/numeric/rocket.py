@@ -50,8 +50,9 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 from rocket_sym.notation import AIRCRAFT_FIELDS, DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, \
     ROCKET_FIELDS, Field
-from rocket_sym.numeric.input_limits import check_magnitude, check_quantity_text, read_rocket_text
-from rocket_sym.numeric.rocket_options import Aircraft, renamed, resolve
+from rocket_sym.numeric.input_limits import check_limit, check_magnitude, check_quantity_text, check_relations, \
+    read_rocket_text
+from rocket_sym.numeric.rocket_options import Aircraft, relocate, renamed, resolve
 
 __all__ = [
     "Field",
@@ -293,10 +294,13 @@ class Launch:
         V₁, m/s.
     air_density : float
         ρ_a, kg/m³.
+    dive_angle : float or None
+        δ, rad below the horizon (the aircraft's (32)-(33) and the fuller model's gravity); None: not given.
     """
 
     speed: float
     air_density: float
+    dive_angle: float | None = None
 
 
 @dataclass(frozen=True)
@@ -388,6 +392,7 @@ def _parse(f: Field, where: str, raw):
         raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
     if f.sign == "nonnegative" and value < 0:
         raise InputError(f"{where} = {raw!r} must be >= 0; {expected}")
+    check_limit(where, raw, value, f)
     return value
 
 
@@ -474,15 +479,13 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     full_model, given_full = _table(data, "full_model", False, notices)
     for part in (given_launch, given_dist, given_aircraft, given_full):
         given.update(part)
+    check_relations({**{f"rocket.{k}": v for k, v in rocket.items()}}, given)
     curve = (data.get("full_model") or {}).get("thrust_curve")
     if curve is not None and not isinstance(curve, str):
         raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
-    if "burn_time" not in rocket and "propellant_mass" not in rocket:
-        # One burnout for assess and the fuller model: [full_model] gives it when [rocket] does not.
-        for key in ("burn_time", "propellant_mass"):
-            if key in full_model:
-                rocket = {**rocket, key: full_model[key]}
-                break
+    # One place for each quantity: [full_model]'s burn time and [aircraft]'s dive angle move home, with a notice.
+    notices.extend(relocate({"rocket": rocket, "launch": launch, "aircraft": aircraft, "full_model": full_model},
+                            given))
     chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
     disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
     launch = {**launch, "speed": chosen["launch_speed"]}

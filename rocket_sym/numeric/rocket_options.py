@@ -11,6 +11,9 @@ values mean when the file gives one quantity in another form:
   report's constant μ);
 * ``[aircraft]`` (W, S, C_Nα_A, δ, a, V_A): α_A by (32)-(33) (``aircraft_angle_of_attack`` of
   :mod:`rocket_sym.symbolic.dispersion`), and ``launch.speed`` V₁ defaults to V_A;
+* one place for each quantity (:data:`MOVED`): ``burn_time`` and ``propellant_mass`` in ``[rocket]``,
+  ``dive_angle`` in ``[launch]``; their old places (``[full_model]``, ``[aircraft]``) are still read, with a
+  notice, and two different values are refused (:func:`relocate`);
 * the old names ``nozzle_flow_radius`` and ``burning_surface_radius`` are read as ``jet_exit_distance`` (R_e)
   and ``burning_surface_gyration_radius`` (R_B), with a notice.
 
@@ -19,12 +22,13 @@ The formulas are generated from SymPy once and cached (:func:`generated`); no Sy
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import rocket_options_module
 from rocket_sym.errors import InputError
 
-__all__ = ["RENAMED", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve", "renamed"]
+__all__ = ["RENAMED", "MOVED", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve", "renamed", "relocate"]
 
 STANDARD_GRAVITY = 9.80665
 """g of (33), m/s² (the standard value; a in (33) is measured in the same units)."""
@@ -144,7 +148,10 @@ def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dic
 
     plane, alpha_A = None, disturbances.get("aircraft_angle_of_attack")
     if aircraft is not None:
-        plane = Aircraft(**aircraft)
+        if "dive_angle" not in launch:
+            raise InputError("missing field launch.dive_angle (δ): [aircraft]'s (32)-(33) need the dive angle, "
+                             "e.g. dive_angle = \"30 deg\" in [launch] (0 for level flight)")
+        plane = Aircraft(**aircraft, dive_angle=launch["dive_angle"])
         if alpha_A is not None:
             raise InputError("disturbances.aircraft_angle_of_attack given together with [aircraft]: α_A comes "
                              "from (32)-(33) with the aircraft's data; give one of them")
@@ -167,6 +174,77 @@ def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dic
     return {"CM_alpha": CM_alpha, "thrust_offset": thrust_offset, "burn_time": burn_time,
             "launch_speed": launch_speed, "aircraft": plane, "aircraft_angle_of_attack": alpha_A,
             "origin": origin}, notices
+
+
+MOVED = {
+    "full_model.burn_time": ("rocket.burn_time", "the motor's burn time is the rocket's, used by assess and the "
+                                                "fuller model alike"),
+    "full_model.propellant_mass": ("rocket.propellant_mass", "the propellant is the rocket's, used by assess and the "
+                                                            "fuller model alike"),
+    "aircraft.dive_angle": ("launch.dive_angle", "the dive is the launch's direction below the horizon: (32)-(33) "
+                                                 "and the fuller model's gravity use the same one, with or without "
+                                                 "[aircraft]"),
+    "full_model.dive_angle": ("launch.dive_angle", "the dive is the launch's direction below the horizon: (32)-(33) "
+                                                   "and the fuller model's gravity use the same one"),
+}
+"""Fields read in a second place (deprecated) → their one home, and why it is there."""
+
+
+def relocate(tables: dict, given: dict) -> list:
+    """Move each deprecated field of :data:`MOVED` to its one home; refuse two different values.
+
+    Parameters
+    ----------
+    tables : dict
+        ``{"rocket": {...}, "launch": {...}, "aircraft": {...}, "full_model": {...}}``: parsed SI values by
+        field key, changed in place (the deprecated keys are removed, their homes filled).
+    given : dict
+        ``{"rocket.burn_time": "1.4 s", ...}``: the values as written, for the messages.
+
+    Returns
+    -------
+    list of str
+        A deprecation notice for each field read in its old place.
+
+    Raises
+    ------
+    InputError
+        A field given in both places with different values, naming both.
+
+    Examples
+    --------
+    >>> tables = {"rocket": {}, "launch": {}, "full_model": {"burn_time": 1.4}}
+    >>> relocate(tables, {"full_model.burn_time": "1.4 s"})[0][:56]
+    'full_model.burn_time is read as rocket.burn_time (its on'
+    >>> tables["rocket"]
+    {'burn_time': 1.4}
+    """
+    notices, moved = [], set()
+    for old, (new, why) in MOVED.items():
+        old_table, old_key = old.split(".")
+        new_table, new_key = new.split(".")
+        if old_key not in tables.get(old_table, {}):
+            continue
+        value = tables[old_table].pop(old_key)
+        home = tables.setdefault(new_table, {})
+        if new_key in home:
+            if not math.isclose(home[new_key], value, rel_tol=1e-9, abs_tol=1e-12):
+                raise InputError(f"{old} = {given.get(old)!r} contradicts {new} = {given.get(new)!r}: one quantity "
+                                 f"in two places; give it once, as {new} ({why})")
+            notices.append(f"{old} repeats {new}: please remove it ({new} is its one place: {why})")
+            continue
+        home[new_key] = value
+        moved.add(new_key)
+        given.setdefault(new, given.get(old))
+        notices.append(f"{old} is read as {new} (its one place: {why}); please move it (deprecated)")
+    rocket = tables.get("rocket", {})
+    if moved & {"burn_time", "propellant_mass"} and {"burn_time", "propellant_mass"} <= rocket.keys() \
+            and rocket.get("mass_flow_rate", 0.0) > 0:
+        # Both moved from [full_model], where they could be given together: consistent with μ, one is enough.
+        t_b, m_p, mu = rocket["burn_time"], rocket["propellant_mass"], rocket["mass_flow_rate"]
+        if math.isclose(m_p, mu * t_b, rel_tol=1e-6):
+            del rocket["propellant_mass"]
+    return notices
 
 
 def renamed(table: str, raw: dict) -> tuple[dict, list]:

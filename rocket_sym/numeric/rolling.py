@@ -41,6 +41,9 @@ ROLL_RATE_MAX = 50.0
 """Largest |ω̂| anywhere in the flight: the rolling model's step rule holds 1e-9 up to it
 (the step count adds the roll phase: :mod:`rocket_sym.codegen.rolling`)."""
 
+ROLL_PHASE_MAX = 1e6
+"""Largest |φ₁|, rad: beyond it a float's rounding of the phase exceeds 1e-10 rad (give it modulo 2π)."""
+
 _STATES = ("y", "ydot", "theta", "thetadot", "y_im", "ydot_im", "theta_im", "thetadot_im", "phi", "omega_hat")
 _REAL = ("K", "J", "B", "tau1", "roll_rate", "length", "roll_phase", "roll_acceleration", "inertia_ratio")
 _COMPLEX = ("theta1", "thetadot1", "trim")
@@ -85,15 +88,34 @@ def _validate(values: dict) -> dict:
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
     arrays = {n: np.broadcast_to(a, shape) for n, a in arrays.items()}
     tau_end = np.sqrt(arrays["tau1"] ** 2 + 2 * arrays["length"])  # (20)
-    end_rate = arrays["roll_rate"] + arrays["roll_acceleration"] * (tau_end - arrays["tau1"])
+    with np.errstate(over="ignore"):  # an overflow to inf is refused just below
+        end_rate = arrays["roll_rate"] + arrays["roll_acceleration"] * (tau_end - arrays["tau1"])
     for name, rate in (("roll_rate", arrays["roll_rate"]), ("roll_acceleration", end_rate)):
         bad = np.abs(rate) > ROLL_RATE_MAX
         if bad.any():
             what = "" if name == "roll_rate" else " (the roll rate it reaches at the end of the flight)"
             raise InputError(f"{name}: |roll rate| must be <= {ROLL_RATE_MAX:g} per unit τ{what}, where the "
                              f"integrator's 1e-9 is established; got {float(np.abs(rate)[bad].flat[0])!r}")
+    bad = np.abs(arrays["roll_phase"]) > ROLL_PHASE_MAX
+    if bad.any():
+        raise InputError(f"roll_phase must be within ±{ROLL_PHASE_MAX:g} rad (a direction: give it modulo 2π; "
+                         f"beyond, its rounding exceeds 1e-10 rad), got {float(arrays['roll_phase'][bad].flat[0])!r}")
     arrays["shape"] = shape
     return arrays
+
+
+def _refuse_non_finite(values, a) -> None:
+    """An overflow (e.g. trim = 1e308) gives inf or NaN: refuse it, naming the disturbances to scale."""
+    if not np.all(np.isfinite(np.asarray(values))):
+        raise InputError("the rolling model's result is not finite (it overflowed floating point) for B = "
+                         f"{_first(a['B'])!r}, theta1 = {_first(a['theta1'])!r}, thetadot1 = "
+                         f"{_first(a['thetadot1'])!r}, trim = {_first(a['trim'])!r}; scale B, theta1, thetadot1 "
+                         "and trim down (the motion is linear in them)")
+
+
+def _first(array):
+    value = np.asarray(array).flat[int(np.argmax(np.abs(np.asarray(array)).ravel()))]
+    return complex(value) if np.iscomplexobj(value) and value.imag else float(np.real(value))
 
 
 def _start(a):
@@ -153,6 +175,7 @@ def rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36
     parameters, state = _start(a)
     end = advance(MODEL, parameters, a["tau1"], state, a["length"])
     result = (np.asarray(end["y"]) + 1j * np.asarray(end["y_im"])) / a["length"]
+    _refuse_non_finite(result, a)
     return complex(result) if np.ndim(result) == 0 else result
 
 
@@ -227,6 +250,7 @@ def rolling_trajectory(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, leng
         y_over_x = np.where(distance > 0, s["y"] / safe, 0.0)
         z_over_x = np.where(distance > 0, s["y_im"] / safe, 0.0)
     alpha = np.abs(s["theta"] + 1j * s["theta_im"] - (s["ydot"] + 1j * s["ydot_im"]) / s["tau"])
+    _refuse_non_finite([s[k] for k in ("theta", "theta_im", "y", "y_im")], a)
     final = complex((s["y"][-1] + 1j * s["y_im"][-1]) / float(a["length"]))
     return RollingTrajectory(distance, s["x"], s["tau"], s["theta"], s["theta_im"], s["y"], s["y_im"], y_over_x,
                              z_over_x, s["phi"], s["omega_hat"], alpha, final)

@@ -54,6 +54,20 @@ def assess_document(rocket) -> dict:
     }
 
 
+def _resonance_band_text(roll: dict) -> str:
+    """The report's roll-yaw resonance rule of thumb (``roll.resonance_band``), in words with its numbers."""
+    low, high = roll["yaw_frequency_launch"] / 2, 2 * roll["yaw_frequency_end"]
+    inside = roll["resonance_band"]
+    return (f"Roll-yaw resonance, the report's rule of thumb (`roll.resonance_band` = {str(inside).lower()}): a roll "
+            "rate should be less than half or at least twice the yaw frequency ω = k^½ t, which grows from "
+            f"{roll['yaw_frequency_launch']:.3g} rad/s at launch to {roll['yaw_frequency_end']:.3g} rad/s at the end of "
+            f"the thrust (x − x₁ = 36, or burnout before it); Ω = {roll['roll_rate']:.4g} rad/s is "
+            + ("inside" if inside else "outside") + f" the band {low:.3g} to {high:.3g} rad/s. It is a heuristic, "
+            "not a computation: in the two-plane model a body-fixed thrust moment shows no resonance (the error "
+            "above is computed at this Ω), and a body-fixed trim does (`trim_angle`: its amplification by roll "
+            "is computed and warned about).")
+
+
 def render_markdown(doc: dict) -> str:
     """A person's view of :func:`assess_document`.
 
@@ -90,6 +104,7 @@ def render_markdown(doc: dict) -> str:
                   f"heuristic R_Ω = Ω t_r would divide the unrolled error by {roll['reduction']:.3g} (t_r = the "
                   f"first yaw cycle, {roll['first_cycle_time']:.3g} s) or {roll['reduction_report']:.3g} (the report's 1 s)."]
         lines += [f"- {note}" for note in model["notes"]]
+        lines += ["", _resonance_band_text(roll)]
     if doc["peak_angle_of_attack"]:
         lines += ["", "Largest angle of attack along the flight: " + ", ".join(
             f"{k} {v:.3g} rad" for k, v in doc["peak_angle_of_attack"].items())]

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import ROCKET_FIELDS
 from rocket_sym.numeric.assessment import GRID
 from rocket_sym.numeric.parameters import launch_speed_for_tau1, rocket_parameters, thrust_offset_for_B
 from rocket_sym.numeric.rocket import load_rocket, unit_registry
@@ -63,6 +64,11 @@ def convert_document(rocket, tau1_targets=DEFAULT_TAU1, B_targets=DEFAULT_B) -> 
             for t in tau1_targets],
         "thrust_offset_for_B": [{"B": b, "epsilon": thrust_offset_for_B(rocket, b)} for b in B_targets],
     }
+    offset = next(f for f in ROCKET_FIELDS if f.key == "thrust_offset")
+    for row in inverse["thrust_offset_for_B"]:
+        if abs(row["epsilon"]) > offset.limit:
+            raise InputError(f"--B = {row['B']!r} needs a thrust offset ε = {row['epsilon']:.6g}, beyond the hard "
+                             f"limit |ε| <= {offset.limit:g} of rocket.thrust_offset ({offset.why_limit})")
     return {"rocket": rocket.name, **parameters, "units": UNITS, "grid": _grid(parameters),
             "inputs": rocket.to_dict(), "inverse": inverse, "notices": list(rocket.notices)}
 

@@ -149,6 +149,8 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
         raise InputError(f"--samples must be >= 2, got {samples}")
     if seed < 0:
         raise InputError(f"--seed must be >= 0, got {seed}")
+    if sobol_samples is not None and sobol_samples < 0:
+        raise InputError(f"--sobol-samples must be >= 0 (0: no Sobol indices), got {sobol_samples}")
     m = build_model(rocket)
     budget = linear_budget(m)
     plan = make_plan(m, samples, seed, sobol_samples, budget)
