@@ -58,7 +58,12 @@ def test_parallel_cold_processes_share_the_cache_safely(tmp_path):
 
 def test_key_covers_model_sources_versions_and_options(tmp_path):
     names = {p.name for p in disk.model_source_files()}
-    assert {"dimensionless.py", "quantities.py", "casadi_walker.py", "rhs.py", "cache.py"} <= names
+    assert {"cache.py", "safe_store.py"} <= names  # the cache's own rules enter every key
+    from rocket_sym.codegen.imports import import_closure, module_file
+
+    model = {p.name for p in import_closure([module_file("rocket_sym.symbolic.dimensionless"),
+                                             module_file("rocket_sym.codegen.kernels")])}
+    assert {"dimensionless.py", "quantities.py", "casadi_walker.py", "rhs.py", "cache.py"} <= model
     extra = tmp_path / "integrator_stand_in.py"
     extra.write_text("A = 1\n")
     key = disk.model_key([extra], {"o": 1})

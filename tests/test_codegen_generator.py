@@ -87,7 +87,7 @@ def test_factory_must_return_its_registered_name(monkeypatch):
 def test_toy_factory_source_enters_the_cache_key(toy):
     (path,) = models.source_files(toy)
     assert path.name == "toy_models.py"
-    assert models.source_files("planar") == []
+    assert [p.name for p in models.source_files("planar")] == ["dimensionless.py", "planar.py", "planar.py"]
 
 
 def test_planar_flight_in_two_segments_equals_the_whole_flight():

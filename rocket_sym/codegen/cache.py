@@ -2,15 +2,17 @@
 
 The key is a SHA-256 of
 
-* the bytes of every ``rocket_sym/symbolic/*.py`` and ``rocket_sym/codegen/*.py`` file (found with
-  :func:`importlib.util.find_spec`, which locates a package without importing it, so checking the key
-  imports neither SymPy nor the model), plus any further source files the caller names (the modules
-  that assemble the generated functions);
+* the bytes of the source files the cached objects are built from: the files the caller names (the model's
+  module, the generator's module) and every ``rocket_sym`` module they import, transitively
+  (:func:`rocket_sym.codegen.imports.import_closure`: the import statements are read as text, anywhere
+  in a file, including the imports inside functions and the names a package's lazy ``__init__`` maps to
+  modules; nothing is imported, so checking the key imports neither SymPy nor the model).  An edit to a module a model does
+  not import leaves its key, and its cache entry, as they are;
 * the versions of CasADi, SymPy (read from the installed distribution's metadata, not by importing
   it), rocket-sym and Python, and the platform;
 * the generation options (compiler flags, step chunk, ...), as canonical JSON.
 
-So a change to the model, the generator or a dependency gives a new key: a stale entry is never read,
+So a change to the model, the generator, a module they import or a dependency gives a new key: a stale entry is never read,
 it is regenerated.  Nothing read back is trusted unchecked (:mod:`rocket_sym.codegen.safe_store`, the
 rules in ``docs/cache.md``): directories are created 0700 and must be the user's own and not writable
 by group or others; every artifact is written as a content-addressed file plus a SHA-256 manifest
@@ -46,6 +48,7 @@ import tempfile
 from pathlib import Path
 
 from rocket_sym.codegen import safe_store as store
+from rocket_sym.codegen import imports
 
 __all__ = [
     "cache_dir",
@@ -66,7 +69,6 @@ __all__ = [
     "sealed_folder",
 ]
 
-_HASHED_PACKAGES = ("rocket_sym.symbolic", "rocket_sym.codegen")
 
 
 def cache_dir() -> Path:
@@ -102,24 +104,20 @@ def configured_dir() -> Path:
 
 
 def model_source_files() -> list[Path]:
-    """The source files whose bytes enter every key: ``symbolic/*.py`` and ``codegen/*.py``.
+    """The source files whose bytes enter every key: this module's own import closure (the cache's rules).
 
     Returns
     -------
     list of pathlib.Path
-        Sorted paths.
+        Sorted paths; the model's and generator's files are added by each key's caller
+        (:func:`model_key`'s ``extra_files``) with their own import closure.
 
     Examples
     --------
-    >>> any(p.name == "cache.py" for p in model_source_files())
-    True
+    >>> sorted(p.name for p in model_source_files())[:3]
+    ['__init__.py', '__init__.py', 'cache.py']
     """
-    files = []
-    for package in _HASHED_PACKAGES:
-        spec = importlib.util.find_spec(package)
-        for location in spec.submodule_search_locations or ():
-            files.extend(sorted(Path(location).glob("*.py")))
-    return files
+    return imports.import_closure([Path(__file__)])
 
 
 def _version(distribution: str) -> str:
@@ -130,12 +128,14 @@ def _version(distribution: str) -> str:
 
 
 def model_key(extra_files=(), options=None) -> str:
-    """Hash the model's source, the caller's source files, the versions involved and the options.
+    """Hash the caller's source files and their import closure, the versions involved and the options.
 
     Parameters
     ----------
     extra_files : iterable of path-like
-        Further source files that shape the cached objects (e.g. the integrator's module).
+        The source files that shape the cached objects (the model's module, the generator's); every
+        ``rocket_sym`` module they import enters the key too
+        (:func:`rocket_sym.codegen.imports.import_closure`), and so do this module's own.
     options : dict, optional
         Generation options; JSON-serialisable.
 
@@ -152,10 +152,11 @@ def model_key(extra_files=(), options=None) -> str:
     from rocket_sym import __version__
 
     digest = hashlib.sha256()
-    for path in [*model_source_files(), *map(Path, extra_files)]:
-        digest.update(path.name.encode())
+    root = imports.package_root()
+    for path in imports.import_closure([Path(__file__), *map(Path, extra_files)]):
+        digest.update((str(path.relative_to(root)) if path.is_relative_to(root) else path.name).encode())
         digest.update(b"\0")
-        digest.update(path.read_bytes())
+        digest.update(imports.source_bytes(path))
         digest.update(b"\0")
     versions = {
         "casadi": _version("casadi"),

@@ -9,8 +9,9 @@
   works, else run on CasADi's virtual machine with a one-line notice (once per process).
 
 The cache entry of a model is keyed by the model's name, the generation options and (through
-:func:`rocket_sym.codegen.cache.model_key`) the source of ``symbolic/`` and ``codegen/`` and the
-versions involved, so a changed model or generator is regenerated, never read stale.
+:func:`rocket_sym.codegen.cache.model_key`) the source of the model's modules, of this generator and of
+every module they import, and the versions involved (:func:`entry_key`), so a changed model or generator
+is regenerated, never read stale, and an edit elsewhere recompiles nothing.
 
 Examples
 --------
@@ -33,11 +34,12 @@ import casadi
 
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.flight import FUNCTION_NAMES, advance_function
+from rocket_sym.codegen.imports import module_file
 from rocket_sym.codegen.models import model, model_system, resolve, source_files
 from rocket_sym.codegen.progress import first_use
 from rocket_sym.codegen.scheme import CHUNK
 
-__all__ = ["OPTIONS", "Compiled", "generated", "compiled", "builder", "notice", "GENERIC_KINDS"]
+__all__ = ["OPTIONS", "Compiled", "entry_key", "generated", "compiled", "builder", "notice", "GENERIC_KINDS"]
 
 OPTIONS = {"chunk": CHUNK, "flags": ["-O2", "-fno-math-errno"], "format": 2}
 """Generation options (part of every model's cache key).  ``-fno-math-errno`` lets the compiler emit
@@ -54,9 +56,27 @@ GENERIC_KINDS = {"advance": advance_function, "span": _span}
 """Kinds every model has: kind -> ``builder(functions, n_steps, name)``."""
 
 
+def entry_key(name: str) -> str:
+    """The cache key of model ``name``: its modules, this generator and what they import, options, versions.
+
+    Parameters
+    ----------
+    name : str
+        A registered model.
+
+    Returns
+    -------
+    str
+        :func:`rocket_sym.codegen.cache.model_key` of the model's :func:`~rocket_sym.codegen.models.source_files`
+        and this module (their import closure: an edit to a module neither imports leaves the key unchanged).
+    """
+    return disk.model_key(extra_files=[*source_files(name), module_file(__name__)],
+                          options={**OPTIONS, "model": name})
+
+
 def _entry(name: str) -> Path:
     """The cache directory of model ``name`` (created)."""
-    return disk.entry_dir(disk.model_key(extra_files=source_files(name), options={**OPTIONS, "model": name}))
+    return disk.entry_dir(entry_key(name))
 
 
 @cache

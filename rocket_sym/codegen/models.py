@@ -213,11 +213,10 @@ def model_system(name: str):
     return system
 
 
-_HASHED_ALWAYS = ("rocket_sym.symbolic.", "rocket_sym.codegen.")
 
 
 def source_files(name: str) -> list[Path]:
-    """Source files of model ``name``'s factory and read-outs that do not already enter every cache key.
+    """Source files of model ``name``'s factory and read-outs (the roots of its cache key's import closure).
 
     Parameters
     ----------
@@ -228,22 +227,25 @@ def source_files(name: str) -> list[Path]:
     Returns
     -------
     list of pathlib.Path
-        Empty for the package's own models (their files lie in ``symbolic/`` and ``codegen/``).
+        One per reference (a module referenced twice appears twice).
 
     Examples
     --------
-    >>> source_files("planar")
-    []
+    >>> [p.name for p in source_files("planar")]
+    ['dimensionless.py', 'planar.py', 'planar.py']
     """
     entry = model(name)
     files = []
     for reference in (entry.system, *entry.readouts.values(), *filter(None, [entry.extra_span])):
         if isinstance(reference, str):
             module = reference.partition(":")[0]
-            if module.startswith(_HASHED_ALWAYS):
-                continue
-            spec = importlib.util.find_spec(module)
-            origin = spec.origin if spec is not None else None
+            if module.startswith("rocket_sym."):
+                from rocket_sym.codegen.imports import module_file
+
+                origin = module_file(module)
+            else:
+                spec = importlib.util.find_spec(module)
+                origin = spec.origin if spec is not None else None
         else:
             origin = inspect.getsourcefile(reference)
         if origin is None or not Path(origin).is_file():
