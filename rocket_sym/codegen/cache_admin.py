@@ -125,6 +125,7 @@ def info(root) -> dict:
     Parameters
     ----------
     root : path-like
+        The cache root (:func:`rocket_sym.codegen.cache.cache_dir`); it need not exist.
 
     Returns
     -------
@@ -153,6 +154,7 @@ def clear(root) -> int:
     Parameters
     ----------
     root : path-like
+        The cache root; only what rocket-sym puts there is removed.
 
     Returns
     -------

@@ -61,10 +61,17 @@ def source_bytes(path) -> bytes:
     Parameters
     ----------
     path : path-like
+        A source file (of the package, or one a caller names).
 
     Returns
     -------
     bytes
+        Its content, hashed into the cache key as read.
+
+    Examples
+    --------
+    >>> source_bytes(module_file("rocket_sym.codegen.imports")).startswith(b'"""The source files')
+    True
     """
     return _scanned(Path(path))[0]
 

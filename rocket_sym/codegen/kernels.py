@@ -62,13 +62,19 @@ def entry_key(name: str) -> str:
     Parameters
     ----------
     name : str
-        A registered model.
+        A registered model, a key of :data:`rocket_sym.codegen.models.MODELS` (its references are read,
+        not imported).
 
     Returns
     -------
     str
         :func:`rocket_sym.codegen.cache.model_key` of the model's :func:`~rocket_sym.codegen.models.source_files`
         and this module (their import closure: an edit to a module neither imports leaves the key unchanged).
+
+    Examples
+    --------
+    >>> entry_key("planar") == entry_key("planar") != entry_key("rolling")
+    True
     """
     return disk.model_key(extra_files=[*source_files(name), module_file(__name__)],
                           options={**OPTIONS, "model": name})

@@ -226,10 +226,12 @@ def read_rocket_text(path) -> str:
     Parameters
     ----------
     path : path-like
+        The rocket file named on the command line or to :func:`~rocket_sym.numeric.rocket.load_rocket`.
 
     Returns
     -------
     str
+        Its text, decoded as UTF-8, at most :data:`MAX_FILE_BYTES` bytes.
 
     Raises
     ------
