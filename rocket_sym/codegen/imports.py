@@ -70,7 +70,7 @@ def source_bytes(path) -> bytes:
 
     Examples
     --------
-    >>> source_bytes(module_file("rocket_sym.codegen.imports")).startswith(b'"""The source files')
+    >>> b"def source_bytes" in source_bytes(module_file("rocket_sym.codegen.imports"))
     True
     """
     return _scanned(Path(path))[0]
