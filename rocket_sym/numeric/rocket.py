@@ -50,8 +50,9 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 from rocket_sym.notation import AIRCRAFT_FIELDS, DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, \
     ROCKET_FIELDS, Field
-from rocket_sym.numeric.input_limits import check_magnitude, check_quantity_text, read_rocket_text
-from rocket_sym.numeric.rocket_options import Aircraft, renamed, resolve
+from rocket_sym.numeric.input_limits import check_limit, check_magnitude, check_quantity_text, check_relations, \
+    read_rocket_text
+from rocket_sym.numeric.rocket_options import Aircraft, relocate, renamed, resolve
 
 __all__ = [
     "Field",
@@ -307,6 +308,9 @@ class Launch:
         T_a, K, when given (the speed of sound then comes from it).
     air_density_from_altitude : bool
         True when the file gives the altitude and not the density.
+        ρ_a, kg/m³.
+    dive_angle : float or None
+        δ, rad below the horizon (the aircraft's (32)-(33) and the fuller model's gravity); None: not given.
     """
 
     speed: float
@@ -314,6 +318,7 @@ class Launch:
     altitude: float | None = None
     air_temperature: float | None = None
     air_density_from_altitude: bool = False
+    dive_angle: float | None = None
 
 
 @dataclass(frozen=True)
@@ -405,6 +410,7 @@ def _parse(f: Field, where: str, raw):
         raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
     if f.sign == "nonnegative" and value < 0:
         raise InputError(f"{where} = {raw!r} must be >= 0; {expected}")
+    check_limit(where, raw, value, f)
     return value
 
 
@@ -491,15 +497,13 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
     full_model, given_full = _table(data, "full_model", False, notices)
     for part in (given_launch, given_dist, given_aircraft, given_full):
         given.update(part)
+    check_relations({**{f"rocket.{k}": v for k, v in rocket.items()}}, given)
     curve = (data.get("full_model") or {}).get("thrust_curve")
     if curve is not None and not isinstance(curve, str):
         raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
-    if "burn_time" not in rocket and "propellant_mass" not in rocket:
-        # One burnout for assess and the fuller model: [full_model] gives it when [rocket] does not.
-        for key in ("burn_time", "propellant_mass"):
-            if key in full_model:
-                rocket = {**rocket, key: full_model[key]}
-                break
+    # One place for each quantity: [full_model]'s burn time and [aircraft]'s dive angle move home, with a notice.
+    notices.extend(relocate({"rocket": rocket, "launch": launch, "aircraft": aircraft, "full_model": full_model},
+                            given))
     mach_table = None
     if "mach_table" in (data.get("full_model") or {}):
         from rocket_sym.numeric.mach_table import read_mach_table
