@@ -20,7 +20,7 @@ from rocket_sym.codegen.models import MODELS, model_system
 
 MODULES = {"parameters": formula_modules.parameters_module, "dispersion": formula_modules.dispersion_module,
            "burnout": formula_modules.burnout_module, "rocket_options": formula_modules.rocket_options_module,
-           "empirical": formula_modules.empirical_module}
+           "empirical": formula_modules.empirical_module, "fuller": formula_modules.fuller_module}
 
 
 def _functions(module):
