@@ -63,7 +63,7 @@ def test_launch_speed_defaults_to_the_aircraft_speed():
 def test_static_margin_and_misalignment_angle_and_propellant_mass():
     base = rocket_from_dict(generic())
     data = generic()
-    del data["rocket"]["CM_alpha"], data["rocket"]["thrust_offset"]
+    del data["rocket"]["CM_alpha"], data["rocket"]["thrust_offset"], data["rocket"]["burn_time"]
     del data["uncertainty"]  # it varies CM_alpha and thrust_offset, which this file gives in other forms
     data["rocket"].update(static_margin=0.75, thrust_misalignment_angle="0.05 deg",
                           nozzle_exit_distance="2.1 ft", propellant_mass="8.25 lb")
@@ -171,8 +171,8 @@ def test_new_field_unknown_neighbour_exits_2_naming_it(field, tmp_path, capsys):
     (lambda d: d["rocket"].update(nozzle_flow_radius="2 ft"), "rocket.nozzle_flow_radius and rocket.jet_exit_distance"),
     (lambda d: d.update(aircraft=dict(AIRCRAFT)), "aircraft_angle_of_attack given together with [aircraft]"),
     (lambda d: d.update(aircraft={k: v for k, v in AIRCRAFT.items() if k != "wing_area"}), "aircraft.wing_area"),
-    (lambda d: d.update(aircraft={**AIRCRAFT, "dive_angle": "80 deg", "acceleration": "-30 ft/s**2"})
-     or d["disturbances"].pop(
+    (lambda d: d.update(aircraft={k: v for k, v in AIRCRAFT.items() if k != "dive_angle"} | {
+        "acceleration": "-30 ft/s**2"}) or d["launch"].update(dive_angle="80 deg") or d["disturbances"].pop(
         "aircraft_angle_of_attack"), "W′ = W(cos δ + a/g) must be > 0"),
     (lambda d: d["launch"].pop("speed"), "launch.speed"),
     (lambda d: d["rocket"].pop("CM_alpha"), "rocket.CM_alpha (or rocket.static_margin)"),
