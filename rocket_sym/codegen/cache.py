@@ -35,6 +35,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib.metadata
 import importlib.util
@@ -120,7 +121,10 @@ def model_source_files() -> list[Path]:
     return imports.import_closure([Path(__file__)])
 
 
+@functools.lru_cache(maxsize=None)
 def _version(distribution: str) -> str:
+    # Read once per process: parsing a distribution's metadata costs milliseconds, and model_key is
+    # called for every generated module a computation looks up.
     try:
         return importlib.metadata.version(distribution)
     except importlib.metadata.PackageNotFoundError:
@@ -149,11 +153,37 @@ def model_key(extra_files=(), options=None) -> str:
     >>> model_key() == model_key()
     True
     """
+    roots = (Path(__file__), *map(Path, extra_files))
+    memo_key = (roots, json.dumps(options or {}, sort_keys=True))
+    known = _KEYS.get(memo_key)
+    if known is not None and all(_stamp(path) == stamp for path, stamp in known[0]):
+        return known[1]
+    closure = imports.import_closure(roots)
+    stamps = tuple((path, _stamp(path)) for path in closure)
+    key = _digest(closure, options)
+    _KEYS[memo_key] = (stamps, key)
+    return key
+
+
+_KEYS: dict = {}
+"""Per process: ``(roots, options) -> (((path, (mtime_ns, size)), ...), key)``; a key is recomputed when any
+file of its import closure has changed since (the closure itself is recomputed then too)."""
+
+
+def _stamp(path: Path) -> tuple[int, int] | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return st.st_mtime_ns, st.st_size
+
+
+def _digest(closure, options) -> str:
     from rocket_sym import __version__
 
     digest = hashlib.sha256()
     root = imports.package_root()
-    for path in imports.import_closure([Path(__file__), *map(Path, extra_files)]):
+    for path in closure:
         digest.update((str(path.relative_to(root)) if path.is_relative_to(root) else path.name).encode())
         digest.update(b"\0")
         digest.update(imports.source_bytes(path))
