@@ -167,8 +167,8 @@ def launch_atmosphere(launch) -> Atmosphere:
     >>> from importlib.resources import files
     >>> from rocket_sym.numeric.rocket import load_rocket
     >>> air = launch_atmosphere(load_rocket(files("rocket_sym.data") / "generic.toml").launch)
-    >>> round(air.speed_of_sound, 1)
-    333.4
+    >>> round(air.speed_of_sound, 2)
+    333.46
     """
     given_density = None if launch.air_density_from_altitude else launch.air_density
     return atmosphere(launch.altitude, given_density, launch.air_temperature)
