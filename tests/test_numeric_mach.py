@@ -87,6 +87,29 @@ def test_tables_agree_with_an_independent_scipy_integration_using_np_interp():
         assert abs(a - b) / abs(s) < 1e-8, f"{name}: ours {a!r}, SciPy {b!r}"
 
 
+def test_a_fast_flight_whose_segment_line_would_diverge_is_still_flown_through_the_table():
+    # Launched at Mach 1.15 under thrust, the whole piece flown on the 1.1-1.3 segment's line would carry
+    # C_Mα = 12.2 - 4 Ma past zero (unstable) by Mach 3 and overflow; the piece is shortened to a run that
+    # ends past the segment, so the crossing is found as usual and the flight agrees with SciPy.
+    model = _generic_model().with_changes(C_N_alpha_table=(MACH, CN), C_M_alpha_table=(MACH, CM),
+                                          C_D_table=(MACH, CD), mass_flow_curve=None)
+    end = model.t_b
+    flight = integrate(model, 1.15 * model.a_s, theta1=0.01, thetadot1=0.1, end=("time", end))
+    ours = _state(flight)
+    assert np.all(np.isfinite(ours)) and flight.mach_max[0] > 2.0
+    z = [0.0, 0.0, 1.15 * model.a_s, 0.0, 0.01, 0.1, model.M]
+    for a, b, burning in ((0.0, min(model.t_b, end), True), (min(model.t_b, end), end, False)):
+        if b <= a:
+            continue
+        sol = solve_ivp(_scipy_with_interp(model, burning), (a, b), z, method="DOP853", rtol=1e-13, atol=1e-13,
+                        max_step=2e-3)
+        assert sol.success
+        z = sol.y[:, -1]
+    scale = [z[0], z[0], z[2], z[2], 1.0, 1.0, model.M]
+    for name, a, b, s in zip(("x", "y", "vx", "vy", "theta", "q", "m"), ours, z, scale):
+        assert abs(a - b) / abs(s) < 1e-8, f"{name}: ours {a!r}, SciPy {b!r}"
+
+
 def test_freezing_at_the_launch_mach_and_the_coverage_warning():
     model = _generic_model().with_changes(C_N_alpha_table=(MACH, CN), C_M_alpha_table=(MACH, CM))
     frozen = freeze_tables(model, speed=0.95 * model.a_s)

@@ -406,9 +406,15 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
     f_lo = np.hypot(zc[2], zc[3]) / a_s - boundary
     f_hi = mach_end - boundary
     side = np.zeros(dt_end.size, int)
+    # A flight that has just crossed a point and turns back (a speed peak at the point) starts on it: its
+    # crossing is where it is (dt = 0), and the bracket would hold no change of sign.
+    at_start = np.abs(f_lo) <= MACH_TOLERANCE
     dt, z_try = hi.copy(), None
     for _ in range(MACH_ITERATIONS):
-        dt = np.clip(hi - f_hi * (hi - lo) / (f_hi - f_lo), lo, hi)
+        # A case whose bracket has closed (f_hi = f_lo) takes the midpoint, not 0/0.
+        den = f_hi - f_lo
+        step = np.divide(f_hi * (hi - lo), den, out=(hi - lo) / 2, where=den != 0)
+        dt = np.where(at_start, 0.0, np.clip(hi - step, lo, hi))
         z_try = _run(params, omega, tc, zc, dt)
         f = np.hypot(z_try[2], z_try[3]) / a_s - boundary
         if np.all(np.abs(f) <= MACH_TOLERANCE):
@@ -422,6 +428,40 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
         side = np.where(low_side, 1, -1)
     raise ArithmeticError(f"the crossing of Mach {float(boundary[0]):.6g} was not found in {MACH_ITERATIONS} "
                           "iterations")
+
+
+def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
+    """Shorten the trial run of a piece where the segment's line, carried far past its points, blew it up.
+
+    A piece is first flown whole with its segment's coefficients; a fast flight can go so far past the
+    segment that the extrapolated line makes the rocket unstable and the state overflows.  For those cases a
+    shorter run that still ends past a point of the table is found (halving, then bisection between a run
+    inside the segment and one that overflowed), so that the crossing is located as usual.
+    """
+    bad = ~np.all(np.isfinite(z_end), axis=0)
+    if not bad.any():
+        return dt, z_end
+    dt, z_end = dt.copy(), z_end.copy()
+    low, high = table.bounds(segment)
+    for i in np.flatnonzero(bad):
+        one = {k: np.atleast_1d(v)[i:i + 1] for k, v in params.items()}
+        ok, nan = 0.0, float(dt[i])
+        for _ in range(60):
+            trial = nan / 2 if ok == 0.0 and nan > dt[i] * 2.0 ** -20 else (ok + nan) / 2
+            z = _run(one, omega[i:i + 1], tc[i:i + 1], zc[:, i:i + 1], np.array([trial]))
+            if not np.all(np.isfinite(z)):
+                nan = trial
+                continue
+            mach = float(np.hypot(z[2, 0], z[3, 0]) / a_s[i])
+            if mach > high[i] + MACH_TOLERANCE or mach < low[i] - MACH_TOLERANCE:
+                dt[i], z_end[:, i] = trial, z[:, 0]
+                break
+            ok = trial
+        else:
+            raise ArithmeticError(f"a fuller flight diverged inside the Mach table's segment {low[i]:.6g} to "
+                                  f"{high[i]:.6g} (speed {float(np.hypot(zc[2, i], zc[3, i])):.6g} m/s at "
+                                  f"{float(tc[i]):.6g} s)")
+    return dt, z_end
 
 
 def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 1000.0), parameters=None,
@@ -501,6 +541,9 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
             else:
                 dt = t1 - tc
                 z_end = _run(params, omega, tc, zc, dt)
+                if table is not None:
+                    dt, z_end = _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment[idx],
+                                                    a_s[idx])
                 reach = (z_end[0] >= value) if kind == "range" else np.zeros(idx.size, bool)
             if reach.any():  # the flight reaches x = value in this piece
                 dt[reach], z_end[:, reach] = _to_range(_subset(params, reach), omega[reach], tc[reach],
