@@ -154,7 +154,7 @@ def model_key(extra_files=(), options=None) -> str:
     True
     """
     roots = (Path(__file__), *map(Path, extra_files))
-    memo_key = (roots, json.dumps(options or {}, sort_keys=True))
+    memo_key = (imports.package_root(), roots, json.dumps(options or {}, sort_keys=True))
     known = _KEYS.get(memo_key)
     if known is not None and all(_stamp(path) == stamp for path, stamp in known[0]):
         return known[1]
@@ -166,7 +166,7 @@ def model_key(extra_files=(), options=None) -> str:
 
 
 _KEYS: dict = {}
-"""Per process: ``(roots, options) -> (((path, (mtime_ns, size)), ...), key)``; a key is recomputed when any
+"""Per process: ``(package root, roots, options) -> (((path, (mtime_ns, size)), ...), key)``; a key is recomputed when any
 file of its import closure has changed since (the closure itself is recomputed then too)."""
 
 
