@@ -74,3 +74,15 @@ def test_markdown_lays_out_every_claim_with_its_numbers():
     assert "| -67 % | 1/1 |" not in text and "| -67 % | 2/2 |" in text  # moved 30 -> 10, two steps
     assert "| `a.toml` | off_axis_thrust | 30 | 20 | 10 |" in text
     assert summary_line(doc) == "1 claims: 1 hold, 0 hold only where the numbers say, 0 fail"
+
+
+def test_the_stability_sweep_reaches_a_rocket_flown_on_mach_tables():
+    # With [full_model.mach_table] the flight takes C_Mα from the table: the sweep must scale the table
+    # too, or the claim is "tested" on a rocket whose stability never changed.
+    from dataclasses import replace
+
+    rocket = load_rocket(files("rocket_sym.data") / "generic-mach.toml")
+    X = 36 * rocket_parameters(rocket).lambda_m / (2 * math.pi)
+    factor = replace(FACTORS["static_stability"], values=(0.5, 1.0, 2.0))
+    off_axis = sweep_errors(rocket, factor, X)["off_axis_thrust"]
+    assert off_axis[0] > 1.2 * off_axis[1] > 1.44 * off_axis[2]  # high stability lessens it, as in generic.toml

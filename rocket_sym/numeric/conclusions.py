@@ -265,7 +265,11 @@ def _swept(rocket, model, factor: Factor, s: float):
     """The rocket, its fuller model and its launch speed at one point of the sweep."""
     v = rocket.launch.speed
     if factor.key == "static_stability":
-        return replace(rocket, CM_alpha=rocket.CM_alpha * s), model.with_changes(C_M_alpha=model.C_M_alpha * s), v
+        changes = {"C_M_alpha": model.C_M_alpha * s}
+        if model.C_M_alpha_table is not None:  # a Mach table, where it is given, is what the flight uses
+            mach, values = model.C_M_alpha_table
+            changes["C_M_alpha_table"] = (tuple(mach), tuple(c * s for c in values))
+        return replace(rocket, CM_alpha=rocket.CM_alpha * s), model.with_changes(**changes), v
     if factor.key == "launch_speed":
         return replace(rocket, launch=replace(rocket.launch, speed=v * s)), model, v * s
     if factor.key == "inertia":
@@ -344,13 +348,23 @@ def sweep_errors(rocket, factor: Factor, X: float) -> dict:
             vector[i_eps] = eps[j]
             speeds.append(v), thetas.append(theta1[j]), rates.append(rate[j]), params.append(vector)
             where.append((j, source, float(theta1[j])))
-    flight = fly_to_range(_envelope([m for _, m, _ in points]), np.array(speeds), np.array(thetas), np.array(rates),
-                          X, parameters=np.array(params))
-    nominal = {j: float(flight.y[k]) for k, (j, source, _) in enumerate(where) if source == "nominal"}
+    models = [m for _, m, _ in points]
+    if model.has_mach_tables():
+        # A batch shares its model's tables (the parameter vectors carry only constants): a swept table is
+        # flown point by point.
+        y = np.empty(len(where))
+        for j, m in enumerate(models):
+            rows = np.array([k for k, w in enumerate(where) if w[0] == j])
+            y[rows] = fly_to_range(m, np.array(speeds)[rows], np.array(thetas)[rows], np.array(rates)[rows], X,
+                                   parameters=np.array(params)[rows]).y
+    else:
+        y = fly_to_range(_envelope(models), np.array(speeds), np.array(thetas), np.array(rates), X,
+                         parameters=np.array(params)).y
+    nominal = {j: float(y[k]) for k, (j, source, _) in enumerate(where) if source == "nominal"}
     out: dict = {}
     for k, (j, source, theta1) in enumerate(where):
         if source != "nominal":
-            out.setdefault(source, [None] * len(points))[j] = 1000 * abs(theta1 - (flight.y[k] - nominal[j]) / X)
+            out.setdefault(source, [None] * len(points))[j] = 1000 * abs(theta1 - (y[k] - nominal[j]) / X)
     return {s: tuple(float(v) for v in values) for s, values in out.items()}
 
 
