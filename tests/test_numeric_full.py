@@ -197,3 +197,21 @@ def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
     held = integrate(restore(model, "7_thrust_throughout"), rocket.launch.speed, end=("time", 2.0))
     assert held.speed[0] > flight.speed[0] + 100
     assert held.m[0] == pytest.approx(flight.m[0], rel=1e-12)  # the propellant is spent all the same
+
+
+def test_validate_runs_a_rocket_with_a_thrust_curve(tmp_path):
+    """Assumption 7 continues a curve for ever; validate still flies it (to X, the curve cut past X) and
+    reports a number for the curve's own assumptions 4 and 7."""
+    from rocket_sym.numeric.validation import validate
+
+    eng = tmp_path / "motor.eng"
+    times = np.linspace(0.05, 1.4, 10)
+    rows = "\n".join(f"{t:.4f} {5782.7 if t < 1.4 else 0.0:.1f}" for t in times)
+    eng.write_text(f"M5370 70 1280 0 3.49 8.39 TEST\n{rows}\n")
+    toml = (files("rocket_sym.data") / "generic.toml").read_text().replace(
+        'burn_time = "1.4 s"', '# burn_time = "1.4 s"').replace('[full_model]', '[full_model]\nthrust_curve = "motor.eng"')
+    (tmp_path / "r.toml").write_text(toml)
+    v = validate(load_rocket(tmp_path / "r.toml")).to_dict()
+    effects = v["sources"]["off_axis_thrust"]["effects"]
+    for key in ("4_constant_thrust", "7_thrust_throughout"):
+        assert effects[key]["modelled"] and math.isfinite(effects[key]["mils"]), (key, effects[key])

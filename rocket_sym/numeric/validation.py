@@ -209,13 +209,30 @@ def fly_to_range(model, speed, theta1, thetadot1, X, parameters=None, record=Fal
     -------
     FullFlight
     """
-    if model.thrust_curve is not None or math.isfinite(model.t_b):
+    curve = model.thrust_curve
+    if curve is None and math.isfinite(model.t_b):
         return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters, record=record)
     i_tb = PARAMETER_NAMES.index("t_b")
     p = np.tile(model.vector(), (np.size(speed), 1)) if parameters is None else np.array(parameters, float)
     v = float(np.min(speed))
     a = float(np.min(p[:, PARAMETER_NAMES.index("T")] / p[:, PARAMETER_NAMES.index("M")]))
     cut = 1.5 * ((math.sqrt(v * v + 2 * a * X) - v) / a if a > 0 else X / v)
+    if curve is not None:
+        # A curve that runs on past X (the thrust throughout of assumption 7 continues it for ever) is cut
+        # at t_c the same way: the flight up to X does not change.
+        times, thrusts = (tuple(float(c) for c in column) for column in curve)
+        for _ in range(6):
+            if cut >= times[-1]:
+                return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters,
+                                 record=record)
+            keep = [k for k, t in enumerate(times) if t < cut]
+            cut_curve = (times[:len(keep)] + (cut,), thrusts[:len(keep)] + (float(np.interp(cut, times, thrusts)),))
+            flight = integrate(model.with_changes(thrust_curve=cut_curve), speed, theta1, thetadot1,
+                               end=("range", X), parameters=parameters, record=record)
+            if np.all(flight.t < cut):
+                return flight
+            cut *= 2
+        raise ArithmeticError(f"the flights did not reach x = {X} m within {cut / 2:.4g} s")
     for _ in range(6):
         p[:, i_tb] = cut
         flight = integrate(model.with_changes(t_b=cut), speed, theta1, thetadot1, end=("range", X), parameters=p,
