@@ -410,14 +410,20 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
     # crossing is where it is (dt = 0), and the bracket would hold no change of sign.
     at_start = np.abs(f_lo) <= MACH_TOLERANCE
     dt, z_try = hi.copy(), None
-    for _ in range(MACH_ITERATIONS):
-        # A case whose bracket has closed (f_hi = f_lo) takes the midpoint, not 0/0.
+    for iteration in range(MACH_ITERATIONS + 64):
+        # A case whose bracket has closed (f_hi = f_lo) takes the midpoint, not 0/0; past MACH_ITERATIONS
+        # (a bracket that regula falsi shrinks from one side only) every case bisects, which closes it.
         den = f_hi - f_lo
         step = np.divide(f_hi * (hi - lo), den, out=(hi - lo) / 2, where=den != 0)
+        if iteration >= MACH_ITERATIONS:
+            step = (hi - lo) / 2
         dt = np.where(at_start, 0.0, np.clip(hi - step, lo, hi))
         z_try = _run(params, omega, tc, zc, dt)
         f = np.hypot(z_try[2], z_try[3]) / a_s - boundary
-        if np.all(np.abs(f) <= MACH_TOLERANCE):
+        # Done where Ma is at the point, or where the bracket has closed to the time's rounding: there the
+        # integrator's own rounding (its step count changes with the duration) is all that is left of f.
+        closed = (hi - lo) <= 1e-13 * np.maximum(hi, 1.0)
+        if np.all((np.abs(f) <= MACH_TOLERANCE) | closed | at_start):
             return dt, z_try
         low_side = np.sign(f) == np.sign(f_lo)
         # Illinois: halve the function value kept at the end that stays twice in a row.
@@ -426,7 +432,7 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
         lo, f_lo = np.where(low_side, dt, lo), np.where(low_side, f, f_lo)
         hi, f_hi = np.where(low_side, hi, dt), np.where(low_side, f_hi, f)
         side = np.where(low_side, 1, -1)
-    raise ArithmeticError(f"the crossing of Mach {float(boundary[0]):.6g} was not found in {MACH_ITERATIONS} "
+    raise ArithmeticError(f"the crossing of Mach {float(boundary[0]):.6g} was not found in {MACH_ITERATIONS + 64} "
                           "iterations")
 
 
