@@ -374,6 +374,16 @@ _PARSE_ERRORS = (ArithmeticError, AssertionError, AttributeError, LookupError, S
 "(": TokenError; "1/0": ZeroDivisionError; "**": AssertionError; "": ValueError)."""
 
 
+def quantity_of(where: str, raw: str, expected: str):
+    """``raw`` as a pint quantity of the shared registry, or an InputError naming ``where`` and ``expected``."""
+    registry = unit_registry()
+    try:
+        quantity = registry.Quantity(raw)
+    except _PARSE_ERRORS as err:
+        raise InputError(f"{where} = {raw!r} is not a quantity pint understands ({err}); {expected}") from None
+    return quantity if isinstance(quantity, registry.Quantity) else registry.Quantity(quantity)
+
+
 def _parse(f: Field, where: str, raw):
     """Convert one raw TOML value to an SI float, or raise InputError."""
     expected = f"{where} must be {f.kind}, e.g. {f.key} = {f.example}"
@@ -386,13 +396,7 @@ def _parse(f: Field, where: str, raw):
     else:
         check_quantity_text(where, raw)
         registry = unit_registry()
-        try:
-            quantity = registry.Quantity(raw)
-        except _PARSE_ERRORS as err:
-            raise InputError(f"{where} = {raw!r} is not a quantity pint understands ({err}); "
-                             f"{expected}") from None
-        if not isinstance(quantity, registry.Quantity):
-            quantity = registry.Quantity(quantity)
+        quantity = quantity_of(where, raw, expected)
         if quantity.dimensionality != registry.get_dimensionality(f.dimension or "[]"):
             got = str(quantity.dimensionality) if quantity.dimensionality else "dimensionless"
             raise InputError(f"{where} = {raw!r} has dimension {got}; {f.key} must be {f.kind} "

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 from rocket_sym.errors import InputError
 from rocket_sym.notation import FIELD_TABLES
-from rocket_sym.numeric.rocket import _PARSE_ERRORS, _unknown, unit_registry
+from rocket_sym.numeric.rocket import _PARSE_ERRORS, _unknown, quantity_of, unit_registry
 
 __all__ = ["Entry", "Uncertainty", "uncertainty_of", "flatten_table", "VARIATIONS", "MAX_RELATIVE_SIGMA",
            "DIRECTIONS", "SIGNED_FIELDS", "DEFAULTED", "field_tables"]
@@ -156,13 +156,7 @@ def _sigma(where: str, f, raw, nominal: float) -> tuple[float, bool]:
     registry = unit_registry()
     relative = False
     if isinstance(raw, str):
-        try:
-            quantity = registry.Quantity(raw)
-        except _PARSE_ERRORS as err:
-            raise InputError(f"uncertainty.{where} = {raw!r} is not a quantity pint understands ({err}); "
-                             f"{expected}") from None
-        if not isinstance(quantity, registry.Quantity):
-            quantity = registry.Quantity(quantity)
+        quantity = quantity_of(f"uncertainty.{where}", raw, expected)
         relative = quantity.units == registry.percent
         if relative:
             fraction = float(quantity.m_as("dimensionless"))
