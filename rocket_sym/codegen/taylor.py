@@ -45,7 +45,7 @@ from functools import lru_cache
 import sympy as sp
 
 __all__ = ["ORDER", "XI_PER_STEP", "MIN_STEPS", "MAX_STEPS", "TaylorRecurrence", "taylor_recurrence",
-           "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence",
+           "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence", "ProductPowers",
            "CASE_INPUTS", "KernelSpec", "drift_ratio_spec", "sensitivity_spec", "SENSITIVITY_INPUTS",
            "StepGrid", "step_grid"]
 
@@ -381,6 +381,23 @@ def print_recurrence(r: Recurrence) -> str:
     """
     total = " + ".join(f"{a}*{b}" if b is not None else a for a, b in r.terms)
     return total if r.scale is None else f"{float(r.scale)!r}*({total})"
+
+
+class ProductPowers:
+    """Printer mixin writing integer powers 2 to 4 as products, alike in the C and the NumPy kernel.
+
+    Examples
+    --------
+    >>> from sympy.printing.pycode import PythonCodePrinter
+    >>> type("Printer", (ProductPowers, PythonCodePrinter), {})().doprint(sp.Symbol("h") ** 4)
+    '(h*h*h*h)'
+    """
+
+    def _print_Pow(self, expr, **options):
+        if expr.exp.is_Integer and 1 < expr.exp <= 4:
+            base = self.parenthesize(expr.base, sp.printing.precedence.PRECEDENCE["Mul"])
+            return "(" + "*".join([base] * int(expr.exp)) + ")"
+        return super()._print_Pow(expr, **options)
 
 
 CASE_INPUTS = ("K", "J", "B", "tau1", "theta1", "thetadot1", "length")

@@ -30,10 +30,8 @@ True
 
 from __future__ import annotations
 
-import sympy as sp
-
 from rocket_sym.codegen.c_printer import RocketC99Printer, emit_comment
-from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP,
+from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, ProductPowers,
                                        drift_ratio_spec, print_recurrence, sensitivity_spec, step_grid,
                                        step_program)
 
@@ -43,7 +41,7 @@ DEFAULT_LANES = 8
 """Cases per block when ``RS_LANES`` is not defined at compile time."""
 
 
-class TaylorC99Printer(RocketC99Printer):
+class TaylorC99Printer(ProductPowers, RocketC99Printer):
     """:class:`RocketC99Printer` writing small integer powers as products (no call to ``pow``).
 
     Examples
@@ -52,12 +50,6 @@ class TaylorC99Printer(RocketC99Printer):
     >>> TaylorC99Printer().doprint(sp.Symbol("h") ** 3)
     '(h*h*h)'
     """
-
-    def _print_Pow(self, expr):
-        if expr.exp.is_Integer and 1 < expr.exp <= 4:
-            base = self.parenthesize(expr.base, sp.printing.precedence.PRECEDENCE["Mul"])
-            return "(" + "*".join([base] * int(expr.exp)) + ")"
-        return super()._print_Pow(expr)
 
 
 def _kinematics(printer, prefix):

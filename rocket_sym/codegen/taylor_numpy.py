@@ -16,17 +16,16 @@ True
 
 from __future__ import annotations
 
-import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP,
+from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, ProductPowers,
                                        drift_ratio_spec, print_recurrence, sensitivity_spec, step_grid,
                                        step_program)
 
 __all__ = ["TaylorNumPyPrinter", "module_source"]
 
 
-class TaylorNumPyPrinter(NumPyPrinter):
+class TaylorNumPyPrinter(ProductPowers, NumPyPrinter):
     """SymPy's NumPy printer writing small integer powers as products, as the C kernel does.
 
     Examples
@@ -38,12 +37,6 @@ class TaylorNumPyPrinter(NumPyPrinter):
 
     def __init__(self, settings=None):
         super().__init__({"fully_qualified_modules": True, "order": "none", **(settings or {})})
-
-    def _print_Pow(self, expr, rational=False):
-        if expr.exp.is_Integer and 1 < expr.exp <= 4:
-            base = self.parenthesize(expr.base, sp.printing.precedence.PRECEDENCE["Mul"])
-            return "(" + "*".join([base] * int(expr.exp)) + ")"
-        return super()._print_Pow(expr, rational=rational)
 
 
 def _kernel_py(spec, order, printer) -> str:
