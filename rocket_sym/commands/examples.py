@@ -7,26 +7,9 @@ The examples are computed by :func:`rocket_sym.report.examples.compute_examples`
 from __future__ import annotations
 
 from rocket_sym.report.examples import compute_examples, render_markdown
-from rocket_sym.report.output import json_text
+from rocket_sym.report.output import markdown_or_json_command
 
 __all__ = ["run"]
 
-
-def run(args) -> int:
-    """``rocket-sym examples [--format markdown|json]``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``format``.
-
-    Returns
-    -------
-    int
-        0.
-    """
-    examples = compute_examples()
-    text = json_text(examples, indent=2, ensure_ascii=False) if args.format == "json" else \
-        render_markdown(examples)
-    print(text, end="" if text.endswith("\n") else "\n")
-    return 0
+run = markdown_or_json_command(compute_examples, dict, render_markdown)
+"""``rocket-sym examples [--format markdown|json]``: ``run(args)`` prints and returns 0."""
