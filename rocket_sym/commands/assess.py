@@ -18,7 +18,7 @@ from dataclasses import asdict
 
 from rocket_sym.numeric.assessment import assess
 from rocket_sym.numeric.rocket import load_rocket
-from rocket_sym.report.output import json_text
+from rocket_sym.report.output import print_document
 
 __all__ = ["assess_document", "render_markdown", "run"]
 
@@ -135,6 +135,5 @@ def run(args) -> int:
         ``rocket`` (the file) and ``format``.
     """
     doc = assess_document(load_rocket(args.rocket))
-    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
-    print(text, end="" if text.endswith("\n") else "\n")
+    print_document(doc, args.format, render_markdown)
     return 0

@@ -19,7 +19,7 @@ from rocket_sym.notation import ROCKET_FIELDS
 from rocket_sym.numeric.assessment import GRID
 from rocket_sym.numeric.parameters import launch_speed_for_tau1, rocket_parameters, thrust_offset_for_B
 from rocket_sym.numeric.rocket import load_rocket, unit_registry
-from rocket_sym.report.output import json_text
+from rocket_sym.report.output import print_document
 
 __all__ = ["convert_document", "render_markdown", "run", "DEFAULT_TAU1", "DEFAULT_B"]
 
@@ -116,6 +116,5 @@ def run(args) -> int:
     rocket = load_rocket(args.rocket)
     doc = convert_document(rocket, getattr(args, "tau1", None) or DEFAULT_TAU1,
                            getattr(args, "B", None) or DEFAULT_B)
-    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
-    print(text, end="" if text.endswith("\n") else "\n")
+    print_document(doc, args.format, render_markdown)
     return 0

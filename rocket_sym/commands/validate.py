@@ -15,7 +15,7 @@ from __future__ import annotations
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS
 from rocket_sym.numeric.rocket import load_rocket
 from rocket_sym.numeric.validation import validate
-from rocket_sym.report.output import json_text
+from rocket_sym.report.output import print_document
 
 __all__ = ["validate_document", "render_markdown", "run"]
 
@@ -105,6 +105,5 @@ def run(args) -> int:
         The exit status, 0 (bad input raises InputError, exit 2).
     """
     doc = validate_document(load_rocket(args.rocket))
-    text = json_text(doc, indent=2, ensure_ascii=False) if args.format == "json" else render_markdown(doc)
-    print(text, end="" if text.endswith("\n") else "\n")
+    print_document(doc, args.format, render_markdown)
     return 0

@@ -31,7 +31,8 @@ from pathlib import Path
 
 from rocket_sym.errors import InputError
 
-__all__ = ["output_directory", "write_file", "staged_directory", "json_text", "markdown_or_json_command"]
+__all__ = ["output_directory", "write_file", "staged_directory", "json_text", "print_document",
+           "markdown_or_json_command"]
 
 
 def _first_non_finite(value, where=""):
@@ -244,6 +245,33 @@ def _writable(directory: Path) -> bool:
     return True
 
 
+def print_document(doc, fmt, to_markdown) -> None:
+    """Print a command's document: JSON for ``fmt == "json"`` (:func:`json_text`), else ``to_markdown(doc)``.
+
+    The text printed ends in exactly one newline whether or not the rendering ends in one.
+
+    Parameters
+    ----------
+    doc : object
+        The document (JSON-serialisable for ``json``; whatever ``to_markdown`` takes otherwise).
+    fmt : str
+        ``json``, or any other format ``to_markdown`` renders.
+    to_markdown : callable
+        ``doc`` to text.
+
+    Examples
+    --------
+    >>> print_document({"K": 0.05}, "json", None)
+    {
+      "K": 0.05
+    }
+    >>> print_document({"K": 0.05}, "markdown", lambda d: f"K = {d['K']}")
+    K = 0.05
+    """
+    text = json_text(doc, indent=2, ensure_ascii=False) if fmt == "json" else to_markdown(doc)
+    print(text, end="" if text.endswith("\n") else "\n")
+
+
 def markdown_or_json_command(compute, to_json, to_markdown):
     """A command's ``run(args)`` that computes a result once and prints it as Markdown or JSON.
 
@@ -281,9 +309,7 @@ def markdown_or_json_command(compute, to_json, to_markdown):
         if fmt not in ("markdown", "json"):
             raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")
         result = compute()
-        text = json_text(to_json(result), indent=2, ensure_ascii=False) if fmt == "json" else \
-            to_markdown(result)
-        print(text, end="" if text.endswith("\n") else "\n")
+        print_document(to_json(result) if fmt == "json" else result, fmt, to_markdown)
         return 0
 
     return run
