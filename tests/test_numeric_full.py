@@ -174,8 +174,8 @@ def test_full_trajectory_api_and_command(tmp_path):
     assert bad.returncode == 2 and "not both" in bad.stderr
 
 
-def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
-    """A .eng curve beside the rocket file: the thrust follows it and stops; the mass loses the propellant."""
+def _rocket_with_a_thrust_curve(tmp_path):
+    """generic.toml with a .eng curve beside it in place of its burn time; the rocket file's path."""
     eng = tmp_path / "motor.eng"
     times = np.linspace(0.05, 1.4, 10)
     # About 5780 N falling to 0 at the end: 7.5 kN s, class M (5.12-10.24 kN s), average 5370 N.
@@ -184,7 +184,12 @@ def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
     toml = (files("rocket_sym.data") / "generic.toml").read_text().replace(
         'burn_time = "1.4 s"', '# burn_time = "1.4 s"').replace('[full_model]', '[full_model]\nthrust_curve = "motor.eng"')
     (tmp_path / "r.toml").write_text(toml)
-    rocket = load_rocket(tmp_path / "r.toml")
+    return tmp_path / "r.toml"
+
+
+def test_thrust_curve_file_in_the_rocket_file_burns_out(tmp_path):
+    """A .eng curve beside the rocket file: the thrust follows it and stops; the mass loses the propellant."""
+    rocket = load_rocket(_rocket_with_a_thrust_curve(tmp_path))
     from rocket_sym.numeric.full_rocket import full_model_of, restore
 
     model, notes = full_model_of(rocket)
@@ -204,14 +209,7 @@ def test_validate_runs_a_rocket_with_a_thrust_curve(tmp_path):
     reports a number for the curve's own assumptions 4 and 7."""
     from rocket_sym.numeric.validation import validate
 
-    eng = tmp_path / "motor.eng"
-    times = np.linspace(0.05, 1.4, 10)
-    rows = "\n".join(f"{t:.4f} {5782.7 if t < 1.4 else 0.0:.1f}" for t in times)
-    eng.write_text(f"M5370 70 1280 0 3.49 8.39 TEST\n{rows}\n")
-    toml = (files("rocket_sym.data") / "generic.toml").read_text().replace(
-        'burn_time = "1.4 s"', '# burn_time = "1.4 s"').replace('[full_model]', '[full_model]\nthrust_curve = "motor.eng"')
-    (tmp_path / "r.toml").write_text(toml)
-    v = validate(load_rocket(tmp_path / "r.toml")).to_dict()
+    v = validate(load_rocket(_rocket_with_a_thrust_curve(tmp_path))).to_dict()
     effects = v["sources"]["off_axis_thrust"]["effects"]
     for key in ("4_constant_thrust", "7_thrust_throughout"):
         assert effects[key]["modelled"] and math.isfinite(effects[key]["mils"]), (key, effects[key])

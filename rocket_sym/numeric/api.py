@@ -563,7 +563,12 @@ def sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Sens
     (0.234, 0.234)
     """
     flat, shape = _kernel_run((K, J, B, tau1, theta1, thetadot1, length), "sensitivities")
-    values = [v.reshape(shape) for v in flat]
+    return _sensitivities_of(flat, shape)
+
+
+def _sensitivities_of(rows, shape) -> Sensitivities:
+    """Five rows (value, d/dτ₁, d/dK, d/dJ, d/dB) over the flat cases, as :class:`Sensitivities` of ``shape``."""
+    values = [v.reshape(shape) for v in rows]
     return Sensitivities(*[float(v) if v.ndim == 0 else v for v in values])
 
 
@@ -593,6 +598,4 @@ def rk8_sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> 
     for n_steps, index in _groups(case) if n else ():
         f = rk.compiled_drift_ratio(n_steps, "sensitivities").function
         out[:, index] = evaluate(f, case.columns(index))
-    values = [v.reshape(case.shape) for v in out]
-    values = [float(v) if v.ndim == 0 else v for v in values]
-    return Sensitivities(*values)
+    return _sensitivities_of(out, case.shape)
