@@ -84,3 +84,9 @@ def test_markdown_says_not_modelled_with_what_to_give(capsys):
     assert "not modelled (no data: give thrust_curve" in text
     row = next(line for line in text.splitlines() if line.startswith("| `off_axis_thrust` |"))
     assert row.count("not modelled (no data)") == 2  # 3_coefficients and 4_constant_thrust, not "+0"
+
+
+def test_a_flight_through_the_transonic_range_on_constant_coefficients_is_warned(generic_json):
+    # generic.toml gives no Mach table; its fuller flight goes from Mach 0.69 past 1.2: say so, with numbers.
+    warning = [n for n in generic_json["notes"] if "transonic" in n]
+    assert len(warning) == 1 and "Mach 0.69" in warning[0] and "[full_model.mach_table]" in warning[0]

@@ -137,7 +137,8 @@ def _tables(rocket, a_s, notes) -> dict:
 
 
 def mach_coverage(model: FullModel, flight) -> list[str]:
-    """A warning for each flight of ``flight`` whose Mach range leaves the model's tables (empty otherwise).
+    """A warning when the flights' Mach range leaves the model's tables, or, without tables, crosses the
+    transonic range on constant coefficients (empty otherwise).
 
     Parameters
     ----------
@@ -149,11 +150,20 @@ def mach_coverage(model: FullModel, flight) -> list[str]:
     -------
     list of str
     """
-    if not model.has_mach_tables() or flight.mach_min is None:
+    if flight.mach_min is None:
+        return []
+    low, high = float(min(flight.mach_min)), float(max(flight.mach_max))
+    if not model.has_mach_tables():
+        from rocket_sym.numeric.budget import TRANSONIC
+
+        if low < TRANSONIC[1] and high > TRANSONIC[0]:
+            return [f"warning: the flight reaches Mach {low:.3f} to {high:.3f}, through the transonic range "
+                    f"{TRANSONIC[0]:g} to {TRANSONIC[1]:g}, on constant coefficients (assumption 3 kept by the "
+                    "fuller model too): its values there are as uncertain as the linear theory's; give "
+                    "[full_model.mach_table]"]
         return []
     points = [t[0] for t in (model.C_N_alpha_table, model.C_M_alpha_table, model.C_D_table) if t is not None]
     lo, hi = min(p[0] for p in points), max(p[-1] for p in points)
-    low, high = float(min(flight.mach_min)), float(max(flight.mach_max))
     if lo <= low and high <= hi:
         return []
     return [f"warning: the flight reaches Mach {low:.3f} to {high:.3f}, beyond the Mach table's {lo:g} to {hi:g}: "

@@ -313,7 +313,7 @@ def validate(rocket) -> Validation:
     configs = {"fuller": model, "restored": restore(model, "all")}
     # Assumption 3 with Mach tables: the coefficients frozen at the launch Mach (full_rocket.freeze_tables).
     configs.update({k: restore(model, k, speed=rocket.launch.speed) for k in ASSUMPTIONS})
-    if cases and model.has_mach_tables():  # does the flight stay within the tables?
+    if cases:  # does the flight stay within the tables (or, without them, out of the transonic range)?
         longest = max(c[1] for group in cases.values() for c in group)
         notes = notes + mach_coverage(model, integrate(model, rocket.launch.speed, end=("range", longest)))
     values = {}
