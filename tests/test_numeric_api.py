@@ -129,3 +129,9 @@ def test_huge_lengths_are_an_input_error_not_an_integer_overflow(length):
             f(K=0.0, J=0.0, B=1.0, tau1=1.0, length=[36.0, length])
     with pytest.raises(InputError, match="too long a flight"):
         trajectory(K=0.0, J=0.0, B=1.0, tau1=1.0, length=length)
+
+
+def test_a_step_count_past_what_an_integer_holds_is_not_printed_as_negative():
+    with pytest.raises(InputError, match="it needs more integration steps than a count can hold") as caught:
+        drift_ratio(K=0.0, J=0.0, B=1.0, tau1=1.0, length=1e300)
+    assert "-1" not in str(caught.value)

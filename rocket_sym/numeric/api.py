@@ -250,7 +250,8 @@ def _taylor(case: Case, kind: str) -> np.ndarray:
     except taylor.TooLong as err:
         length = float(np.broadcast_to(case.length, case.shape).flat[err.index])
         steps = k.step_count(float(np.broadcast_to(case.tau1, case.shape).flat[err.index]), length)
-        raise InputError(f"length = {length!r} is too long a flight: it needs {steps} integration steps, "
+        needs = f"{steps} integration steps" if steps >= 0 else "more integration steps than a count can hold"
+        raise InputError(f"length = {length!r} is too long a flight: it needs {needs}, "
                          f"more than the limit of {k.max_steps} (about 4e5 yaw cycles)") from None
 
 
