@@ -92,6 +92,8 @@ BAD = [
     ({"rocket": {"mass": "30 %"}}, "uncertainty.rocket.mass", "below 0"),
     ({"rocket": {"mass": 0.1}}, "uncertainty.rocket.mass", "no unit"),
     ({"rocket": {"mass": "fast"}}, "uncertainty.rocket.mass", "not a quantity"),
+    ({"rocket": {"mass": "1" * 400 + " lb"}}, "uncertainty.rocket.mass", "more than the 100 a quantity may have"),
+    ({"rocket": {"mass": "(" * 8 + "1" + ")" * 8 + " lb"}}, "uncertainty.rocket.mass", "nested parentheses"),
     ({"rocket": {"jet_damping_radius": "1 %"}}, "uncertainty.rocket.jet_damping_radius", "gives no"),
     ({"disturbances": {"gust_speed": "1 ft/s"}}, "uncertainty.disturbances.gust_speed",
      "itself one standard deviation"),

@@ -375,7 +375,12 @@ _PARSE_ERRORS = (ArithmeticError, AssertionError, AttributeError, LookupError, S
 
 
 def quantity_of(where: str, raw: str, expected: str):
-    """``raw`` as a pint quantity of the shared registry, or an InputError naming ``where`` and ``expected``."""
+    """``raw`` as a pint quantity of the shared registry, or an InputError naming ``where`` and ``expected``.
+
+    The text is checked by :func:`~rocket_sym.numeric.input_limits.check_quantity_text` first, so no caller
+    can hand pint a string it could take too long on.
+    """
+    check_quantity_text(where, raw)
     registry = unit_registry()
     try:
         quantity = registry.Quantity(raw)
@@ -394,7 +399,6 @@ def _parse(f: Field, where: str, raw):
             raise InputError(f"{where} = {raw!r} has no unit; {expected} (a string with its unit)")
         value = float(raw)
     else:
-        check_quantity_text(where, raw)
         registry = unit_registry()
         quantity = quantity_of(where, raw, expected)
         if quantity.dimensionality != registry.get_dimensionality(f.dimension or "[]"):
