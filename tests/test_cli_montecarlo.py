@@ -34,7 +34,7 @@ def test_json_keys_of_the_contract(doc):
     assert set(doc["mean_deviation_mils"]) == {"horizontal", "vertical"}
     assert isinstance(doc["dispersion_mils"], float) and isinstance(doc["linear_budget_mils"], float)
     assert set(doc["shares"]) >= {"rocket.mass", "disturbances.weight_factor_variation", "direction.thrust_offset"}
-    assert all(set(v) == {"first_order", "total", "linear"} for v in doc["shares"].values())
+    assert all(set(v) == {"first_order", "first_order_error", "total", "total_error", "linear"} for v in doc["shares"].values())
 
 
 def test_the_example_is_within_two_percent_of_its_linear_budget(doc):

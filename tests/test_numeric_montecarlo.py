@@ -123,6 +123,19 @@ def test_sobol_estimators_on_a_function_with_known_indices():
         assert sobol[name]["total"] == pytest.approx(total, abs=0.03), name
 
 
+def test_the_sobol_standard_errors_match_the_spread_over_seeds():
+    # 40 independent runs of 2000 base samples: the spread of each estimate over the runs must be what the
+    # runs' own standard errors say (within the chi-square scatter of 40 runs and the variance's own error).
+    budget = Budget(np.zeros(2), np.diag([5.0, 1.0]), {}, {}, 0.0, 0.0)
+    runs = [mc.run(mc.make_plan(_Toy(), 2000, seed=seed, sobol_samples=2000, budget=budget), budget=budget).sobol
+            for seed in range(40)]
+    for name in ("z1", "z2", "z3"):
+        for key in ("first_order", "total"):
+            spread = np.std([r[name][key] for r in runs], ddof=1)
+            stated = np.mean([r[name][key + "_error"] for r in runs])
+            assert 0.6 < spread / stated < 1.6, (name, key, spread, stated)
+
+
 def _plan(samples=3 * 2048, sobol=1000):
     model = build_model(load_rocket(DATA / "generic.toml"))
     return dataclasses.replace(mc.make_plan(model, samples, seed=9, sobol_samples=sobol), chunk=2048)

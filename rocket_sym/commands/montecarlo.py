@@ -7,7 +7,8 @@ each plane's when the dispersion is round), ``dispersion_by_plane_mils``, ``corr
 ``ellipses`` (``"50"``, ``"95"``: semi-axes, angle, fraction of the samples inside), ``linear_budget_mils``
 (the first-order prediction of ``dispersion_mils``), ``linear_budget`` (the same statistics predicted, with
 the sources), ``difference`` (Monte Carlo − budget), ``sampling_error`` (1σ of the estimates), ``shares``
-(``{factor: {"first_order", "total", "linear"}}``: Sobol indices and the budget's share of the variance),
+(``{factor: {"first_order", "first_order_error", "total", "total_error", "linear"}}``: Sobol indices with
+their standard errors, and the budget's share of the variance),
 ``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``workers``, ``planes`` (how the model gives the
 two planes), ``assumptions``, ``warnings``, ``expansion_error_mils`` (linear: its expansions against exact
 flights on the first samples), ``full_model`` (full: the range, the gravity drop removed, the data's notes),
@@ -223,8 +224,8 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         sources.append(entry)
     mean_sources = {k: {"mils": errors[k].mils, "formula": errors[k].formula}
                     for k in total_sources(errors)[1] if k in errors}
-    shares = {f.name: {"first_order": result.sobol.get(f.name, {}).get("first_order"),
-                       "total": result.sobol.get(f.name, {}).get("total"),
+    indices = ("first_order", "first_order_error", "total", "total_error")
+    shares = {f.name: {**{key: result.sobol.get(f.name, {}).get(key) for key in indices},
                        "linear": budget.variance_shares.get(f.name, 0.0)} for f in result.plan.model.factors}
     dispersion = result.dispersion
     notes = list(warnings)
@@ -296,6 +297,13 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
     }
 
 
+def _index(share: dict, key: str) -> str:
+    """A Sobol index with its standard error, or a dash when the run computed none."""
+    if share[key] is None:
+        return "—"
+    return f"{share[key]:.3f} ± {share[key + '_error']:.3f}"
+
+
 def _fmt(value, digits=".3g"):
     return "—" if value is None else format(value, digits)
 
@@ -353,7 +361,7 @@ def render_markdown(doc: dict) -> str:
             one += f" (size of the random-direction error ±{s['ring_radius_mils']:.3g})"
         alone = "—" if s["assess"] is None else f"{s['assess']['mils']:.3g} (`{s['assess']['id']}`)"
         lines.append(f"| `{s['factor']}` | {one} | {alone} | {share['linear']:.3f} | "
-                     f"{_fmt(share['first_order'], '.3f')} | {_fmt(share['total'], '.3f')} |")
+                     f"{_index(share, 'first_order')} | {_index(share, 'total')} |")
     lines += ["", f"Two planes: {doc['planes']}.", "", "Rests on: " + "; ".join(doc["assumptions"]) + "."]
     if doc["warnings"]:
         lines += ["", "## Warnings", ""] + [f"- {w}" for w in doc["warnings"]]

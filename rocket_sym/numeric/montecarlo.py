@@ -23,7 +23,9 @@ sqrt(tr Σ / 2), the 1σ in a plane of any orientation, equal to both when the d
 (the median distance from the mean, from the 2-D histogram of ``BINS`` × ``BINS`` bins spanning ±8 budget
 σ about the budget's mean), the 50 % and 95 % normal ellipses with the fraction of samples inside each,
 and the first-order and total Sobol indices of each factor (Saltelli 2010 for the first order, Jansen 1999
-for the total; the output is the impact vector, so the variances are traces over both planes).
+for the total; the output is the impact vector, so the variances are traces over both planes), each with
+its standard error (of the estimator's mean over the base samples, the output's variance taken as known):
+an index within about two standard errors of 0, negative ones included, is 0 within sampling error.
 
 Examples
 --------
@@ -228,10 +230,10 @@ def _sobol_sums(plan: Plan, a: np.ndarray, du: np.ndarray, dw: np.ndarray, rng, 
     w = (w - plan.centre[1]).reshape(len(blocks), m)
     out = {"n": m, "A": _sums(du, dw), "B": _sums(u[0], w[0])}
     for i, f in enumerate(model.factors, start=1):
-        out[f.name] = {
-            "first": float((u[0] * (u[i] - du)).sum() + (w[0] * (w[i] - dw)).sum()),
-            "total": float(((du - u[i]) ** 2).sum() + ((dw - w[i]) ** 2).sum()),
-        }
+        first = u[0] * (u[i] - du) + w[0] * (w[i] - dw)
+        total = (du - u[i]) ** 2 + (dw - w[i]) ** 2
+        out[f.name] = {"first": float(first.sum()), "total": float(total.sum()),
+                       "first2": float((first**2).sum()), "total2": float((total**2).sum())}
     return out
 
 
@@ -321,9 +323,21 @@ class Reducer:
             part = self.sobol[f.name]
             first = part["first"] / m
             total = part["total"] / (2 * m)
-            out[f.name] = {"first_order": float(first / variance) if variance else 0.0,
-                           "total": float(total / variance) if variance else 0.0}
+            # The standard error of each estimator's mean of m terms, the variance taken as known.
+            first_error = _standard_error(part["first"], part["first2"], m)
+            total_error = _standard_error(part["total"], part["total2"], m) / 2
+            out[f.name] = {key: float(value / variance) if variance else 0.0
+                           for key, value in (("first_order", first), ("total", total),
+                                              ("first_order_error", first_error), ("total_error", total_error))}
         return out
+
+
+def _standard_error(total: Fraction, squares: Fraction, m: int) -> float:
+    """The standard error of the mean of ``m`` terms, from their sum and the sum of their squares."""
+    if m < 2:
+        return math.inf
+    spread = (squares - total**2 / m) / (m - 1)
+    return math.sqrt(max(float(spread), 0.0) / m)
 
 
 @dataclass(frozen=True)
