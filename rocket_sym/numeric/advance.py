@@ -32,7 +32,7 @@ from rocket_sym.codegen.scheme import step_counts
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import evaluate
 
-__all__ = ["advance", "sample", "names", "spans", "step_groups", "extra_spans", "real_array", "real_arrays",
+__all__ = ["advance", "advance_with", "sample", "names", "spans", "step_groups", "extra_spans", "real_array", "real_arrays",
            "check_bounds"]
 
 
@@ -358,14 +358,35 @@ def advance(model: str, parameters, tau_start, state, distance) -> dict:
     >>> abs(rest["y"] - whole["y"]) < 1e-9  # two segments, one flight
     True
     """
+    return advance_with(model, parameters, tau_start, state, distance,
+                        lambda n_steps, columns: evaluate(compiled(model, "advance", n_steps).function, columns))
+
+
+def advance_with(model: str, parameters, tau_start, state, distance, run) -> dict:
+    """:func:`advance` with each group of flights sharing a step count integrated by ``run``.
+
+    Parameters
+    ----------
+    model, parameters, tau_start, state, distance
+        As for :func:`advance`.
+    run : callable
+        ``run(n_steps, columns) -> (1 + n_states, n)`` array of ``tau`` and the states at the end, where
+        ``columns`` are the group's 1-D inputs in the order of the generated ``start`` (without
+        ``n_steps``); :func:`advance` runs CasADi's compiled ``advance``, :mod:`rocket_sym.numeric.rk8_kernel`
+        its structure-of-arrays kernel.
+
+    Returns
+    -------
+    dict
+        As :func:`advance`.
+    """
     columns, shape, state_names, extra = _inputs(model, parameters, tau_start, state, distance)
     outputs = ("tau", *state_names)
     n = math.prod(shape)
     out = np.empty((len(outputs), n))
     i_tau, i_distance = len(columns) - len(state_names) - 2, len(columns) - 1
     for n_steps, index in step_groups(model, columns[i_tau], columns[i_distance], extra_span=extra) if n else ():
-        f = compiled(model, "advance", n_steps).function
-        out[:, index] = evaluate(f, [c[index] for c in columns])
+        out[:, index] = run(n_steps, [c[index] for c in columns])
     values = (v.reshape(shape) for v in out)
     return {name: float(v) if v.ndim == 0 else v for name, v in zip(outputs, values)}
 

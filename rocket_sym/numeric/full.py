@@ -358,7 +358,8 @@ def _pieces_params(model: FullModel, p, t0, t1, table=None, segment=None):
 
 def _run(params, omega, t0, z, duration, record=None):
     """``advance`` the generator's model "full" by ``duration`` seconds from time t0 and state z (7 x n)."""
-    from rocket_sym.numeric.advance import advance, sample
+    from rocket_sym.numeric.advance import sample
+    from rocket_sym.numeric.rk8_kernel import advance
 
     state = dict(zip(_GENERATOR_STATES, z))
     params = {**params, "omega_s": omega}

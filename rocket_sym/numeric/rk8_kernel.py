@@ -1,0 +1,245 @@
+"""A model's structure-of-arrays RK8 kernel at run time: compiled per instruction-set level, loaded with ctypes.
+
+The C of :mod:`rocket_sym.codegen.rk8_c` (the generator's RK8 scheme, printed from the model's SymPy
+right-hand side with the case index innermost) is generated on a cache miss only; the cache entry keeps
+one shared library per instruction-set level, built and chosen as the Taylor kernel's
+(:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags and
+:func:`~rocket_sym.numeric.taylor.cpu_level`; ``$ROCKET_SYM_ISA`` may ask for a lower level).  On x86-64
+levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's ``sin``, ``cos``, ``atan``
+from glibc's vector library, so that the lanes stay in vector registers); where that build fails (no
+libmvec) the level is built without it.
+
+:func:`advance` is :func:`rocket_sym.numeric.advance.advance` (the same validation, step rule and groups
+of step counts) with each group run by the kernel instead of CasADi's mapped function: the same scheme, so
+the two agree to rounding (about 1e-14 of each state's size; the order of the operations and fused
+multiply-adds change the last bits).  Without a working C compiler it is ``advance`` itself, with a
+one-line notice.
+
+Examples
+--------
+Any registered model has one; the planar model's, against its CasADi integrator:
+
+>>> start = {"y": 0.0, "ydot": 0.0, "theta": 0.0, "thetadot": 1.0}
+>>> fast = advance("planar", {"K": 0.1, "J": 0.2, "B": 0.0}, 0.5, start, 36.0)["y"]
+>>> abs(fast - generic.advance("planar", {"K": 0.1, "J": 0.2, "B": 0.0}, 0.5, start, 36.0)["y"]) < 1e-12 * abs(fast)
+True
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import platform
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+
+from rocket_sym.codegen import cache as disk
+from rocket_sym.codegen.imports import module_file
+from rocket_sym.codegen.models import source_files
+from rocket_sym.numeric import advance as generic
+from rocket_sym.numeric.batch import threads
+from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, PARALLEL_MIN_CASES, cpu_level
+
+__all__ = ["Kernel", "kernel", "advance", "VECTOR_FUNCTIONS", "VECTOR_MATH_FLAGS"]
+
+_FORMAT = 1
+"""Version of the cache entry's layout (part of its key)."""
+
+VECTOR_FUNCTIONS = ("sin", "cos", "atan", "tan", "exp", "log")
+"""Functions of ``<math.h>`` taken from glibc's vector library (libmvec) under ``RS_VECTOR_MATH``, when the
+right-hand side calls them."""
+
+VECTOR_MATH_FLAGS = ("-DRS_VECTOR_MATH", *(f"-fno-builtin-{f}" for f in VECTOR_FUNCTIONS), "-Wl,-z,defs")
+"""Extra flags of a build with vector math.  ``-fno-builtin-*`` keeps GCC from fusing ``sin`` and ``cos``
+of one angle into a scalar ``sincos`` (which would stop the lane loop vectorising); ``-z defs`` makes the
+link fail, rather than the load, where libm does not bring libmvec."""
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A loaded RK8 kernel of one model.
+
+    Attributes
+    ----------
+    model : str
+        The registered model.
+    level : str
+        The instruction-set level of the library (:data:`rocket_sym.numeric.taylor.LEVELS`).
+    vector_math : bool
+        Whether it calls glibc's vector elementary functions.
+    lanes : int
+        Cases per block.
+    function : object
+        The ctypes function ``advance(first, n, in, stride, out)``.
+    """
+
+    model: str
+    level: str
+    vector_math: bool
+    lanes: int
+    function: object
+
+    def evaluate(self, columns, parallel: bool = True) -> np.ndarray:
+        """The outputs (``tau_end`` and the states) of a batch, ``(1 + n_states, n)``.
+
+        Parameters
+        ----------
+        columns : sequence of numpy.ndarray
+            The kernel's inputs (:func:`rocket_sym.codegen.rk8_c.kernel_signature`): 1-D float arrays of
+            length ``n`` or 1 (one value for every case, read with stride 0).
+        parallel : bool
+            Share batches of ``PARALLEL_MIN_CASES`` cases or more out among threads.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
+        columns = [np.ascontiguousarray(c, dtype=np.float64) for c in columns]
+        n = max(c.size for c in columns)
+        n_states = len(columns) - len(generic.names(self.model)[0]) - 3
+        out = np.empty((1 + n_states, n))
+        if n == 0:
+            return out
+        pointers = (ctypes.c_void_p * len(columns))(*[c.ctypes.data for c in columns])
+        strides = (ctypes.c_longlong * len(columns))(*[0 if c.size == 1 else 1 for c in columns])
+        outputs = (ctypes.c_void_p * len(out))(*[row.ctypes.data for row in out])
+        parts = threads() if parallel and n >= PARALLEL_MIN_CASES else 1
+        size = -(-n // parts // self.lanes) * self.lanes
+        ranges = [(start, min(n, start + size) - start) for start in range(0, n, size)]
+        if len(ranges) == 1:
+            self.function(0, n, pointers, strides, outputs)
+        else:
+            with ThreadPoolExecutor(max_workers=len(ranges)) as pool:
+                list(pool.map(lambda r: self.function(r[0], r[1], pointers, strides, outputs), ranges))
+        return out
+
+
+def _entry(model: str) -> Path:
+    key = disk.model_key(extra_files=[__file__, module_file("rocket_sym.codegen.rk8_c"), *source_files(model)],
+                         options={"rk8_kernel": _FORMAT, "model": model, "common": COMMON_FLAGS, "levels": FLAGS,
+                                  "vector": VECTOR_MATH_FLAGS})
+    return disk.entry_dir(key)
+
+
+def _prefix(model: str) -> str:
+    return f"rs_{model}_"
+
+
+def _compile(model: str, directory: Path, library: Path, compiler: str, flags) -> str | None:
+    """Compile the generated kernel source into the cache artifact ``library``; an error message or None."""
+    from rocket_sym.codegen.models import model_system
+    from rocket_sym.codegen.rk8_c import kernel_source
+
+    source = directory / f"rk8_kernel_{os.getpid()}.c"
+    try:
+        text = kernel_source(model_system(model), _prefix(model), vector_functions=VECTOR_FUNCTIONS)
+        disk.atomic_write_bytes(source, text.encode())
+        return disk.compile_shared_library(source, library, compiler, flags)
+    except OSError as err:
+        return str(err)
+    finally:
+        source.unlink(missing_ok=True)
+
+
+def _builds(level: str):
+    """``(name, flags, vector_math)`` of the builds to try for ``level``, best first."""
+    base = (*COMMON_FLAGS, *FLAGS[level])
+    if level != "generic" and platform.system() == "Linux":
+        yield f"{level}-vector", (*base, *VECTOR_MATH_FLAGS), True
+    yield level, base, False
+
+
+def _load(model: str, lib, level: str, vector_math: bool) -> Kernel:
+    function = getattr(lib, f"{_prefix(model)}advance")
+    function.restype = None
+    function.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+    lanes = getattr(lib, f"{_prefix(model)}lanes")
+    return Kernel(model, level, vector_math, int(lanes()), function)
+
+
+@cache
+def kernel(model: str, level: str | None = None) -> Kernel | None:
+    """Model ``model``'s RK8 kernel for this CPU, from the disk cache (generated and compiled on a miss).
+
+    Parameters
+    ----------
+    model : str
+        A registered model.
+    level : str, optional
+        An instruction-set level of :data:`~rocket_sym.numeric.taylor.LEVELS`; by default
+        ``$ROCKET_SYM_ISA`` if it names one, else :func:`~rocket_sym.numeric.taylor.cpu_level`.  A level
+        above the CPU's is refused (its library would crash).
+
+    Returns
+    -------
+    Kernel or None
+        None where no library can be built or loaded (no C compiler): the caller falls back to CasADi.
+
+    Examples
+    --------
+    >>> k = kernel("full")
+    >>> k is None or k.lanes in (8, 16)
+    True
+    """
+    wanted = os.environ.get("ROCKET_SYM_ISA")
+    level = level or (wanted if wanted in LEVELS else None) or cpu_level()
+    if level not in LEVELS:
+        raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS}")
+    if LEVELS.index(level) < LEVELS.index(cpu_level()):
+        raise ValueError(f"this CPU runs {cpu_level()} at best, not {level}")
+    directory = _entry(model)
+    compiler = disk.find_compiler()
+    errors = []
+    for candidate in LEVELS[LEVELS.index(level):]:
+        for name, flags, vector_math in _builds(candidate):
+            library = directory / f"rk8_{name}.so"
+            lib = disk.load_ctypes_library(library)  # verified (owner, mode, SHA-256) before dlopen
+            if lib is None and compiler is not None:
+                error = _compile(model, directory, library, compiler, flags)
+                if error:
+                    errors.append(f"{name}: {error.splitlines()[0]}")
+                    continue
+                lib = disk.load_ctypes_library(library)
+            if lib is not None:
+                try:
+                    return _load(model, lib, candidate, vector_math)
+                except AttributeError as err:
+                    errors.append(f"{name}: {err}")
+    _notice(errors[-1] if errors else "no C compiler found (set CC)")
+    return None
+
+
+@cache
+def _notice(reason: str) -> None:
+    print(f"rocket-sym: C compilation of the RK8 kernel unavailable ({reason}); using CasADi's integrator "
+          "(slower)", file=sys.stderr)
+
+
+def advance(model: str, parameters, tau_start, state, distance) -> dict:
+    """:func:`rocket_sym.numeric.advance.advance`, each group of step counts run by the model's kernel.
+
+    Parameters
+    ----------
+    model, parameters, tau_start, state, distance
+        As for :func:`rocket_sym.numeric.advance.advance`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray or float
+        As :func:`rocket_sym.numeric.advance.advance` (the CasADi path when there is no kernel).
+
+    Raises
+    ------
+    InputError
+        As :func:`rocket_sym.numeric.advance.advance`.
+    """
+    k = kernel(model)
+    if k is None:
+        return generic.advance(model, parameters, tau_start, state, distance)
+    return generic.advance_with(model, parameters, tau_start, state, distance,
+                                lambda n_steps, columns: k.evaluate([*columns, np.array([float(n_steps)])]))
