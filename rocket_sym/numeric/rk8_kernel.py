@@ -3,7 +3,7 @@
 The C of :mod:`rocket_sym.codegen.rk8_c` (the generator's RK8 scheme, printed from the model's SymPy
 right-hand side with the case index innermost) is generated on a cache miss only; the cache entry keeps
 one shared library per instruction-set level, built and chosen as the Taylor kernel's
-(:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags and
+(:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags (but :data:`LANES` cases per block) and
 :func:`~rocket_sym.numeric.taylor.cpu_level`; ``$ROCKET_SYM_ISA`` may ask for a lower level).  On x86-64
 levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's ``sin``, ``cos``, ``atan``
 from glibc's vector library, so that the lanes stay in vector registers); where that build fails (no
@@ -43,12 +43,21 @@ from rocket_sym.codegen.imports import module_file
 from rocket_sym.codegen.models import source_files
 from rocket_sym.numeric import advance as generic
 from rocket_sym.numeric.batch import threads
-from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, PARALLEL_MIN_CASES, cpu_level
+from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, cpu_level
 
-__all__ = ["Kernel", "kernel", "advance", "VECTOR_FUNCTIONS", "VECTOR_MATH_FLAGS"]
+__all__ = ["Kernel", "kernel", "advance", "LANES", "PARALLEL_MIN_WORK", "VECTOR_FUNCTIONS", "VECTOR_MATH_FLAGS"]
 
 _FORMAT = 1
 """Version of the cache entry's layout (part of its key)."""
+
+LANES = 8
+"""Cases per block at every level: at x86-64-v4 one 512-bit vector (16 lanes, the Taylor kernel's, were no
+faster here, measured with ``benchmarks/full_model.py``, and cost twice as much for a batch of one)."""
+
+PARALLEL_MIN_WORK = 2**15
+"""Batches of at least this many case-steps (cases times ``n_steps``, some milliseconds) are shared out
+among threads; a fuller flight's case costs hundreds of times a Taylor case, so far fewer cases than the
+Taylor kernel's threshold repay starting a thread."""
 
 VECTOR_FUNCTIONS = ("sin", "cos", "atan", "tan", "exp", "log")
 """Functions of ``<math.h>`` taken from glibc's vector library (libmvec) under ``RS_VECTOR_MATH``, when the
@@ -93,7 +102,7 @@ class Kernel:
             The kernel's inputs (:func:`rocket_sym.codegen.rk8_c.kernel_signature`): 1-D float arrays of
             length ``n`` or 1 (one value for every case, read with stride 0).
         parallel : bool
-            Share batches of ``PARALLEL_MIN_CASES`` cases or more out among threads.
+            Share batches of ``PARALLEL_MIN_WORK`` case-steps or more out among threads.
 
         Returns
         -------
@@ -108,7 +117,7 @@ class Kernel:
         pointers = (ctypes.c_void_p * len(columns))(*[c.ctypes.data for c in columns])
         strides = (ctypes.c_longlong * len(columns))(*[0 if c.size == 1 else 1 for c in columns])
         outputs = (ctypes.c_void_p * len(out))(*[row.ctypes.data for row in out])
-        parts = threads() if parallel and n >= PARALLEL_MIN_CASES else 1
+        parts = threads() if parallel and n * float(np.max(columns[-1])) >= PARALLEL_MIN_WORK else 1
         size = -(-n // parts // self.lanes) * self.lanes
         ranges = [(start, min(n, start + size) - start) for start in range(0, n, size)]
         if len(ranges) == 1:
@@ -121,7 +130,7 @@ class Kernel:
 
 def _entry(model: str) -> Path:
     key = disk.model_key(extra_files=[__file__, module_file("rocket_sym.codegen.rk8_c"), *source_files(model)],
-                         options={"rk8_kernel": _FORMAT, "model": model, "common": COMMON_FLAGS, "levels": FLAGS,
+                         options={"rk8_kernel": _FORMAT, "model": model, "common": COMMON_FLAGS, "levels": FLAGS, "lanes": LANES,
                                   "vector": VECTOR_MATH_FLAGS})
     return disk.entry_dir(key)
 
@@ -148,7 +157,7 @@ def _compile(model: str, directory: Path, library: Path, compiler: str, flags) -
 
 def _builds(level: str):
     """``(name, flags, vector_math)`` of the builds to try for ``level``, best first."""
-    base = (*COMMON_FLAGS, *FLAGS[level])
+    base = (*COMMON_FLAGS, *(f for f in FLAGS[level] if not f.startswith("-DRS_LANES=")), f"-DRS_LANES={LANES}")
     if level != "generic" and platform.system() == "Linux":
         yield f"{level}-vector", (*base, *VECTOR_MATH_FLAGS), True
     yield level, base, False
@@ -183,7 +192,7 @@ def kernel(model: str, level: str | None = None) -> Kernel | None:
     Examples
     --------
     >>> k = kernel("full")
-    >>> k is None or k.lanes in (8, 16)
+    >>> k is None or k.lanes == LANES
     True
     """
     wanted = os.environ.get("ROCKET_SYM_ISA")
