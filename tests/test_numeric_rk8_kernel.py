@@ -18,7 +18,7 @@ from rocket_sym.numeric.full_rocket import full_model_of
 from rocket_sym.numeric.parameters import rocket_parameters
 from rocket_sym.numeric.rocket import load_rocket
 
-pytestmark = pytest.mark.skipif(disk.find_compiler() is None, reason="needs a C compiler")
+needs_compiler = pytest.mark.skipif(disk.find_compiler() is None, reason="needs a C compiler")
 
 
 def _rocket(name):
@@ -50,6 +50,7 @@ def _piece(n, seed):
     return params, tau_start, state, distance
 
 
+@needs_compiler
 def test_kernel_agrees_with_casadi_advance_to_1e_12():
     params, tau_start, state, distance = _piece(300, 1)
     fast = rk8_kernel.advance("full", params, tau_start, state, distance)
@@ -61,6 +62,7 @@ def test_kernel_agrees_with_casadi_advance_to_1e_12():
     assert rk8_kernel.kernel("full") is not None
 
 
+@needs_compiler
 def test_kernel_reads_shared_values_with_stride_zero():
     params, tau_start, state, distance = _piece(37, 2)  # not a multiple of the lanes
     k = rk8_kernel.kernel("full")
@@ -75,6 +77,7 @@ def test_kernel_reads_shared_values_with_stride_zero():
     assert np.array_equal(one[:, 0], shared[:, 5])
 
 
+@needs_compiler
 @pytest.mark.parametrize("rocket", ["generic.toml", "generic-mach.toml"])
 def test_fuller_flights_agree_with_the_casadi_path(rocket, monkeypatch):
     rocket, model, X = _rocket(rocket)
@@ -106,6 +109,7 @@ def test_without_a_compiler_the_casadi_path_runs_with_a_notice(monkeypatch, tmp_
     assert all(np.array_equal(fallback[k], casadi[k]) for k in casadi)
 
 
+@needs_compiler
 def test_kernel_refuses_bad_input_as_advance_does():
     params, tau_start, state, distance = _piece(5, 5)
     state["vx"] = np.array([1.0, np.nan, 1.0, 1.0, 1.0])
