@@ -164,7 +164,8 @@ def _step(system, per_stage, reduced, tableau: Tableau, printer, indent) -> list
 
 def _vector_declarations(system, vector_functions) -> str:
     """``<math.h>`` functions of one argument that the right-hand side calls, declared ``const`` and ``simd``."""
-    called = {f.func.__name__ for e in system.rhs for f in sp.sympify(e).atoms(sp.Function) if len(f.args) == 1}
+    calls = set().union(*(sp.sympify(e, strict=True).atoms(sp.Function) for e in system.rhs))
+    called = {f.func.__name__ for f in calls if len(f.args) == 1}
     return "\n".join(f"double {n}(double) __attribute__((const, simd(\"notinbranch\")));"
                      for n in vector_functions if n in called)
 

@@ -80,7 +80,7 @@ class Kernel:
     level : str
         The instruction-set level of the library (:data:`rocket_sym.numeric.taylor.LEVELS`).
     vector_math : bool
-        Whether it calls glibc's vector elementary functions.
+        Whether it was built with ``RS_VECTOR_MATH`` (with GCC: glibc's vector elementary functions).
     lanes : int
         Cases per block.
     function : object
