@@ -133,3 +133,15 @@ def test_generated_source_names_its_inputs_and_vectorises_only_what_it_calls():
     # Subexpressions of the parameters alone are computed once per case, outside the step loop.
     setup, steps = text.split("for (step_ = 0.0;")
     assert "sin(delta)" in setup and "sin(delta)" not in steps
+
+
+@needs_compiler
+def test_the_plain_build_agrees_too():
+    """The library of the lowest level, built without vector math (the build where libmvec is missing)."""
+    params, tau_start, state, distance = _piece(50, 6)
+    k = rk8_kernel.kernel("full", "generic")
+    assert (k.level, k.vector_math) == ("generic", False)
+    fast = generic.advance_with("full", params, tau_start, state, distance,
+                                lambda n_steps, columns: k.evaluate([*columns, np.array([float(n_steps)])]))
+    worst = _scaled_difference(fast, generic.advance("full", params, tau_start, state, distance))
+    assert max(worst.values()) < 1e-12, worst

@@ -32,8 +32,8 @@ from rocket_sym.codegen.scheme import step_counts
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import evaluate
 
-__all__ = ["advance", "advance_with", "sample", "names", "spans", "step_groups", "extra_spans", "real_array", "real_arrays",
-           "check_bounds"]
+__all__ = ["advance", "advance_with", "sample", "names", "spans", "step_groups", "extra_spans", "real_array",
+           "real_arrays", "check_bounds"]
 
 
 def names(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:

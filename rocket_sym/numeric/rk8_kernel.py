@@ -3,11 +3,11 @@
 The C of :mod:`rocket_sym.codegen.rk8_c` (the generator's RK8 scheme, printed from the model's SymPy
 right-hand side with the case index innermost) is generated on a cache miss only; the cache entry keeps
 one shared library per instruction-set level, built and chosen as the Taylor kernel's
-(:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags (but :data:`LANES` cases per block) and
-:func:`~rocket_sym.numeric.taylor.cpu_level`; ``$ROCKET_SYM_ISA`` may ask for a lower level).  On x86-64
-levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's ``sin``, ``cos``, ``atan``
-from glibc's vector library, so that the lanes stay in vector registers); where that build fails (no
-libmvec) the level is built without it.
+(:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags, but :data:`LANES`
+cases per block, and :func:`~rocket_sym.numeric.taylor.cpu_level`; ``$ROCKET_SYM_ISA`` may ask for a lower
+level).  On x86-64 levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's
+``sin``, ``cos``, ``atan`` from glibc's vector library, so that the lanes stay in vector registers); where
+that build fails (no libmvec) the level is built without it.
 
 :func:`advance` is :func:`rocket_sym.numeric.advance.advance` (the same validation, step rule and groups
 of step counts) with each group run by the kernel instead of CasADi's mapped function: the same scheme, so
@@ -130,8 +130,8 @@ class Kernel:
 
 def _entry(model: str) -> Path:
     key = disk.model_key(extra_files=[__file__, module_file("rocket_sym.codegen.rk8_c"), *source_files(model)],
-                         options={"rk8_kernel": _FORMAT, "model": model, "common": COMMON_FLAGS, "levels": FLAGS, "lanes": LANES,
-                                  "vector": VECTOR_MATH_FLAGS})
+                         options={"rk8_kernel": _FORMAT, "model": model, "common": COMMON_FLAGS, "levels": FLAGS,
+                                  "lanes": LANES, "vector": VECTOR_MATH_FLAGS})
     return disk.entry_dir(key)
 
 
