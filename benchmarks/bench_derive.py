@@ -36,8 +36,8 @@ def main() -> None:
     from derivation.check import check_section
     from derivation.sections import SECTIONS
 
-    for module in SECTIONS:
-        _, results[f"check_{module.__name__.split('.')[-1]}_s"] = _timed(lambda m=module: check_section(m))
+    for section in SECTIONS:
+        _, results[f"check_{section.name.split('.')[-1]}_s"] = _timed(lambda s=section: check_section(s))
 
     from derivation.command import render
 

@@ -36,7 +36,7 @@ from functools import lru_cache
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from derivation.printed_symbols import (
     PRINTED_SYMBOLS,
     bindings,
@@ -528,18 +528,17 @@ def check_numerical(printed: PrintedEquation, derived: Derived, section: str,
                          tuple(found), remark)
 
 
-def _derived_for(module) -> dict[str, Derived]:
-    provider = getattr(module, "derived_equations", None)
-    return provider() if provider is not None else derive_all()
+def _derived_for(section: Section) -> dict[str, Derived]:
+    return section.derived() if section.derived is not None else derive_all()
 
 
-def check_section(module) -> tuple[EquationCheck, ...]:
-    """Check every printed equation of one section module.
+def check_section(section: Section) -> tuple[EquationCheck, ...]:
+    """Check every printed equation of one section.
 
     Parameters
     ----------
-    module : module
-        A section module (see :mod:`derivation`).
+    section : Section
+        A section module's ``SECTION`` (see :mod:`derivation`).
 
     Returns
     -------
@@ -550,17 +549,16 @@ def check_section(module) -> tuple[EquationCheck, ...]:
     LookupError
         When a printed equation has no derived counterpart.
     """
-    derived = _derived_for(module)
-    numerical = getattr(module, "numerical_check", None)
+    derived = _derived_for(section)
     checks = []
-    for printed in module.printed_equations():
+    for printed in section.printed():
         if printed.compare_with not in derived:
-            raise LookupError(f"{module.__name__}: printed equation {printed.id!r} has no derived form "
+            raise LookupError(f"{section.name}: printed equation {printed.id!r} has no derived form "
                               f"{printed.compare_with!r}")
-        if numerical is None:
-            checks.append(check_printed(printed, derived[printed.compare_with], module.TITLE))
+        if section.numerical_check is None:
+            checks.append(check_printed(printed, derived[printed.compare_with], section.title))
         else:
-            discrepancies, remark = numerical(printed)
-            checks.append(check_numerical(printed, derived[printed.compare_with], module.TITLE,
+            discrepancies, remark = section.numerical_check(printed)
+            checks.append(check_numerical(printed, derived[printed.compare_with], section.title,
                                           tuple(discrepancies), remark))
     return tuple(checks)

@@ -7,33 +7,25 @@ quantities.
 
 Examples
 --------
->>> [p.id for p in printed_equations()][:3]
-['23', '24', 'tau1']
+The numbered ones among them (the others have descriptive ids):
+
+>>> [p.id for p in SECTION.printed() if p.id.isdigit()]
+['23', '24', '25', '26', '27']
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import HALF, QUARTER, PrintedEquation, Section
 from derivation.printed_symbols import P
 from rocket_sym.symbolic.quantities import S, t, tau, theta_tau, x_t, x_tau
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "Computations performed"
-
-_HALF = sp.Rational(1, 2)
-_QUARTER = sp.Rational(1, 4)
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """Equations (23)-(27) and the unnumbered initial-condition results as printed.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """Equations (23)-(27) and the unnumbered initial-condition results as printed."""
     M, T, I, k, lam = S.M, S.T, S.I, S.k, S.lambda_
     unit = lam / (2 * sp.pi)
     at_t1 = lambda e: sp.Subs(e, t, S.t_1)  # noqa: E731 - "|₁" in physical time
@@ -45,23 +37,23 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
             r"V_1 = \left. \frac{dx}{dt} \right|_1 = \frac{\lambda}{2\pi} \left. \frac{dx'}{dt} \right|_1 = "
             r"\frac{\lambda}{2\pi} k^{1/4} \left. \frac{dx'}{d\tau} \right|_1 = \frac{\lambda}{2\pi} k^{1/4} \tau_1",
             (S.V_1, at_t1(sp.Derivative(x_t, t)), unit * at_t1(sp.Derivative(P.xp_t, t)),
-             unit * k**_QUARTER * at_tau1(sp.Derivative(x_tau, tau)), unit * k**_QUARTER * S.tau1),
+             unit * k**QUARTER * at_tau1(sp.Derivative(x_tau, tau)), unit * k**QUARTER * S.tau1),
             "a chain of five members; x′ in the third is a function of t"),
         PrintedEquation(
             "24", "Launching speed from τ₁",
             r"V_1 = \left(\frac{\lambda}{2\pi} \frac{T}{M} \right)^{1/2} \tau_1",
-            (S.V_1, (lam / (2 * sp.pi) * T / M)**_HALF * S.tau1)),
+            (S.V_1, (lam / (2 * sp.pi) * T / M)**HALF * S.tau1)),
         PrintedEquation(
             "tau1", "τ₁ from the launching speed",
             r"\text{When } \tau = \tau_1 = \left(\frac{2\pi M}{\lambda T} \right)^{1/2} V_1,",
-            (S.tau1, (2 * sp.pi * M / (lam * T))**_HALF * S.V_1),
+            (S.tau1, (2 * sp.pi * M / (lam * T))**HALF * S.V_1),
             "the members from τ₁ on ('When τ = τ₁ = ...' states the launch instant)"),
         PrintedEquation(
             "25", "Initial yaw rate, dimensionless",
             r"\dot{\theta}_1 = \left. \frac{d\theta}{d\tau} \right|_1 = k^{-1/4} \left. \frac{d\theta}{dt} "
             r"\right|_1 = \left(\frac{\lambda M}{2\pi T} \right)^{1/2} \left. \frac{d\theta}{dt} \right|_1",
-            (S.thetadot1, at_tau1(sp.Derivative(theta_tau, tau)), k**-_QUARTER * S.thetadot_t1,
-             (lam * M / (2 * sp.pi * T))**_HALF * S.thetadot_t1)),
+            (S.thetadot1, at_tau1(sp.Derivative(theta_tau, tau)), k**-QUARTER * S.thetadot_t1,
+             (lam * M / (2 * sp.pi * T))**HALF * S.thetadot_t1)),
         PrintedEquation(
             "lateral_velocity", "Lateral launch velocity as an initial yaw angle",
             r"\theta_1 = \left. \frac{-dy}{dt} \right|_1 / V_1",
@@ -77,6 +69,9 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
         PrintedEquation(
             "standard_input", "The standard input yaw rate",
             r"\left(\frac{\lambda M}{2\pi I}\right)^{1/2} \frac{d\theta}{dt} \Big|_1 = 1.0",
-            ((lam * M / (2 * sp.pi * I))**_HALF * S.thetadot_t1, sp.Integer(1)),
+            ((lam * M / (2 * sp.pi * I))**HALF * S.thetadot_t1, sp.Integer(1)),
             "stands under 'Results of computations'; the printed 1.0 is the exact unit input"),
     )
+
+
+SECTION = Section(__name__, "Computations performed", _printed)

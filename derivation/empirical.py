@@ -21,13 +21,13 @@ from functools import lru_cache
 import sympy as sp
 
 from derivation.check import Discrepancy
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from rocket_sym.report.empirical import CASE_WORDS, PRINTED
 from rocket_sym.symbolic.derived import Derived, Step
 from rocket_sym.symbolic.empirical import empirical_form
 from rocket_sym.symbolic.quantities import S
 
-__all__ = ["TITLE", "PRINTED_LATEX", "printed_equations", "derived_equations", "numerical_check"]
+__all__ = ["TITLE", "PRINTED_LATEX", "printed_equations", "derived_equations", "numerical_check", "SECTION"]
 
 TITLE = "Results of computations"
 
@@ -133,3 +133,6 @@ def numerical_check(printed: PrintedEquation) -> tuple[tuple[Discrepancy, ...], 
                         f"{p.report_table_max_rel_error:.1%} against the values printed in Tables 1-4; a "
                         f"refit of the same form reaches {check.refit_errors.table_max_rel_error:.1%}"))
     return tuple(found), check.verdict()
+
+
+SECTION = Section(__name__, TITLE, printed_equations, derived_equations, numerical_check)

@@ -4,7 +4,7 @@
 
 Examples
 --------
->>> [p.id for p in printed_equations()]
+>>> [p.id for p in SECTION.printed()]
 ['1', '2', '3']
 """
 
@@ -12,22 +12,15 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from derivation.printed_symbols import P
 from rocket_sym.symbolic.quantities import S, t, theta_t, x_t, y_t
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "The equations of motion"
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """Equations (1)-(3) as printed.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """Equations (1)-(3) as printed."""
     V, M, T, I = S.V, S.M, S.T, S.I
     ydot = sp.Derivative(y_t, t)
     alpha = theta_t - ydot / V
@@ -51,3 +44,6 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
              P.T_e * S.L),
             "the right side is transcribed as printed, T_e L"),
     )
+
+
+SECTION = Section(__name__, "The equations of motion", _printed)

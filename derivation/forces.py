@@ -6,7 +6,7 @@ the lift, the thrust's y-component and the jet-damping moment.  The element mome
 
 Examples
 --------
->>> [p.id for p in printed_equations()][:2]
+>>> [p.id for p in SECTION.printed()][:2]
 ['thrust_offset_moment', 'static_moment']
 """
 
@@ -14,22 +14,15 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from derivation.printed_symbols import P
 from rocket_sym.symbolic.quantities import S, t, theta_t, y_t
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "The forces acting"
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """The force and moment expressions as printed, in the report's order.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """The force and moment expressions as printed, in the report's order."""
     V, rho, A = S.V, S.rho_a, S.A
     ydot = sp.Derivative(y_t, t)
     thetadot = sp.Derivative(theta_t, t)
@@ -66,3 +59,6 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
             (S.M_J, S.mu * (S.R_e**2 - S.R_B**2) * thetadot, S.mu * S.r_e**2 * thetadot),
             "a chain: M_J = μ(R_e² − R_B²) dθ/dt = μ r_e² dθ/dt"),
     )
+
+
+SECTION = Section(__name__, "The forces acting", _printed)

@@ -19,9 +19,10 @@ from __future__ import annotations
 from dataclasses import replace
 
 from derivation import equations_of_motion
+from derivation.printed import Section
 from rocket_sym.symbolic.full import derive_full
 
-__all__ = ["TITLE", "printed_equations", "derived_equations"]
+__all__ = ["TITLE", "printed_equations", "derived_equations", "SECTION"]
 
 TITLE = "The fuller planar equations (Conclusions: drag, damping, mass, thrust and inertia variations)"
 
@@ -34,7 +35,7 @@ def printed_equations():
     tuple of PrintedEquation
     """
     out = []
-    for printed in equations_of_motion.printed_equations():
+    for printed in equations_of_motion.SECTION.printed():
         key = f"full_limit_{printed.id}"
         out.append(replace(printed, id=key, title=f"({printed.id}) as the limit of the fuller equations",
                            note=(printed.note + "; " if printed.note else "")
@@ -46,3 +47,6 @@ def printed_equations():
 def derived_equations():
     """The fuller model's records (:func:`rocket_sym.symbolic.full.derive_full`)."""
     return derive_full()
+
+
+SECTION = Section(__name__, TITLE, printed_equations, derived_equations)

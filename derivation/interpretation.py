@@ -16,35 +16,29 @@ Transcription notes (the printed forms below are as the copy prints them; the ch
 
 Examples
 --------
->>> [p.id for p in printed_equations()][:3]
-['31', '32', '33']
+The unnumbered equation after (38), numbered by its place:
+
+>>> equation = SECTION.printed()[8]
+>>> equation.id, equation.note
+('39', 'unnumbered in this copy ("Analogous to equation (37), ..."); (39) by its place')
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import HALF, PrintedEquation, Section
 from derivation.printed_symbols import P
 from rocket_sym.symbolic.quantities import S
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "Interpretation of results"
-
-_HALF = sp.Rational(1, 2)
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """Equations (31)-(43) as printed.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """Equations (31)-(43) as printed."""
     m, y_x = S.m_mils, S.y_over_x
     lam, tau1, theta_F = S.lambda_, S.tau1, S.theta_F
-    cross_flow_root = (4 * sp.pi * S.C / lam) ** _HALF
+    cross_flow_root = (4 * sp.pi * S.C / lam) ** HALF
     return (
         PrintedEquation(
             "31", "Weathercocking dispersion",
@@ -82,12 +76,12 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
         PrintedEquation(
             "38", "Time to escape the cross flow",
             r"\Delta t = \left(\frac{2CM}{T}\right)^{1/2}",
-            (S.Delta_t, (2 * S.C * S.M / S.T) ** _HALF)),
+            (S.Delta_t, (2 * S.C * S.M / S.T) ** HALF)),
         PrintedEquation(
             "39", "Initial yaw rate from a cross flow",
             r"\frac{d\theta}{dt}_1 = \left(\frac{2\pi}{\lambda}\right)^2 \left(\frac{2CM}{T}\right)^{1/2} "
             r"V_1^2 \theta_F",
-            (S.thetadot_t1, (2 * sp.pi / lam) ** 2 * (2 * S.C * S.M / S.T) ** _HALF * S.V_1**2 * theta_F),
+            (S.thetadot_t1, (2 * sp.pi / lam) ** 2 * (2 * S.C * S.M / S.T) ** HALF * S.V_1**2 * theta_F),
             note="unnumbered in this copy (\"Analogous to equation (37), ...\"); (39) by its place"),
         PrintedEquation(
             "40", "Dimensionless initial yaw rate from a cross flow",
@@ -104,5 +98,8 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
         PrintedEquation(
             "43", "Dispersion due to an atmospheric gust",
             r"m = 1,000 \frac{y}{x} \left(\frac{2\pi}{\lambda} \right)^{3/2} \left(\frac{M}{T} \right)^{1/2} vG",
-            (m, 1000 * y_x * (2 * sp.pi / lam) ** sp.Rational(3, 2) * (S.M / S.T) ** _HALF * S.v * S.G)),
+            (m, 1000 * y_x * (2 * sp.pi / lam) ** sp.Rational(3, 2) * (S.M / S.T) ** HALF * S.v * S.G)),
     )
+
+
+SECTION = Section(__name__, "Interpretation of results", _printed)

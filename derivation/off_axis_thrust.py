@@ -10,27 +10,20 @@ interpretation.
 
 Examples
 --------
->>> [p.id for p in printed_equations()]
+>>> [p.id for p in SECTION.printed()]
 ['roll_most_probable']
 """
 
 from __future__ import annotations
 
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from rocket_sym.symbolic.quantities import S
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "Interpretation of results: off-axis thrust"
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """The words "a most probable value ... of 1/Ω times the thrust moment" as an equation.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """The words "a most probable value ... of 1/Ω times the thrust moment" as an equation."""
     return (
         PrintedEquation(
             "roll_most_probable", "Most probable angular impulse of a rolling thrust moment (in words)",
@@ -42,3 +35,6 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
                  "0 and 2M_T/Ω, and 2M_T/Ω is the most probable magnitude in two planes "
                  "(roll_impulse_magnitude)"),
     )
+
+
+SECTION = Section(__name__, "Interpretation of results: off-axis thrust", _printed)

@@ -1,12 +1,12 @@
 """The registry of the report's sections, in the report's order.
 
-Each entry is a section module following the interface described in :mod:`derivation`.  To add a
-section (e.g. ``derivation.interpretation`` for (31)-(43)), import it here and append it to
-:data:`SECTIONS`; nothing else needs to change.
+Each entry is the :class:`~derivation.printed.Section` record (``SECTION``) of a section module, described
+in :mod:`derivation`.  To add a section (e.g. ``derivation.interpretation`` for (31)-(43)), import its
+module here and append its ``SECTION`` to :data:`SECTIONS`; nothing else needs to change.
 
 Examples
 --------
->>> [s.TITLE for s in SECTIONS][:2]
+>>> [s.title for s in SECTIONS][:2]
 ['The forces acting', 'The equations of motion']
 """
 
@@ -20,7 +20,7 @@ from derivation.check import EquationCheck, check_section
 
 __all__ = ["SECTIONS", "check_all"]
 
-SECTIONS = (
+SECTIONS = tuple(module.SECTION for module in (
     forces,
     equations_of_motion,
     yaw_wavelength,
@@ -30,8 +30,8 @@ SECTIONS = (
     off_axis_thrust,
     interpretation,
     fuller,
-)
-"""The section modules, in the report's order."""
+))
+"""The sections, in the report's order."""
 
 
 @lru_cache(maxsize=None)
@@ -42,4 +42,4 @@ def check_all() -> tuple[EquationCheck, ...]:
     -------
     tuple of EquationCheck
     """
-    return tuple(c for module in SECTIONS for c in check_section(module))
+    return tuple(c for section in SECTIONS for c in check_section(section))

@@ -6,7 +6,7 @@ the OCR's T_e.  (10) and (11) are operator identities: they are applied to θ.
 
 Examples
 --------
->>> [p.id for p in printed_equations()][:3]
+>>> [p.id for p in SECTION.printed()][:3]
 ['6', '7', '8']
 """
 
@@ -14,25 +14,15 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import HALF, QUARTER, PrintedEquation, Section
 from derivation.printed_symbols import P
 from rocket_sym.symbolic.quantities import S, t, tau, theta_t, theta_tau, x_t, x_tau, y_t, y_tau
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "Transformation of equations into dimensionless form"
-
-_HALF = sp.Rational(1, 2)
-_QUARTER = sp.Rational(1, 4)
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """Equations (6)-(22) and the list of symbols' k, as printed.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """Equations (6)-(22) and the list of symbols' k, as printed."""
     M, T, I, k, lam = S.M, S.T, S.I, S.k, S.lambda_
     rho, A, D = S.rho_a, S.A, S.D
     ydot_t = sp.Derivative(y_t, t)
@@ -69,14 +59,14 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
         PrintedEquation(
             "9", "Dimensionless time",
             r"\tau = k^{1/4}t",
-            (tau, k**_QUARTER * t)),
+            (tau, k**QUARTER * t)),
         PrintedEquation(
             "10", "Chain rule, first derivative", line_10_11,
-            (sp.Derivative(theta_t, t), sp.Derivative(P.tau_t, t) * dth, k**_QUARTER * dth),
+            (sp.Derivative(theta_t, t), sp.Derivative(P.tau_t, t) * dth, k**QUARTER * dth),
             "operator identity applied to θ; the OCR's 'dτ d/(dt dτ)' read as (dτ/dt)(d/dτ)"),
         PrintedEquation(
             "11", "Chain rule, second derivative", line_10_11,
-            (sp.Derivative(theta_t, (t, 2)), k**_HALF * ddth),
+            (sp.Derivative(theta_t, (t, 2)), k**HALF * ddth),
             "operator identity applied to θ"),
         PrintedEquation("12", "Dimensionless y", line_12_13, (y_tau, 2 * sp.pi * y_t / lam),
                         "printed on one line with (13)"),
@@ -98,16 +88,16 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
         PrintedEquation(
             "17", "Coupling parameter K",
             r"K = \frac{C_{N\alpha}}{M} \left[\frac{\rho_a AI}{2 DC_{M\alpha}} \right]^{1/2},",
-            (S.K, S.C_N_alpha / M * (rho * A * I / (2 * D * S.C_M_alpha))**_HALF)),
+            (S.K, S.C_N_alpha / M * (rho * A * I / (2 * D * S.C_M_alpha))**HALF)),
         PrintedEquation(
             "18", "Jet damping parameter J",
             r"J = \frac{\mu r_e^2 k^{-1/4}}{I} = \frac{\mu r_e^2}{I} \left(\frac{\lambda M}{2\pi T} "
             r"\right)^{1/2}, \text{ and}",
-            (S.J, S.mu * S.r_e**2 * k**-_QUARTER / I, S.mu * S.r_e**2 / I * (lam * M / (2 * sp.pi * T))**_HALF)),
+            (S.J, S.mu * S.r_e**2 * k**-QUARTER / I, S.mu * S.r_e**2 / I * (lam * M / (2 * sp.pi * T))**HALF)),
         PrintedEquation(
             "19", "Thrust moment bias parameter B",
             r"B = \frac{T_e L k^{-1/2}}{I} = \frac{\epsilon L \lambda M}{2\pi I}",
-            (S.B, P.T_e * S.L * k**-_HALF / I, S.epsilon * S.L * lam * M / (2 * sp.pi * I)),
+            (S.B, P.T_e * S.L * k**-HALF / I, S.epsilon * S.L * lam * M / (2 * sp.pi * I)),
             "the first member transcribed as printed, T_e"),
         PrintedEquation(
             "20", "x as a function of τ", r"x = \tau^2/2.",
@@ -121,3 +111,6 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
             r"\text{and } \ddot{y} = \theta - K(\ddot{\theta} + J\dot{\theta} - B)",
             (ddy, theta_tau - S.K * (ddth + S.J * dth - S.B)), "primes dropped; a dot is d/dτ"),
     )
+
+
+SECTION = Section(__name__, "Transformation of equations into dimensionless form", _printed)

@@ -2,7 +2,7 @@
 
 Examples
 --------
->>> [p.id for p in printed_equations()]
+>>> [p.id for p in SECTION.printed()]
 ['4', '5']
 """
 
@@ -10,21 +10,14 @@ from __future__ import annotations
 
 import sympy as sp
 
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from rocket_sym.symbolic.quantities import S, t, theta_t
 
-__all__ = ["TITLE", "printed_equations"]
-
-TITLE = "The yaw wavelength"
+__all__ = ["SECTION"]
 
 
-def printed_equations() -> tuple[PrintedEquation, ...]:
-    """Equations (4) and (5) as printed.
-
-    Returns
-    -------
-    tuple of PrintedEquation
-    """
+def _printed() -> tuple[PrintedEquation, ...]:
+    """Equations (4) and (5) as printed."""
     return (
         PrintedEquation(
             "4", "Simplified yaw equation",
@@ -36,3 +29,6 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
             r"\lambda = 2\pi \left[\frac{2I}{C_{M\alpha} \rho_a AD} \right]^{1/2}",
             (S.lambda_, 2 * sp.pi * sp.sqrt(2 * S.I / (S.C_M_alpha * S.rho_a * S.A * S.D)))),
     )
+
+
+SECTION = Section(__name__, "The yaw wavelength", _printed)

@@ -14,12 +14,12 @@ from rocket_sym.symbolic.quantities import S
 
 @pytest.fixture(scope="module")
 def checks():
-    return {c.printed.id: c for c in check_section(empirical)}
+    return {c.printed.id: c for c in check_section(empirical.SECTION)}
 
 
 def test_section_is_registered_after_the_computations():
-    assert empirical in SECTIONS
-    assert SECTIONS.index(empirical) > [s.TITLE for s in SECTIONS].index("Computations performed")
+    assert empirical.SECTION in SECTIONS
+    assert SECTIONS.index(empirical.SECTION) > [s.title for s in SECTIONS].index("Computations performed")
 
 
 @pytest.mark.parametrize("key", ["28", "29", "30"])

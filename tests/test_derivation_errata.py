@@ -4,7 +4,6 @@ failing both ways: planted misprints are caught, correct forms pass."""
 from __future__ import annotations
 
 import dataclasses
-import types
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -13,7 +12,7 @@ import sympy as sp
 
 from derivation import computations, equations_of_motion, forces, transformations, yaw_wavelength
 from derivation.check import check_printed, check_section, compare_forms
-from derivation.printed import PrintedEquation
+from derivation.printed import PrintedEquation, Section
 from derivation.printed_symbols import P
 from derivation.sections import SECTIONS
 from rocket_sym.symbolic.model import derive_all
@@ -21,17 +20,18 @@ from rocket_sym.symbolic.quantities import S, t, tau, theta_tau
 
 
 # The sections of (1)-(27); later sections have their own tests.
-EQUATION_SECTIONS = (forces, equations_of_motion, yaw_wavelength, transformations, computations)
+EQUATION_SECTIONS = tuple(m.SECTION for m in (forces, equations_of_motion, yaw_wavelength, transformations,
+                                               computations))
 
 
 @pytest.fixture(scope="module")
 def checks():
-    return {c.printed.id: c for module in EQUATION_SECTIONS for c in check_section(module)}
+    return {c.printed.id: c for section in EQUATION_SECTIONS for c in check_section(section)}
 
 
 @pytest.fixture(scope="module")
 def printed():
-    return {p.id: p for module in EQUATION_SECTIONS for p in module.printed_equations()}
+    return {p.id: p for section in EQUATION_SECTIONS for p in section.printed()}
 
 
 def test_sections_registered_in_order():
@@ -157,26 +157,23 @@ def test_compare_forms_both_ways():
 
 
 def test_section_registry_accepts_a_new_module():
-    module = types.ModuleType("derivation.planted_section")
-    module.TITLE = "A planted section"
-    module.printed_equations = lambda: (
-        PrintedEquation("21", "θ-equation, planted", r"\ddot\theta = B", (sp.Derivative(theta_tau, (tau, 2)), S.B)),)
-    (result,) = check_section(module)
+    section = Section("derivation.planted_section", "A planted section", lambda: (
+        PrintedEquation("21", "θ-equation, planted", r"\ddot\theta = B", (sp.Derivative(theta_tau, (tau, 2)), S.B)),))
+    (result,) = check_section(section)
     assert result.section == "A planted section" and result.status == "erratum"
 
-    module.printed_equations = lambda: (PrintedEquation("999", "nothing", "x", (S.K, S.J)),)
-    with pytest.raises(LookupError, match="999"):
-        check_section(module)
+    section = dataclasses.replace(section, printed=lambda: (PrintedEquation("999", "nothing", "x", (S.K, S.J)),))
+    with pytest.raises(LookupError, match="planted_section: printed equation '999'"):
+        check_section(section)
 
 
 def test_section_module_may_supply_its_own_derived_forms():
     from rocket_sym.symbolic.derived import Derived
 
-    module = types.ModuleType("derivation.planted_empirical")
-    module.TITLE = "Planted empirical"
-    module.derived_equations = lambda: {"e1": Derived("e1", "speed", sp.Eq(S.V, S.T * t / S.M), S.V)}
-    module.printed_equations = lambda: (PrintedEquation("e1", "speed", "V = Tt/M", (S.V, S.T * t / S.M)),)
-    (result,) = check_section(module)
+    section = Section("derivation.planted_empirical", "Planted empirical",
+                      lambda: (PrintedEquation("e1", "speed", "V = Tt/M", (S.V, S.T * t / S.M)),),
+                      derived=lambda: {"e1": Derived("e1", "speed", sp.Eq(S.V, S.T * t / S.M), S.V)})
+    (result,) = check_section(section)
     assert result.status == "ok"
 
 

@@ -6,7 +6,7 @@ import derivation.interpretation as interpretation
 from derivation.check import check_section
 from derivation.sections import SECTIONS
 
-CHECKS = {c.printed.id: c for c in check_section(interpretation)}
+CHECKS = {c.printed.id: c for c in check_section(interpretation.SECTION)}
 
 
 def test_section_is_registered_after_the_empirical_formulas():
@@ -14,7 +14,7 @@ def test_section_is_registered_after_the_empirical_formulas():
 
     # After the empirical formulas; the off-axis-thrust interpretation (the roll argument) may come between,
     # and the fuller equations, not in the report, may follow.
-    assert SECTIONS.index(interpretation) > SECTIONS.index(empirical)
+    assert SECTIONS.index(interpretation.SECTION) > SECTIONS.index(empirical.SECTION)
     assert list(CHECKS) == [str(n) for n in range(31, 44)]
 
 

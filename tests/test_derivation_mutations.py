@@ -17,12 +17,12 @@ t = sp.Symbol("t", positive=True)
 
 def _records():
     out = {}
-    for module in SECTIONS:
-        if getattr(module, "numerical_check", None):
+    for section in SECTIONS:
+        if section.numerical_check is not None:
             continue
-        derived = _derived_for(module)
-        for printed in module.printed_equations():
-            out[printed.id] = (printed, derived[printed.compare_with], module.TITLE)
+        derived = _derived_for(section)
+        for printed in section.printed():
+            out[printed.id] = (printed, derived[printed.compare_with], section.title)
     return out
 
 

@@ -64,7 +64,7 @@ def test_the_claim_is_an_erratum():
     from derivation import off_axis_thrust
     from derivation.check import check_section
 
-    (check,) = [c for c in check_section(off_axis_thrust) if c.printed.id == "roll_most_probable"]
+    (check,) = [c for c in check_section(off_axis_thrust.SECTION) if c.printed.id == "roll_most_probable"]
     assert check.status == "erratum"
     assert check.derived.equation.rhs == 2 * S.M_T / S.Omega
     assert "1}{2}" in check.note
