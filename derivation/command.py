@@ -16,7 +16,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import rocket_sym
-from derivation.render import latex_document, markdown
+from derivation.render import render_report
 from derivation.report import derivation_report
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.progress import first_use
@@ -63,10 +63,8 @@ def render(fmt: str) -> str:
             report = derivation_report()
     if fmt == "json":
         text = json_text(report.as_json(), indent=2, ensure_ascii=False) + "\n"
-    elif fmt == "latex":
-        text = latex_document(report)
     else:
-        text = markdown(report)
+        text = render_report(report, fmt)
     disk.write_bytes(path, text.encode("utf-8"))
     return text
 

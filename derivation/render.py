@@ -8,10 +8,13 @@ LaTeX is a standalone document (``\\documentclass{article}`` with ``amsmath``) t
 ``pdflatex``; text is escaped and the Greek letters, primes, subscripts and dots of the titles and notes
 are written as LaTeX math.
 
+Both come from one walk over the report (:func:`render_report`): the order of the parts is written once,
+and each format is a writer of those parts (:class:`_Markdown`, :class:`_Latex`).
+
 Examples
 --------
 >>> from derivation.report import derivation_report
->>> markdown(derivation_report()).splitlines()[0]
+>>> render_report(derivation_report(), "markdown").splitlines()[0]
 '# The derivation of NOL BRR 103, checked'
 """
 
@@ -24,7 +27,7 @@ from derivation.check import EquationCheck
 from derivation.report import DerivationReport, step_latex
 from rocket_sym.symbolic.dimensions import dimension_name
 
-__all__ = ["markdown", "latex_document", "latex_text", "equation_anchor"]
+__all__ = ["render_report", "latex_text", "equation_anchor"]
 
 _INTRO = (
     "Each equation of the report is rebuilt by SymPy from the physical quantities "
@@ -46,58 +49,6 @@ def _status_line(c: EquationCheck) -> str:
 
 def _md_cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
-
-
-def markdown(report: DerivationReport) -> str:
-    """The report as Markdown (math in ``$$ ... $$`` and ``$ ... $``).
-
-    Parameters
-    ----------
-    report : DerivationReport
-
-    Returns
-    -------
-    str
-    """
-    checks = report.checks
-    errata = report.errata
-    n_err = sum(c.status == "erratum" for c in checks)
-    out = ["# The derivation of NOL BRR 103, checked", "", _INTRO, "",
-           f"**Summary:** {len(checks)} printed equations and expressions checked: {len(checks) - n_err} ok, "
-           f"{n_err} with errata ({len(errata)} discrepancies). Every derived equation dimensionally "
-           f"homogeneous: {'yes' if report.all_derived_consistent else '**no**'}.", ""]
-    out += _md_contents(report)
-    out += ["## Dimensions of the parameters", "",
-            "Computed from the defining expressions (not read from the declarations) and compared with the "
-            "declarations.", "",
-            "| quantity | computed from | dimension | declared | agrees |", "|---|---|---|---|---|"]
-    for name, d in report.dimensions.items():
-        out.append(f"| `{name}` | {_md_cell(d.source)} | `{dimension_name(d.computed)}` | "
-                   f"`{dimension_name(d.declared)}` | {'yes' if d.agrees else '**no**'} |")
-    out.append("")
-    for i, (title, group) in enumerate(report.sections, 1):
-        out += [f'<a id="section-{i}"></a>', "", f"## {title}", ""]
-        for c in group:
-            out += _md_equation(c)
-    if report.unprinted:
-        out += ["## Derived without a printed counterpart", "",
-                "Results rocket-sym derives that the report states in words or not at all, each with its "
-                "steps and unit check; the cross flow and the gust as forcing terms (`air_*`, `*_window`) go "
-                "beyond the report.", ""]
-        for title, group in report.derived_only:
-            out += [f"### {title}", ""]
-            for d, units in group:
-                out += _md_derived(d, units)
-    out += ["## Errata", ""]
-    if errata:
-        out += ["The printed and derived forms of each are shown in the sections above.", "",
-                "| equation | kind | reason |", "|---|---|---|"]
-        for e in errata:
-            out.append(f"| [{_md_number(e.id)}](#{equation_anchor(e.id)}) | {e.kind} | {_md_cell(e.reason)} |")
-    else:
-        out.append("None: every printed form agrees with the derivation.")
-    out.append("")
-    return "\n".join(out)
 
 
 def equation_anchor(equation_id: str) -> str:
@@ -234,48 +185,6 @@ def _escape(text: str) -> str:
     return "".join(out)
 
 
-def latex_document(report: DerivationReport) -> str:
-    """The report as a standalone LaTeX document (article class, amsmath), ASCII only.
-
-    Parameters
-    ----------
-    report : DerivationReport
-
-    Returns
-    -------
-    str
-        From ``\\documentclass`` to ``\\end{document}``.
-    """
-    out = [r"\documentclass[10pt]{article}", r"\usepackage{amsmath}", r"\usepackage{amssymb}",
-           r"\usepackage{longtable}", r"\usepackage[margin=2cm]{geometry}", r"\allowdisplaybreaks",
-           r"\title{The derivation of NOL BRR 103, checked}", r"\date{}", r"\begin{document}", r"\maketitle",
-           latex_text(_INTRO.replace("`", "").replace("*", "")), ""]
-    out += [r"\section*{Dimensions of the parameters}", r"\begin{tabular}{lll}",
-            r"quantity & dimension (computed) & declared \\ \hline"]
-    for name, d in report.dimensions.items():
-        out.append(rf"{latex_text(name)} & {latex_text(dimension_name(d.computed))} & "
-                   rf"{latex_text(dimension_name(d.declared))} \\")
-    out += [r"\end{tabular}", ""]
-    for title, group in report.sections:
-        out.append(rf"\section*{{{latex_text(title)}}}")
-        for c in group:
-            out += _latex_equation(c)
-    if report.unprinted:
-        out.append(r"\section*{Derived without a printed counterpart}")
-        for title, group in report.derived_only:
-            out.append(rf"\subsection*{{{latex_text(title)}}}")
-            for d, units in group:
-                out += [rf"\subsubsection*{{{latex_text(d.id + ' ' + d.title)}}}", r"\[",
-                        step_latex(d.equation), r"\]", *_latex_steps(d.steps)]
-                out += [rf"\noindent\textbf{{Units:}} dimension {latex_text(units.dimension)}.", ""]
-    out += [r"\section*{Errata}", r"\begin{longtable}{p{0.12\textwidth}p{0.12\textwidth}p{0.66\textwidth}}",
-            r"equation & kind & reason \\ \hline"]
-    for e in report.errata:
-        out.append(rf"{latex_text(e.id)} & {latex_text(e.kind)} & {latex_text(e.reason)} \\")
-    out += [r"\end{longtable}", r"\end{document}", ""]
-    return "\n".join(out)
-
-
 def _latex_steps(steps) -> list[str]:
     """A derivation's steps as a LaTeX ``enumerate`` (nothing when there are none)."""
     if not steps:
@@ -297,3 +206,135 @@ def _latex_equation(c: EquationCheck) -> list[str]:
               rf"derived form dimension {latex_text(c.derived_dimensions.dimension)}.\\",
               rf"\textit{{Note:}} {latex_text(c.note)}", ""]
     return lines
+
+
+# --- one walk, two writers ------------------------------------------------------------------------
+
+def render_report(report: DerivationReport, fmt: str) -> str:
+    """The report as Markdown (math in ``$$ ... $$`` and ``$ ... $``) or as a standalone LaTeX document.
+
+    Parameters
+    ----------
+    report : DerivationReport
+    fmt : {"markdown", "latex"}
+        The LaTeX document (article class, amsmath) is ASCII only, from ``\\documentclass`` to
+        ``\\end{document}``.
+
+    Returns
+    -------
+    str
+    """
+    writer = _WRITERS[fmt]
+    out = writer.opening(report) + writer.dimensions(report)
+    for i, (title, group) in enumerate(report.sections, 1):
+        out += writer.section(i, title)
+        for c in group:
+            out += writer.equation(c)
+    if report.unprinted:
+        out += writer.derived_only()
+        for title, group in report.derived_only:
+            out += writer.derived_group(title)
+            for d, units in group:
+                out += writer.derived(d, units)
+    return "\n".join(out + writer.errata(report.errata))
+
+
+class _Markdown:
+    """The parts of the report in Markdown, for a person reading it on screen."""
+
+    @staticmethod
+    def opening(report: DerivationReport) -> list[str]:
+        checks = report.checks
+        n_err = sum(c.status == "erratum" for c in checks)
+        return ["# The derivation of NOL BRR 103, checked", "", _INTRO, "",
+                f"**Summary:** {len(checks)} printed equations and expressions checked: {len(checks) - n_err} "
+                f"ok, {n_err} with errata ({len(report.errata)} discrepancies). Every derived equation "
+                f"dimensionally homogeneous: {'yes' if report.all_derived_consistent else '**no**'}.", "",
+                *_md_contents(report)]
+
+    @staticmethod
+    def dimensions(report: DerivationReport) -> list[str]:
+        out = ["## Dimensions of the parameters", "",
+               "Computed from the defining expressions (not read from the declarations) and compared with the "
+               "declarations.", "",
+               "| quantity | computed from | dimension | declared | agrees |", "|---|---|---|---|---|"]
+        out += [f"| `{name}` | {_md_cell(d.source)} | `{dimension_name(d.computed)}` | "
+                f"`{dimension_name(d.declared)}` | {'yes' if d.agrees else '**no**'} |"
+                for name, d in report.dimensions.items()]
+        return out + [""]
+
+    @staticmethod
+    def section(i: int, title: str) -> list[str]:
+        return [f'<a id="section-{i}"></a>', "", f"## {title}", ""]
+
+    equation = staticmethod(_md_equation)
+
+    @staticmethod
+    def derived_only() -> list[str]:
+        return ["## Derived without a printed counterpart", "",
+                "Results rocket-sym derives that the report states in words or not at all, each with its "
+                "steps and unit check; the cross flow and the gust as forcing terms (`air_*`, `*_window`) go "
+                "beyond the report.", ""]
+
+    @staticmethod
+    def derived_group(title: str) -> list[str]:
+        return [f"### {title}", ""]
+
+    derived = staticmethod(_md_derived)
+
+    @staticmethod
+    def errata(errata) -> list[str]:
+        if not errata:
+            return ["## Errata", "", "None: every printed form agrees with the derivation.", ""]
+        return ["## Errata", "", "The printed and derived forms of each are shown in the sections above.", "",
+                "| equation | kind | reason |", "|---|---|---|",
+                *(f"| [{_md_number(e.id)}](#{equation_anchor(e.id)}) | {e.kind} | {_md_cell(e.reason)} |"
+                  for e in errata), ""]
+
+
+class _Latex:
+    """The parts of the report as a standalone LaTeX document, ASCII only."""
+
+    @staticmethod
+    def opening(report: DerivationReport) -> list[str]:
+        return [r"\documentclass[10pt]{article}", r"\usepackage{amsmath}", r"\usepackage{amssymb}",
+                r"\usepackage{longtable}", r"\usepackage[margin=2cm]{geometry}", r"\allowdisplaybreaks",
+                r"\title{The derivation of NOL BRR 103, checked}", r"\date{}", r"\begin{document}",
+                r"\maketitle", latex_text(_INTRO.replace("`", "").replace("*", "")), ""]
+
+    @staticmethod
+    def dimensions(report: DerivationReport) -> list[str]:
+        out = [r"\section*{Dimensions of the parameters}", r"\begin{tabular}{lll}",
+               r"quantity & dimension (computed) & declared \\ \hline"]
+        out += [rf"{latex_text(name)} & {latex_text(dimension_name(d.computed))} & "
+                rf"{latex_text(dimension_name(d.declared))} \\" for name, d in report.dimensions.items()]
+        return out + [r"\end{tabular}", ""]
+
+    @staticmethod
+    def section(i: int, title: str) -> list[str]:
+        return [rf"\section*{{{latex_text(title)}}}"]
+
+    equation = staticmethod(_latex_equation)
+
+    @staticmethod
+    def derived_only() -> list[str]:
+        return [r"\section*{Derived without a printed counterpart}"]
+
+    @staticmethod
+    def derived_group(title: str) -> list[str]:
+        return [rf"\subsection*{{{latex_text(title)}}}"]
+
+    @staticmethod
+    def derived(d, units) -> list[str]:
+        return [rf"\subsubsection*{{{latex_text(d.id + ' ' + d.title)}}}", r"\[", step_latex(d.equation), r"\]",
+                *_latex_steps(d.steps), rf"\noindent\textbf{{Units:}} dimension {latex_text(units.dimension)}.", ""]
+
+    @staticmethod
+    def errata(errata) -> list[str]:
+        return [r"\section*{Errata}", r"\begin{longtable}{p{0.12\textwidth}p{0.12\textwidth}p{0.66\textwidth}}",
+                r"equation & kind & reason \\ \hline",
+                *(rf"{latex_text(e.id)} & {latex_text(e.kind)} & {latex_text(e.reason)} \\" for e in errata),
+                r"\end{longtable}", r"\end{document}", ""]
+
+
+_WRITERS = {"markdown": _Markdown, "latex": _Latex}
