@@ -16,9 +16,8 @@ from __future__ import annotations
 
 from dataclasses import asdict
 
+from rocket_sym.commands.document import rocket_command
 from rocket_sym.numeric.assessment import assess
-from rocket_sym.numeric.rocket import load_rocket
-from rocket_sym.report.output import print_document
 
 __all__ = ["assess_document", "render_markdown", "run"]
 
@@ -126,14 +125,5 @@ def render_markdown(doc: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(args) -> int:
-    """``rocket-sym assess ROCKET.toml [--format markdown|json]``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``rocket`` (the file) and ``format``.
-    """
-    doc = assess_document(load_rocket(args.rocket))
-    print_document(doc, args.format, render_markdown)
-    return 0
+run = rocket_command(assess_document, render_markdown)
+"""``rocket-sym assess ROCKET.toml [--format markdown|json]``: ``run(args)`` prints and returns 0."""

@@ -6,8 +6,8 @@ The examples are computed by :func:`rocket_sym.report.examples.compute_examples`
 
 from __future__ import annotations
 
+from rocket_sym.commands.document import markdown_or_json_command
 from rocket_sym.report.examples import compute_examples, render_markdown
-from rocket_sym.report.output import markdown_or_json_command
 
 __all__ = ["run"]
 

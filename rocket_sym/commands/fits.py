@@ -6,8 +6,8 @@ The checks are :func:`rocket_sym.report.fits.check_all`; JSON: ``{"28": FitCheck
 
 from __future__ import annotations
 
+from rocket_sym.commands.document import markdown_or_json_command
 from rocket_sym.report.fits import check_all, render_markdown
-from rocket_sym.report.output import markdown_or_json_command
 
 __all__ = ["run"]
 

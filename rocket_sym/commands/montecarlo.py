@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rocket_sym.commands.document import cell as _fmt
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.flights import PLANES_NOTE, expansion_error
 from rocket_sym.numeric.full_rocket import full_model_of
@@ -294,10 +295,6 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
         "uncertainty": uncertainty_of(rocket).to_dict(),
         "inputs": rocket.to_dict(),
     }
-
-
-def _fmt(value, digits=".3g"):
-    return "—" if value is None else format(value, digits)
 
 
 def render_markdown(doc: dict) -> str:

@@ -12,10 +12,9 @@ JSON keys (stable): ``rocket``, ``assumptions`` ({key: the report's assumption i
 
 from __future__ import annotations
 
+from rocket_sym.commands.document import cell, rocket_command
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS
-from rocket_sym.numeric.rocket import load_rocket
 from rocket_sym.numeric.validation import validate
-from rocket_sym.report.output import print_document
 
 __all__ = ["validate_document", "render_markdown", "run"]
 
@@ -34,10 +33,6 @@ def validate_document(rocket) -> dict:
         The linear and fuller value of each error source and each assumption's effect.
     """
     return validate(rocket).to_dict()
-
-
-def _fmt(value, spec=".3g"):
-    return "—" if value is None else format(value, spec)
 
 
 def render_markdown(doc: dict) -> str:
@@ -70,9 +65,9 @@ def render_markdown(doc: dict) -> str:
             elif e["mils"] is None:
                 cells.append("not modelled (no data)" if e.get("reason", "").startswith("no data") else "not modelled")
             else:
-                cells.append(f"{e['mils']:+.3g} ({_fmt(e['percent'], '+.1f')} %)")
-        lines.append(f"| `{sid}` | {_fmt(s['linear_mils'])} | {_fmt(s['fuller_mils'])} | "
-                     f"{_fmt(s['fuller_minus_linear_percent'], '+.1f')} | {_fmt(s['restored_mils'])} | "
+                cells.append(f"{e['mils']:+.3g} ({cell(e['percent'], '+.1f')} %)")
+        lines.append(f"| `{sid}` | {cell(s['linear_mils'])} | {cell(s['fuller_mils'])} | "
+                     f"{cell(s['fuller_minus_linear_percent'], '+.1f')} | {cell(s['restored_mils'])} | "
                      + " | ".join(cells) + " |")
     lines += ["", "Assumptions: " + "; ".join(f"`{k}` {v}" for k, v in doc["assumptions"].items()), ""]
     if doc.get("not_modelled"):
@@ -91,19 +86,5 @@ def render_markdown(doc: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run(args) -> int:
-    """``rocket-sym validate ROCKET.toml [--format markdown|json]``.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        ``rocket`` and ``format``.
-
-    Returns
-    -------
-    int
-        The exit status, 0 (bad input raises InputError, exit 2).
-    """
-    doc = validate_document(load_rocket(args.rocket))
-    print_document(doc, args.format, render_markdown)
-    return 0
+run = rocket_command(validate_document, render_markdown)
+"""``rocket-sym validate ROCKET.toml [--format markdown|json]``: ``run(args)`` prints and returns 0."""

@@ -31,8 +31,7 @@ from pathlib import Path
 
 from rocket_sym.errors import InputError
 
-__all__ = ["output_directory", "write_file", "staged_directory", "json_text", "print_document",
-           "markdown_or_json_command"]
+__all__ = ["output_directory", "write_file", "staged_directory", "json_text", "print_document"]
 
 
 def _first_non_finite(value, where=""):
@@ -270,46 +269,3 @@ def print_document(doc, fmt, to_markdown) -> None:
     """
     text = json_text(doc, indent=2, ensure_ascii=False) if fmt == "json" else to_markdown(doc)
     print(text, end="" if text.endswith("\n") else "\n")
-
-
-def markdown_or_json_command(compute, to_json, to_markdown):
-    """A command's ``run(args)`` that computes a result once and prints it as Markdown or JSON.
-
-    Parameters
-    ----------
-    compute : callable
-        No arguments; returns the result.
-    to_json : callable
-        Result to a JSON-serialisable document (written by :func:`json_text`, indent 2, UTF-8).
-    to_markdown : callable
-        Result to Markdown text.
-
-    Returns
-    -------
-    callable
-        ``run(args) -> int``: prints for ``args.format`` (``markdown`` when absent) and returns 0; raises
-        :class:`~rocket_sym.errors.InputError` for another format.
-
-    Examples
-    --------
-    >>> import argparse
-    >>> run = markdown_or_json_command(lambda: {"K": 0.05}, dict, lambda r: f"K = {r['K']}\\n")
-    >>> run(argparse.Namespace(format="json"))
-    {
-      "K": 0.05
-    }
-    0
-    >>> run(argparse.Namespace(format="xml"))
-    Traceback (most recent call last):
-    ...
-    rocket_sym.errors.InputError: --format: 'xml' is not one of 'markdown', 'json'
-    """
-    def run(args) -> int:
-        fmt = getattr(args, "format", "markdown")
-        if fmt not in ("markdown", "json"):
-            raise InputError(f"--format: {fmt!r} is not one of 'markdown', 'json'")
-        result = compute()
-        print_document(to_json(result) if fmt == "json" else result, fmt, to_markdown)
-        return 0
-
-    return run
