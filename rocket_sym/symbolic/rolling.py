@@ -305,31 +305,28 @@ def _derive() -> tuple[dict[str, Derived], FirstOrderSystem]:
     def plane(target, value):
         return sp.expand(sp.expand(target - value).xreplace(real_nodes))
 
-    for eq, number, planes in ((c15, "15", (("y", y_acc), ("z", z_acc))),
-                               (c21, "21", (("theta", theta_acc), ("theta_z", theta_z_acc)))):
-        for part, (name, acceleration) in zip(parts(eq), planes):  # real part: the first plane
+    # Each complex equation: its real and imaginary parts are the two planes' equations (checked), and
+    # its record shows those two, then the complex form.
+    for key, title, eq, number, unknown, planes, words in (
+            ("rolling_15", "Complex y-equation (15) of the rolling rocket", c15, "15", zeta_tau,
+             (("y", y_acc, "the y and z equations divided by M, V = Tt/M, τ = k^(1/4)t, z′ = 2πz/λ, K from (17): "
+                           "y plane"), ("z", z_acc, "z plane")),
+             "ζ = y′ + i z′, θ̃ = θ + iθ_z: (15) with the trim's lift −Kτ² δ̃ e^{iφ} (checked against both planes)"),
+            ("rolling_16", "Complex θ-equation (21) of the rolling rocket", c21, "21", vartheta_tau,
+             (("theta", theta_acc, "the θ and θ_z equations divided by I, in τ; J, B from (18), (19), I_x = σI, "
+                                   "Ω = k^(1/4)ω̂: θ plane"), ("theta_z", theta_z_acc, "θ_z plane")),
+             "complex: (21) with J → J − iσω̂ (gyroscopic) and B → (B + τ²δ̃) e^{iφ} (rolling thrust moment and "
+             "trim moment; checked against both planes)")):
+        for part, (name, acceleration, _) in zip(parts(eq), planes):  # real part: the first plane
             _check_zero(part - plane(second[name], acceleration), f"complex ({number}), {name} plane")
+        out[key] = Derived(key, title, eq, sp.diff(unknown, tau, 2),
+                           (*(Step(step, sp.Eq(second[name], acceleration)) for name, acceleration, step in planes),
+                            Step(words, eq)), SECTION)
     # (22) from (15) and (21), as for the planar equations: τ dζ/dτ from (21) into (15).
     zeta_dot = sp.diff(zeta_tau, tau)
     from_21 = _solve_linear(c21, zeta_dot)
     substituted = sp.expand(c15.rhs.subs(zeta_dot, from_21))
     _check_zero(substituted - sp.expand(c22.rhs), "complex (22) from (15) and (21)")
-    out["rolling_15"] = Derived(
-        "rolling_15", "Complex y-equation (15) of the rolling rocket", c15, sp.diff(zeta_tau, tau, 2),
-        (Step("the y and z equations divided by M, V = Tt/M, τ = k^(1/4)t, z′ = 2πz/λ, K from (17): "
-              "y plane", sp.Eq(second["y"], y_acc)),
-         Step("z plane", sp.Eq(second["z"], z_acc)),
-         Step("ζ = y′ + i z′, θ̃ = θ + iθ_z: (15) with the trim's lift −Kτ² δ̃ e^{iφ} (checked against both "
-              "planes)", c15)),
-        SECTION)
-    out["rolling_16"] = Derived(
-        "rolling_16", "Complex θ-equation (21) of the rolling rocket", c21, sp.diff(vartheta_tau, tau, 2),
-        (Step("the θ and θ_z equations divided by I, in τ; J, B from (18), (19), I_x = σI, Ω = k^(1/4)ω̂: "
-              "θ plane", sp.Eq(second["theta"], theta_acc)),
-         Step("θ_z plane", sp.Eq(second["theta_z"], theta_z_acc)),
-         Step("complex: (21) with J → J − iσω̂ (gyroscopic) and B → (B + τ²δ̃) e^{iφ} (rolling thrust "
-              "moment and trim moment; checked against both planes)", c21)),
-        SECTION)
     out["rolling_22"] = Derived(
         "rolling_22", "Complex y-equation (22) of the rolling rocket", c22, sp.diff(zeta_tau, tau, 2),
         (Step("τ dζ/dτ from the complex (21)", sp.Eq(tau * zeta_dot, sp.expand(tau * from_21))),
