@@ -41,10 +41,6 @@ __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printe
 TIE_TOLERANCE = 1e-9
 """Relative distance from a half unit of the last printed place under which a value is a rounding tie."""
 
-COLUMN_TITLES = {name: case.title for name, case in UNIT_CASES.items()}
-"""Column titles of the report's tables (:data:`rocket_sym.notation.UNIT_CASES`)."""
-
-
 @dataclass(frozen=True)
 class Agreement:
     """A computed value against a printed one, at the printed precision.
@@ -238,7 +234,7 @@ def _missing_note(cells) -> str:
         if not kept:
             absent.append(table)
         elif len(kept) < len(CASES):
-            partial.append((table, [COLUMN_TITLES[c] for c in CASES if c not in kept]))
+            partial.append((table, [UNIT_CASES[c].title for c in CASES if c not in kept]))
     words = []
     if absent:
         words.append(f"Tables {_ranges(absent)}" if len(absent) > 1 else f"Table {absent[0]}")
@@ -294,7 +290,7 @@ def render_markdown(cells, length) -> str:
         printed = _printed_columns(rows)
         head = ["τ1"]
         for case in CASES:
-            head += [COLUMN_TITLES[case]] + (["printed"] if case in printed else [])
+            head += [UNIT_CASES[case].title] + (["printed"] if case in printed else [])
         body = []
         for tau1, by_case in rows:
             cols = [f"{tau1:.1f}"]
