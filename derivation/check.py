@@ -30,7 +30,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from functools import lru_cache
 
 import sympy as sp
@@ -97,8 +97,7 @@ class Erratum:
 
     def as_dict(self) -> dict:
         """The erratum as a JSON-ready dict."""
-        return {"id": self.id, "kind": self.kind, "reason": self.reason, "printed": self.printed,
-                "derived": self.derived}
+        return asdict(self)
 
 
 @dataclass(frozen=True)

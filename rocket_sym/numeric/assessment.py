@@ -32,6 +32,7 @@ from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formu
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.input_limits import MAX_ANGLE_OF_ATTACK, SOFT_ANGLE_OF_ATTACK
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
+from rocket_sym.numeric.records import FieldsToDict
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess", "situation_of", "evaluate_sources", "total_sources"]
@@ -176,7 +177,7 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
 
 
 @dataclass(frozen=True)
-class ErrorEstimate:
+class ErrorEstimate(FieldsToDict):
     """One predicted error.
 
     Attributes
@@ -199,11 +200,6 @@ class ErrorEstimate:
     mils: float
     formula: str
     inputs: dict
-
-    def to_dict(self) -> dict:
-        """Plain dict for JSON."""
-        return {"id": self.id, "title": self.title, "kind": self.kind, "mils": self.mils,
-                "formula": self.formula, "inputs": self.inputs}
 
 
 @dataclass(frozen=True)

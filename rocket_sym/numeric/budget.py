@@ -41,6 +41,7 @@ import math
 from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import burnout_module
+from rocket_sym.numeric.records import FieldsToDict
 
 __all__ = ["ASSUMPTIONS", "UNIFORM_DIRECTION", "MASS_FRACTION_LIMIT", "Burnout", "burnout", "Check",
            "checks", "total", "generated"]
@@ -75,7 +76,7 @@ generated = burnout_module
 
 
 @dataclass(frozen=True)
-class Burnout:
+class Burnout(FieldsToDict):
     """Where the motor stops.
 
     Attributes
@@ -99,10 +100,6 @@ class Burnout:
     yaw_cycles: float
     speed: float
     mass_fraction: float
-
-    def to_dict(self) -> dict:
-        """Plain dict for JSON."""
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
 def burnout(rocket, p) -> Burnout | None:
@@ -129,7 +126,7 @@ def burnout(rocket, p) -> Burnout | None:
 
 
 @dataclass(frozen=True)
-class Check:
+class Check(FieldsToDict):
     """One check of an assumption for this rocket.
 
     Attributes
@@ -154,11 +151,6 @@ class Check:
     unit: str
     ok: bool
     message: str
-
-    def to_dict(self) -> dict:
-        """Plain dict for JSON."""
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in
-                ((k, getattr(self, k)) for k in self.__dataclass_fields__)}
 
 
 def _named(numbers) -> str:

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import dispersion_module
 from rocket_sym.codegen.names import function_name
+from rocket_sym.numeric.records import FieldsToDict
 
 __all__ = [
     "formulas",
@@ -79,7 +80,7 @@ def elasticity(tau1: float, y_over_x: float, slope: float) -> float:
 
 
 @dataclass(frozen=True)
-class RollEffect:
+class RollEffect(FieldsToDict):
     """What a roll rate Ω does to the off-axis-thrust error, and whether it meets the yaw resonance.
 
     Attributes
@@ -116,10 +117,6 @@ class RollEffect:
     yaw_frequency_launch: float
     yaw_frequency_end: float
     resonance_band: bool
-
-    def to_dict(self) -> dict:
-        """Plain dict for JSON."""
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
 def roll_effect(roll_rate: float, k: float, tau1: float, length: float = REFERENCE_LENGTH) -> RollEffect:

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rocket_sym.numeric.records import FieldsToDict
 from rocket_sym.numeric.rolling import rolling_drift, rolling_trajectory
 
 __all__ = ["RolledError", "rolled_error", "RESONANCE_AMPLIFICATION", "MILS"]
@@ -40,7 +41,7 @@ _PEAK_POINTS = 721
 
 
 @dataclass(frozen=True)
-class RolledError:
+class RolledError(FieldsToDict):
     """What roll at ω̂ does to a rocket's off-axis-thrust error, and to its trim.
 
     Attributes
@@ -86,7 +87,7 @@ class RolledError:
 
     def to_dict(self) -> dict:
         """Plain values for JSON (the complex drift as ``[re, im]``)."""
-        out = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        out = super().to_dict()
         out["y_over_x"] = [self.y_over_x.real, self.y_over_x.imag]
         out["notes"] = list(self.notes)
         return out
