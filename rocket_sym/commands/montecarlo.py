@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rocket_sym.commands.document import cell as _fmt
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.flights import PLANES_NOTE, expansion_error
 from rocket_sym.numeric.full_rocket import full_model_of
@@ -302,10 +303,6 @@ def _index(share: dict, key: str) -> str:
     if share[key] is None:
         return "—"
     return f"{share[key]:.3f} ± {share[key + '_error']:.3f}"
-
-
-def _fmt(value, digits=".3g"):
-    return "—" if value is None else format(value, digits)
 
 
 def render_markdown(doc: dict) -> str:
