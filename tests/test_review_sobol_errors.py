@@ -30,3 +30,20 @@ def test_stated_total_index_error_matches_the_spread_over_seeds_on_the_generic_r
     stated = np.mean([r["direction.thrust_offset"]["total_error"] for r in runs])
     # 60 runs: the spread is known to about 9 %; 1.3 is over three of those from 1.
     assert 0.7 < np.std(values, ddof=1) / stated < 1.3
+
+
+@pytest.mark.xfail(strict=True, reason="review: --sobol-samples 1 gives an infinite standard error the JSON refuses")
+def test_one_sobol_base_sample_is_refused_up_front_or_gives_valid_json(capsys):
+    # One base sample has no standard error (_standard_error returns inf): the markdown prints "± inf" and
+    # the JSON dies after the run with "the output's shares.rocket.mass.first_order_error is inf".
+    from rocket_sym.cli import main
+
+    status = main(["montecarlo", str(files("rocket_sym.data") / "generic.toml"), "--samples", "50",
+                   "--sobol-samples", "1", "--format", "json", "--quiet"])
+    captured = capsys.readouterr()
+    if status == 0:
+        import json
+
+        json.loads(captured.out, parse_constant=lambda c: pytest.fail(f"non-JSON constant {c}"))
+    else:
+        assert status == 2 and "--sobol-samples" in captured.err, captured.err
