@@ -166,6 +166,9 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
         raise InputError(f"--seed must be >= 0, got {seed}")
     if sobol_samples is not None and sobol_samples < 0:
         raise InputError(f"--sobol-samples must be >= 0 (0: no Sobol indices), got {sobol_samples}")
+    if sobol_samples == 1:
+        raise InputError("--sobol-samples must be 0 (no Sobol indices) or >= 2 (an index's standard error needs "
+                         "two base samples), got 1")
     m = build_model(rocket, kind=model)
     budget = linear_budget(m)
     plan = make_plan(m, samples, seed, sobol_samples, budget)
@@ -302,7 +305,8 @@ def _index(share: dict, key: str) -> str:
     """A Sobol index with its standard error, or a dash when the run computed none."""
     if share[key] is None:
         return "—"
-    return f"{share[key]:.3f} ± {share[key + '_error']:.3f}"
+    error = share[key + "_error"]
+    return f"{share[key]:.3f}" + ("" if error is None else f" ± {error:.2g}")
 
 
 def render_markdown(doc: dict) -> str:

@@ -24,8 +24,9 @@ sqrt(tr Σ / 2), the 1σ in a plane of any orientation, equal to both when the d
 σ about the budget's mean), the 50 % and 95 % normal ellipses with the fraction of samples inside each,
 and the first-order and total Sobol indices of each factor (Saltelli 2010 for the first order, Jansen 1999
 for the total; the output is the impact vector, so the variances are traces over both planes), each with
-its standard error (of the estimator's mean over the base samples, the output's variance taken as known):
-an index within about two standard errors of 0, negative ones included, is 0 within sampling error.
+its standard error (the delta method for the ratio of the estimator's mean to the output's variance, both
+from the same base samples, so the variance's own sampling error counts): an index within about two
+standard errors of 0, negative ones included, is 0 within sampling error.
 
 Examples
 --------
@@ -228,12 +229,20 @@ def _sobol_sums(plan: Plan, a: np.ndarray, du: np.ndarray, dw: np.ndarray, rng, 
     u, w = model.impact(np.concatenate(blocks, axis=1), start)
     u = (u - plan.centre[0]).reshape(len(blocks), m)
     w = (w - plan.centre[1]).reshape(len(blocks), m)
-    out = {"n": m, "A": _sums(du, dw), "B": _sums(u[0], w[0])}
+    # Per base sample, the variance's own terms (for the indices' errors): a = (|z_A|² + |z_B|²)/2 and
+    # s = z_A + z_B, so that the variance's influence term is a − μ·s once the mean μ is known.
+    a_j = (du**2 + dw**2 + u[0] ** 2 + w[0] ** 2) / 2
+    s_u, s_w = du + u[0], dw + w[0]
+    pair = {"a": a_j.sum(), "aa": (a_j * a_j).sum(), "as_u": (a_j * s_u).sum(), "as_w": (a_j * s_w).sum(),
+            "s_u": s_u.sum(), "s_w": s_w.sum(), "s_us_u": (s_u * s_u).sum(), "s_ws_w": (s_w * s_w).sum(),
+            "s_us_w": (s_u * s_w).sum()}
+    out = {"n": m, "A": _sums(du, dw), "B": _sums(u[0], w[0]), "pair": {k: float(v) for k, v in pair.items()}}
     for i, f in enumerate(model.factors, start=1):
-        first = u[0] * (u[i] - du) + w[0] * (w[i] - dw)
-        total = (du - u[i]) ** 2 + (dw - w[i]) ** 2
-        out[f.name] = {"first": float(first.sum()), "total": float(total.sum()),
-                       "first2": float((first**2).sum()), "total2": float((total**2).sum())}
+        for key, t in (("first", u[0] * (u[i] - du) + w[0] * (w[i] - dw)),
+                       ("total", (du - u[i]) ** 2 + (dw - w[i]) ** 2)):
+            out.setdefault(f.name, {}).update({
+                key: float(t.sum()), key + "2": float((t * t).sum()), key + "_a": float((t * a_j).sum()),
+                key + "_s_u": float((t * s_u).sum()), key + "_s_w": float((t * s_w).sum())})
     return out
 
 
@@ -318,26 +327,38 @@ class Reducer:
         mean_u = (a["u"] + b["u"]) / (2 * m)
         mean_w = (a["w"] + b["w"]) / (2 * m)
         variance = (a["uu"] + b["uu"] + a["ww"] + b["ww"]) / (2 * m) - mean_u**2 - mean_w**2
+        p = self.sobol["pair"]
+        # The variance's influence terms q = a − μ·s: their sum and the sum of their squares.
+        q = p["a"] - mean_u * p["s_u"] - mean_w * p["s_w"]
+        qq = (p["aa"] - 2 * (mean_u * p["as_u"] + mean_w * p["as_w"]) + mean_u**2 * p["s_us_u"]
+              + 2 * mean_u * mean_w * p["s_us_w"] + mean_w**2 * p["s_ws_w"])
         out = {}
         for f in self.plan.model.factors:
             part = self.sobol[f.name]
-            first = part["first"] / m
-            total = part["total"] / (2 * m)
-            # The standard error of each estimator's mean of m terms, the variance taken as known.
-            first_error = _standard_error(part["first"], part["first2"], m)
-            total_error = _standard_error(part["total"], part["total2"], m) / 2
-            out[f.name] = {key: float(value / variance) if variance else 0.0
-                           for key, value in (("first_order", first), ("total", total),
-                                              ("first_order_error", first_error), ("total_error", total_error))}
+            entry = {}
+            for key, name, scale in (("first", "first_order", Fraction(1)), ("total", "total", Fraction(1, 2))):
+                t, tt = scale * part[key], scale**2 * part[key + "2"]
+                tq = scale * (part[key + "_a"] - mean_u * part[key + "_s_u"] - mean_w * part[key + "_s_w"])
+                index = t / m / variance if variance else Fraction(0)
+                entry[name] = float(index)
+                entry[name + "_error"] = _ratio_error(t, tt, tq, q, qq, m, variance, index)
+            out[f.name] = entry
         return out
 
 
-def _standard_error(total: Fraction, squares: Fraction, m: int) -> float:
-    """The standard error of the mean of ``m`` terms, from their sum and the sum of their squares."""
-    if m < 2:
-        return math.inf
-    spread = (squares - total**2 / m) / (m - 1)
-    return math.sqrt(max(float(spread), 0.0) / m)
+def _ratio_error(t, tt, tq, q, qq, m: int, variance, index) -> float | None:
+    """The standard error of ``index = mean(t) / variance`` by the delta method.
+
+    ``t`` are the estimator's terms and ``q`` the variance's influence terms over the same ``m`` base
+    samples (sums, sums of squares and of products), so the variance's own sampling error and its
+    correlation with the estimator's are counted: Var ≈ (Var t − 2 S Cov(t, q) + S² Var q) / (m V²).
+    None when ``m`` < 2 (no spread to measure) or the variance is 0.
+    """
+    if m < 2 or not variance:
+        return None
+    var_t, cov, var_q = ((xy - x * y / m) / (m - 1) for x, y, xy in ((t, t, tt), (t, q, tq), (q, q, qq)))
+    spread = var_t - 2 * index * cov + index**2 * var_q
+    return math.sqrt(max(float(spread), 0.0) / m) / abs(float(variance))
 
 
 @dataclass(frozen=True)
