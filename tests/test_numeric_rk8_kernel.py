@@ -145,3 +145,33 @@ def test_the_plain_build_agrees_too():
                                 lambda n_steps, columns: k.evaluate([*columns, np.array([float(n_steps)])]))
     worst = _scaled_difference(fast, generic.advance("full", params, tau_start, state, distance))
     assert max(worst.values()) < 1e-12, worst
+
+
+@needs_compiler
+def test_a_column_of_the_wrong_length_is_refused_not_read_past_its_end():
+    params, tau_start, state, distance = _piece(16, 6)
+    k = rk8_kernel.kernel("full")
+    names, states = generic.names("full")
+    columns = [np.atleast_1d(np.asarray(params[p], float)) for p in names] + [tau_start]
+    columns += [state[s] for s in states] + [distance, np.array([8.0])]
+    columns[names.index("C_D")] = columns[names.index("C_D")][:3]
+    with pytest.raises(ValueError, match=r"has 3 values; every column must have 16 \(the batch\) or 1"):
+        k.evaluate(columns)
+
+
+@needs_compiler
+def test_a_failing_compiler_costs_one_source_generation_not_one_per_build(monkeypatch, tmp_path, capsys):
+    # Found by review: with CC=/bin/false the source was generated through SymPy for each of 7 builds.
+    calls = []
+    source = rk8_kernel._source.__wrapped__
+    monkeypatch.setattr(rk8_kernel, "_entry", lambda model: tmp_path)
+    monkeypatch.setattr(disk, "find_compiler", lambda: "/bin/false")
+    monkeypatch.setattr(rk8_kernel, "_source", rk8_kernel.cache(lambda model: calls.append(model) or source(model)))
+    rk8_kernel.kernel.cache_clear()
+    rk8_kernel._notice.cache_clear()
+    try:
+        assert rk8_kernel.kernel("full") is None
+    finally:
+        rk8_kernel.kernel.cache_clear()
+    assert calls == ["full"]
+    assert "using CasADi's integrator" in capsys.readouterr().err

@@ -108,8 +108,13 @@ class Kernel:
         -------
         numpy.ndarray
         """
-        columns = [np.ascontiguousarray(c, dtype=np.float64) for c in columns]
+        columns = [np.ascontiguousarray(c, dtype=np.float64).reshape(-1) for c in columns]
         n = max(c.size for c in columns)
+        wrong = [i for i, c in enumerate(columns) if c.size not in (1, n)]
+        if wrong:
+            # The C reads n values of every column of stride 1: a shorter one would be read past its end.
+            raise ValueError(f"column {wrong[0]} of the {self.model} RK8 kernel has {columns[wrong[0]].size} "
+                             f"values; every column must have {n} (the batch) or 1")
         n_states = len(columns) - len(generic.names(self.model)[0]) - 3
         out = np.empty((1 + n_states, n))
         if n == 0:
@@ -139,14 +144,20 @@ def _prefix(model: str) -> str:
     return f"rs_{model}_"
 
 
-def _compile(model: str, directory: Path, library: Path, compiler: str, flags) -> str | None:
-    """Compile the generated kernel source into the cache artifact ``library``; an error message or None."""
+@cache
+def _source(model: str) -> str:
+    """The generated C source of ``model``'s kernel (one SymPy generation per process, whatever the builds)."""
     from rocket_sym.codegen.models import model_system
     from rocket_sym.codegen.rk8_c import kernel_source
 
+    return kernel_source(model_system(model), _prefix(model), vector_functions=VECTOR_FUNCTIONS)
+
+
+def _compile(model: str, directory: Path, library: Path, compiler: str, flags) -> str | None:
+    """Compile the generated kernel source into the cache artifact ``library``; an error message or None."""
     source = directory / f"rk8_kernel_{os.getpid()}.c"
     try:
-        text = kernel_source(model_system(model), _prefix(model), vector_functions=VECTOR_FUNCTIONS)
+        text = _source(model)
         disk.atomic_write_bytes(source, text.encode())
         return disk.compile_shared_library(source, library, compiler, flags)
     except OSError as err:
