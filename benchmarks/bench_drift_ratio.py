@@ -12,9 +12,14 @@ the previous kernel (``rk8_drift_ratio``, the CasADi-generated fixed-step RK8) i
   the SciPy loop is timed on a sample and scaled;
 * 1e6 random cases (Taylor and RK8);
 * sensitivities of the 288 cases (Taylor variational equations; the RK8's CasADi AD) against the value;
-* the wall time of a warm ``rocket-sym tables`` process.
+* the wall time of a warm ``rocket-sym tables`` process;
+* ``rolling_drift`` (the rolling model's Taylor kernel) beside ``rk8_rolling_drift`` (its generated RK8),
+  interleaved on the same cases: one case (as ``assess`` asks, two roll phases), 1e3 and 1e4 random
+  rolling cases (the ranges above, ω̂₁ in [−45, 45], σ in [0, 0.1], â in [−0.5, 0.5], complex θ1, θ̇1 and
+  trim), and the errors of both against SciPy's DOP853 (rtol 1e-13) on a sample (``--rolling`` runs
+  this part alone).
 
-Run: ``python benchmarks/bench_drift_ratio.py [--quick]``.
+Run: ``python benchmarks/bench_drift_ratio.py [--quick] [--rolling]``.
 """
 
 from __future__ import annotations
@@ -108,11 +113,52 @@ def side_by_side(arrays, repeats):
     return timing
 
 
+def rolling_cases(n, seed):
+    rng = np.random.default_rng(seed)
+    c = random_cases(n, seed)
+    return {"K": c["K"], "J": c["J"], "B": c["B"], "tau1": c["tau1"], "roll_rate": rng.uniform(-45, 45, n),
+            "theta1": c["theta1"] + 1j * rng.uniform(-1, 1, n), "thetadot1": c["thetadot1"] + 1j * rng.uniform(-1, 1, n),
+            "roll_phase": rng.uniform(0, 2 * np.pi, n), "roll_acceleration": rng.uniform(-0.5, 0.5, n),
+            "inertia_ratio": rng.uniform(0, 0.1, n), "trim": 0.01 * (rng.normal(size=n) + 1j * rng.normal(size=n))}
+
+
+def rolling_side_by_side(quick: bool) -> dict:
+    """rolling_drift (Taylor) and rk8_rolling_drift (RK8) on the same cases, interleaved; errors against SciPy."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+    from numeric_reference import reference_rolling_drift
+
+    from rocket_sym.numeric.rolling import rk8_rolling_drift, rolling_drift
+
+    out = {}
+    one = dict(K=0.066, J=0.173, B=0.185, tau1=1.49, roll_rate=17.0, roll_phase=[0.0, 2.0])  # as assess asks
+    sets = {"one_case_two_phases": (one, 20 if quick else 100), "random_1e3": (rolling_cases(1000, 3), 3 if quick else 7),
+            "random_1e4": (rolling_cases(10_000, 4), 2 if quick else 3)}
+    for name, (args, repeats) in sets.items():
+        rolling_drift(**args), rk8_rolling_drift(**args)  # warm: every library compiled and loaded
+        timing = rounds({"taylor": lambda: rolling_drift(**args), "rk8": lambda: rk8_rolling_drift(**args)}, repeats)
+        timing["rk8_over_taylor_min"] = timing["rk8"]["min"] / timing["taylor"]["min"]
+        timing["rk8_over_taylor_median"] = timing["rk8"]["median"] / timing["taylor"]["median"]
+        out[name] = {"seconds": timing}
+    sample = rolling_cases(4 if quick else 12, 5)
+    reference = np.array([reference_rolling_drift(**{k: v[i] for k, v in sample.items()})
+                          for i in range(len(sample["K"]))])
+    for label, function in (("taylor", rolling_drift), ("rk8", rk8_rolling_drift)):
+        out[f"{label}_max_rel_error_vs_scipy"] = float(np.max(np.abs(function(**sample) - reference) / np.abs(reference)))
+    out["scipy_sample"] = len(reference)
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller samples")
+    parser.add_argument("--rolling", action="store_true", help="only the rolling model's part")
     options = parser.parse_args()
     result = {"machine": machine()}
+    if options.rolling:
+        result["rolling"] = rolling_side_by_side(options.quick)
+        result["machine"]["load_average_at_end"] = os.getloadavg()
+        print(json.dumps(result, indent=1))
+        return
 
     arrays = case_arrays(report_cases())
     ours, previous = drift_ratio(**arrays), rk8_drift_ratio(**arrays)  # warm: libraries loaded
@@ -174,6 +220,7 @@ def main() -> None:
         walls.append(time.perf_counter() - start)
     result["warm_tables_process"] = {"best_seconds": min(walls), "median_seconds": float(np.median(walls)),
                                      "target_seconds": 1.0}
+    result["rolling"] = rolling_side_by_side(options.quick)
     result["machine"]["load_average_at_end"] = os.getloadavg()
     print(json.dumps(result, indent=1))
 

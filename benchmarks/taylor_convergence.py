@@ -65,32 +65,40 @@ def random_cases(n=40, seed=14):
     return out
 
 
-def _reference_one(case, f):
-    K, J, B, tau1, th, thd, length = case
-    tau_end = math.sqrt(tau1**2 + 2 * length)
-    solver = ode(lambda t, z: f(t, z, (K, J, B))).set_integrator(
-        "dop853", rtol=1e-13, atol=1e-16, nsteps=10**8)
-    solver.set_initial_value([0.0, 0.0, th, thd], tau1)
+def dop853_end(f, z0, tau1, tau_end, what):
+    """The state at ``tau_end`` by SciPy's DOP853 (``scipy.integrate.ode``) at rtol 1e-13, atol 1e-16."""
+    solver = ode(f).set_integrator("dop853", rtol=1e-13, atol=1e-16, nsteps=10**9)
+    solver.set_initial_value(z0, tau1)
     z = solver.integrate(tau_end)
     if not solver.successful():
-        raise RuntimeError(f"reference failed for {case}")
+        raise RuntimeError(f"reference failed for {what}")
+    return z
+
+
+def _reference_one(case, f):
+    K, J, B, tau1, th, thd, length = case
+    z = dop853_end(lambda t, z: f(t, z, (K, J, B)), [0.0, 0.0, th, thd], tau1, math.sqrt(tau1**2 + 2 * length), case)
     return float(z[0] / length)
 
 
-def references(cases):
-    path = disk.cache_dir() / "taylor_reference.json"
+def cached(name, cases, compute):
+    """``compute(case)`` (JSON-serialisable) of each case, kept in ``$ROCKET_SYM_CACHE_DIR/<name>``."""
+    path = disk.cache_dir() / name
     known = json.loads(path.read_text()) if path.exists() else {}
-    s = first_order_system()
-    f = sp.lambdify((s.independent, s.states, s.parameters), list(s.rhs), "math")
     missing = [c for c in cases if repr(c) not in known]
     for i, case in enumerate(missing):
-        known[repr(case)] = _reference_one(case, f)
-        if i % 20 == 19:
+        known[repr(case)] = compute(case)
+        if i % 10 == 9 or i == len(missing) - 1:
             path.parent.mkdir(parents=True, exist_ok=True)
             disk.atomic_write_bytes(path, json.dumps(known).encode())
-    path.parent.mkdir(parents=True, exist_ok=True)
-    disk.atomic_write_bytes(path, json.dumps(known).encode())
-    return np.array([known[repr(c)] for c in cases])
+            print(f"{name}: {i + 1} of {len(missing)}", file=os.sys.stderr, flush=True)
+    return [known[repr(c)] for c in cases]
+
+
+def references(cases):
+    s = first_order_system()
+    f = sp.lambdify((s.independent, s.states, s.parameters), list(s.rhs), "math")
+    return np.array(cached("taylor_reference.json", cases, lambda case: _reference_one(case, f)))
 
 
 def compiled(order, xi_per_step, directory):

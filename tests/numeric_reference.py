@@ -37,3 +37,31 @@ def reference_batch(arrays, length=36.0, **options):
     n = len(arrays["K"])
     return np.array([reference_drift_ratio(*(float(arrays[k][i]) for k in names), length, **options)
                      for i in range(n)])
+
+
+@cache
+def _rolling_rhs():
+    from rocket_sym.symbolic.rolling import rolling_system
+
+    s = rolling_system()
+    return s, sp.lambdify((s.independent, s.states, s.parameters), list(s.rhs), "math")
+
+
+def reference_rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36.0, roll_phase=0.0,
+                            roll_acceleration=0.0, inertia_ratio=0.0, trim=0.0, rtol=1e-13):
+    """(y + i z)/(x - x1) of the rolling model by SciPy's DOP853 on the lambdified ``rolling_system()`` as
+    derived (phi and omega_hat as states, sin and cos of phi: not the Taylor kernel's linear form)."""
+    from scipy.integrate import ode
+
+    s, f = _rolling_rhs()
+    theta1, thetadot1, trim = complex(theta1), complex(thetadot1), complex(trim)
+    p = (K, J, B, roll_acceleration, inertia_ratio, trim.real, trim.imag)
+    start = dict.fromkeys(s.state_names, 0.0)
+    start.update(theta=theta1.real, theta_im=theta1.imag, thetadot=thetadot1.real, thetadot_im=thetadot1.imag,
+                 phi=roll_phase, omega_hat=roll_rate)
+    solver = ode(lambda t, z: f(t, z, p)).set_integrator("dop853", rtol=rtol, atol=1e-16, nsteps=10**8)
+    solver.set_initial_value([start[n] for n in s.state_names], tau1)
+    z = solver.integrate(np.sqrt(tau1**2 + 2 * length))
+    assert solver.successful()
+    names = list(s.state_names)
+    return complex(z[names.index("y")], z[names.index("y_im")]) / length

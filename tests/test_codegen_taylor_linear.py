@@ -2,7 +2,7 @@
 
 The Taylor recurrence derived from it (:func:`rocket_sym.codegen.taylor.derive_recurrence`) is integrated
 here by a plain Python evaluation of the generated step program, and compared with the rolling model's
-RK8 (``rolling_drift``) and SciPy on the original, unrewritten right-hand side.
+RK8 (``rk8_rolling_drift``) and SciPy on the original, unrewritten right-hand side.
 """
 
 import math
@@ -145,7 +145,7 @@ CASES = [
 
 @pytest.mark.parametrize("case", CASES)
 def test_recurrence_integrates_the_rolling_model_within_1e_9_of_the_rk8_and_scipy(case):
-    from rocket_sym.numeric.rolling import rolling_drift
+    from rocket_sym.numeric.rolling import rk8_rolling_drift
 
     # One step per 5 units of xi plus one per 2 radians rolled (the planar rule with the roll phase).
     tau_end = math.sqrt(case["tau1"] ** 2 + 2 * case["length"])
@@ -155,7 +155,7 @@ def test_recurrence_integrates_the_rolling_model_within_1e_9_of_the_rk8_and_scip
     n_steps = max(2, math.ceil(span / 5.0 + flown / 2.0))
     ours = taylor_drift(case, n_steps)
     scipy_value = scipy_drift(case)
-    rk8 = rolling_drift(**case)
+    rk8 = rk8_rolling_drift(**case)
     scale = max(abs(scipy_value), 1e-300)
     assert abs(ours - scipy_value) / scale <= 1e-9, (ours, scipy_value)
     assert abs(ours - rk8) / scale <= 1e-9, (ours, rk8)

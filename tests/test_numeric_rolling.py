@@ -1,4 +1,4 @@
-"""rolling_drift: the generated integrator of the two-plane model against the planar model, symmetry,
+"""rolling_drift: the Taylor kernel of the two-plane model against the planar model, symmetry,
 the large-roll asymptote and an independent integration of the complex equations.
 
 * Ω = 0: equal to drift_ratio to 1e-12 (the same step count: the roll adds steps only when it rolls);
@@ -21,12 +21,16 @@ from rocket_sym.errors import InputError
 
 
 def test_must_show_no_roll_equals_drift_ratio():
-    # Exactly the planar model's RK8 (the same scheme and steps); the Taylor kernel of drift_ratio to 1e-9.
+    # The planar Taylor kernel to rounding (the same step grid at zero roll); its RK8 to 1e-9; the rolling
+    # model's RK8 exactly the planar RK8 (the same scheme and steps).
     from rocket_sym.numeric.api import rk8_drift_ratio
+    from rocket_sym.numeric.rolling import rk8_rolling_drift
 
     d = rocket_sym.rolling_drift(K=.05, J=0, B=1, tau1=1, roll_rate=0)
-    assert abs(d - rk8_drift_ratio(K=.05, J=0, B=1, tau1=1)) <= 1e-12
-    assert abs(d - rocket_sym.drift_ratio(K=.05, J=0, B=1, tau1=1)) <= 1e-9
+    assert abs(d - rocket_sym.drift_ratio(K=.05, J=0, B=1, tau1=1)) <= 1e-14
+    assert abs(d - rk8_drift_ratio(K=.05, J=0, B=1, tau1=1)) <= 1e-9
+    assert abs(rk8_rolling_drift(K=.05, J=0, B=1, tau1=1, roll_rate=0) - rk8_drift_ratio(K=.05, J=0, B=1, tau1=1)) \
+        <= 1e-12
 
 
 def test_no_roll_equals_drift_ratio_on_random_cases():
@@ -35,10 +39,13 @@ def test_no_roll_equals_drift_ratio_on_random_cases():
     tau1, theta1, thetadot1 = rng.uniform(0.2, 3, 40), rng.normal(size=40), rng.normal(size=40)
     d = rocket_sym.rolling_drift(K, J, B, tau1, 0.0, theta1=theta1, thetadot1=thetadot1, inertia_ratio=0.3)
     from rocket_sym.numeric.api import rk8_drift_ratio
+    from rocket_sym.numeric.rolling import rk8_rolling_drift
 
-    planar = rk8_drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1)  # the same RK8
-    assert np.max(np.abs(d - planar)) <= 1e-12
-    assert np.max(np.abs(d - rocket_sym.drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1))) <= 1e-9
+    planar = rocket_sym.drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1)  # the same step grid
+    assert np.max(np.abs(d - planar)) <= 1e-13
+    assert np.max(np.abs(d - rk8_drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1))) <= 1e-9
+    rk8 = rk8_rolling_drift(K, J, B, tau1, 0.0, theta1=theta1, thetadot1=thetadot1, inertia_ratio=0.3)
+    assert np.max(np.abs(rk8 - rk8_drift_ratio(K, J, B, tau1, theta1=theta1, thetadot1=thetadot1))) <= 1e-12
     assert np.all(d.imag == 0)
 
 
@@ -114,7 +121,7 @@ def test_trajectory_ends_at_the_drift():
 
 
 @pytest.mark.parametrize("kwargs, name", [
-    (dict(tau1=0.0), "tau1"), (dict(K=-0.1), "K"), (dict(J=3.0), "J"), (dict(roll_rate=60.0), "roll_rate"),
+    (dict(tau1=0.0), "tau1"), (dict(tau1=0.09), "tau1"), (dict(tau1=10.5), "tau1"), (dict(K=-0.1), "K"), (dict(J=3.0), "J"), (dict(roll_rate=60.0), "roll_rate"),
     (dict(roll_acceleration=10.0), "roll_acceleration"), (dict(inertia_ratio=-1.0), "inertia_ratio"),
     (dict(trim="x"), "trim"), (dict(length=0.0), "length"), (dict(theta1=np.nan), "theta1"),
     (dict(roll_phase=1j), "roll_phase"), (dict(K=[0.1, 0.2], B=[1, 2, 3]), "broadcast"),

@@ -47,7 +47,7 @@ import sympy as sp
 __all__ = ["ORDER", "XI_PER_STEP", "MIN_STEPS", "MAX_STEPS", "TaylorRecurrence", "taylor_recurrence",
            "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence", "ProductPowers",
            "CASE_INPUTS", "KernelSpec", "drift_ratio_spec", "sensitivity_spec", "SENSITIVITY_INPUTS",
-           "StepGrid", "step_grid"]
+           "StepGrid", "step_grid", "blended_grid", "blended_family"]
 
 ORDER = 32
 """Order of the Taylor series of each step (highest power of the step kept)."""
@@ -208,6 +208,9 @@ class StepGrid:
         Their positive inverses, in the symbol ``value``.
     value : sympy.Symbol
         The argument of the inverses.
+    blend : sympy.Symbol or None
+        For :func:`blended_grid`, the symbol ``blend`` of ξ = x + blend τ (a value per case); None when
+        the blend is the model's fixed ``BLEND``.
     """
 
     tau: sp.Symbol
@@ -216,6 +219,7 @@ class StepGrid:
     tau_of_x: sp.Expr
     tau_of_xi: sp.Expr
     value: sp.Symbol
+    blend: object = None
 
 
 @lru_cache(maxsize=None)
@@ -244,6 +248,36 @@ def step_grid() -> StepGrid:
     value = sp.Symbol("value", positive=True)
     return StepGrid(tau, x_expr, xi_expr, _positive_root(sp.Eq(x_expr, value), tau, value),
                     _positive_root(sp.Eq(xi_expr, value), tau, value), value)
+
+
+@lru_cache(maxsize=None)
+def blended_grid() -> StepGrid:
+    """The step grid of :func:`step_grid` with the blend a symbol: ξ = x + blend τ, blend > 0 per case.
+
+    A model with a motion faster than the yaw (the rolling model's roll and nutation) takes its steps equal
+    in ξ with a larger blend: a step of Δξ then advances the phase of a rotation at ω per unit τ by at most
+    ω Δξ / blend (:mod:`rocket_sym.codegen.taylor_rolling`).
+
+    Returns
+    -------
+    StepGrid
+
+    Examples
+    --------
+    >>> g = blended_grid()
+    >>> g.xi_of_tau
+    blend*tau + tau**2/2
+    >>> g.tau_of_xi
+    -blend + sqrt(blend**2 + 2*value)
+    """
+    planar = step_grid()
+    tau, value, blend = planar.tau, planar.value, sp.Symbol("blend", positive=True)
+    xi_expr = planar.x_of_tau + blend * tau
+    roots = [r for r in sp.solve(sp.Eq(xi_expr, value), tau)
+             if r.subs({value: sp.Rational(7, 3), blend: 3}).is_positive]
+    if len(roots) != 1:
+        raise ValueError(f"expected one positive root of {xi_expr} = value, got {roots}")
+    return StepGrid(tau, planar.x_of_tau, xi_expr, planar.tau_of_x, roots[0], value, blend)
 
 
 @dataclass(frozen=True)
@@ -420,6 +454,11 @@ class KernelSpec:
         The state at τ = τ1, one expression of the inputs per state of ``recurrence``.
     outputs : tuple of (str, sympy.Expr)
         Each output as an expression of the inputs and of the final state ``z_<state>``.
+    blend : sympy.Expr or None
+        The blend of the step grid ξ = x + blend τ as an expression of the inputs (a value per case,
+        :func:`blended_grid`); None: the model's fixed ``BLEND`` (:func:`step_grid`).
+    title : str
+        What the kernel integrates, for the generated file's header.
     """
 
     name: str
@@ -427,6 +466,30 @@ class KernelSpec:
     inputs: tuple
     initial: tuple
     outputs: tuple
+    blend: object = None
+    title: str = "equations (20)-(22)"
+
+
+def blended_family(specs) -> bool:
+    """Whether the kernels of one library take a blend per case (they must agree, and share their inputs).
+
+    Parameters
+    ----------
+    specs : sequence of KernelSpec
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> blended_family([drift_ratio_spec(), sensitivity_spec()])
+    False
+    """
+    blended = {s.blend is not None for s in specs}
+    if len(blended) != 1 or len({tuple(map(str, s.inputs)) for s in specs}) != 1:
+        raise ValueError("the kernels of one library must have the same inputs and the same kind of step grid")
+    return blended.pop()
 
 
 def _case_symbols(system):

@@ -31,9 +31,9 @@ True
 from __future__ import annotations
 
 from rocket_sym.codegen.c_printer import RocketC99Printer, emit_comment
-from rocket_sym.codegen.taylor import (CASE_INPUTS, MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, ProductPowers,
-                                       drift_ratio_spec, print_recurrence, sensitivity_spec, step_grid,
-                                       step_program)
+from rocket_sym.codegen.taylor import (MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, ProductPowers, blended_family,
+                                       blended_grid, drift_ratio_spec, print_recurrence, sensitivity_spec,
+                                       step_grid, step_program)
 
 __all__ = ["TaylorC99Printer", "kernel_source", "DEFAULT_LANES"]
 
@@ -52,18 +52,19 @@ class TaylorC99Printer(ProductPowers, RocketC99Printer):
     """
 
 
-def _kinematics(printer, prefix):
-    grid = step_grid()
+def _kinematics(printer, prefix, blended=False):
+    grid = blended_grid() if blended else step_grid()
     v = grid.value
+    b = f", double {grid.blend.name}" if blended else ""
 
-    def function(name, arg, expr):
-        return f"static double {name}(double {arg})\n{{\n    return {printer.doprint(expr)};\n}}"
+    def function(name, arg, expr, extra=""):
+        return f"static double {name}(double {arg}{extra})\n{{\n    return {printer.doprint(expr)};\n}}"
 
     return "\n\n".join([
         function("x_of_tau", grid.tau.name, grid.x_of_tau),
-        function("xi_of_tau", grid.tau.name, grid.xi_of_tau),
+        function("xi_of_tau", grid.tau.name, grid.xi_of_tau, b),
         function("tau_of_x", v.name, grid.tau_of_x),
-        function("tau_of_xi", v.name, grid.tau_of_xi),
+        function("tau_of_xi", v.name, grid.tau_of_xi, b),
     ])
 
 
@@ -78,11 +79,19 @@ def _kernel_c(spec, prefix, order, max_steps, printer) -> str:
     lane_in = [f"            const double {p} = {p}_[i];" for p in params]
     lane_in += [f"            const double z_{s} = Z_{s}[i];" for s in states]
     commit = [f"            Z_{s}[i] = {program.outputs[s]};" for s in states]
+    names = [str(v) for v in spec.inputs]
     used = {str(v) for _, e in spec.outputs for v in e.free_symbols}  # what the outputs read
-    kept = [n for n in CASE_INPUTS if n in used]
+    kept = [n for n in names if n in used]
     arrays = ", ".join([f"{p}_[RS_LANES]" for p in params] + [f"Z_{s}[RS_LANES]" for s in states]
                        + [f"In_{n}[RS_LANES]" for n in kept])
-    loads = [f"        const double {n} = in[{k}][c * stride[{k}]];" for k, n in enumerate(CASE_INPUTS)]
+    loads = [f"        const double {n} = in[{k}][c * stride[{k}]];" for k, n in enumerate(names)]
+    # A per-case blend of the step grid (xi = x + blend tau) is kept per lane and passed to the grid.
+    blended = spec.blend is not None
+    if blended:
+        loads.append(f"        const double blend = {printer.doprint(spec.blend)};")
+        arrays += ", Blend[RS_LANES]"
+    b, b_lane = (", blend", ", Blend[i]") if blended else ("", "")
+    store_blend = "\n        Blend[i] = blend;" if blended else ""
     keep = [f"        In_{n}[i] = {n};" for n in kept] + [f"        {p}_[i] = {p};" for p in params]
     start = [f"        Z_{s}[i] = {printer.doprint(e)};" for s, e in zip(states, spec.initial)]
     final = [f"        const double {n} = In_{n}[i];" for n in kept]
@@ -100,13 +109,13 @@ static long long block_{name}(long long first, int m, const double *const *in, c
     for (i = 0; i < RS_LANES; ++i) {{
         const long long c = first + (i < m ? i : m - 1);  /* spare lanes repeat the last case */
 {chr(10).join(loads)}
-        const long long n = {prefix}steps(tau1, length);
+        const long long n = {prefix}steps(tau1, length{b});
         if (n < 0 || n > {max_steps}) return c + 1;
 {chr(10).join(keep)}
-{chr(10).join(start)}
-        Xi1[i] = xi_of_tau(tau1);
+{chr(10).join(start)}{store_blend}
+        Xi1[i] = xi_of_tau(tau1{b});
         Tau0[i] = tau1;
-        Xi_end[i] = xi_of_tau(tau_of_x(x_of_tau(tau1) + length));
+        Xi_end[i] = xi_of_tau(tau_of_x(x_of_tau(tau1) + length){b});
         Steps[i] = (double)n;
         Hxi[i] = (Xi_end[i] - Xi1[i]) / Steps[i];
         if (Steps[i] > n_max) n_max = Steps[i];
@@ -117,7 +126,7 @@ static long long block_{name}(long long first, int m, const double *const *in, c
             /* No branch in the vectorised loop: a lane past its last step has xi_next = xi_end, so
                tau0 = tau_next, h = 0 and the step leaves its state exactly as it is. */
             const double xi_next = step + 1.0 < Steps[i] ? Xi1[i] + (step + 1.0) * Hxi[i] : Xi_end[i];
-            const double tau_next = tau_of_xi(xi_next);
+            const double tau_next = tau_of_xi(xi_next{b_lane});
             const double h = tau_next - tau0;
 {chr(10).join(lane_in)}
 {chr(10).join(body)}
@@ -132,7 +141,7 @@ static long long block_{name}(long long first, int m, const double *const *in, c
 }}
 
 /* {name} ({outputs}) of the cases first .. first + n - 1.  in[k] holds input k
-   ({", ".join(CASE_INPUTS)}), case c at in[k][c * stride[k]] (stride 0: one value for all
+   ({", ".join(names)}), case c at in[k][c * stride[k]] (stride 0: one value for all
    cases); output j of case c goes to out[j][c].  Returns 0, or 1 + the index of a case whose flight
    is invalid or needs more than {max_steps} steps (the blocks before it are written). */
 long long {prefix}{name}(long long first, long long n, const double *const *in, const long long *stride,
@@ -147,6 +156,10 @@ long long {prefix}{name}(long long first, long long n, const double *const *in, 
     return 0;
 }}
 """
+
+
+_BLEND_CHECK = """
+    if (!(blend > 0.0) || !isfinite(blend)) return -1;"""
 
 
 def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: float = XI_PER_STEP,
@@ -173,14 +186,18 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
         C99 source; ``RS_LANES`` (cases per block) may be defined by the compiler's command line.
     """
     specs = (drift_ratio_spec(), sensitivity_spec()) if specs is None else tuple(specs)
+    blended = blended_family(specs)
+    n_inputs = len(specs[0].inputs)
     printer = TaylorC99Printer({"order": "none"})
     header = emit_comment([
-        f"Taylor-series integrator of equations (20)-(22), order {order}, structure of arrays.",
+        f"Taylor-series integrator of {specs[0].title}, order {order}, structure of arrays.",
         "Generated by rocket_sym.codegen.taylor_c from the SymPy model (first_order_system());",
         "the recurrence of the Taylor coefficients is derived by rocket_sym.codegen.taylor.",
         f"Step rule: n = max({min_steps}, ceil((xi_end - xi1) / {xi_per_step!r})) steps equal in",
-        "xi = x + 2 tau, each one series in tau.  Kernels: " + ", ".join(s.name for s in specs) + ".",
+        ("xi = x + blend tau (blend per case)" if blended else "xi = x + 2 tau")
+        + ", each one series in tau.  Kernels: " + ", ".join(s.name for s in specs) + ".",
     ])
+    b_arg, b = (", double blend", ", blend") if blended else ("", "")
     kernels = "\n".join(_kernel_c(spec, prefix, order, max_steps, printer) for spec in specs)
     return f"""{header}
 
@@ -190,16 +207,16 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
 #define RS_LANES {DEFAULT_LANES}
 #endif
 
-{_kinematics(printer, prefix)}
+{_kinematics(printer, prefix, blended)}
 
 /* Steps of a flight from tau1 over x - x1 = length (the kernels refuse more than {max_steps});
    -1 for bad input or a count beyond 2^53. */
-long long {prefix}steps(double tau1, double length)
+long long {prefix}steps(double tau1, double length{b_arg})
 {{
     double xi1, span, n;
-    if (!(tau1 > 0.0) || !(length > 0.0) || !isfinite(tau1) || !isfinite(length)) return -1;
-    xi1 = xi_of_tau(tau1);
-    span = xi_of_tau(tau_of_x(x_of_tau(tau1) + length)) - xi1;
+    if (!(tau1 > 0.0) || !(length > 0.0) || !isfinite(tau1) || !isfinite(length)) return -1;{_BLEND_CHECK if blended else ""}
+    xi1 = xi_of_tau(tau1{b});
+    span = xi_of_tau(tau_of_x(x_of_tau(tau1) + length){b}) - xi1;
     n = ceil(span / {xi_per_step!r});
     if (n < {min_steps}.0) n = {min_steps}.0;
     return n < 9007199254740992.0 ? (long long)n : -1;
@@ -217,7 +234,7 @@ long long {prefix}first_invalid(long long first, long long n, const double *cons
     for (start = first; start < first + n; start += 512) {{
         const long long stop = first + n - start < 512 ? first + n : start + 512;
         int bad = 0;
-        for (k = 0; k < {len(CASE_INPUTS)}; ++k) {{
+        for (k = 0; k < {n_inputs}; ++k) {{
             const double *p = in[k], lo = low[k], hi = high[k];
             const long long s = stride[k];
             if (s == 0) {{
@@ -231,7 +248,7 @@ long long {prefix}first_invalid(long long first, long long n, const double *cons
         }}
         if (!bad) continue;
         for (c = start; c < stop; ++c)
-            for (k = 0; k < {len(CASE_INPUTS)}; ++k) {{
+            for (k = 0; k < {n_inputs}; ++k) {{
                 const double v = in[k][c * stride[k]];
                 if (!(v >= low[k] && v <= high[k] && v - v == 0.0)) return c + 1;
             }}

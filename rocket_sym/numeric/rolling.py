@@ -1,8 +1,11 @@
-"""The rolling rocket's drift in two planes, through the generated integrator of the ``"rolling"`` model.
+"""The rolling rocket's drift in two planes: its Taylor kernel, and the generated RK8 of the ``"rolling"`` model.
 
 :func:`rolling_drift` returns the complex drift (y + i z)/(x − x₁) of the two-plane equations of
-:mod:`rocket_sym.symbolic.rolling` (the report's plane is the real axis), integrated by the generator's
-``advance`` (:mod:`rocket_sym.numeric.advance`); :func:`rolling_trajectory` samples one flight.
+:mod:`rocket_sym.symbolic.rolling` (the report's plane is the real axis), integrated by the rolling
+model's Taylor kernel (:mod:`rocket_sym.codegen.taylor_rolling`: the recurrence derived from the model's
+linear form, structure-of-arrays C, or generated NumPy without a compiler, :mod:`rocket_sym.numeric.taylor`);
+:func:`rk8_rolling_drift` is the same by the generator's RK8 ``advance`` (:mod:`rocket_sym.numeric.advance`),
+the independent second integrator of the tests; :func:`rolling_trajectory` samples one flight (RK8).
 
 Conventions (``docs/rolling.md``): roll Ω > 0 turns the body from +y toward +z; the thrust offset's
 direction is φ = ``roll_phase`` + ∫ω̂ dτ (ω̂ = ``roll_rate`` + ``roll_acceleration`` (τ − τ₁)); at φ = 0
@@ -15,9 +18,10 @@ Examples
 --------
 >>> from rocket_sym.numeric.api import drift_ratio, rk8_drift_ratio
 >>> d = rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=0.0)
->>> abs(d - rk8_drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-12  # the planar model's RK8
+>>> abs(d - drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-13  # the planar Taylor kernel, same steps
 True
->>> abs(d - drift_ratio(K=0.05, J=0.0, B=1.0, tau1=1.0)) < 1e-9  # the Taylor kernel
+>>> abs(rk8_rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=0.0) - rk8_drift_ratio(K=0.05, J=0.0, B=1.0,
+...     tau1=1.0)) < 1e-12  # the two RK8s, the same steps at zero roll
 True
 >>> round(abs(rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=20.0)), 4)
 0.0145
@@ -30,16 +34,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.notation import CASE
+from rocket_sym.numeric import taylor
 from rocket_sym.numeric.advance import advance, real_array, sample
 
-__all__ = ["rolling_drift", "rolling_trajectory", "RollingTrajectory", "ROLL_RATE_MAX", "MODEL"]
+__all__ = ["rolling_drift", "rk8_rolling_drift", "rolling_trajectory", "RollingTrajectory", "ROLL_RATE_MAX",
+           "MODEL"]
 
 MODEL = "rolling"
 """The registration of :mod:`rocket_sym.symbolic.rolling` in :data:`rocket_sym.codegen.models.MODELS`."""
 
 ROLL_RATE_MAX = 50.0
-"""Largest |ω̂| anywhere in the flight: the rolling model's step rule holds 1e-9 up to it
-(the step count adds the roll phase: :mod:`rocket_sym.codegen.rolling`)."""
+"""Largest |ω̂| anywhere in the flight: the Taylor kernel's step rule holds 1e-9 up to it (its steps shrink
+with the roll and nutation rates: :mod:`rocket_sym.codegen.taylor_rolling`; the RK8's step count adds the
+roll phase: :mod:`rocket_sym.codegen.rolling`)."""
 
 ROLL_PHASE_MAX = 1e6
 """Largest |φ₁|, rad: beyond it a float's rounding of the phase exceeds 1e-10 rad (give it modulo 2π)."""
@@ -66,8 +74,12 @@ def _validate(values: dict) -> dict:
         arrays[name] = real_array(name, values[name])
     for name in _COMPLEX:
         arrays[name] = _complex_array(name, values[name])
-    for name, low, strict, meaning in (("tau1", 0.0, True, "the launch time of (24)"),
-                                       ("length", 0.0, True, "the distance x - x1 flown"),
+    tau1 = CASE["tau1"]  # the planar model's accepted range (rocket_sym.notation), where 1e-9 is established
+    bad = (arrays["tau1"] < tau1.low) | (arrays["tau1"] > tau1.high)
+    if bad.any():
+        raise InputError(f"tau1 must be >= {tau1.low:g} and <= {tau1.high:g}: {tau1.why_high}, "
+                         f"got {float(arrays['tau1'][bad].flat[0])!r}")
+    for name, low, strict, meaning in (("length", 0.0, True, "the distance x - x1 flown"),
                                        ("K", 0.0, False, "K of (17) is proportional to the lift slope C_Nα > 0"),
                                        ("J", 0.0, False, "J of (18) is proportional to μ r_e² >= 0"),
                                        ("inertia_ratio", 0.0, False, "σ = I_x/I >= 0")):
@@ -167,6 +179,60 @@ def rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36
     --------
     >>> d = rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=10.0, roll_phase=[0.0, 1.0])
     >>> bool(np.allclose(abs(d[1]), abs(d[0]), rtol=1e-9))  # the phase turns the drift, not its size
+    True
+    """
+    a = _validate(dict(K=K, J=J, B=B, tau1=tau1, roll_rate=roll_rate, theta1=theta1, thetadot1=thetadot1,
+                       length=length, roll_phase=roll_phase, roll_acceleration=roll_acceleration,
+                       inertia_ratio=inertia_ratio, trim=trim))
+    columns = _kernel_inputs(a)
+    k = taylor.kernel(family="rolling")
+    try:
+        out = taylor.evaluate(k, columns, n=int(np.prod(a["shape"], dtype=np.int64)), kind="rolling_drift")
+    except taylor.TooLong as err:
+        length = float(np.ravel(a["length"])[err.index])
+        raise InputError(f"length = {length!r} is too long a flight: it needs more than the limit of "
+                         f"{k.max_steps} integration steps (their number grows with the roll rate)") from None
+    result = (out[0] + 1j * out[1]).reshape(a["shape"])
+    _refuse_non_finite(result, a)
+    return complex(result) if np.ndim(result) == 0 else result
+
+
+def _kernel_inputs(a) -> list:
+    """The validated arguments as the rolling Taylor kernel reads them (``ROLLING_INPUTS``: 1-D float64)."""
+    values = {"K": a["K"], "J": a["J"], "B": a["B"], "tau1": a["tau1"], "roll_rate": a["roll_rate"],
+              "theta1": a["theta1"].real, "theta1_im": a["theta1"].imag, "thetadot1": a["thetadot1"].real,
+              "thetadot1_im": a["thetadot1"].imag, "length": a["length"], "roll_phase": a["roll_phase"],
+              "a_Omega": a["roll_acceleration"], "sigma": a["inertia_ratio"], "delta_t": a["trim"].real,
+              "delta_q": a["trim"].imag}
+    return [np.ascontiguousarray(np.reshape(values[n], -1), dtype=np.float64) for n in KERNEL_INPUTS]
+
+
+KERNEL_INPUTS = ("K", "J", "B", "tau1", "roll_rate", "theta1", "theta1_im", "thetadot1", "thetadot1_im",
+                 "length", "roll_phase", "a_Omega", "sigma", "delta_t", "delta_q")
+"""The rolling kernel's inputs in order (``rocket_sym.codegen.taylor_rolling.ROLLING_INPUTS``, checked by
+the tests: this module imports no code generator)."""
+
+
+def rk8_rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36.0, roll_phase=0.0,
+                      roll_acceleration=0.0, inertia_ratio=0.0, trim=0.0):
+    """:func:`rolling_drift` by the generated RK8 of the ``"rolling"`` model (the previous integrator).
+
+    The independent second integrator of the tests (a different method, variable and step grid, on the
+    model's own right-hand side, not its linear form); the same inputs, checks and result.
+
+    Parameters
+    ----------
+    K, J, B, tau1, roll_rate, theta1, thetadot1, length, roll_phase, roll_acceleration, inertia_ratio, trim
+        As for :func:`rolling_drift`.
+
+    Returns
+    -------
+    complex or numpy.ndarray of complex
+
+    Examples
+    --------
+    >>> d = rk8_rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=20.0)
+    >>> bool(abs(d - rolling_drift(K=0.05, J=0.0, B=1.0, tau1=1.0, roll_rate=20.0)) < 1e-9 * abs(d))
     True
     """
     a = _validate(dict(K=K, J=J, B=B, tau1=tau1, roll_rate=roll_rate, theta1=theta1, thetadot1=thetadot1,

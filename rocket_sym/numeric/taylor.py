@@ -47,8 +47,8 @@ import numpy as np
 from rocket_sym.codegen import cache as disk
 from rocket_sym.numeric.batch import threads
 
-__all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "cpu_level", "Kernel", "kernel", "evaluate",
-           "TooLong", "Invalid"]
+__all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "FAMILIES", "Family", "cpu_level", "Kernel",
+           "kernel", "evaluate", "TooLong", "Invalid"]
 
 PREFIX = "rs_taylor_"
 
@@ -78,11 +78,79 @@ _REQUIRES = {
 PARALLEL_MIN_CASES = 4096
 """Batches from this size on are shared out among threads; below, one thread is faster."""
 
-_FORMAT = 3
+_FORMAT = 4
 """Version of the cache entry's layout (part of its key)."""
 
-OUTPUTS = {"drift_ratio": ("y_over_x",), "sensitivities": ("y_over_x", "d_tau1", "d_K", "d_J", "d_B")}
-"""The kernels of a library and their outputs, in order."""
+OUTPUTS = {"drift_ratio": ("y_over_x",), "sensitivities": ("y_over_x", "d_tau1", "d_K", "d_J", "d_B"),
+           "rolling_drift": ("y_over_x", "z_over_x")}
+"""Each kernel's outputs, in order."""
+
+
+@dataclass(frozen=True)
+class Family:
+    """The kernels of one library: what they integrate, their symbols' prefix and their inputs.
+
+    Attributes
+    ----------
+    prefix : str
+        Of the exported C symbols.
+    stem : str
+        Of the files in the cache entry (``<stem>_<level>.so``, ``<stem>_numpy.py``).
+    kinds : tuple of str
+        Its kernels (keys of :data:`OUTPUTS`).
+    n_inputs : int
+        Inputs of one case.
+    blended : bool
+        Whether ``steps`` takes a blend per case (``steps(tau1, length, blend)``).
+    specs, options : str
+        ``"module:function"`` of the kernel specifications and of the generation options
+        (:func:`rocket_sym.codegen.taylor_c.kernel_source`'s keywords); imported on a cache miss only.
+    """
+
+    prefix: str
+    stem: str
+    kinds: tuple
+    n_inputs: int
+    blended: bool
+    specs: str
+    options: str
+
+
+FAMILIES = {
+    "planar": Family(PREFIX, "taylor", ("drift_ratio", "sensitivities"), 7, False,
+                     "rocket_sym.numeric.taylor:_planar_specs", "rocket_sym.numeric.taylor:_planar_options"),
+    "rolling": Family("rs_rolling_", "taylor_rolling", ("rolling_drift",), 15, True,
+                      "rocket_sym.numeric.taylor:_rolling_specs", "rocket_sym.codegen.taylor_rolling:kernel_options"),
+}
+"""The libraries of Taylor kernels: the planar model (20)-(22) and the rolling rocket's two planes
+(:mod:`rocket_sym.codegen.taylor_rolling`)."""
+
+
+def _planar_specs():
+    from rocket_sym.codegen.taylor import drift_ratio_spec, sensitivity_spec
+
+    return (drift_ratio_spec(), sensitivity_spec())
+
+
+def _planar_options():
+    return {}
+
+
+def _rolling_specs():
+    from rocket_sym.codegen.taylor_rolling import rolling_drift_spec
+
+    return (rolling_drift_spec(),)
+
+
+def _generation(family: Family):
+    """The kernel specifications and options of ``family`` (imports SymPy: on a cache miss only)."""
+    from importlib import import_module
+
+    def resolve(reference):
+        module, _, name = reference.partition(":")
+        return getattr(import_module(module), name)
+
+    return resolve(family.specs)(), resolve(family.options)()
 
 
 class TooLong(Exception):
@@ -155,6 +223,8 @@ class Kernel:
         The most steps of a flight the kernels take (longer flights are refused, :class:`TooLong`).
     first_invalid : object
         The ctypes function ``first_invalid(first, n, in, stride, low, high)`` (None for NumPy).
+    family : str
+        The key of :data:`FAMILIES` whose kernels these are.
     """
 
     level: str
@@ -164,17 +234,19 @@ class Kernel:
     steps: object
     max_steps: int
     first_invalid: object = None
+    family: str = "planar"
 
     @property
     def compiled(self) -> bool:
         """True for a compiled library, False for the NumPy fallback."""
         return self.level != "numpy"
 
-    def step_count(self, tau1: float, length: float) -> int:
-        """The number of Taylor steps of one flight (-1 when it is invalid)."""
+    def step_count(self, tau1: float, length: float, blend: float | None = None) -> int:
+        """The number of Taylor steps of one flight (-1 when it is invalid); ``blend`` for a blended family."""
+        args = (tau1, length) if blend is None else (tau1, length, blend)
         if self.compiled:
-            return int(self.steps(float(tau1), float(length)))
-        return int(self.steps(np.asarray(float(tau1)), np.asarray(float(length))))
+            return int(self.steps(*map(float, args)))
+        return int(self.steps(*(np.asarray(float(a)) for a in args)))
 
 
 def _entry() -> Path:
@@ -183,13 +255,15 @@ def _entry() -> Path:
     return disk.entry_dir(key)
 
 
-def _compile(directory: Path, library: Path, compiler: str, flags) -> str | None:
+def _compile(directory: Path, library: Path, compiler: str, flags, family: str = "planar") -> str | None:
     """Compile the generated kernel source into the cache artifact ``library``; an error message or None."""
     from rocket_sym.codegen.taylor_c import kernel_source
 
-    source = directory / f"taylor_kernel_{os.getpid()}.c"
+    f = FAMILIES[family]
+    source = directory / f"{f.stem}_kernel_{os.getpid()}.c"
     try:
-        disk.atomic_write_bytes(source, kernel_source(PREFIX).encode())
+        specs, options = _generation(f)
+        disk.atomic_write_bytes(source, kernel_source(f.prefix, specs=specs, **options).encode())
         return disk.compile_shared_library(source, library, compiler, flags)
     except OSError as err:
         return str(err)
@@ -197,44 +271,47 @@ def _compile(directory: Path, library: Path, compiler: str, flags) -> str | None
         source.unlink(missing_ok=True)
 
 
-def _load_library(lib, level: str) -> Kernel:
+def _load_library(lib, level: str, family: str = "planar") -> Kernel:
+    f = FAMILIES[family]
     functions = {}
-    for kind in OUTPUTS:
-        function = getattr(lib, f"{PREFIX}{kind}")
+    for kind in f.kinds:
+        function = getattr(lib, f"{f.prefix}{kind}")
         function.restype = ctypes.c_longlong
         function.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
                              ctypes.c_void_p]
         functions[kind] = function
-    steps = getattr(lib, f"{PREFIX}steps")
+    steps = getattr(lib, f"{f.prefix}steps")
     steps.restype = ctypes.c_longlong
-    steps.argtypes = [ctypes.c_double, ctypes.c_double]
-    lanes, order = getattr(lib, f"{PREFIX}lanes"), getattr(lib, f"{PREFIX}order")
-    max_steps = getattr(lib, f"{PREFIX}max_steps")
+    steps.argtypes = [ctypes.c_double] * (3 if f.blended else 2)
+    lanes, order = getattr(lib, f"{f.prefix}lanes"), getattr(lib, f"{f.prefix}order")
+    max_steps = getattr(lib, f"{f.prefix}max_steps")
     max_steps.restype = ctypes.c_longlong
-    first_invalid = getattr(lib, f"{PREFIX}first_invalid")
+    first_invalid = getattr(lib, f"{f.prefix}first_invalid")
     first_invalid.restype = ctypes.c_longlong
     first_invalid.argtypes = [ctypes.c_longlong, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
                               ctypes.c_void_p, ctypes.c_void_p]
-    return Kernel(level, int(lanes()), int(order()), functions, steps, int(max_steps()), first_invalid)
+    return Kernel(level, int(lanes()), int(order()), functions, steps, int(max_steps()), first_invalid, family)
 
 
-def _numpy_kernel(directory: Path) -> Kernel:
-    path = directory / "taylor_numpy.py"
-    name = f"rocket_sym_generated_taylor_{directory.name[:12]}"
+def _numpy_kernel(directory: Path, family: str = "planar") -> Kernel:
+    f = FAMILIES[family]
+    path = directory / f"{f.stem}_numpy.py"
+    name = f"rocket_sym_generated_{f.stem}_{directory.name[:12]}"
     for attempt in range(2):
         module = disk.load_module(path, name) if not attempt else None  # verified (owner, mode, SHA-256)
         if module is None:
             from rocket_sym.codegen.taylor_numpy import module_source
 
-            disk.write_bytes(path, module_source().encode())
+            specs, options = _generation(f)
+            disk.write_bytes(path, module_source(specs=specs, **options).encode())
             module = disk.load_module(path, name)
-        if module is not None and all(hasattr(module, f) for f in (*OUTPUTS, "steps")):
-            return Kernel("numpy", 1, int(module.ORDER), module, module.steps, int(module.MAX_STEPS))
+        if module is not None and all(hasattr(module, n) for n in (*f.kinds, "steps", "step_counts")):
+            return Kernel("numpy", 1, int(module.ORDER), module, module.steps, int(module.MAX_STEPS), None, family)
     raise RuntimeError(f"the generated NumPy Taylor module {path} cannot be loaded")
 
 
 @cache
-def kernel(level: str | None = None) -> Kernel:
+def kernel(level: str | None = None, family: str = "planar") -> Kernel:
     """The Taylor kernel for this CPU, from the disk cache (generated and compiled on a miss).
 
     Parameters
@@ -242,6 +319,8 @@ def kernel(level: str | None = None) -> Kernel:
     level : str, optional
         An instruction-set level of :data:`LEVELS`, or ``"numpy"``; by default ``$ROCKET_SYM_ISA`` if
         set, else :func:`cpu_level`.  A level above the CPU's is refused (its library would crash).
+    family : str
+        A key of :data:`FAMILIES`: ``"planar"`` (``drift_ratio``, ``sensitivities``) or ``"rolling"``.
 
     Returns
     -------
@@ -255,30 +334,33 @@ def kernel(level: str | None = None) -> Kernel:
     level = level or os.environ.get("ROCKET_SYM_ISA") or cpu_level()
     if level != "numpy" and level not in LEVELS:
         raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS + ('numpy',)}")
+    if family not in FAMILIES:
+        raise ValueError(f"unknown kernel family {family!r}; expected one of {tuple(FAMILIES)}")
+    stem = FAMILIES[family].stem
     directory = _entry()
     if level == "numpy":
-        return _numpy_kernel(directory)
+        return _numpy_kernel(directory, family)
     best = cpu_level()
     if LEVELS.index(level) < LEVELS.index(best):
         raise ValueError(f"this CPU runs {best} at best, not {level}")
     compiler = disk.find_compiler()
     errors = []
     for candidate in LEVELS[LEVELS.index(level):]:
-        library = directory / f"taylor_{candidate}.so"
+        library = directory / f"{stem}_{candidate}.so"
         lib = disk.load_ctypes_library(library)  # verified (owner, mode, SHA-256) before dlopen
         if lib is None and compiler is not None:
-            error = _compile(directory, library, compiler, (*COMMON_FLAGS, *FLAGS[candidate]))
+            error = _compile(directory, library, compiler, (*COMMON_FLAGS, *FLAGS[candidate]), family)
             if error:
                 errors.append(f"{candidate}: {error.splitlines()[0]}")
                 continue
             lib = disk.load_ctypes_library(library)
         if lib is not None:
             try:
-                return _load_library(lib, candidate)
+                return _load_library(lib, candidate, family)
             except AttributeError as err:
                 errors.append(f"{candidate}: {err}")
     _notice(errors[0] if errors else "no C compiler found (set CC)")
-    return _numpy_kernel(directory)
+    return _numpy_kernel(directory, family)
 
 
 @cache
@@ -313,15 +395,16 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
     k : Kernel
         From :func:`kernel`.
     inputs : sequence of numpy.ndarray
-        ``K, J, B, tau1, theta1, thetadot1, length``: contiguous 1-D float64 arrays, each of length
-        ``n`` or 1 (one value for every case), valid (see :func:`rocket_sym.numeric.api.validate`)
+        ``K, J, B, tau1, theta1, thetadot1, length`` (the rolling family:
+        :data:`rocket_sym.codegen.taylor_rolling.ROLLING_INPUTS`): contiguous 1-D float64 arrays, each of
+        length ``n`` or 1 (one value for every case), valid (see :func:`rocket_sym.numeric.api.validate`)
         unless ``bounds`` is given.
     n : int, optional
         The batch size (the longest input's length by default).
     parallel : bool
         Share batches of ``PARALLEL_MIN_CASES`` cases or more out among :func:`threads` threads.
-    kind : {"drift_ratio", "sensitivities"}
-        Which kernel (:data:`OUTPUTS`).
+    kind : {"drift_ratio", "sensitivities", "rolling_drift"}
+        Which kernel (:data:`OUTPUTS`), one of the kernel's family.
     bounds : tuple of numpy.ndarray, optional
         ``(low, high)``, one float64 value per input: the compiled kernel first checks every case
         (finite, within ``[low, high]``) in the same pass over the parts (no copy, no NumPy reduction).
@@ -330,7 +413,7 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
     -------
     numpy.ndarray
         ``n`` values of ``y_over_x`` for ``"drift_ratio"``; ``(5, n)`` (``y_over_x, d_tau1, d_K, d_J,
-        d_B``) for ``"sensitivities"``.
+        d_B``) for ``"sensitivities"``; ``(2, n)`` (``y_over_x, z_over_x``) for ``"rolling_drift"``.
 
     Raises
     ------
@@ -340,13 +423,17 @@ def evaluate(k: Kernel, inputs, n: int | None = None, parallel: bool = True,
         With the index of the first case outside ``bounds`` (compiled kernels only).
     """
     n = max(a.size for a in inputs) if n is None else n
+    if kind not in FAMILIES[k.family].kinds:
+        raise ValueError(f"the {k.family} kernels are {FAMILIES[k.family].kinds}, not {kind!r}")
+    if len(inputs) != FAMILIES[k.family].n_inputs:
+        raise ValueError(f"the {k.family} kernels take {FAMILIES[k.family].n_inputs} inputs, got {len(inputs)}")
     out = np.empty((len(OUTPUTS[kind]), n))
     result = out[0] if kind == "drift_ratio" else out
     if n == 0:
         return result
     if not k.compiled:
         columns = [np.broadcast_to(a, (n,)) for a in inputs]
-        counts = k.steps(columns[3], columns[6])
+        counts = k.function.step_counts(*columns)
         bad = np.flatnonzero(counts > k.function.MAX_STEPS)
         if bad.size:
             raise TooLong(int(bad[0]))
