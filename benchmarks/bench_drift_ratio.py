@@ -117,7 +117,8 @@ def rolling_cases(n, seed):
     rng = np.random.default_rng(seed)
     c = random_cases(n, seed)
     return {"K": c["K"], "J": c["J"], "B": c["B"], "tau1": c["tau1"], "roll_rate": rng.uniform(-45, 45, n),
-            "theta1": c["theta1"] + 1j * rng.uniform(-1, 1, n), "thetadot1": c["thetadot1"] + 1j * rng.uniform(-1, 1, n),
+            "theta1": c["theta1"] + 1j * rng.uniform(-1, 1, n),
+            "thetadot1": c["thetadot1"] + 1j * rng.uniform(-1, 1, n),
             "roll_phase": rng.uniform(0, 2 * np.pi, n), "roll_acceleration": rng.uniform(-0.5, 0.5, n),
             "inertia_ratio": rng.uniform(0, 0.1, n), "trim": 0.01 * (rng.normal(size=n) + 1j * rng.normal(size=n))}
 
@@ -131,7 +132,8 @@ def rolling_side_by_side(quick: bool) -> dict:
 
     out = {}
     one = dict(K=0.066, J=0.173, B=0.185, tau1=1.49, roll_rate=17.0, roll_phase=[0.0, 2.0])  # as assess asks
-    sets = {"one_case_two_phases": (one, 20 if quick else 100), "random_1e3": (rolling_cases(1000, 3), 3 if quick else 7),
+    sets = {"one_case_two_phases": (one, 20 if quick else 100),
+            "random_1e3": (rolling_cases(1000, 3), 3 if quick else 7),
             "random_1e4": (rolling_cases(10_000, 4), 2 if quick else 3)}
     for name, (args, repeats) in sets.items():
         rolling_drift(**args), rk8_rolling_drift(**args)  # warm: every library compiled and loaded
@@ -143,7 +145,8 @@ def rolling_side_by_side(quick: bool) -> dict:
     reference = np.array([reference_rolling_drift(**{k: v[i] for k, v in sample.items()})
                           for i in range(len(sample["K"]))])
     for label, function in (("taylor", rolling_drift), ("rk8", rk8_rolling_drift)):
-        out[f"{label}_max_rel_error_vs_scipy"] = float(np.max(np.abs(function(**sample) - reference) / np.abs(reference)))
+        error = np.abs(function(**sample) - reference) / np.abs(reference)
+        out[f"{label}_max_rel_error_vs_scipy"] = float(np.max(error))
     out["scipy_sample"] = len(reference)
     return out
 

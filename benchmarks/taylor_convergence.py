@@ -53,13 +53,18 @@ def extreme_cases():
     return cases
 
 
+def random_flight(rng, cycles=200):
+    """K, J uniform in [0, 2], τ1 log-uniform in [0.1, 10], x − x1 log-uniform from one to ``cycles`` yaw cycles."""
+    K, J = rng.uniform(0, 2, 2)
+    tau1 = 10 ** rng.uniform(-1, 1)
+    return K, J, tau1, 2 * math.pi * 10 ** rng.uniform(0, math.log10(cycles))
+
+
 def random_cases(n=40, seed=14):
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(n):
-        K, J = rng.uniform(0, 2, 2)
-        tau1 = 10 ** rng.uniform(-1, 1)
-        length = 2 * math.pi * 10 ** rng.uniform(0, math.log10(200))
+        K, J, tau1, length = random_flight(rng)
         B, th, thd = rng.uniform(-1, 1, 3)
         out.append((K, J, B, tau1, th, thd, length))
     return out
@@ -110,7 +115,7 @@ def compiled(order, xi_per_step, directory):
                                         (*runtime.COMMON_FLAGS, *runtime.FLAGS[level]))
     if error:
         raise RuntimeError(error)
-    return runtime._load_library(library, level)
+    return runtime._load_library(disk.load_ctypes_library(library), level)  # verified, content-named
 
 
 def run(k, cases):

@@ -13,6 +13,11 @@ and run on
   acceleration to a final rate uniform in [−50, 50], σ uniform in [0, 2], φ₁ uniform, the seven
   disturbances uniform in [−1, 1]), whose error is scaled by Σ |w_i| |r_i| (the unit responses r_i),
   since the drift is linear in the disturbances and may pass through zero;
+* the error of an extreme unit response is given relative to itself (all of them, and those at least
+  1e-3 of the largest response of their flight) and relative to the largest unit response of its flight
+  (``scaled``): with strong damping and fast nutation a response (the trim's at J = 2, σω̂ = 100) can be
+  1e-4 of the others, the residue of large oscillations, and there the reference's own digits run out
+  (SciPy's value moves by 2e-9 of it between rtol 1e-11 and 1e-14);
 
 against SciPy's DOP853 (``scipy.integrate.ode``) at rtol 1e-13, atol 1e-16 on the lambdified SymPy
 right-hand side of the rolling model as derived (``rolling_system()``: φ and ω̂ as states, sin φ and
@@ -37,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-from taylor_convergence import cached, dop853_end
+from taylor_convergence import cached, dop853_end, random_flight
 
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.taylor_c import kernel_source
@@ -73,9 +78,7 @@ def random_cases(n=40, seed=1414):
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(n):
-        K, J = rng.uniform(0, 2, 2)
-        tau1 = 10 ** rng.uniform(-1, 1)
-        length = 2 * math.pi * 10 ** rng.uniform(0, 2)
+        K, J, tau1, length = random_flight(rng, cycles=100)
         rate = rng.uniform(-RATE, RATE)
         accel = (rng.uniform(-RATE, RATE) - rate) / _span(tau1, length) if rng.uniform() < 0.5 else 0.0
         params = (K, J, tau1, length, rate, accel, rng.uniform(0, 2), rng.uniform(0, 2 * math.pi))
@@ -131,7 +134,7 @@ def compiled(order, xi_per_step, roll_blend, directory):
                                         (*runtime.COMMON_FLAGS, *runtime.FLAGS[level]))
     if error:
         raise RuntimeError(error)
-    return runtime._load_library(library, level, "rolling")
+    return runtime._load_library(disk.load_ctypes_library(library), level, "rolling")
 
 
 def columns(rows):
@@ -182,15 +185,26 @@ def main():
             k = compiled(order, xi, blend, tmp)
             v_ext = run(k, unit_rows)
             v_rand = run(k, random_rows)
-            floor = 1e-12 * np.max(np.abs(ref_extreme), axis=1).repeat(len(DISTURBANCES))
-            rel = np.abs(v_ext - reference_flat) / np.maximum(np.abs(reference_flat), floor)
-            worst = int(np.argmax(rel))
+            # Per unit response: relative to it, and relative to the largest response of its flight (a
+            # response far below the others is the small residue of large oscillations, whose last
+            # digits no double-precision integrator, the reference included, keeps).
+            largest = np.max(np.abs(ref_extreme), axis=1).repeat(len(DISTURBANCES))
+            error = np.abs(v_ext - reference_flat)
+            rel = error / np.abs(reference_flat)
+            scaled = error / largest
+            sizable = np.abs(reference_flat) >= 1e-3 * largest
+            worst = int(np.argmax(scaled))
             steps = [k.step_count(r["tau1"], r["length"], _blend(r, blend)) for r in random_rows]
             best = min(_timed(lambda: run(k, random_rows)) for _ in range(3))
             result["settings"].append({
                 "order": order, "xi_per_step": xi, "roll_blend": blend,
+                "extreme_max_scaled_error": float(scaled.max()),
+                "extreme_max_rel_error_sizable": float(rel[sizable].max()),
                 "extreme_max_rel_error": float(rel.max()),
-                "extreme_worst_case": {**case_row(extreme[worst // len(DISTURBANCES)], np.eye(7)[worst % 7])},
+                "extreme_max_rel_error_case": case_row(extreme[int(np.argmax(rel)) // len(DISTURBANCES)],
+                                                       np.eye(len(DISTURBANCES))[int(np.argmax(rel)) % len(DISTURBANCES)]),
+                "extreme_worst_scaled_case": case_row(extreme[worst // len(DISTURBANCES)],
+                                                      np.eye(len(DISTURBANCES))[worst % len(DISTURBANCES)]),
                 "random_max_scaled_error": float(np.max(np.abs(v_rand - ref_random) / scale)),
                 "random_mean_steps": float(np.mean(steps)),
                 "seconds_random_cases_one_thread": best,

@@ -143,12 +143,17 @@ def rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36
                   roll_acceleration=0.0, inertia_ratio=0.0, trim=0.0):
     """Complex lateral drift (y + i z)/(x − x₁) of the rolling rocket at ``x − x₁ = length``.
 
+    Integrated by the rolling model's Taylor kernel (order 32, steps equal in ξ = x + blend τ, the blend
+    growing with the roll and nutation rates: :mod:`rocket_sym.codegen.taylor_rolling`): within 1.4e-11
+    of SciPy's DOP853 at rtol 1e-13 over the accepted range, relative to the largest unit response of the
+    flight (``docs/rolling.md``).
+
     Parameters
     ----------
     K, J, B : array_like
         (17), (18), (19); B is the thrust moment, fixed in the body.
     tau1 : array_like
-        Launch time (24), > 0.
+        Launch time (24), 0.1 to 10 (the planar model's range, where the accuracy is established).
     roll_rate : array_like
         ω̂₁ = Ω₁ k^(−1/4) at launch, per unit τ; |ω̂| <= :data:`ROLL_RATE_MAX` over the flight.
     theta1, thetadot1 : array_like, complex allowed
@@ -172,8 +177,9 @@ def rolling_drift(K, J, B, tau1, roll_rate, theta1=0.0, thetadot1=0.0, length=36
     Raises
     ------
     InputError
-        Naming the argument: not a number, not finite, tau1 <= 0, length <= 0, K, J or inertia_ratio
-        outside [0, 2], a roll rate beyond :data:`ROLL_RATE_MAX`, shapes that do not broadcast.
+        Naming the argument: not a number, not finite, tau1 outside [0.1, 10], length <= 0, too long a
+        flight, K, J or inertia_ratio outside [0, 2], a roll rate beyond :data:`ROLL_RATE_MAX`, shapes that
+        do not broadcast.
 
     Examples
     --------
