@@ -159,7 +159,7 @@ def main():
             rel = np.abs(v_ext - ref_extreme) / np.abs(ref_extreme)
             worst = int(np.argmax(rel))
             runtime.evaluate(k, timing, parallel=False)
-            best = min(_timed(lambda: runtime.evaluate(k, timing, parallel=False)) for _ in range(3))
+            best = min(timed(lambda: runtime.evaluate(k, timing, parallel=False)) for _ in range(3))
             result["settings"].append({
                 "order": order, "xi_per_step": xi, "terms_per_unit_xi": order / xi,
                 "extreme_max_rel_error": float(rel.max()),
@@ -173,7 +173,8 @@ def main():
     print(json.dumps(result, indent=1))
 
 
-def _timed(function):
+def timed(function):
+    """Seconds one call of ``function`` takes."""
     start = time.perf_counter()
     function()
     return time.perf_counter() - start

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-from taylor_convergence import cached, dop853_end, random_flight
+from taylor_convergence import cached, dop853_end, random_flight, timed
 
 from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.taylor_c import kernel_source
@@ -195,7 +195,7 @@ def main():
             sizable = np.abs(reference_flat) >= 1e-3 * largest
             worst = int(np.argmax(scaled))
             steps = [k.step_count(r["tau1"], r["length"], _blend(r, blend)) for r in random_rows]
-            best = min(_timed(lambda: run(k, random_rows)) for _ in range(3))
+            best = min(timed(lambda: run(k, random_rows)) for _ in range(3))
             result["settings"].append({
                 "order": order, "xi_per_step": xi, "roll_blend": blend,
                 "extreme_max_scaled_error": float(scaled.max()),
@@ -214,15 +214,9 @@ def main():
 
 
 def _blend(row, roll_blend):
-    T = _span(row["tau1"], row["length"])
-    fastest = max(abs(row["roll_rate"]), abs(row["roll_rate"] + row["a_Omega"] * T))
-    return 2 + roll_blend * max(1.0, row["sigma"]) * fastest
-
-
-def _timed(function):
-    start = time.perf_counter()
-    function()
-    return time.perf_counter() - start
+    """The setting's blend of the step grid for one case, from its spec's own SymPy expression."""
+    spec = rolling_drift_spec(roll_blend)
+    return float(sp.lambdify(spec.inputs, spec.blend, "math")(*(row[n] for n in ROLLING_INPUTS)))
 
 
 if __name__ == "__main__":
