@@ -4,8 +4,8 @@ The C of :mod:`rocket_sym.codegen.rk8_c` (the generator's RK8 scheme, printed fr
 right-hand side with the case index innermost) is generated on a cache miss only; the cache entry keeps
 one shared library per instruction-set level, built and chosen as the Taylor kernel's
 (:mod:`rocket_sym.numeric.taylor`: its :data:`~rocket_sym.numeric.taylor.LEVELS`, flags, but :data:`LANES`
-cases per block, and :func:`~rocket_sym.numeric.taylor.cpu_level`; ``$ROCKET_SYM_ISA`` may ask for a lower
-level).  On x86-64 levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's
+cases per block, and :func:`~rocket_sym.numeric.taylor.requested_level`: ``$ROCKET_SYM_ISA`` may ask for
+a lower level, or ``numpy`` for none, the CasADi path).  On x86-64 levels the library is first built with ``RS_VECTOR_MATH`` (the right-hand side's
 ``sin``, ``cos``, ``atan`` from glibc's vector library, so that the lanes stay in vector registers); where
 that build fails (no libmvec) the level is built without it.
 
@@ -43,7 +43,7 @@ from rocket_sym.codegen.imports import module_file
 from rocket_sym.codegen.models import source_files
 from rocket_sym.numeric import advance as generic
 from rocket_sym.numeric.batch import threads
-from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, cpu_level
+from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, cpu_level, requested_level
 
 __all__ = ["Kernel", "kernel", "advance", "LANES", "PARALLEL_MIN_WORK", "VECTOR_FUNCTIONS", "VECTOR_MATH_FLAGS"]
 
@@ -192,7 +192,8 @@ def kernel(model: str, level: str | None = None) -> Kernel | None:
         A registered model.
     level : str, optional
         An instruction-set level of :data:`~rocket_sym.numeric.taylor.LEVELS`; by default
-        ``$ROCKET_SYM_ISA`` if it names one, else :func:`~rocket_sym.numeric.taylor.cpu_level`.  A level
+        :func:`~rocket_sym.numeric.taylor.requested_level` (``$ROCKET_SYM_ISA`` or the CPU's best; ``numpy``:
+        none, the CasADi path).  A level
         above the CPU's is refused (its library would crash).
 
     Returns
@@ -206,8 +207,10 @@ def kernel(model: str, level: str | None = None) -> Kernel | None:
     >>> k is None or k.lanes == LANES
     True
     """
-    wanted = os.environ.get("ROCKET_SYM_ISA")
-    level = level or (wanted if wanted in LEVELS else None) or cpu_level()
+    level = level or requested_level()
+    if level == "numpy":
+        _notice("ROCKET_SYM_ISA=numpy asks for no compiled kernel")
+        return None
     if level not in LEVELS:
         raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS}")
     if LEVELS.index(level) < LEVELS.index(cpu_level()):

@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from rocket_sym.codegen import cache as disk
+from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import threads
 
 __all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "FAMILIES", "Family", "cpu_level", "Kernel",
@@ -202,6 +203,41 @@ def cpu_level(flags=None) -> str:
     return best
 
 
+def requested_level() -> str:
+    """The instruction-set level to run: ``$ROCKET_SYM_ISA`` if set, else :func:`cpu_level`.
+
+    Read by every compiled kernel (the Taylor kernels here, the RK8 kernels of
+    :mod:`rocket_sym.numeric.rk8_kernel`), so a value means the same to all of them.
+
+    Returns
+    -------
+    str
+        One of :data:`LEVELS`, or ``"numpy"`` (no compiled kernel: the generated NumPy code, or CasADi
+        for the RK8 kernels).
+
+    Raises
+    ------
+    InputError
+        ``$ROCKET_SYM_ISA`` names no level, or one above this CPU's (its library would crash).
+
+    Examples
+    --------
+    >>> requested_level() in LEVELS + ("numpy",)
+    True
+    """
+    wanted = os.environ.get("ROCKET_SYM_ISA", "").strip()
+    if not wanted:
+        return cpu_level()
+    expected = ", ".join(LEVELS + ("numpy",))
+    if wanted != "numpy" and wanted not in LEVELS:
+        raise InputError(f"ROCKET_SYM_ISA = {wanted!r} is not an instruction-set level; expected one of {expected} "
+                         "(or unset: the CPU's best)")
+    if wanted != "numpy" and LEVELS.index(wanted) < LEVELS.index(cpu_level()):
+        raise InputError(f"ROCKET_SYM_ISA = {wanted!r}: this CPU runs {cpu_level()} at best; expected that level "
+                         "or a lower one, or numpy")
+    return wanted
+
+
 @dataclass(frozen=True)
 class Kernel:
     """A loaded Taylor kernel.
@@ -331,7 +367,7 @@ def kernel(level: str | None = None, family: str = "planar") -> Kernel:
     >>> kernel().level in LEVELS + ("numpy",)
     True
     """
-    level = level or os.environ.get("ROCKET_SYM_ISA") or cpu_level()
+    level = level or requested_level()
     if level != "numpy" and level not in LEVELS:
         raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS + ('numpy',)}")
     if family not in FAMILIES:
