@@ -12,7 +12,9 @@ with its own T₀ + T₁ t and μ₀ + μ₁ t, so no step straddles a kink or t
 scaled per piece, τ = 1 + ω_s t, by a bound ω_s of the yaw frequency (λ of (5) at the smallest inertia, the
 speed bounded by all the impulse so far on the lightest mass), so the generator's step rule (4 steps per
 radian) serves any rocket.  A flight to a range X ends in the piece where x passes X: the time to X from the
-piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``.
+piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``, safeguarded
+by bisection (:mod:`rocket_sym.numeric.full_range`); a flight that does not arrive within
+``RANGE_TIME_FACTOR`` X/V₁ is refused, naming what slows it.
 
 **Mach tables.** A coefficient given as a table of the Mach number Ma = V/a_s is piecewise linear in Ma:
 on one segment of the table it is C₀ + (dC/dMa) Ma, and the generated system takes C₀ and dC/dMa as
@@ -40,6 +42,7 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.full_range import NEWTON_TOLERANCE, RANGE_TIME_FACTOR, to_range
 
 __all__ = ["FullModel", "FullFlight", "integrate", "STANDARD_GRAVITY", "PARAMETER_NAMES", "NEWTON_TOLERANCE"]
 
@@ -262,9 +265,6 @@ _GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
 _GENERATOR_CONSTANTS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "a_s", "C_M_q", "M", "I",
                         "kappa_I", "eta", "r_e", "g", "delta", "s_m")
 _COEFFICIENTS = (("C_N_alpha", "dC_N_dMa"), ("C_M_alpha", "dC_M_dMa"), ("C_D", "dC_D_dMa"))
-NEWTON_TOLERANCE = 1e-11
-"""Relative tolerance on the range at the end of a flight to a range (Newton on the last piece's time)."""
-NEWTON_ITERATIONS = 12
 MACH_TOLERANCE = 1e-12
 """Tolerance on the Mach number where a flight crosses a point of a Mach table (the piece ends there)."""
 MACH_ITERATIONS = 40
@@ -381,19 +381,6 @@ def _omega(model, wave, v_launch, m_min, t_end):
 
 def _subset(params, mask):
     return {k: v[mask] for k, v in params.items()}
-
-
-def _to_range(params, omega, tc, zc, value, limit):
-    """Newton on the time from tc to x = ``value`` (ẋ is the derivative), at most ``limit``: (dt, state)."""
-    dt = np.maximum((value - zc[0]) / zc[2], 0.0)
-    for _ in range(NEWTON_ITERATIONS):
-        dt = np.minimum(dt, limit)
-        z_try = _run(params, omega, tc, zc, dt)
-        miss = z_try[0] - value
-        if np.all(np.abs(miss) <= NEWTON_TOLERANCE * value):
-            return dt, z_try
-        dt = dt - miss / z_try[2]
-    raise ArithmeticError(f"the end at x = {value} m was not found in {NEWTON_ITERATIONS} iterations")
 
 
 def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
@@ -530,6 +517,7 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
     mach_range = [mach.copy(), mach.copy()]
     breaks = [b for b in model.breakpoints() if kind == "range" or b < value]
     pieces = list(zip([0.0] + breaks, breaks + [value if kind == "time" else math.inf]))
+    t_limit = RANGE_TIME_FACTOR * value / float(np.min(speed))
     for t0, t1 in pieces:
         last = not math.isfinite(t1)
         omega_piece = _omega(model, wave, v_launch, m_min, t1 if not last else t0 + 60.0)
@@ -542,7 +530,7 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
             omega = np.full(idx.size, omega_piece)
             zc, tc = z[:, idx], t_now[idx]
             if last:
-                dt, z_end = np.full(idx.size, math.inf), np.empty_like(zc)
+                dt, z_end = np.maximum(t_limit - tc, 0.0), np.empty_like(zc)
                 reach = np.ones(idx.size, bool)
             else:
                 dt = t1 - tc
@@ -552,8 +540,8 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
                                                     a_s[idx])
                 reach = (z_end[0] >= value) if kind == "range" else np.zeros(idx.size, bool)
             if reach.any():  # the flight reaches x = value in this piece
-                dt[reach], z_end[:, reach] = _to_range(_subset(params, reach), omega[reach], tc[reach],
-                                                       zc[:, reach], value, dt[reach])
+                dt[reach], z_end[:, reach] = to_range(_run, _subset(params, reach), omega[reach], tc[reach],
+                                                      zc[:, reach], value, dt[reach], reached=not last)
             crossing = np.zeros(idx.size, bool)
             if table is not None:
                 mach_end = np.hypot(z_end[2], z_end[3]) / a_s[idx]

@@ -61,20 +61,22 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         t_b = rocket.burn_time if rocket.burn_time is not None else math.inf
         if rocket.burn_time is None:
             notes.append("rocket.burn_time not given: the thrust acts throughout (assumption 7 kept)")
-    propellant = rocket.propellant_mass
+    propellant, source = rocket.propellant_mass, ("rocket.propellant_mass", rocket.given.get("rocket.propellant_mass"))
     if propellant is None and curve is not None and curve.propellant_mass is not None:
-        propellant = curve.propellant_mass
+        propellant, source = curve.propellant_mass, (f"the propellant mass of {curve.source}'s header",
+                                                     f"{curve.propellant_mass:g} kg")
     if propellant is None and math.isfinite(t_b) and v["mu"] > 0:
         propellant = v["mu"] * t_b
+        source = ("rocket.mass_flow_rate × the burn time", f"{rocket.given.get('rocket.mass_flow_rate')} × {t_b:.4g} s")
         notes.append(f"rocket.propellant_mass not given: μ t_b = {propellant:.4g} kg")
     if propellant is None:
         notes.append("no propellant mass (no burn time or mass flow): constant mass (assumption 5 kept)")
     impulse = curve.total_impulse if curve is not None else T * t_b
     M, I = v["M"], v["I"]
-    if propellant is not None and propellant >= M:
-        from rocket_sym.errors import InputError
+    if propellant is not None:
+        from rocket_sym.numeric.input_limits import check_propellant
 
-        raise InputError(f"the propellant mass {propellant:.6g} kg is not below the mass {M:.6g} kg")
+        check_propellant(source[0], source[1], propellant, M, rocket.given.get("rocket.mass"))
     burnt = propellant or 0.0
     if "burnout_inertia" in data:
         I_b = data["burnout_inertia"]

@@ -9,7 +9,8 @@ most :data:`MAX_EXPONENT` in size, not itself raised to a power.  A converted va
 :data:`MAGNITUDE` (SI) or be zero, so that the parameter formulas, which take products and powers of
 the inputs, stay far from overflow and underflow (:func:`check_magnitude`).  A rocket file must be a
 regular file of at most :data:`MAX_FILE_BYTES` (a FIFO or a device is refused before it is opened for
-reading, so nothing blocks).  ``trajectory`` gives at most :data:`MAX_POINTS` points.
+reading, so nothing blocks).  ``trajectory`` gives at most :data:`MAX_POINTS` points.  The propellant burnt
+by burnout may be at most :data:`MAX_PROPELLANT_FRACTION` of the launch mass (:func:`check_propellant`).
 
 Examples
 --------
@@ -31,8 +32,8 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 
 __all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
-           "MAX_POINTS", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
-           "check_relations", "read_rocket_text"]
+           "MAX_POINTS", "MAX_PROPELLANT_FRACTION", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
+           "check_relations", "check_propellant", "read_rocket_text"]
 
 MAX_CHARS = 100
 """Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
@@ -54,6 +55,13 @@ MAX_FILE_BYTES = 1_000_000
 
 MAX_POINTS = 100_000
 """Most points of one ``trajectory`` (each point holds six floats; the integration adds a state per point)."""
+
+MAX_PROPELLANT_FRACTION = 0.9
+"""Largest fraction of the launch mass the propellant burnt by burnout may be (the burnout mass at least a
+tenth of it).  The example rockets (``examples/``) burn 0.3 to 0.42 of their mass, a whole solid motor alone
+about 0.9; as
+the burnout mass M_b goes to 0 the speed gained, (T/μ) ln(M/M_b), the inertia I M_b/M and the fuller model's
+bound of the yaw frequency (all the impulse on the burnout mass, the step rule's) run away without limit."""
 
 MAX_ANGLE_OF_ATTACK = 1.0
 """rad: the hard limit of the largest angle of attack a rocket's disturbances cause along the flight
@@ -218,6 +226,46 @@ def check_relations(values: dict, given: dict) -> None:
             times = "" if factor == 1 else f"{factor:g} × "
             raise InputError(f"{name} = {given.get(name, values[name])!r} is more than {times}{other} = "
                              f"{given.get(other, values[other])!r} (expected <= {factor:g} × {other}: {why})")
+
+
+def check_propellant(where: str, raw, propellant: float, mass: float, mass_raw) -> None:
+    """Refuse a propellant mass burnt by burnout beyond :data:`MAX_PROPELLANT_FRACTION` of the launch mass.
+
+    Parameters
+    ----------
+    where : str
+        Where the propellant mass comes from (``"rocket.propellant_mass"``, ``"rocket.mass_flow_rate ×
+        rocket.burn_time"``, a thrust curve's header).
+    raw : object
+        As written (or computed), for the message.
+    propellant, mass : float
+        The propellant burnt and the launch mass ``rocket.mass``, kg.
+    mass_raw : object
+        ``rocket.mass`` as written.
+
+    Raises
+    ------
+    InputError
+        Naming both, the fraction and the accepted range.
+
+    Examples
+    --------
+    >>> check_propellant("rocket.propellant_mass", "7.7 lb", 3.49, 8.39, "18.5 lb")
+    >>> check_propellant("rocket.mass_flow_rate × rocket.burn_time", "13 lb/s × 1.4 s", 8.255, 8.391, "18.5 lb")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.mass_flow_rate × rocket.burn_time = '13 lb/s × 1.4 s' burns 8.255 kg \
+by burnout, 0.984 of rocket.mass = '18.5 lb' (8.391 kg): expected a fraction < 0.9 (a burnout mass at least a \
+tenth of the launch mass: as it goes to 0 the speed gained (T/μ) ln(M/M_b) and the yaw frequency grow without \
+bound; the example rockets burn 0.3 to 0.42, a whole solid motor alone about 0.9)
+    """
+    fraction = propellant / mass
+    if not fraction < MAX_PROPELLANT_FRACTION:
+        raise InputError(f"{where} = {raw!r} burns {propellant:.4g} kg by burnout, {fraction:.3g} of rocket.mass = "
+                         f"{mass_raw!r} ({mass:.4g} kg): expected a fraction < {MAX_PROPELLANT_FRACTION:g} (a burnout "
+                         "mass at least a tenth of the launch mass: as it goes to 0 the speed gained (T/μ) ln(M/M_b) "
+                         "and the yaw frequency grow without bound; the example rockets burn 0.3 to 0.42, a whole "
+                         "solid motor alone about 0.9)")
 
 
 def read_rocket_text(path) -> str:

@@ -513,7 +513,7 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         from rocket_sym.numeric.mach_table import read_mach_table
 
         mach_table = read_mach_table(data["full_model"]["mach_table"], "drag_coefficient" in full_model)
-    chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances)
+    chosen, _ = resolve(rocket, launch, aircraft if "aircraft" in data else None, disturbances, given)
     disturbances = {**disturbances, "aircraft_angle_of_attack": chosen["aircraft_angle_of_attack"]}
     launch = {**launch, "speed": chosen["launch_speed"]}
     if "air_density" not in launch:  # the standard atmosphere at the altitude gives it (or refuses)

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import rocket_options_module
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.input_limits import check_propellant
 
 __all__ = ["RENAMED", "MOVED", "Aircraft", "STANDARD_GRAVITY", "generated", "resolve", "renamed", "relocate"]
 
@@ -87,7 +88,8 @@ def _one_of(values: dict, a: str, b: str, required: bool) -> None:
         raise InputError(f"missing field rocket.{a} (or rocket.{b}): one of them is required")
 
 
-def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dict) -> tuple[dict, list]:
+def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dict,
+            given: dict | None = None) -> tuple[dict, list]:
     """Turn the alternative forms into the report's quantities.
 
     Parameters
@@ -96,6 +98,8 @@ def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dic
         Parsed SI values by field key (modified copies are returned, the inputs are not changed).
     aircraft : dict or None
         Parsed ``[aircraft]`` values, or None without the table.
+    given : dict, optional
+        ``{"rocket.mass": "18.5 lb", ...}``: the values as written, for the messages.
 
     Returns
     -------
@@ -110,7 +114,7 @@ def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dic
     InputError
         Two forms of one quantity, a form without its companion field, a missing required quantity.
     """
-    origin, notices = {}, []
+    origin, notices, given = {}, [], given or {}
     _one_of(rocket, "CM_alpha", "static_margin", True)
     if "static_margin" in rocket:
         CM_alpha = float(generated().C_M_alpha_from_margin(C_N_alpha=rocket["CN_alpha"], h_s=rocket["static_margin"]))
@@ -140,11 +144,14 @@ def resolve(rocket: dict, launch: dict, aircraft: dict | None, disturbances: dic
         if not mu > 0:
             raise InputError("rocket.propellant_mass needs rocket.mass_flow_rate > 0 (t_b = m_p / μ), or give "
                              "rocket.burn_time")
-        if rocket["propellant_mass"] >= rocket["mass"]:
-            raise InputError(f"rocket.propellant_mass = {rocket['propellant_mass']:.6g} kg is not below "
-                             f"rocket.mass = {rocket['mass']:.6g} kg")
+        check_propellant("rocket.propellant_mass", given.get("rocket.propellant_mass", rocket["propellant_mass"]),
+                         rocket["propellant_mass"], rocket["mass"], given.get("rocket.mass", rocket["mass"]))
         burn_time = rocket["propellant_mass"] / mu
         origin["rocket.burn_time"] = "(from propellant_mass / mass_flow_rate)"
+    elif burn_time is not None and rocket.get("mass_flow_rate", 0.0) > 0:
+        shown = f"{given.get('rocket.mass_flow_rate', rocket['mass_flow_rate'])} × {given.get('rocket.burn_time', burn_time)}"
+        check_propellant("rocket.mass_flow_rate × rocket.burn_time", shown, rocket["mass_flow_rate"] * burn_time,
+                         rocket["mass"], given.get("rocket.mass", rocket["mass"]))
 
     plane, alpha_A = None, disturbances.get("aircraft_angle_of_attack")
     if aircraft is not None:

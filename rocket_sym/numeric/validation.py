@@ -188,12 +188,14 @@ def _cases(rocket, assessment):
 def fly_to_range(model, speed, theta1, thetadot1, X, parameters=None, record=False):
     """:func:`~rocket_sym.numeric.full.integrate` to the range X, with a thrust throughout cut after X.
 
-    A thrust that never stops makes the integrator's last piece open-ended, and its bound of the yaw
-    frequency (for the step rule) then takes the speed reached after a minute of thrust: far more steps
-    than a flight to X needs.  The same flight with the (constant) thrust stopping at a time t_c after
-    every case has passed X is the same flight up to X.  t_c is 1.5 times the time to X of the slowest
+    A thrust that never stops (or burns long after the rocket has passed X) makes the integrator's last
+    piece open-ended (or long), and its bound of the yaw frequency (for the step rule) then takes the speed
+    reached after a minute of thrust (or the whole burn): far more steps than a flight to X needs.  The
+    same flight with the thrust stopping at a time t_c after every case has passed X is the same flight up
+    to X.  t_c is 1.5 times the time to X of the slowest
     case without drag or gravity, (√(V₁² + 2aX) − V₁)/a with a = T/M (a bound for the step rule only, not
-    a model equation), doubled until every case ends before it (checked, so the cut never shows).
+    a model equation), doubled until every case ends before it (checked, so the cut never shows); after six
+    doublings the flight is flown uncut (its own time limit then refuses it if it never reaches X).
 
     Parameters
     ----------
@@ -210,37 +212,37 @@ def fly_to_range(model, speed, theta1, thetadot1, X, parameters=None, record=Fal
     FullFlight
     """
     curve = model.thrust_curve
-    if curve is None and math.isfinite(model.t_b):
-        return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters, record=record)
     i_tb = PARAMETER_NAMES.index("t_b")
     p = np.tile(model.vector(), (np.size(speed), 1)) if parameters is None else np.array(parameters, float)
     v = float(np.min(speed))
     a = float(np.min(p[:, PARAMETER_NAMES.index("T")] / p[:, PARAMETER_NAMES.index("M")]))
     cut = 1.5 * ((math.sqrt(v * v + 2 * a * X) - v) / a if a > 0 else X / v)
-    if curve is not None:
-        # A curve that runs on past X (the thrust throughout of assumption 7 continues it for ever) is cut
-        # at t_c the same way: the flight up to X does not change.
-        times, thrusts = (tuple(float(c) for c in column) for column in curve)
-        for _ in range(6):
+    t_b = p[:, i_tb].copy()
+    for _ in range(6):
+        if curve is not None:
+            # A curve that runs on past X (the thrust throughout of assumption 7 continues it for ever) is cut
+            # at t_c the same way: the flight up to X does not change.
+            times, thrusts = (tuple(float(c) for c in column) for column in curve)
             if cut >= times[-1]:
-                return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=parameters,
-                                 record=record)
+                break
             keep = [k for k, t in enumerate(times) if t < cut]
             cut_curve = (times[:len(keep)] + (cut,), thrusts[:len(keep)] + (float(np.interp(cut, times, thrusts)),))
             flight = integrate(model.with_changes(thrust_curve=cut_curve), speed, theta1, thetadot1,
                                end=("range", X), parameters=parameters, record=record)
-            if np.all(flight.t < cut):
-                return flight
-            cut *= 2
-        raise ArithmeticError(f"the flights did not reach x = {X} m within {cut / 2:.4g} s")
-    for _ in range(6):
-        p[:, i_tb] = cut
-        flight = integrate(model.with_changes(t_b=cut), speed, theta1, thetadot1, end=("range", X), parameters=p,
-                           record=record)
+        else:
+            # A constant thrust burning past t_c (or throughout) is cut there.
+            if np.all(t_b <= cut):
+                break
+            p[:, i_tb] = np.minimum(t_b, cut)
+            flight = integrate(model.with_changes(t_b=min(model.t_b, cut)), speed, theta1, thetadot1,
+                               end=("range", X), parameters=p, record=record)
         if np.all(flight.t < cut):
             return flight
         cut *= 2
-    raise ArithmeticError(f"the flights did not reach x = {X} m within {cut / 2:.4g} s")
+    # Uncut: the same flight; integrate's own time limit refuses one that does not reach X, saying why.
+    p[:, i_tb] = t_b
+    return integrate(model, speed, theta1, thetadot1, end=("range", X), parameters=None if parameters is None else p,
+                     record=record)
 
 
 def _fly(model, cases, angles=False):

@@ -1,0 +1,148 @@
+"""The end of a fuller flight at a range: the time where x reaches X, or why the flight never does.
+
+:func:`to_range` finds, for each case, the time from the start of the last piece of flight at which the
+downrange x reaches X.  Newton's method on x(Δt) (ẋ is its derivative) is safeguarded by the bracket known
+so far (x < X at ``lo``, x >= X or a state that overflowed at ``hi``): a Newton step outside it bisects the
+bracket instead, and a piece without a bracket yet (the open-ended coast) doubles its trial time.  It stops
+where |x − X| <= ``NEWTON_TOLERANCE`` X, or where the miss has stopped shrinking within the integrator's own
+accuracy (:data:`ROUNDING_FLOOR` X: the step count changes with the duration, and the rounding of the two
+counts is then all that is left; a fast rocket at 2 km/s found its end to 1.6e-8 m and oscillated between
+±1.6e-8 m for ever, the review's ``mass_flow_rate = "13 lb/s"``).
+
+A flight that cannot reach X (the drag stops it, a climb turns it back, the yaw grows without bound) is an
+:class:`~rocket_sym.errors.InputError` naming the rocket file's inputs that slow it, with the numbers:
+within :data:`RANGE_TIME_FACTOR` times X/V₁ (a mean downrange speed of a tenth of the launch speed) it must
+arrive.
+
+Examples
+--------
+>>> import numpy as np
+>>> def run(params, omega, tc, zc, dt):  # decelerating: x = 100 t - t², ẋ = 100 - 2 t
+...     return np.vstack([zc[0] + 100 * dt - dt**2, zc[1], 100 - 2 * dt, *zc[3:]])
+>>> start = np.array([[0.0], [0.0], [100.0], [0.0], [0.0], [0.0], [1.0]])
+>>> dt, z = to_range(run, {}, None, np.zeros(1), start, 2400.0, np.array([1000.0]))
+>>> round(float(dt[0]), 9), round(float(z[0, 0]), 6)
+(40.0, 2400.0)
+>>> to_range(run, {}, None, np.zeros(1), start, 3000.0, np.array([1000.0]))  # doctest: +ELLIPSIS
+Traceback (most recent call last):
+...
+rocket_sym.errors.InputError: the fuller flight does not reach x = 3000 m within 1000 s (10 times the range ...
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rocket_sym.errors import InputError
+
+__all__ = ["to_range", "RANGE_TIME_FACTOR", "NEWTON_TOLERANCE", "ROUNDING_FLOOR", "ITERATIONS"]
+
+NEWTON_TOLERANCE = 1e-11
+"""Relative tolerance on the range at the end of a flight to a range."""
+
+ROUNDING_FLOOR = 1e-9
+"""Relative miss accepted where Newton has stopped converging (the fixed-step scheme's own accuracy)."""
+
+ITERATIONS = 80
+"""Most trial runs: Newton converges in 3 to 6, a bisection of a bracket closes in about 50."""
+
+RANGE_TIME_FACTOR = 10.0
+"""A flight to the range X must arrive within this many times X/V₁ (a mean downrange speed of a tenth of V₁)."""
+
+
+def to_range(run, params, omega, tc, zc, value, limit, reached=None):
+    """The time from ``tc`` to x = ``value`` within (0, ``limit``] for each case, and the state there.
+
+    Parameters
+    ----------
+    run : callable
+        ``run(params, omega, tc, zc, dt)`` -> the state (7 x n: x, y, ẋ, ẏ, θ, q, m) after ``dt`` seconds.
+    params : dict of numpy.ndarray
+        The piece's parameters (for the run and for a message: ``C_D``, ``delta``, ``rho_a``, ``A``, ...).
+    omega, tc : numpy.ndarray
+        Passed to ``run``; ``tc`` is the time at the piece's start, s.
+    zc : numpy.ndarray
+        The state at ``tc`` (7 x n), x < ``value``.
+    value : float
+        The range X, m.
+    limit : numpy.ndarray
+        The longest time from ``tc`` (s): the piece's end, or the flight's time limit for the open-ended
+        last piece.
+    reached : numpy.ndarray of bool, optional
+        Where x >= X is known at ``limit`` (the piece was flown whole); default: nowhere.
+
+    Returns
+    -------
+    dt, state : numpy.ndarray
+
+    Raises
+    ------
+    InputError
+        Where a flight does not reach X within ``limit``, naming what slows it.
+    """
+    n = zc.shape[1]
+    limit = np.array(limit, float)
+    lo, hi = np.zeros(n), limit.copy()
+    known = np.broadcast_to(np.asarray(False if reached is None else reached, bool), (n,)).copy()
+    # known: x >= X (or an overflow) at hi
+    speed = np.hypot(zc[2], zc[3])
+    dt = np.clip((value - zc[0]) / np.maximum(zc[2], 1e-3 * speed + 1e-300), 0.0, hi)
+    best_dt, best_z, best_miss = dt.copy(), np.full_like(zc, np.nan), np.full(n, np.inf)
+    previous, newton_step = np.full(n, np.inf), np.zeros(n, bool)
+    for _ in range(ITERATIONS):
+        z = run(params, omega, tc, zc, dt)
+        finite = np.all(np.isfinite(z), axis=0)
+        miss = np.where(finite, z[0] - value, np.inf)
+        beyond = ~finite | (miss >= 0)
+        known |= beyond
+        hi, lo = np.where(beyond, np.minimum(hi, dt), hi), np.where(beyond, lo, np.maximum(lo, dt))
+        better = finite & (np.abs(miss) < np.abs(best_miss))
+        best_dt, best_miss = np.where(better, dt, best_dt), np.where(better, miss, best_miss)
+        best_z[:, better] = z[:, better]
+        # Newton stalled (or the bracket closed) at the scheme's own accuracy: its rounding is what is left.
+        stalled = (newton_step & (np.abs(miss) > 0.5 * np.abs(previous))) | (hi - lo <= 1e-13 * np.maximum(hi, 1.0))
+        done = (np.abs(best_miss) <= NEWTON_TOLERANCE * value) | (stalled & (np.abs(best_miss) <= ROUNDING_FLOOR * value))
+        if done.all():
+            return best_dt, best_z
+        _refuse_unreachable(params, tc, zc, value, limit, lo, hi, dt, z, finite, miss, known)
+        previous = np.where(finite, miss, previous)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = dt - miss / z[2]
+        newton_step = finite & np.isfinite(newton) & (newton > lo) & (newton < hi)
+        # Outside the bracket: bisect it, or, with no x >= X seen yet, double the trial time (to the limit).
+        widen = np.where(known, (lo + hi) / 2, np.minimum(np.maximum(2 * dt, dt + 1e-6), limit))
+        dt = np.where(done, best_dt, np.where(newton_step, newton, widen))
+    raise ArithmeticError(f"the end at x = {value} m was not found in {ITERATIONS} trial runs")
+
+
+def _refuse_unreachable(params, tc, zc, value, limit, lo, hi, dt, z, finite, miss, known):
+    """Raise the InputError of the first case that cannot reach X: flown to its time limit short of X, or
+    overflowed before it (a bracket closed on a state that is not finite)."""
+    short = finite & (miss < 0) & (dt >= limit * (1 - 1e-12)) & ~known
+    diverged = ~finite & (hi - lo <= 1e-12 * np.maximum(hi, 1.0))
+    bad = np.flatnonzero(short | diverged)
+    if not bad.size:
+        return
+    i = int(bad[0])
+    one = {k: float(np.broadcast_to(np.atleast_1d(v), (zc.shape[1],))[i]) for k, v in params.items()}
+    if not finite[i]:
+        raise InputError(f"the fuller flight does not reach x = {value:.6g} m: its state grows without bound at "
+                         f"t = {float(tc[i] + lo[i]):.4g} s (the yaw is not damped: C_mq + C_mα̇ = "
+                         f"{one.get('C_M_q', 0.0):.6g}, full_model.pitch_damping; C_Mα = "
+                         f"{one.get('C_M_alpha', 0.0):.6g}, rocket.CM_alpha)")
+    x, vx, vy, m = (float(z[k, i]) for k in (0, 2, 3, 6))
+    causes = []
+    if one.get("C_D", 0.0) > 0:
+        drag_length = 2 * m / (one["rho_a"] * one["A"] * one["C_D"])
+        causes.append(f"the drag: C_D = {one['C_D']:.6g} (full_model.drag_coefficient), a drag length "
+                      f"2m/(ρ_a A C_D) = {drag_length:.4g} m against the {value - x:.4g} m still to go")
+    if one.get("g", 0.0) > 0:
+        delta = math.degrees(one.get("delta", 0.0))
+        causes.append(f"the climb: δ = {delta:.4g}° (launch.dive_angle), gravity slowing it by g sin δ" if delta < 0
+                      else f"gravity ({one['g']:.4g} m/s²) bending its path down (launch.dive_angle = {delta:.4g}°)")
+    raise InputError(f"the fuller flight does not reach x = {value:.6g} m within {float(tc[i] + dt[i]):.4g} s "
+                     f"({RANGE_TIME_FACTOR:g} times the range over the launch speed): it is then at x = {x:.6g} m, "
+                     f"{math.hypot(vx, vy):.4g} m/s, flight-path angle {math.degrees(math.atan2(vy, vx)):.3g}°; what "
+                     "slows it: " + ("; ".join(causes) if causes else "nothing the file gives"))
