@@ -141,7 +141,7 @@ class Field:
     required : bool
         Whether the field must be present.
     sign : str
-        ``"positive"``, ``"nonnegative"`` or ``"any"``.
+        ``"positive"``, ``"nonnegative"``, ``"nonpositive"`` or ``"any"``.
     why : str
         Why the sign matters, added to the message when it is wrong.
     limit : float or None
@@ -278,9 +278,15 @@ AIRCRAFT_FIELDS = (
 ``[launch]``): α_A by (32)-(33), and the launch speed V₁ defaults to V_A."""
 
 FULL_MODEL_FIELDS = (
-    _field("drag_coefficient", "C_D", "C_D", example="0.35", **_OPTIONAL, **_RATIO),
+    _field("drag_coefficient", "C_D", "C_D", example="0.35", **_OPTIONAL, **_RATIO, limit=2.0,
+           why_limit="C_D on the body's cross-section A: a flat plate across the flow has 1.2, a hollow hemisphere "
+                     "1.4, a finned rocket 0.2 to 1 through the transonic rise; beyond 2 the drag stops the rocket "
+                     "within a few drag lengths 2M/(ρ_a A C_D)"),
     _field("pitch_damping", "C_mq + C_mα̇", "C_M_q", "", "1/rad",
-           "a coefficient per radian per unit q D/(2V), negative = damping", "-20.0", required=False, sign="any"),
+           "a coefficient per radian per unit q D/(2V), negative = damping", "-20.0", required=False,
+           sign="nonpositive",
+           why="negative = damping, the sign of every finned rocket's; a positive C_mq + C_mα̇ feeds the yaw (a "
+               "dynamically unstable rocket), which the report's theory and rocket-sym do not model"),
     _field("burn_time", "t_b", "t_b", "[time]", "s", "a time (deprecated here: rocket.burn_time is its place)",
            '"1.5 s"', required=False),
     _field("propellant_mass", "m_p", "m_p", "[mass]", "kg", "a mass (deprecated here: rocket.propellant_mass is "

@@ -2,7 +2,8 @@
 
 **Burnout.**  With ``rocket.burn_time`` (or ``propellant_mass`` / ``mass_flow_rate``) the burnout point is
 computed from the generated formulas of :mod:`rocket_sym.symbolic.burnout`: τ_b, the distance ℓ_b flown
-(units of λ/2π; one yaw cycle is 2π), the speed V_b and the burnt mass fraction f_b.
+(units of λ/2π; one yaw cycle is 2π), the speed V_b and the burnt mass fraction f_b.  A burnout beyond
+x − x₁ = :data:`BURNOUT_LIMIT` is refused naming ``rocket.burn_time`` and the longest burn time of the rocket.
 
 **Checks**, each naming the report's assumption it measures (:data:`ASSUMPTIONS`):
 
@@ -42,7 +43,7 @@ from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import burnout_module
 
-__all__ = ["ASSUMPTIONS", "UNIFORM_DIRECTION", "MASS_FRACTION_LIMIT", "Burnout", "burnout", "Check",
+__all__ = ["ASSUMPTIONS", "UNIFORM_DIRECTION", "MASS_FRACTION_LIMIT", "BURNOUT_LIMIT", "Burnout", "burnout", "Check",
            "checks", "total", "generated"]
 
 ASSUMPTIONS = {
@@ -62,6 +63,11 @@ ASSUMPTIONS = {
 UNIFORM_DIRECTION = ("off_axis_thrust", "off_axis_thrust_one_cycle", "off_axis_thrust_rolled", "trim")
 """Error sources given as a magnitude whose direction is uniform in roll angle (the thrust offset ε, the trim
 δ_t: properties of the rocket as built, in a random roll position): their per-plane σ is the magnitude/√2."""
+
+BURNOUT_LIMIT = 3600.0
+"""Largest x − x₁ (units of λ/2π; 100 times the report's 36, about 570 yaw cycles) at which a burn may end:
+the errors settle within a few yaw cycles, so a later burnout is the report's thrust throughout
+(assumption 7) for every value computed, and the flights to it would only cost steps."""
 
 MASS_FRACTION_LIMIT = 0.10
 """Burnt mass fraction beyond which assumption 5 (constant mass and inertia) is warned about."""
@@ -123,6 +129,15 @@ def burnout(rocket, p) -> Burnout | None:
     t_b = rocket.burn_time
     tau_b = float(g.burnout_tau(k=p.k_per_s4, t_b=t_b, tau1=p.tau1))
     ell = float(g.burnout_distance(tau1=p.tau1, tau_b=tau_b))
+    if not ell <= BURNOUT_LIMIT:
+        from rocket_sym.errors import InputError
+
+        # τ_b − τ₁ grows as t_b (k^(1/4) t_b), and ℓ_b = (τ_b² − τ₁²)/2: the burn time that ends at the limit.
+        longest = t_b * (math.sqrt(p.tau1**2 + 2 * BURNOUT_LIMIT) - p.tau1) / (tau_b - p.tau1)
+        raise InputError(f"rocket.burn_time = {rocket.given.get('rocket.burn_time', t_b)!r} ({t_b:.6g} s) puts burnout "
+                         f"at x − x₁ = {ell:.4g} λ/2π ({ell / (2 * math.pi):.3g} yaw cycles): expected burnout by "
+                         f"x − x₁ = {BURNOUT_LIMIT:g} (burn_time <= {longest:.4g} s for this rocket); a burn that long "
+                         "is the report's thrust throughout (assumption 7) for every error: leave burn_time out")
     return Burnout(t_b, tau_b, ell, ell / (2 * math.pi),
                    float(g.burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=t_b)),
                    float(g.burnt_mass_fraction(M=rocket.mass, mu=rocket.mass_flow_rate, t_b=t_b)))

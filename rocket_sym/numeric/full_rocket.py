@@ -108,7 +108,33 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         g=data.get("gravity", STANDARD_GRAVITY), delta=rocket.launch.dive_angle or 0.0, a_s=air.speed_of_sound,
         s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
         mass_flow_curve=flow, **tables)
+    _check_damping(model, rocket.given.get("full_model.pitch_damping"))
     return model, notes
+
+
+MAX_DAMPING_RATIO = 1.0
+"""Largest damping ratio ζ of the yaw that ``full_model.pitch_damping`` may give (critical damping)."""
+
+
+def _check_damping(model: FullModel, raw) -> None:
+    """Refuse an aerodynamic damping beyond critical: ζ = −(C_mq + C_mα̇) (D/4) (ρ_a A D/(2 I C_Mα))^½.
+
+    The damping moment (C_mq + C_mα̇) ρ_a V² A D (D θ̇/2V)/2 over I against the yaw frequency
+    V (C_Mα ρ_a A D/(2I))^½ of (5), at the smallest inertia (burnout) and C_Mα of the flight, where ζ is
+    largest.  Finned rockets have ζ of a few hundredths; beyond 1 the yaw no longer oscillates, and the
+    integrator's step rule (4 steps per radian of yaw phase) no longer resolves the damping.
+    """
+    stiffness = float(min(model.C_M_alpha_table[1])) if model.C_M_alpha_table is not None else model.C_M_alpha
+    per_unit = model.D / 4 * math.sqrt(model.rho_a * model.A * model.D / (2 * model.smallest_inertia() * stiffness))
+    if -model.C_M_q * per_unit > MAX_DAMPING_RATIO:
+        from rocket_sym.errors import InputError
+
+        raise InputError(f"full_model.pitch_damping = {raw} gives the yaw a damping ratio ζ = "
+                         f"{-model.C_M_q * per_unit:.4g} at burnout, beyond critical damping (ζ = 1): expected "
+                         f"{-MAX_DAMPING_RATIO / per_unit:.4g} <= pitch_damping <= 0 for this rocket (ζ = −(C_mq + "
+                         "C_mα̇) (D/4) (ρ_a A D/(2 I C_Mα))^½ at its smallest inertia and C_Mα; finned rockets have "
+                         "ζ of a few hundredths, and beyond 1 the yaw no longer oscillates and the integrator's step "
+                         "rule no longer resolves the damping)")
 
 
 def _tables(rocket, a_s, notes) -> dict:

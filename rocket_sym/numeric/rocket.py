@@ -414,6 +414,8 @@ def _parse(f: Field, where: str, raw):
         raise InputError(f"{where} = {raw!r} must be > 0{because}; {expected}")
     if f.sign == "nonnegative" and value < 0:
         raise InputError(f"{where} = {raw!r} must be >= 0; {expected}")
+    if f.sign == "nonpositive" and value > 0:
+        raise InputError(f"{where} = {raw!r} must be <= 0 ({f.why}); {expected}")
     check_limit(where, raw, value, f)
     return value
 
