@@ -77,3 +77,20 @@ def test_constant_form_and_classes():
     with pytest.raises(InputError, match="burn time"):
         ThrustCurve.constant(100.0, 0.0)
     assert [impulse_class(v) for v in (1.0, 2.0, 5.0, 10.0, 40.1, 640.0)] == ["1/2A or less", "A", "B", "C", "F", "I"]
+
+
+def test_a_curve_beyond_the_point_limit_is_refused_naming_the_file_and_its_lines(tmp_path):
+    from rocket_sym.numeric.thrust_curve import MAX_CURVE_BYTES, MAX_CURVE_POINTS
+
+    header = "M5370 70 1280 0 3.49 8.39 TEST\n"
+    lines = "".join(f"{0.001 * (i + 1):.4f} 5782.7\n" for i in range(MAX_CURVE_POINTS)) + "1.4 0\n"
+    with pytest.raises(InputError, match=rf"^long.eng: {MAX_CURVE_POINTS + 1} thrust data points \(to line "
+                                         rf"{MAX_CURVE_POINTS + 2}\), more than the {MAX_CURVE_POINTS}"):
+        parse_eng(header + lines, "long.eng")
+    at_limit = "".join(f"{0.001 * (i + 1):.4f} 5782.7\n" for i in range(MAX_CURVE_POINTS - 1)) + "1.4 0\n"
+    assert len(parse_eng(header + at_limit, "ok.eng").times) == MAX_CURVE_POINTS + 1  # with (0, 0) prepended
+    big = tmp_path / "big.eng"
+    big.write_text(header + "; padding\n" * (MAX_CURVE_BYTES // 10) + at_limit)
+    with pytest.raises(InputError, match=r"thrust curve '.*big.eng' has \d+ bytes, more than 100000 \(a curve may "
+                                         rf"have {MAX_CURVE_POINTS} points"):
+        load_thrust_curve(big)

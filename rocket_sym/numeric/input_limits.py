@@ -268,18 +268,24 @@ bound; the example rockets burn 0.3 to 0.42, a whole solid motor alone about 0.9
                          "solid motor alone about 0.9)")
 
 
-def read_rocket_text(path) -> str:
+def read_rocket_text(path, what: str = "rocket file", limit: int = MAX_FILE_BYTES, why: str = "") -> str:
     """The text of a rocket file, refusing anything but a regular file of reasonable size.
 
     Parameters
     ----------
     path : path-like
         The rocket file named on the command line or to :func:`~rocket_sym.numeric.rocket.load_rocket`.
+    what : str
+        What the file is, for the messages (``"thrust curve"``).
+    limit : int
+        Most bytes it may have.
+    why : str
+        Added to the message of a file too large.
 
     Returns
     -------
     str
-        Its text, decoded as UTF-8, at most :data:`MAX_FILE_BYTES` bytes.
+        Its text, decoded as UTF-8, at most ``limit`` bytes.
 
     Raises
     ------
@@ -297,27 +303,27 @@ def read_rocket_text(path) -> str:
     try:
         st = os.stat(path)
     except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
+        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
     if not stat.S_ISREG(st.st_mode):
         kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
                 else "a block device" if stat.S_ISBLK(st.st_mode) else "a directory"
                 if stat.S_ISDIR(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode) else "special")
-        raise InputError(f"rocket file {str(path)!r} is {kind}, not a regular file")
-    if st.st_size > MAX_FILE_BYTES:
-        raise InputError(f"rocket file {str(path)!r} has {st.st_size} bytes, more than {MAX_FILE_BYTES}")
+        raise InputError(f"{what} {str(path)!r} is {kind}, not a regular file")
+    if st.st_size > limit:
+        raise InputError(f"{what} {str(path)!r} has {st.st_size} bytes, more than {limit}{why}")
     try:
         # O_NONBLOCK: had the path been swapped for a FIFO since the stat, the open does not wait.
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
         with os.fdopen(fd, "rb") as handle:
             if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
-                raise InputError(f"rocket file {str(path)!r} is not a regular file")
-            data = handle.read(MAX_FILE_BYTES + 1)
+                raise InputError(f"{what} {str(path)!r} is not a regular file")
+            data = handle.read(limit + 1)
     except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
-    if len(data) > MAX_FILE_BYTES:
-        raise InputError(f"rocket file {str(path)!r} has more than {MAX_FILE_BYTES} bytes")
+        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
+    if len(data) > limit:
+        raise InputError(f"{what} {str(path)!r} has more than {limit} bytes{why}")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError:
-        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+        raise InputError(f"{what} {str(path)!r} is not UTF-8 text") from None
 

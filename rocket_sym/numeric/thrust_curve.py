@@ -13,7 +13,12 @@ itself says:
   the computed values to 2 % (their printed precision), and ``propWt`` (g) gives the propellant mass.
 
 Bad files are refused with :class:`~rocket_sym.errors.InputError` naming the file and line: no data points,
-times not increasing, a negative thrust, a non-numeric value, a header with the wrong number of fields.
+times not increasing, a negative thrust, a non-numeric value, a header with the wrong number of fields; and
+a file of more than :data:`MAX_CURVE_BYTES` bytes or :data:`MAX_CURVE_POINTS` points.  Every point is a
+breakpoint of the fuller model's flight (one integrated piece each, no step across a kink), and ``validate``
+flies each piece about thirty times: its time grows as the points, measured on this 2-core machine under a
+load of 6 (other work running) 3 s for the generic rocket with a 10-point curve, 9 s with 100 points, 33 s
+with 500, the limit; the file's size is checked before it is read.
 
 Examples
 --------
@@ -32,7 +37,14 @@ from pathlib import Path
 
 from rocket_sym.errors import InputError
 
-__all__ = ["ThrustCurve", "parse_eng", "parse_rse", "load_thrust_curve", "impulse_class"]
+__all__ = ["ThrustCurve", "parse_eng", "parse_rse", "load_thrust_curve", "impulse_class", "MAX_CURVE_POINTS",
+           "MAX_CURVE_BYTES"]
+
+MAX_CURVE_POINTS = 500
+"""Most data points of a thrust curve (RASP's own format allowed 32; measured curves have 20 to a few hundred)."""
+
+MAX_CURVE_BYTES = 100_000
+"""Largest thrust curve file (500 points of ``time thrust`` take about 10 kB; comments are allowed)."""
 
 _CLASS_LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
 
@@ -122,6 +134,11 @@ def _points(rows, where):
     """Validate (line, time, thrust) rows; prepend (0, 0) when the curve starts after ignition."""
     if not rows:
         raise InputError(f"{where}: no thrust data points (expected lines 'time thrust')")
+    if len(rows) > MAX_CURVE_POINTS:
+        last = rows[-1][0]
+        raise InputError(f"{where}: {len(rows)} thrust data points (to {'line ' * isinstance(last, int)}{last}), more than the "
+                         f"{MAX_CURVE_POINTS} rocket-sym reads (each point is a piece of the fuller flight, flown "
+                         "whole: the time grows with the points); thin the curve")
     times, thrusts = [], []
     previous = None
     for line, t, f in rows:
@@ -278,15 +295,14 @@ def load_thrust_curve(path) -> ThrustCurve:
     Raises
     ------
     InputError
-        Unreadable file, unknown extension, or a bad curve (see :func:`parse_eng`, :func:`parse_rse`).
+        Unreadable file (or not a regular file, or more than :data:`MAX_CURVE_BYTES`), unknown extension, or
+        a bad curve (see :func:`parse_eng`, :func:`parse_rse`).
     """
+    from rocket_sym.numeric.input_limits import read_rocket_text
+
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise InputError(f"cannot read thrust curve {str(path)!r}: {err.strerror}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"thrust curve {str(path)!r} is not UTF-8 text") from None
+    text = read_rocket_text(path, "thrust curve", MAX_CURVE_BYTES,
+                            f" (a curve may have {MAX_CURVE_POINTS} points: each is a piece of the fuller flight)")
     suffix = path.suffix.lower()
     if suffix == ".eng":
         return parse_eng(text, path.name)
