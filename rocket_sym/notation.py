@@ -179,7 +179,8 @@ _LARGE_ANGLE = dict(limit=1.0, why_limit="the forces are linear in the angle of 
                                          "has long separated")
 _VARIATION = dict(limit=1.0, why_limit="a 1σ relative variation of 100 % makes the quantity negative one round "
                                        "in six; the report's first-order propagation (34)-(42) needs it small")
-_DIVE = dict(limit=1.5707963267948966, why_limit="90° is a vertical dive; beyond it the aircraft is inverted")
+_DIVE = dict(limit=1.5707963267948966, why_limit="90° is a vertical dive and −90° a vertical climb; beyond them the "
+                                                  "aircraft is inverted")
 
 
 _ANGLE = dict(dimension="", si_unit="rad", kind="an angle (a bare number is radians)")
@@ -237,7 +238,8 @@ LAUNCH_FIELDS = (
            required=False, sign="any"),
     _field("air_temperature", "T_a", "T_air", "[temperature]", "K", "a temperature in kelvin", '"268 K"',
            required=False),
-    _field("dive_angle", "δ", "delta", "", "rad", "an angle below the horizon (a bare number is radians)",
+    _field("dive_angle", "δ", "delta", "", "rad", "an angle below the horizon, negative for a climb (a bare number is "
+           "radians)",
            '"30 deg"', required=False, sign="any", **_DIVE),
 )
 """Fields of ``[launch]``: ``air_density`` or ``altitude`` (or both); the standard atmosphere supplies the rest

@@ -71,3 +71,23 @@ def test_a_burn_time_far_beyond_the_flight_names_the_field_and_its_range():
     data["rocket"]["burn_time"] = f"{0.999 * longest} s"
     rocket = rocket_from_dict(data)
     assert burnout(rocket, rocket_parameters(rocket)).distance == pytest.approx(BURNOUT_LIMIT, rel=3e-3)
+
+
+def test_a_climb_is_flown_with_gravity_slowing_it_and_noted():
+    """launch.dive_angle < 0 is a climb: g (sin δ, −cos δ) holds for it (the review found it read silently
+    while the docs said 0–90°)."""
+    import math
+
+    import numpy as np
+
+    from rocket_sym.numeric.full import FullModel, integrate
+
+    model, notes = full_model_of(rocket_from_dict(_generic("launch", dive_angle="-60 deg")))
+    assert model.delta == pytest.approx(-math.pi / 3)
+    note = next(n for n in notes if n.startswith("launch.dive_angle = -60°: a climb"))
+    assert "g sin 60° = 8.49 m/s²" in note
+    # In vacuum with no thrust the path is the parabola of g (sin δ, −cos δ): ẋ = V + g t sin δ, ẏ = −g t cos δ.
+    coast = FullModel.report(M=8.39, I=1.016, L=1.28, A=3.83e-3, D=0.0699, T=5783.0, C_N_alpha=8.0,
+                             C_M_alpha=6.0, rho_a=1e-12).with_changes(T=0.0, g=9.80665, delta=-math.pi / 6)
+    end = integrate(coast, speed=200.0, end=("time", 2.0))
+    assert np.allclose([end.vx[0], end.vy[0]], [200.0 - 9.80665, -2 * 9.80665 * math.cos(math.pi / 6)], rtol=1e-9)

@@ -80,7 +80,7 @@ class FullModel:
     g : float
         Gravity, m/s² (0: none).
     delta : float
-        Dive angle below the horizon at launch, rad; the yaw plane is vertical, y up.
+        Dive angle below the horizon at launch, rad (negative: a climb); the yaw plane is vertical, y up.
     a_s : float
         Speed of sound, m/s (the Mach number V/a_s of the tables; from the atmosphere at launch,
         :mod:`rocket_sym.numeric.atmosphere`).

@@ -98,6 +98,12 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
             notes.append(f"full_model.{key} not given: {what}")
     from rocket_sym.numeric.atmosphere import launch_atmosphere
 
+    delta = rocket.launch.dive_angle or 0.0
+    if delta < 0:
+        notes.append(f"launch.dive_angle = {math.degrees(delta):.4g}°: a climb (the report's attacks are dives); gravity "
+                     f"slows the rocket along its path by g sin {math.degrees(-delta):.4g}° = "
+                     f"{data.get('gravity', STANDARD_GRAVITY) * math.sin(-delta):.3g} m/s², and bends it down by "
+                     f"g cos δ as in a dive")
     air = launch_atmosphere(rocket.launch)
     notes.append(f"air at launch: {air.basis}")
     tables = _tables(rocket, air.speed_of_sound, notes)
@@ -105,7 +111,7 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         rho_a=v["rho_a"], A=v["A"], D=v["D"], L=v["L"], epsilon=v["epsilon"], C_N_alpha=v["C_N_alpha"],
         C_M_alpha=v["C_M_alpha"], C_D=data.get("drag_coefficient", 0.0), C_M_q=data.get("pitch_damping", 0.0),
         M=M, I=I, kappa_I=(I - I_b) / burnt if burnt else 0.0, eta=eta, r_e=v["r_e"],
-        g=data.get("gravity", STANDARD_GRAVITY), delta=rocket.launch.dive_angle or 0.0, a_s=air.speed_of_sound,
+        g=data.get("gravity", STANDARD_GRAVITY), delta=delta, a_s=air.speed_of_sound,
         s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
         mass_flow_curve=flow, **tables)
     _check_damping(model, rocket.given.get("full_model.pitch_damping"))
