@@ -41,3 +41,18 @@ def test_boundary_interpolates_the_first_exit_and_says_none_inside():
     assert boundary([0, 1, 2], [1.0, 0.97, 0.93]) == pytest.approx(1.5)
     assert boundary([0, 1, 2], [1.0, 1.01, 0.99]) is None
     assert boundary([8, 4, 2, 1], [1.0, 1.1, 1.0, 1.2]) == pytest.approx(6.0)  # the first exit, half-way
+
+
+def test_the_gravity_panel_flies_gravity_as_validate_does(panels):
+    """Found by review: flown level with thrust throughout, the gravity panel showed 0.07 % at g0 where
+    validate finds 1.2 %: it now flies the rocket's dive (30 deg) and burnout (1.4 s) with the coast, and its
+    ratio is gravity's effect alone (the same flight without it over the flight with it)."""
+    gravity = panels["gravity"]
+    g0 = list(gravity.values).index(1.0)
+    for case in CASES:
+        assert 0.005 < gravity.ratio(case)[g0] - 1 < BAND  # about 1 %, as validate's gravity column
+        assert gravity.ratio(case)[0] == 1.0  # g = 0 is the reference flight itself
+    assert "30°" in gravity.flies and "t_b = 1.4 s" in gravity.flies and "without gravity" in gravity.flies
+    d = gravity.to_dict()
+    assert d["flies"] == gravity.flies and d["reference_y_over_x"]["yaw_angle"][0] == d["fuller_y_over_x"]["yaw_angle"][0]
+    assert "flies" in panels["drag"].to_dict() and panels["drag"].reference is None

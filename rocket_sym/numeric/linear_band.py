@@ -10,7 +10,11 @@ others at the report's values:
   kinematics (20), x − x₁ = (τ² − τ₁²)/2 in units of λ/2π, so τ_b = (τ₁² + 4πn)^½ and
   t_b = (τ_b − τ₁)/k^¼; constant mass (assumption 5 kept), the jet damping stopping with the thrust;
 * ``drag``: C_D from 0 to 1;
-* ``gravity``: g from 0 to 2 g₀, level launch (δ = 0: gravity across the yaw plane);
+* ``gravity``: g from 0 to 2 g₀ as ``validate`` flies it: at the rocket's dive angle δ (``launch.dive_angle``)
+  and with its burnout (``rocket.burn_time``) and the coast after it, where the slower rocket's path bends
+  most; the ratio is the same flight without gravity over the flight with it (gravity's effect alone, as
+  ``validate``'s ``gravity`` column; the burnout's own effect is the burn-length panel).  A level launch
+  with thrust throughout would show gravity at 0.07 % where ``validate`` finds 1.2 %;
 * ``size``: the disturbance δ of the unit cases from 1e-4 to 1 (the report's unit cases at full size;
   the other panels use :data:`SMALL`).
 
@@ -19,7 +23,8 @@ For each the three unit cases are flown, scaled by δ: θ₁ = δ; θ̇₁ = δ 
 against the undisturbed flight (the gravity drop cancels), divided by δ; the linear y/x is
 :func:`rocket_sym.numeric.api.drift_ratio` of the same unit case.  The figure shows linear/fuller;
 the *boundary* of each case is where |linear/fuller − 1| first exceeds :data:`BAND` going outwards from
-the report's value (linear interpolation between the sweep's points), None when it stays inside.
+the report's value (linear interpolation between the sweep's points), None when it stays inside.  Each
+panel says what it flies (``Panel.flies``, ``"flies"`` in the JSON).
 
 Examples
 --------
@@ -52,7 +57,7 @@ CASES = ("yaw_angle", "yaw_rate", "off_axis_thrust")
 PANELS = {
     "burn_length": ("burn length, yaw cycles flown under thrust", (8.0, 5.0, 3.0, 2.0, 1.5, 1.0, 0.7, 0.5, 0.35, 0.25)),
     "drag": ("drag coefficient C_D", (0.0, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)),
-    "gravity": ("gravity g / g₀ (level launch)", (0.0, 0.25, 0.5, 1.0, 1.5, 2.0)),
+    "gravity": ("gravity g / g₀ (the rocket's dive and burnout)", (0.0, 0.25, 0.5, 1.0, 1.5, 2.0)),
     "size": ("disturbance δ (θ₁ rad, θ̇₁, B)", (1e-4, 1e-3, 0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0)),
 }
 """Each panel's factor and its values, from the report's (first) outwards."""
@@ -70,6 +75,11 @@ class Panel:
         {case: array of y/x per unit disturbance over the values}.
     boundary : dict
         {case: the value where the ratio leaves the band, or None}.
+    flies : str
+        What the fuller flights are and what the ratio compares.
+    reference : dict or None
+        {case: array}: the y/x the ratio divides by the fuller one instead of the linear theory's (the
+        gravity panel: the same flight without gravity); None: the linear theory's.
     """
 
     key: str
@@ -78,17 +88,22 @@ class Panel:
     linear: dict
     fuller: dict
     boundary: dict
+    flies: str = ""
+    reference: dict | None = None
 
     def ratio(self, case: str) -> np.ndarray:
-        """linear / fuller of one case over the values."""
-        return self.linear[case] / self.fuller[case]
+        """linear (or the reference) / fuller of one case over the values."""
+        return (self.linear if self.reference is None else self.reference)[case] / self.fuller[case]
 
     def to_dict(self) -> dict:
-        return {"label": self.label, "values": self.values.tolist(),
-                "ratio": {c: self.ratio(c).tolist() for c in CASES},
-                "linear_y_over_x": {c: np.asarray(v).tolist() for c, v in self.linear.items()},
-                "fuller_y_over_x": {c: np.asarray(v).tolist() for c, v in self.fuller.items()},
-                "boundary": self.boundary}
+        out = {"label": self.label, "flies": self.flies, "values": self.values.tolist(),
+               "ratio": {c: self.ratio(c).tolist() for c in CASES},
+               "linear_y_over_x": {c: np.asarray(v).tolist() for c, v in self.linear.items()},
+               "fuller_y_over_x": {c: np.asarray(v).tolist() for c, v in self.fuller.items()},
+               "boundary": self.boundary}
+        if self.reference is not None:
+            out["reference_y_over_x"] = {c: np.asarray(v).tolist() for c, v in self.reference.items()}
+        return out
 
 
 def boundary(values, ratio, band: float = BAND):
@@ -181,8 +196,12 @@ def band_panels(rocket=None) -> dict:
         return out
 
     panels = {}
+    report_flies = ("the fuller model with the report's assumptions (no drag, damping or gravity, constant mass, "
+                    "thrust throughout, level launch) but for the factor; ratio: the linear theory's y/x over the "
+                    "fuller one")
     for key, (label, values) in PANELS.items():
         values = np.array(values, float)
+        flies, reference = report_flies, None
         if key == "burn_length":
             tau_b = np.sqrt(p.tau1**2 + 4 * math.pi * values)
             t_b = (tau_b - p.tau1) / p.k_per_s4 ** 0.25
@@ -191,13 +210,23 @@ def band_panels(rocket=None) -> dict:
             lin = {c: np.full(values.size, y[0]) for c, y in linear([SMALL]).items()}
         elif key == "size":
             fuller, lin = _fuller(model, rocket, X, values), linear(values)
-        else:
-            column = values if key == "drag" else values * STANDARD_GRAVITY
-            name = "C_D" if key == "drag" else "g"
+        elif key == "drag":
             small = np.full(values.size, SMALL)
-            fuller = _fuller(model, rocket, X, small, {name: column})
+            fuller, lin = _fuller(model, rocket, X, small, {"C_D": values}), linear(small)
+        else:
+            # Gravity as validate flies it: the rocket's dive and its burnout, then the coast (module docstring).
+            dive, t_b = rocket.launch.dive_angle or 0.0, rocket.burn_time or math.inf
+            small = np.full(values.size, SMALL)
+            fuller = _fuller(model.with_changes(delta=dive, t_b=t_b), rocket, X, small,
+                             {"g": values * STANDARD_GRAVITY})
             lin = linear(small)
-        panel = Panel(key, label, values, lin, fuller, {})
+            reference = {c: np.full(values.size, fuller[c][values == 0.0][0]) for c in CASES}
+            flies = (f"the fuller model with the report's assumptions but gravity g, at the rocket's dive angle "
+                     f"δ = {math.degrees(dive):.3g}° and with its burnout at "
+                     + (f"t_b = {t_b:.3g} s and the coast after it" if math.isfinite(t_b) else "no burnout (none given)")
+                     + " as validate flies it; ratio: the same flight without gravity (g = 0) over the flight with g "
+                     "(gravity's effect alone)")
+        panel = Panel(key, label, values, lin, fuller, {}, flies, reference)
         panels[key] = Panel(key, label, values, lin, fuller,
-                            {c: boundary(values, panel.ratio(c)) for c in CASES})
+                            {c: boundary(values, panel.ratio(c)) for c in CASES}, flies, reference)
     return {"rocket": rocket.name, "K": p.K, "J": p.J, "tau1": p.tau1, "panels": panels}

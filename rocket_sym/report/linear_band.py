@@ -2,7 +2,8 @@
 
 The numbers are :func:`rocket_sym.numeric.linear_band.band_panels`'s; this module draws them: four
 panels (burn length, drag, gravity, disturbance size), each the ratio linear/fuller of y/x for the
-report's three unit cases against the factor, the ±5 % band shaded and each case's boundary marked.
+report's three unit cases against the factor (the gravity panel: the same flight without gravity over the
+flight with it, at the rocket's dive and burnout), the ±5 % band shaded and each case's boundary marked.
 """
 
 from __future__ import annotations
@@ -36,13 +37,16 @@ def caption(data: dict) -> str:
         Markdown.
     """
     p = data["panels"]
+    g = p["gravity"]
+    at_g0 = ", ".join(f"{_NAMES[c]} {100 * (float(g.ratio(c)[list(g.values).index(1.0)]) - 1):+.2f} %" for c in CASES) \
+        if 1.0 in list(g.values) else ""
     return (f"**Where the linear y/x stays within {BAND:.0%} of the fuller model's**: the ratio linear/fuller of "
             f"y/(x − x₁) at 36 for the report's three unit cases (scaled by δ), for {data['rocket']} "
             f"(K = {data['K']:.3g}, J = {data['J']:.3g}, τ₁ = {data['tau1']:.3g}) with the report's assumptions, "
             "one factor at a time moved outwards (docs/full_model.md). The band is shaded; a dotted line marks "
             f"where a case leaves it. Burn length: {_where(p['burn_length'])} yaw cycles; drag: "
-            f"{_where(p['drag'])}; gravity (level launch): {_where(p['gravity'])}; disturbance size: "
-            f"{_where(p['size'])}.")
+            f"{_where(p['drag'])}; gravity ({g.flies}): {_where(g)}"
+            + (f" (at g₀: {at_g0})" if at_g0 else "") + f"; disturbance size: {_where(p['size'])}.")
 
 
 def band_figure(data: dict):
