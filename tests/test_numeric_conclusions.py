@@ -5,7 +5,7 @@ from importlib.resources import files
 
 import pytest
 
-from rocket_sym.numeric.conclusions import (CLAIMS, FACTORS, NEGLIGIBLE, STRONG, Series, sweep_errors,
+from rocket_sym.numeric.conclusions import (CLAIMS, FACTORS, INFLUENCE, RULE, Series, step_effect, sweep_errors,
                                             verdict)
 from rocket_sym.numeric.parameters import rocket_parameters
 from rocket_sym.numeric.rocket import load_rocket
@@ -31,18 +31,27 @@ def test_a_claim_of_direction_holds_fails_or_holds_only_where_from_the_numbers()
     assert verdict(CLAIM["2_low_stability"], [Series("a", "cross_flow", S, rising)]).word == "holds"
 
 
-def test_a_change_below_the_negligible_threshold_is_not_for_the_claim():
-    tiny = (10.0, 10.0 * (1 - NEGLIGIBLE / 2), 10.0 * (1 - NEGLIGIBLE))
-    assert verdict(CLAIM["2_inertia"], [Series("a", "gust", S, tiny)]).word == "fails"
-
-
-def test_no_strong_influence_fails_on_a_strong_influence():
-    c = CLAIM["2_thrust_to_mass"]
-    weak = tuple(10.0 * s ** (STRONG / 2) for s in S)
-    strong = tuple(10.0 * s ** (2 * STRONG) for s in S)
-    assert verdict(c, [Series("a", "gust", S, weak)]).word == "holds"
-    assert verdict(c, [Series("a", "gust", S, strong)]).word == "fails"
-    assert verdict(c, []).word == "not tested"
+def test_one_threshold_for_both_kinds_of_claim_and_the_rule_fails_both_ways():
+    """Found by review: a claim of direction counted a 0.1 % change for it while "no strong influence" allowed
+    an elasticity of 0.5 (-42 % to +61 % over a sweep).  Now one threshold on |Δ ln E| serves both: every step
+    is for exactly one of "falls", "rises" and "no influence"."""
+    below, above = math.exp(0.9 * INFLUENCE), math.exp(1.1 * INFLUENCE)
+    small = (10.0, 10.0 / below, 10.0 / below**2)  # falls by 0.9 % a step: no influence
+    large = (10.0, 10.0 / above, 10.0 / above**2)  # falls by 1.1 % a step: an influence
+    fall, rise, none_ = CLAIM["2_inertia"], CLAIM["2_low_stability"], CLAIM["2_thrust_to_mass"]
+    # A small change fails the claim of direction and holds "no strong influence" ...
+    assert verdict(fall, [Series("a", "gust", S, small)]).word == "fails"
+    assert verdict(none_, [Series("a", "gust", S, small)]).word == "holds"
+    # ... a change just beyond the threshold does the opposite: the rule fails both ways, at one threshold.
+    assert verdict(fall, [Series("a", "gust", S, large)]).word == "holds"
+    assert verdict(none_, [Series("a", "gust", S, large)]).word == "fails"
+    assert verdict(rise, [Series("a", "gust", S, large)]).word == "fails"
+    assert verdict(none_, []).word == "not tested"
+    for e1 in (10.0 / above, 10.0 / below, 10.0, 10.0 * below, 10.0 * above, 0.0):
+        assert sum(verdict(c, [Series("a", "gust", (1.0, 2.0), (10.0, e1))]).word == "holds"
+                   for c in (fall, rise, none_)) == 1  # exactly one of the three
+    assert [step_effect(10.0, e) for e in (10.0 / above, 10.0 * below, 10.0 * above)] == [-1, 0, 1]
+    assert f"{INFLUENCE:.0%}" in RULE and "one threshold for both kinds of claim" in RULE
 
 
 def test_the_unswept_point_is_validates_fuller_value():

@@ -21,11 +21,13 @@ the gust (43) recomputed with the swept rocket's λ and τ₁ (the flow angle θ
 speed v and length G fixed); the yaw rate at firing, the file's or :data:`REFERENCE_YAW_RATE`.
 
 **The rule** (:func:`verdict`).  A sweep of one source on one rocket is a *series* E(s₀) ... E(s₄); each
-step s_i → s_{i+1} is *for* the claim or not:
+step s_i → s_{i+1} *shows an influence* of the factor when the error changes by more than
+:data:`INFLUENCE`, |Δ ln E| > 0.01 (one threshold on one scale for both kinds of claim, so that every step
+is exactly one of: the error falls, it rises, or no influence):
 
-* a claim that a change of the factor reduces the error: the step is for it when E changes in the
-  claimed direction by more than :data:`NEGLIGIBLE` (relative);
-* "no strong influence": the step is for it when the elasticity |Δ ln E / Δ ln s| ≤ :data:`STRONG`.
+* a claim that a change of the factor reduces the error: the step is for it when it shows an influence in
+  the claimed direction;
+* "no strong influence": the step is for it when it shows none.
 
 The claim **holds** when every step of every series is for it, **fails** when none is, and otherwise
 **holds only where** it is: the (source, rocket) series for it over the whole sweep, and for the others
@@ -51,15 +53,21 @@ from rocket_sym.numeric.full import PARAMETER_NAMES
 from rocket_sym.numeric.validation import fly_to_range
 
 __all__ = ["Factor", "FACTORS", "Claim", "CLAIMS", "Series", "Verdict", "verdict", "sweep_errors",
-           "conclusions_table", "example_rockets", "NEGLIGIBLE", "STRONG", "REFERENCE_YAW_RATE", "OTHER_SOURCES"]
+           "conclusions_table", "example_rockets", "INFLUENCE", "RULE", "step_effect", "REFERENCE_YAW_RATE",
+           "OTHER_SOURCES"]
 
-NEGLIGIBLE = 1e-3
-"""A step changes the error "in the claimed direction" only when it does so by more than 0.1 % (relative)."""
+INFLUENCE = 0.01
+"""A step of a sweep shows an influence of the factor when the error changes by more than 1 %,
+|Δ ln E| > 0.01: over the four steps of a sweep about 4 %, below the 5 % within which ``validate`` calls the
+linear theory right.  The same threshold serves both kinds of claim (before this version a claim of direction
+counted a change of 0.1 % for it while "no strong influence" tolerated an elasticity of 0.5, −42 % to +61 %
+over a sweep of four: the review found the rule lopsided)."""
 
-STRONG = 0.5
-"""An influence is "strong" when the error changes by more than half the relative change of the factor,
-|Δ ln E / Δ ln s| > 0.5 (for scale, the static stability's own elasticity on the off-axis error of the
-linear theory is about 0.5 to 1 over the report's range of τ₁)."""
+RULE = (f"a step of a sweep shows an influence when the error changes by more than {INFLUENCE:.0%} "
+        f"(|Δ ln E| > {INFLUENCE:g}), one threshold for both kinds of claim; a claim of direction is for a step "
+        "with an influence in the claimed direction, 'no strong influence' for a step without one; the claim holds "
+        "when every step is for it, fails when none is, and otherwise holds only where it is")
+"""The rule in words, as the claims table states it."""
 
 REFERENCE_YAW_RATE = 0.1
 """rad/s, the yaw rate at firing when the rocket file gives none (the error is linear in it to first
@@ -190,17 +198,39 @@ class Verdict:
                 "series": [s.to_dict() for s in self.series]}
 
 
-def _step_for(claim: Claim, s0, s1, e0, e1) -> bool:
-    if claim.direction == 0:
-        if s0 <= 0 or e0 <= 0 or e1 <= 0:
-            return False
-        return abs(math.log(e1 / e0) / math.log(s1 / s0)) <= STRONG
-    change = (e1 - e0) / e0 if e0 else math.inf
-    return change < -NEGLIGIBLE if claim.direction < 0 else change > NEGLIGIBLE
+def step_effect(e0: float, e1: float) -> int:
+    """The effect of one step of a sweep on the error: −1 falls, +1 rises (by more than :data:`INFLUENCE`),
+    0 no influence.
+
+    Parameters
+    ----------
+    e0, e1 : float
+        The error (>= 0) before and after the step.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> step_effect(10.0, 9.8), step_effect(10.0, 9.95), step_effect(10.0, 10.2)
+    (-1, 0, 1)
+    """
+    if e0 == e1:
+        return 0
+    if e0 <= 0 or e1 <= 0:
+        return 1 if e1 > e0 else -1
+    change = math.log(e1 / e0)
+    return 0 if abs(change) <= INFLUENCE else (1 if change > 0 else -1)
+
+
+def _step_for(claim: Claim, e0, e1) -> bool:
+    effect = step_effect(e0, e1)
+    return effect == claim.direction
 
 
 def verdict(claim: Claim, series) -> Verdict:
-    """The verdict of :data:`NEGLIGIBLE`/:data:`STRONG`'s rule (module docstring) on the numbers.
+    """The verdict of the rule (:data:`RULE`, :data:`INFLUENCE`; module docstring) on the numbers.
 
     Parameters
     ----------
@@ -214,8 +244,7 @@ def verdict(claim: Claim, series) -> Verdict:
     """
     steps, n_for, n = {}, 0, 0
     for s in series:
-        ok = [_step_for(claim, s.values[i], s.values[i + 1], s.mils[i], s.mils[i + 1])
-              for i in range(len(s.values) - 1)]
+        ok = [_step_for(claim, s.mils[i], s.mils[i + 1]) for i in range(len(s.values) - 1)]
         steps[(s.source, s.rocket)] = (s, ok)
         n_for, n = n_for + sum(ok), n + len(ok)
     if n == 0:
@@ -420,6 +449,4 @@ def conclusions_table(rockets=None) -> dict:
                          "direction": c.direction, **verdict(c, series).to_dict()}
     return {"claims": claims, "factors": {k: {"label": f.label, "values": list(f.values)} for k, f in FACTORS.items()},
             "rockets": list(rockets), "skipped": skipped,
-            "rule": (f"a step of a sweep is for a claim of direction when the error changes that way by more than "
-                     f"{NEGLIGIBLE:.1%}, for 'no strong influence' when |Δ ln E/Δ ln s| ≤ {STRONG:g}; the claim "
-                     "holds when every step is for it, fails when none is, and otherwise holds only where it is")}
+            "rule": RULE, "influence_threshold": INFLUENCE}
