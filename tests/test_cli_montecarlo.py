@@ -104,3 +104,21 @@ def test_runs_on_every_example(name, capsys):
                  "--format", "json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["dispersion_mils"] > 0 and abs(doc["dispersion_mils"] / doc["linear_budget_mils"] - 1) < 0.2
+
+
+def test_the_fuller_models_mean_shift_is_explained_by_what_it_flies_differently(capsys):
+    """Found by review: the fuller model's vertical mean, -4.8 mils from the budget's, was blamed on the
+    second-order α_A term (which moves the linear model's mean by 0.04 mils).  Most of it is the cross flow,
+    flown by the fuller model as the impulse (40) where the budget takes the windowed flow: the note says so
+    with the numbers, and the two parts add up to the shift."""
+    import re
+
+    doc = _json(capsys, "--model", "full", "--samples", "200", "--sobol-samples", "0")
+    note = next(w for w in doc["warnings"] if "mean deviation" in w)
+    assert "second-order effect (e.g. α_A" not in note
+    shift = doc["mean_deviation_mils"]["vertical"] - doc["linear_budget"]["mean_deviation_mils"]["vertical"]
+    numbers = re.search(r"by ([-+][\d.]+) mils .*cross_flow_deviation_window\): ([-+][\d.]+) mils of it; the rest, "
+                        r"([-+][\d.]+) mils", note)
+    total, flow, rest = (float(g) for g in numbers.groups())
+    assert total == pytest.approx(shift, abs=0.01) and flow + rest == pytest.approx(total, abs=0.01)
+    assert flow == pytest.approx(-5.11, abs=0.01) and abs(rest) < 1.0  # the flow's model, not α_A, moves it

@@ -186,6 +186,25 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     return doc, result
 
 
+def _impulse_limit_shift(model, errors: dict):
+    """The mean's shift (u, w mils) when the cross flow is flown as its impulse (40) instead of as it acts.
+
+    The budget's mean takes the windowed cross-flow deviation (``assess``'s total); the fuller model has no
+    wind and flies the short-window impulse −(40): the difference of the linear theory's two values, in the
+    cross flow's fixed direction (none when it is uniform in roll, a ring, or there is no cross flow), signed
+    as the budget signs the window (against the flow: negative; the impulse is the window's short limit, so
+    it deviates the same way).  Returns ``(shift, (impulse_mils, window_mils))``.
+    """
+    direction = model.directions.get("cross_flow")
+    if direction is None or "cross_flow_deviation_window" not in errors or "cross_flow_deviation" not in errors:
+        return np.zeros(2), (0.0, 0.0)
+    window = errors["cross_flow_deviation_window"]
+    sign = -1.0 if str(window.inputs.get("direction", "")).startswith("against") else 1.0
+    impulse = errors["cross_flow_deviation"].mils
+    return (sign * (impulse - window.mils) * np.array([math.sin(direction), math.cos(direction)]),
+            (impulse, window.mils))
+
+
 def _planes(vector) -> dict:
     return {plane: float(v) for plane, v in zip(PLANES, vector)}
 
@@ -243,11 +262,26 @@ def _document(rocket, result, errors: dict, warnings: list, backend: str, worker
                      "(second-order terms of the inputs' effects)")
     shift = result.mean - budget.mean
     error_of_mean = sigma / math.sqrt(n)
-    for plane, d, e in zip(PLANES, shift, error_of_mean):
-        if abs(d) > 4 * e and abs(d) > 1e-9:
+    swap = _impulse_limit_shift(result.plan.model, errors) if result.plan.model.kind == "full" else None
+    for i, (plane, d, e) in enumerate(zip(PLANES, shift, error_of_mean)):
+        if not (abs(d) > 4 * e and abs(d) > 1e-9):
+            continue
+        if swap is None:
             notes.append(f"the {plane} mean deviation differs from the linear budget's by {d:+.3g} mils, beyond "
                          f"its sampling error ({e:.2g} mils): a second-order effect (e.g. α_A ∝ W′/(ρ_a V_A²) "
                          "of (32) is not linear in the variations; its mean grows with their variance)")
+            continue
+        moved, (impulse, window) = float(swap[0][i]), swap[1]
+        flow = (f"the fuller model flies the cross flow as its equivalent initial yaw rate (40), the impulse limit "
+                f"({impulse:.3g} mils by the linear theory, cross_flow_deviation), where the budget takes the flow as "
+                f"it acts ({window:.3g} mils, cross_flow_deviation_window): {moved:+.3g} mils of it; "
+                if moved else "")
+        notes.append(f"the fuller model's {plane} mean deviation, {result.mean[i]:+.4g} mils, differs from the linear "
+                     f"budget's {budget.mean[i]:+.4g} mils by {d:+.3g} mils (sampling error {e:.2g} mils), because "
+                     f"their assumptions differ: {flow}the {'rest' if moved else 'whole'}, {d - moved:+.3g} mils, is "
+                     "what the fuller model adds to the report's (drag, pitch damping, burnout, the falling mass, "
+                     "Mach tables, exact angles; rocket-sym validate gives each source's) and the inputs' "
+                     "second-order effects")
     fractions = {p: result.fraction_inside(p) for p in (0.5, 0.95)}
     if abs(fractions[0.95] - 0.95) > 0.01:
         notes.append(f"{fractions[0.95]:.1%} of the samples lie inside the normal 95 % ellipse: the dispersion "
