@@ -204,3 +204,26 @@ def test_altitude_in_place_of_the_density(tmp_path):
     model, notes = full_model_of(rocket)
     assert model.a_s == pytest.approx(math.sqrt(1.4 * 287.05287 * 230))
     assert any("air temperature 230 K given" in n for n in notes)
+
+
+def test_the_mach_crossings_bisection_fallback_closes_a_bracket_regula_falsi_shrinks_from_one_side(monkeypatch):
+    """_to_mach bisects after MACH_ITERATIONS of regula falsi (found by review to have no fast test).  Here the
+    Mach number rises 1e60 times faster past the point than before it: the Illinois halving of the far end's
+    value needs some 200 iterations to balance it, so without the fallback the 104 iterations run out."""
+    import numpy as np
+
+    import rocket_sym.numeric.full as full
+
+    def mach(t):
+        return 1.0 + np.where(t < 0.3, t - 0.3, 1e60 * (t - 0.3))
+
+    def run(params, omega, tc, zc, dt, record=None):  # the state's speed is a_s Ma (a_s = 1 here)
+        z = np.zeros((7, np.size(dt)))
+        z[2] = mach(np.asarray(dt, float))
+        return z
+
+    monkeypatch.setattr(full, "_run", run)
+    start = np.zeros((7, 1))
+    start[2] = mach(np.zeros(1))
+    dt, z = full._to_mach({}, None, np.zeros(1), start, np.ones(1), mach(np.ones(1)), np.ones(1), np.ones(1))
+    assert abs(float(dt[0]) - 0.3) < 1e-12 and abs(float(z[2, 0]) - 1.0) <= full.MACH_TOLERANCE
