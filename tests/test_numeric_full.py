@@ -169,6 +169,9 @@ def test_full_trajectory_api_and_command(tmp_path):
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
     assert data["final_y_over_x"] == pytest.approx(float(flight.y[0]) / 700.0, rel=1e-12)
+    # The Mach column (added after review): the speed over the speed of sound at launch, 333.46 m/s here.
+    assert data["mach"][0] == pytest.approx(231.5 / 333.46, rel=1e-4)
+    assert data["mach"] == pytest.approx([s / 333.4636 for s in data["speed"]], rel=1e-5)
     bad = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
                           "--range", "700", "--time", "2"], capture_output=True, text=True)
     assert bad.returncode == 2 and "not both" in bad.stderr

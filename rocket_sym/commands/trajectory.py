@@ -148,29 +148,33 @@ def render(result: Trajectory, fmt: str, parameters: dict | None = None) -> str:
     raise InputError(f"--format must be csv or json, got {fmt!r}")
 
 
-FULL_KEYS = ("t", "x", "y", "theta", "alpha", "speed", "m", "y_over_x")
+FULL_KEYS = ("t", "x", "y", "theta", "alpha", "speed", "m", "y_over_x", "mach")
 """``--model full``: the quantities at every integration step, SI (s, m, rad, m/s, kg), in output order;
-``y_over_x`` is y/x from the launch point."""
+``y_over_x`` is y/x from the launch point, ``mach`` the speed over the speed of sound at launch (the one the
+Mach tables are read with)."""
 
 
 def full_rows(args) -> dict:
     """``--model full``: the rocket's flight in the fuller model, as columns of :data:`FULL_KEYS`."""
     import numpy as np
 
-    from rocket_sym.numeric.full_rocket import full_trajectory
+    from rocket_sym.numeric.full_rocket import full_model_of, full_trajectory
+    from rocket_sym.numeric.rocket import load_rocket
 
     if args.rocket is None:
         raise InputError("--model full needs the rocket file: rocket-sym trajectory --model full ROCKET.toml")
     for name in ("K", "J", "B", "tau1"):
         if getattr(args, name, None) is not None:
             raise InputError(f"--{name} is a parameter of the linear model; --model full takes ROCKET.toml")
-    flight = full_trajectory(args.rocket, args.theta1, args.thetadot1, range=args.range_m, time=args.time_s)
+    rocket = load_rocket(args.rocket)
+    model, _ = full_model_of(rocket)
+    flight = full_trajectory(rocket, args.theta1, args.thetadot1, range=args.range_m, time=args.time_s, model=model)
     s = flight.steps
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = np.where(s["x"] > 0, s["y"] / s["x"], 0.0)
     return {"t": s["t"], "x": s["x"], "y": s["y"], "theta": s["theta"],
             "alpha": s["theta"] - np.arctan(s["vy"] / s["vx"]), "speed": np.hypot(s["vx"], s["vy"]), "m": s["m"],
-            "y_over_x": ratio}
+            "y_over_x": ratio, "mach": np.hypot(s["vx"], s["vy"]) / model.a_s}
 
 
 def render_full(columns: dict, fmt: str) -> str:
