@@ -18,7 +18,7 @@ import pytest
 
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.full import FullModel, integrate
-from rocket_sym.numeric.full_range import NEWTON_TOLERANCE, ROUNDING_FLOOR, to_range
+from rocket_sym.numeric.full_range import FOUND, NEWTON_TOLERANCE, ROUNDING_FLOOR, to_range
 from rocket_sym.numeric.input_limits import MAX_PROPELLANT_FRACTION
 from rocket_sym.numeric.rocket import rocket_from_dict
 
@@ -58,7 +58,9 @@ def test_newton_stopped_by_the_integrators_rounding_ends_at_its_accuracy():
     value = 1261.7832839816576
     assert 1.6e-8 > NEWTON_TOLERANCE * value  # the old rule could never be met here
     start = np.zeros((7, 2))
-    dt, z = to_range(_rounding(value), {}, None, np.zeros(2), start, value, np.array([20.0, 20.0]), reached=True)
+    dt, z, status = to_range(_rounding(value), {}, None, np.zeros(2), start, value, np.array([20.0, 20.0]),
+                             reached=True)
+    assert np.all(status == FOUND)
     assert np.all(np.abs(z[0] - value) <= ROUNDING_FLOOR * value)
     assert np.allclose(dt, value / 100.0, rtol=1e-12)
 
@@ -79,3 +81,23 @@ def test_a_flight_that_never_reaches_the_range_names_what_slows_it():
     # The same rocket in a dive gets there.
     flight = integrate(_climb().with_changes(delta=math.pi / 6), speed=100.0, end=("range", 6000.0))
     assert abs(float(flight.x[0]) - 6000.0) <= NEWTON_TOLERANCE * 6000.0
+
+
+def test_a_mach_segment_carried_past_its_points_does_not_stop_the_flight():
+    """Found with `montecarlo examples/generic-mach.toml --model full --samples 300`, which died on main with
+    "the end at x = 1262.13 m was not found in 12 iterations": a thrust piece flown whole on the Mach
+    1.1-1.3 segment's line (C_Mα falling 4 per Mach) carried to Mach 5 tumbles, and its finite but wild end
+    misplaced the crossing and the end.  A tumbling end now counts as run away (the trial is shortened to one
+    that ends past the segment), so the crossing is found first; the same sample on main failed."""
+    from rocket_sym.numeric.full_rocket import full_model_of
+    from rocket_sym.numeric.rocket import load_rocket
+
+    rocket = load_rocket(files("rocket_sym.data") / "generic-mach.toml")
+    model, _ = full_model_of(rocket)
+    fast = model.with_changes(T=1.6 * model.T, eta=model.eta / 1.6, I=0.8 * model.I, kappa_I=0.8 * model.kappa_I)
+    flight = integrate(fast, rocket.launch.speed, 0.0, 0.5, end=("range", 1262.0))
+    assert abs(float(flight.x[0]) - 1262.0) <= 1e-9 * 1262.0 and 5.3 < float(flight.mach_max[0]) < 5.5
+    # Beside its neighbours (a heavier rocket, a smaller thrust), which flew before too: y grows with T/M.
+    slower = integrate(fast.with_changes(T=1.4 * model.T, eta=model.eta / 1.4), rocket.launch.speed, 0.0, 0.5,
+                       end=("range", 1262.0))
+    assert float(slower.y[0]) < float(flight.y[0])

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from rocket_sym.errors import InputError
-from rocket_sym.numeric.full_range import NEWTON_TOLERANCE, RANGE_TIME_FACTOR, to_range
+from rocket_sym.numeric.full_range import FOUND, NEWTON_TOLERANCE, RANGE_TIME_FACTOR, ran_away, refuse, to_range
 
 __all__ = ["FullModel", "FullFlight", "integrate", "STANDARD_GRAVITY", "PARAMETER_NAMES", "NEWTON_TOLERANCE"]
 
@@ -423,15 +423,36 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
                           "iterations")
 
 
+def _cross(params, omega, tc, zc, dt, z_end, table, segment, a_s):
+    """End the piece where Ma reaches the point of the table beyond which its end lies (no step on a kink).
+
+    Returns
+    -------
+    dt, z_end, crossing, step
+        The ends (changed where ``crossing``) and the segment's step there (+1 up, −1 down).
+    """
+    mach_end = np.hypot(z_end[2], z_end[3]) / a_s
+    low, high = table.bounds(segment)
+    up, down = mach_end > high + MACH_TOLERANCE, mach_end < low - MACH_TOLERANCE
+    crossing = up | down
+    if crossing.any():
+        dt, z_end = dt.copy(), z_end.copy()
+        dt[crossing], z_end[:, crossing] = _to_mach(
+            _subset(params, crossing), omega[crossing], tc[crossing], zc[:, crossing], dt[crossing],
+            mach_end[crossing], np.where(up, high, low)[crossing], a_s[crossing])
+    return dt, z_end, crossing, np.where(up, 1, -1)
+
+
 def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
     """Shorten the trial run of a piece where the segment's line, carried far past its points, blew it up.
 
     A piece is first flown whole with its segment's coefficients; a fast flight can go so far past the
-    segment that the extrapolated line makes the rocket unstable and the state overflows.  For those cases a
+    segment that the extrapolated line makes the rocket unstable and the state overflows or tumbles
+    (:func:`~rocket_sym.numeric.full_range.ran_away`).  For those cases a
     shorter run that still ends past a point of the table is found (halving, then bisection between a run
     inside the segment and one that overflowed), so that the crossing is located as usual.
     """
-    bad = ~np.all(np.isfinite(z_end), axis=0)
+    bad = ran_away(z_end)  # overflowed, or tumbling (a finite but wild end would misplace the crossing)
     if not bad.any():
         return dt, z_end
     dt, z_end = dt.copy(), z_end.copy()
@@ -442,7 +463,7 @@ def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
         for _ in range(60):
             trial = nan / 2 if ok == 0.0 and nan > dt[i] * 2.0 ** -20 else (ok + nan) / 2
             z = _run(one, omega[i:i + 1], tc[i:i + 1], zc[:, i:i + 1], np.array([trial]))
-            if not np.all(np.isfinite(z)):
+            if ran_away(z).any():
                 nan = trial
                 continue
             mach = float(np.hypot(z[2, 0], z[3, 0]) / a_s[i])
@@ -451,9 +472,10 @@ def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
                 break
             ok = trial
         else:
-            raise ArithmeticError(f"a fuller flight diverged inside the Mach table's segment {low[i]:.6g} to "
-                                  f"{high[i]:.6g} (speed {float(np.hypot(zc[2, i], zc[3, i])):.6g} m/s at "
-                                  f"{float(tc[i]):.6g} s)")
+            raise InputError(f"the fuller flight runs away (overflow or tumbling) inside the Mach table's segment "
+                             f"{low[i]:.6g} to {high[i]:.6g} (speed {float(np.hypot(zc[2, i], zc[3, i])):.6g} m/s at "
+                             f"{float(tc[i]):.6g} s): full_model.mach_table's C_Mα there or full_model.pitch_damping "
+                             "does not hold the yaw")
     return dt, z_end
 
 
@@ -539,22 +561,18 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
                     dt, z_end = _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment[idx],
                                                     a_s[idx])
                 reach = (z_end[0] >= value) if kind == "range" else np.zeros(idx.size, bool)
+            status = np.full(idx.size, FOUND)
             if reach.any():  # the flight reaches x = value in this piece
-                dt[reach], z_end[:, reach] = to_range(_run, _subset(params, reach), omega[reach], tc[reach],
-                                                      zc[:, reach], value, dt[reach], reached=not last)
+                dt[reach], z_end[:, reach], status[reach] = to_range(
+                    _run, _subset(params, reach), omega[reach], tc[reach], zc[:, reach], value, dt[reach],
+                    reached=not last)
             crossing = np.zeros(idx.size, bool)
-            if table is not None:
-                mach_end = np.hypot(z_end[2], z_end[3]) / a_s[idx]
-                low, high = table.bounds(segment[idx])
-                up, down = mach_end > high + MACH_TOLERANCE, mach_end < low - MACH_TOLERANCE
-                crossing = up | down
-                if crossing.any():  # end the piece where Ma reaches the table's point: no step on a kink
-                    boundary = np.where(up, high, low)[crossing]
-                    dt[crossing], z_end[:, crossing] = _to_mach(
-                        _subset(params, crossing), omega[crossing], tc[crossing], zc[:, crossing], dt[crossing],
-                        mach_end[crossing], boundary, a_s[idx][crossing])
-                    segment[idx[crossing]] += np.where(up, 1, -1)[crossing]
-                    reach &= ~crossing
+            if table is not None:  # a crossing before the end: the piece ends there (no step on a kink)
+                dt, z_end, crossing, step = _cross(params, omega, tc, zc, dt, z_end, table, segment[idx], a_s[idx])
+                segment[idx[crossing]] += step[crossing]
+                reach &= ~crossing
+            for k in np.flatnonzero(reach & (status != FOUND))[:1]:  # cannot reach X (no crossing ends it first)
+                refuse(params, int(k), float(tc[k] + dt[k]), z_end[:, k], value, int(status[k]))
             if record and idx[0] == 0:
                 _run(_subset(params, slice(0, 1)), omega[:1], tc[:1], zc[:, :1], dt[:1], trace)
             z[:, idx] = z_end
