@@ -67,6 +67,15 @@ def ran_away(z) -> np.ndarray:
     """Where a state (7 x n) has run away: not finite, or tumbling (|α| = |θ − atan2(ẏ, ẋ)| > π/2, the body
     across its path, beyond any model here).
 
+    Parameters
+    ----------
+    z : numpy.ndarray
+        States (7 x n: x, y, ẋ, ẏ, θ, q, m).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+
     Examples
     --------
     >>> ran_away(np.array([[0.0, 0.0], [0, 0], [100, 100], [0, 0], [0.1, 2.0], [0, 0], [1, 1]])).tolist()
