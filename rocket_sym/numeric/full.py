@@ -12,7 +12,9 @@ with its own T₀ + T₁ t and μ₀ + μ₁ t, so no step straddles a kink or t
 scaled per piece, τ = 1 + ω_s t, by a bound ω_s of the yaw frequency (λ of (5) at the smallest inertia, the
 speed bounded by all the impulse so far on the lightest mass), so the generator's step rule (4 steps per
 radian) serves any rocket.  A flight to a range X ends in the piece where x passes X: the time to X from the
-piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``.
+piece's start is found by Newton's method on x(Δt) (ẋ is the derivative), to ``NEWTON_TOLERANCE``, safeguarded
+by bisection (:mod:`rocket_sym.numeric.full_range`); a flight that does not arrive within
+``RANGE_TIME_FACTOR`` X/V₁ is refused, naming what slows it.
 
 **Mach tables.** A coefficient given as a table of the Mach number Ma = V/a_s is piecewise linear in Ma:
 on one segment of the table it is C₀ + (dC/dMa) Ma, and the generated system takes C₀ and dC/dMa as
@@ -40,6 +42,7 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from rocket_sym.errors import InputError
+from rocket_sym.numeric.full_range import FOUND, NEWTON_TOLERANCE, RANGE_TIME_FACTOR, ran_away, refuse, to_range
 
 __all__ = ["FullModel", "FullFlight", "integrate", "STANDARD_GRAVITY", "PARAMETER_NAMES", "NEWTON_TOLERANCE"]
 
@@ -77,7 +80,7 @@ class FullModel:
     g : float
         Gravity, m/s² (0: none).
     delta : float
-        Dive angle below the horizon at launch, rad; the yaw plane is vertical, y up.
+        Dive angle below the horizon at launch, rad (negative: a climb); the yaw plane is vertical, y up.
     a_s : float
         Speed of sound, m/s (the Mach number V/a_s of the tables; from the atmosphere at launch,
         :mod:`rocket_sym.numeric.atmosphere`).
@@ -262,9 +265,6 @@ _GENERATOR_STATES = ("downrange", "y", "vx", "vy", "theta", "q", "m")
 _GENERATOR_CONSTANTS = ("rho_a", "A", "D", "L", "epsilon", "C_N_alpha", "C_M_alpha", "C_D", "a_s", "C_M_q", "M", "I",
                         "kappa_I", "eta", "r_e", "g", "delta", "s_m")
 _COEFFICIENTS = (("C_N_alpha", "dC_N_dMa"), ("C_M_alpha", "dC_M_dMa"), ("C_D", "dC_D_dMa"))
-NEWTON_TOLERANCE = 1e-11
-"""Relative tolerance on the range at the end of a flight to a range (Newton on the last piece's time)."""
-NEWTON_ITERATIONS = 12
 MACH_TOLERANCE = 1e-12
 """Tolerance on the Mach number where a flight crosses a point of a Mach table (the piece ends there)."""
 MACH_ITERATIONS = 40
@@ -384,19 +384,6 @@ def _subset(params, mask):
     return {k: v[mask] for k, v in params.items()}
 
 
-def _to_range(params, omega, tc, zc, value, limit):
-    """Newton on the time from tc to x = ``value`` (ẋ is the derivative), at most ``limit``: (dt, state)."""
-    dt = np.maximum((value - zc[0]) / zc[2], 0.0)
-    for _ in range(NEWTON_ITERATIONS):
-        dt = np.minimum(dt, limit)
-        z_try = _run(params, omega, tc, zc, dt)
-        miss = z_try[0] - value
-        if np.all(np.abs(miss) <= NEWTON_TOLERANCE * value):
-            return dt, z_try
-        dt = dt - miss / z_try[2]
-    raise ArithmeticError(f"the end at x = {value} m was not found in {NEWTON_ITERATIONS} iterations")
-
-
 def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
     """The time from tc where the Mach number V/a_s reaches ``boundary`` within (0, dt_end): (dt, state).
 
@@ -437,15 +424,36 @@ def _to_mach(params, omega, tc, zc, dt_end, mach_end, boundary, a_s):
                           "iterations")
 
 
+def _cross(params, omega, tc, zc, dt, z_end, table, segment, a_s):
+    """End the piece where Ma reaches the point of the table beyond which its end lies (no step on a kink).
+
+    Returns
+    -------
+    dt, z_end, crossing, step
+        The ends (changed where ``crossing``) and the segment's step there (+1 up, −1 down).
+    """
+    mach_end = np.hypot(z_end[2], z_end[3]) / a_s
+    low, high = table.bounds(segment)
+    up, down = mach_end > high + MACH_TOLERANCE, mach_end < low - MACH_TOLERANCE
+    crossing = up | down
+    if crossing.any():
+        dt, z_end = dt.copy(), z_end.copy()
+        dt[crossing], z_end[:, crossing] = _to_mach(
+            _subset(params, crossing), omega[crossing], tc[crossing], zc[:, crossing], dt[crossing],
+            mach_end[crossing], np.where(up, high, low)[crossing], a_s[crossing])
+    return dt, z_end, crossing, np.where(up, 1, -1)
+
+
 def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
     """Shorten the trial run of a piece where the segment's line, carried far past its points, blew it up.
 
     A piece is first flown whole with its segment's coefficients; a fast flight can go so far past the
-    segment that the extrapolated line makes the rocket unstable and the state overflows.  For those cases a
+    segment that the extrapolated line makes the rocket unstable and the state overflows or tumbles
+    (:func:`~rocket_sym.numeric.full_range.ran_away`).  For those cases a
     shorter run that still ends past a point of the table is found (halving, then bisection between a run
     inside the segment and one that overflowed), so that the crossing is located as usual.
     """
-    bad = ~np.all(np.isfinite(z_end), axis=0)
+    bad = ran_away(z_end)  # overflowed, or tumbling (a finite but wild end would misplace the crossing)
     if not bad.any():
         return dt, z_end
     dt, z_end = dt.copy(), z_end.copy()
@@ -456,7 +464,7 @@ def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
         for _ in range(60):
             trial = nan / 2 if ok == 0.0 and nan > dt[i] * 2.0 ** -20 else (ok + nan) / 2
             z = _run(one, omega[i:i + 1], tc[i:i + 1], zc[:, i:i + 1], np.array([trial]))
-            if not np.all(np.isfinite(z)):
+            if ran_away(z).any():
                 nan = trial
                 continue
             mach = float(np.hypot(z[2, 0], z[3, 0]) / a_s[i])
@@ -465,9 +473,10 @@ def _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment, a_s):
                 break
             ok = trial
         else:
-            raise ArithmeticError(f"a fuller flight diverged inside the Mach table's segment {low[i]:.6g} to "
-                                  f"{high[i]:.6g} (speed {float(np.hypot(zc[2, i], zc[3, i])):.6g} m/s at "
-                                  f"{float(tc[i]):.6g} s)")
+            raise InputError(f"the fuller flight runs away (overflow or tumbling) inside the Mach table's segment "
+                             f"{low[i]:.6g} to {high[i]:.6g} (speed {float(np.hypot(zc[2, i], zc[3, i])):.6g} m/s at "
+                             f"{float(tc[i]):.6g} s): full_model.mach_table's C_Mα there or full_model.pitch_damping "
+                             "does not hold the yaw")
     return dt, z_end
 
 
@@ -531,6 +540,7 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
     mach_range = [mach.copy(), mach.copy()]
     breaks = [b for b in model.breakpoints() if kind == "range" or b < value]
     pieces = list(zip([0.0] + breaks, breaks + [value if kind == "time" else math.inf]))
+    t_limit = RANGE_TIME_FACTOR * value / float(np.min(speed))
     for t0, t1 in pieces:
         last = not math.isfinite(t1)
         omega_piece = _omega(model, wave, v_launch, m_min, t1 if not last else t0 + 60.0)
@@ -543,7 +553,7 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
             omega = np.full(idx.size, omega_piece)
             zc, tc = z[:, idx], t_now[idx]
             if last:
-                dt, z_end = np.full(idx.size, math.inf), np.empty_like(zc)
+                dt, z_end = np.maximum(t_limit - tc, 0.0), np.empty_like(zc)
                 reach = np.ones(idx.size, bool)
             else:
                 dt = t1 - tc
@@ -552,22 +562,18 @@ def integrate(model: FullModel, speed, theta1=0.0, thetadot1=0.0, end=("range", 
                     dt, z_end = _shorten_past_table(params, omega, tc, zc, dt, z_end, table, segment[idx],
                                                     a_s[idx])
                 reach = (z_end[0] >= value) if kind == "range" else np.zeros(idx.size, bool)
+            status = np.full(idx.size, FOUND)
             if reach.any():  # the flight reaches x = value in this piece
-                dt[reach], z_end[:, reach] = _to_range(_subset(params, reach), omega[reach], tc[reach],
-                                                       zc[:, reach], value, dt[reach])
+                dt[reach], z_end[:, reach], status[reach] = to_range(
+                    _run, _subset(params, reach), omega[reach], tc[reach], zc[:, reach], value, dt[reach],
+                    reached=not last)
             crossing = np.zeros(idx.size, bool)
-            if table is not None:
-                mach_end = np.hypot(z_end[2], z_end[3]) / a_s[idx]
-                low, high = table.bounds(segment[idx])
-                up, down = mach_end > high + MACH_TOLERANCE, mach_end < low - MACH_TOLERANCE
-                crossing = up | down
-                if crossing.any():  # end the piece where Ma reaches the table's point: no step on a kink
-                    boundary = np.where(up, high, low)[crossing]
-                    dt[crossing], z_end[:, crossing] = _to_mach(
-                        _subset(params, crossing), omega[crossing], tc[crossing], zc[:, crossing], dt[crossing],
-                        mach_end[crossing], boundary, a_s[idx][crossing])
-                    segment[idx[crossing]] += np.where(up, 1, -1)[crossing]
-                    reach &= ~crossing
+            if table is not None:  # a crossing before the end: the piece ends there (no step on a kink)
+                dt, z_end, crossing, step = _cross(params, omega, tc, zc, dt, z_end, table, segment[idx], a_s[idx])
+                segment[idx[crossing]] += step[crossing]
+                reach &= ~crossing
+            for k in np.flatnonzero(reach & (status != FOUND))[:1]:  # cannot reach X (no crossing ends it first)
+                refuse(params, int(k), float(tc[k] + dt[k]), z_end[:, k], value, int(status[k]))
             if record and idx[0] == 0:
                 _run(_subset(params, slice(0, 1)), omega[:1], tc[:1], zc[:, :1], dt[:1], trace)
             z[:, idx] = z_end

@@ -61,20 +61,22 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         t_b = rocket.burn_time if rocket.burn_time is not None else math.inf
         if rocket.burn_time is None:
             notes.append("rocket.burn_time not given: the thrust acts throughout (assumption 7 kept)")
-    propellant = rocket.propellant_mass
+    propellant, source = rocket.propellant_mass, ("rocket.propellant_mass", rocket.given.get("rocket.propellant_mass"))
     if propellant is None and curve is not None and curve.propellant_mass is not None:
-        propellant = curve.propellant_mass
+        propellant, source = curve.propellant_mass, (f"the propellant mass of {curve.source}'s header",
+                                                     f"{curve.propellant_mass:g} kg")
     if propellant is None and math.isfinite(t_b) and v["mu"] > 0:
         propellant = v["mu"] * t_b
+        source = ("rocket.mass_flow_rate × the burn time", f"{rocket.given.get('rocket.mass_flow_rate')} × {t_b:.4g} s")
         notes.append(f"rocket.propellant_mass not given: μ t_b = {propellant:.4g} kg")
     if propellant is None:
         notes.append("no propellant mass (no burn time or mass flow): constant mass (assumption 5 kept)")
     impulse = curve.total_impulse if curve is not None else T * t_b
     M, I = v["M"], v["I"]
-    if propellant is not None and propellant >= M:
-        from rocket_sym.errors import InputError
+    if propellant is not None:
+        from rocket_sym.numeric.input_limits import check_propellant
 
-        raise InputError(f"the propellant mass {propellant:.6g} kg is not below the mass {M:.6g} kg")
+        check_propellant(source[0], source[1], propellant, M, rocket.given.get("rocket.mass"))
     burnt = propellant or 0.0
     if "burnout_inertia" in data:
         I_b = data["burnout_inertia"]
@@ -96,6 +98,12 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
             notes.append(f"full_model.{key} not given: {what}")
     from rocket_sym.numeric.atmosphere import launch_atmosphere
 
+    delta = rocket.launch.dive_angle or 0.0
+    if delta < 0:
+        notes.append(f"launch.dive_angle = {math.degrees(delta):.4g}°: a climb (the report's attacks are dives); gravity "
+                     f"slows the rocket along its path by g sin {math.degrees(-delta):.4g}° = "
+                     f"{data.get('gravity', STANDARD_GRAVITY) * math.sin(-delta):.3g} m/s², and bends it down by "
+                     f"g cos δ as in a dive")
     air = launch_atmosphere(rocket.launch)
     notes.append(f"air at launch: {air.basis}")
     tables = _tables(rocket, air.speed_of_sound, notes)
@@ -103,10 +111,36 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
         rho_a=v["rho_a"], A=v["A"], D=v["D"], L=v["L"], epsilon=v["epsilon"], C_N_alpha=v["C_N_alpha"],
         C_M_alpha=v["C_M_alpha"], C_D=data.get("drag_coefficient", 0.0), C_M_q=data.get("pitch_damping", 0.0),
         M=M, I=I, kappa_I=(I - I_b) / burnt if burnt else 0.0, eta=eta, r_e=v["r_e"],
-        g=data.get("gravity", STANDARD_GRAVITY), delta=rocket.launch.dive_angle or 0.0, a_s=air.speed_of_sound,
+        g=data.get("gravity", STANDARD_GRAVITY), delta=delta, a_s=air.speed_of_sound,
         s_m=1.0 if burnt else 0.0, T=T, t_b=t_b, thrust_curve=curve.table() if curve is not None else None,
         mass_flow_curve=flow, **tables)
+    _check_damping(model, rocket.given.get("full_model.pitch_damping"))
     return model, notes
+
+
+MAX_DAMPING_RATIO = 1.0
+"""Largest damping ratio ζ of the yaw that ``full_model.pitch_damping`` may give (critical damping)."""
+
+
+def _check_damping(model: FullModel, raw) -> None:
+    """Refuse an aerodynamic damping beyond critical: ζ = −(C_mq + C_mα̇) (D/4) (ρ_a A D/(2 I C_Mα))^½.
+
+    The damping moment (C_mq + C_mα̇) ρ_a V² A D (D θ̇/2V)/2 over I against the yaw frequency
+    V (C_Mα ρ_a A D/(2I))^½ of (5), at the smallest inertia (burnout) and C_Mα of the flight, where ζ is
+    largest.  Finned rockets have ζ of a few hundredths; beyond 1 the yaw no longer oscillates, and the
+    integrator's step rule (4 steps per radian of yaw phase) no longer resolves the damping.
+    """
+    stiffness = float(min(model.C_M_alpha_table[1])) if model.C_M_alpha_table is not None else model.C_M_alpha
+    per_unit = model.D / 4 * math.sqrt(model.rho_a * model.A * model.D / (2 * model.smallest_inertia() * stiffness))
+    if -model.C_M_q * per_unit > MAX_DAMPING_RATIO:
+        from rocket_sym.errors import InputError
+
+        raise InputError(f"full_model.pitch_damping = {raw} gives the yaw a damping ratio ζ = "
+                         f"{-model.C_M_q * per_unit:.4g} at burnout, beyond critical damping (ζ = 1): expected "
+                         f"{-MAX_DAMPING_RATIO / per_unit:.4g} <= pitch_damping <= 0 for this rocket (ζ = −(C_mq + "
+                         "C_mα̇) (D/4) (ρ_a A D/(2 I C_Mα))^½ at its smallest inertia and C_Mα; finned rockets have "
+                         "ζ of a few hundredths, and beyond 1 the yaw no longer oscillates and the integrator's step "
+                         "rule no longer resolves the damping)")
 
 
 def _tables(rocket, a_s, notes) -> dict:

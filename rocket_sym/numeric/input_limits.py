@@ -9,7 +9,8 @@ most :data:`MAX_EXPONENT` in size, not itself raised to a power.  A converted va
 :data:`MAGNITUDE` (SI) or be zero, so that the parameter formulas, which take products and powers of
 the inputs, stay far from overflow and underflow (:func:`check_magnitude`).  A rocket file must be a
 regular file of at most :data:`MAX_FILE_BYTES` (a FIFO or a device is refused before it is opened for
-reading, so nothing blocks).  ``trajectory`` gives at most :data:`MAX_POINTS` points.
+reading, so nothing blocks).  ``trajectory`` gives at most :data:`MAX_POINTS` points.  The propellant burnt
+by burnout may be at most :data:`MAX_PROPELLANT_FRACTION` of the launch mass (:func:`check_propellant`).
 
 Examples
 --------
@@ -31,8 +32,8 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 
 __all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
-           "MAX_POINTS", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
-           "check_relations", "read_rocket_text"]
+           "MAX_POINTS", "MAX_PROPELLANT_FRACTION", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
+           "check_relations", "check_propellant", "read_rocket_text"]
 
 MAX_CHARS = 100
 """Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
@@ -54,6 +55,13 @@ MAX_FILE_BYTES = 1_000_000
 
 MAX_POINTS = 100_000
 """Most points of one ``trajectory`` (each point holds six floats; the integration adds a state per point)."""
+
+MAX_PROPELLANT_FRACTION = 0.9
+"""Largest fraction of the launch mass the propellant burnt by burnout may be (the burnout mass at least a
+tenth of it).  The example rockets (``examples/``) burn 0.3 to 0.42 of their mass, a whole solid motor alone
+about 0.9; as
+the burnout mass M_b goes to 0 the speed gained, (T/μ) ln(M/M_b), the inertia I M_b/M and the fuller model's
+bound of the yaw frequency (all the impulse on the burnout mass, the step rule's) run away without limit."""
 
 MAX_ANGLE_OF_ATTACK = 1.0
 """rad: the hard limit of the largest angle of attack a rocket's disturbances cause along the flight
@@ -220,18 +228,64 @@ def check_relations(values: dict, given: dict) -> None:
                              f"{given.get(other, values[other])!r} (expected <= {factor:g} × {other}: {why})")
 
 
-def read_rocket_text(path) -> str:
+def check_propellant(where: str, raw, propellant: float, mass: float, mass_raw) -> None:
+    """Refuse a propellant mass burnt by burnout beyond :data:`MAX_PROPELLANT_FRACTION` of the launch mass.
+
+    Parameters
+    ----------
+    where : str
+        Where the propellant mass comes from (``"rocket.propellant_mass"``, ``"rocket.mass_flow_rate ×
+        rocket.burn_time"``, a thrust curve's header).
+    raw : object
+        As written (or computed), for the message.
+    propellant, mass : float
+        The propellant burnt and the launch mass ``rocket.mass``, kg.
+    mass_raw : object
+        ``rocket.mass`` as written.
+
+    Raises
+    ------
+    InputError
+        Naming both, the fraction and the accepted range.
+
+    Examples
+    --------
+    >>> check_propellant("rocket.propellant_mass", "7.7 lb", 3.49, 8.39, "18.5 lb")
+    >>> check_propellant("rocket.mass_flow_rate × rocket.burn_time", "13 lb/s × 1.4 s", 8.255, 8.391, "18.5 lb")
+    Traceback (most recent call last):
+    ...
+    rocket_sym.errors.InputError: rocket.mass_flow_rate × rocket.burn_time = '13 lb/s × 1.4 s' burns 8.255 kg \
+by burnout, 0.984 of rocket.mass = '18.5 lb' (8.391 kg): expected a fraction < 0.9 (a burnout mass at least a \
+tenth of the launch mass: as it goes to 0 the speed gained (T/μ) ln(M/M_b) and the yaw frequency grow without \
+bound; the example rockets burn 0.3 to 0.42, a whole solid motor alone about 0.9)
+    """
+    fraction = propellant / mass
+    if not fraction < MAX_PROPELLANT_FRACTION:
+        raise InputError(f"{where} = {raw!r} burns {propellant:.4g} kg by burnout, {fraction:.3g} of rocket.mass = "
+                         f"{mass_raw!r} ({mass:.4g} kg): expected a fraction < {MAX_PROPELLANT_FRACTION:g} (a burnout "
+                         "mass at least a tenth of the launch mass: as it goes to 0 the speed gained (T/μ) ln(M/M_b) "
+                         "and the yaw frequency grow without bound; the example rockets burn 0.3 to 0.42, a whole "
+                         "solid motor alone about 0.9)")
+
+
+def read_rocket_text(path, what: str = "rocket file", limit: int = MAX_FILE_BYTES, why: str = "") -> str:
     """The text of a rocket file, refusing anything but a regular file of reasonable size.
 
     Parameters
     ----------
     path : path-like
         The rocket file named on the command line or to :func:`~rocket_sym.numeric.rocket.load_rocket`.
+    what : str
+        What the file is, for the messages (``"thrust curve"``).
+    limit : int
+        Most bytes it may have.
+    why : str
+        Added to the message of a file too large.
 
     Returns
     -------
     str
-        Its text, decoded as UTF-8, at most :data:`MAX_FILE_BYTES` bytes.
+        Its text, decoded as UTF-8, at most ``limit`` bytes.
 
     Raises
     ------
@@ -249,27 +303,27 @@ def read_rocket_text(path) -> str:
     try:
         st = os.stat(path)
     except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
+        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
     if not stat.S_ISREG(st.st_mode):
         kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
                 else "a block device" if stat.S_ISBLK(st.st_mode) else "a directory"
                 if stat.S_ISDIR(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode) else "special")
-        raise InputError(f"rocket file {str(path)!r} is {kind}, not a regular file")
-    if st.st_size > MAX_FILE_BYTES:
-        raise InputError(f"rocket file {str(path)!r} has {st.st_size} bytes, more than {MAX_FILE_BYTES}")
+        raise InputError(f"{what} {str(path)!r} is {kind}, not a regular file")
+    if st.st_size > limit:
+        raise InputError(f"{what} {str(path)!r} has {st.st_size} bytes, more than {limit}{why}")
     try:
         # O_NONBLOCK: had the path been swapped for a FIFO since the stat, the open does not wait.
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
         with os.fdopen(fd, "rb") as handle:
             if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
-                raise InputError(f"rocket file {str(path)!r} is not a regular file")
-            data = handle.read(MAX_FILE_BYTES + 1)
+                raise InputError(f"{what} {str(path)!r} is not a regular file")
+            data = handle.read(limit + 1)
     except OSError as err:
-        raise InputError(f"cannot read rocket file {str(path)!r}: {err.strerror}") from None
-    if len(data) > MAX_FILE_BYTES:
-        raise InputError(f"rocket file {str(path)!r} has more than {MAX_FILE_BYTES} bytes")
+        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
+    if len(data) > limit:
+        raise InputError(f"{what} {str(path)!r} has more than {limit} bytes{why}")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError:
-        raise InputError(f"rocket file {str(path)!r} is not UTF-8 text") from None
+        raise InputError(f"{what} {str(path)!r} is not UTF-8 text") from None
 
