@@ -172,6 +172,16 @@ def test_full_trajectory_api_and_command(tmp_path):
     # The Mach column (added after review): the speed over the speed of sound at launch, 333.46 m/s here.
     assert data["mach"][0] == pytest.approx(231.5 / 333.46, rel=1e-4)
     assert data["mach"] == pytest.approx([s / 333.4636 for s in data["speed"]], rel=1e-5)
+    # What was flown is echoed, and the fuller flight's own Mach range is warned (found by review: a bare table).
+    assert data["parameters"]["theta1"] == 0.01 and data["parameters"]["range_m"] == 700.0
+    assert data["parameters"]["dive_angle_deg"] == pytest.approx(30.0) and data["parameters"]["C_D"] == 0.35
+    assert any("through the transonic range" in n for n in data["notes"])
+    text = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
+                           "--theta1", "0.01", "--range", "700"], capture_output=True, text=True).stdout
+    head = [line for line in text.splitlines() if line.startswith("#")]
+    assert head[0].startswith("# rocket-sym trajectory --model full: ") and "theta1=0.01" in head[0]
+    assert any("# note: warning: the flight reaches Mach" in line for line in head)
+    assert text.splitlines()[len(head)] == ",".join(("t", "x", "y", "theta", "alpha", "speed", "m", "y_over_x", "mach"))
     bad = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
                           "--range", "700", "--time", "2"], capture_output=True, text=True)
     assert bad.returncode == 2 and "not both" in bad.stderr

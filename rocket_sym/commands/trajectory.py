@@ -155,10 +155,22 @@ Mach tables are read with)."""
 
 
 def full_rows(args) -> dict:
-    """``--model full``: the rocket's flight in the fuller model, as columns of :data:`FULL_KEYS`."""
+    """``--model full``: the rocket's flight in the fuller model.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        ``rocket``, ``theta1``, ``thetadot1``, ``range_m``, ``time_s``.
+
+    Returns
+    -------
+    dict
+        ``columns`` (of :data:`FULL_KEYS`), ``parameters`` (what was flown, echoed) and ``notes`` (the
+        data's notes and the Mach-coverage warning of the fuller model's own flight).
+    """
     import numpy as np
 
-    from rocket_sym.numeric.full_rocket import full_model_of, full_trajectory
+    from rocket_sym.numeric.full_rocket import full_model_of, full_trajectory, mach_coverage
     from rocket_sym.numeric.rocket import load_rocket
 
     if args.rocket is None:
@@ -167,23 +179,58 @@ def full_rows(args) -> dict:
         if getattr(args, name, None) is not None:
             raise InputError(f"--{name} is a parameter of the linear model; --model full takes ROCKET.toml")
     rocket = load_rocket(args.rocket)
-    model, _ = full_model_of(rocket)
+    model, notes = full_model_of(rocket)
     flight = full_trajectory(rocket, args.theta1, args.thetadot1, range=args.range_m, time=args.time_s, model=model)
     s = flight.steps
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = np.where(s["x"] > 0, s["y"] / s["x"], 0.0)
-    return {"t": s["t"], "x": s["x"], "y": s["y"], "theta": s["theta"],
-            "alpha": s["theta"] - np.arctan(s["vy"] / s["vx"]), "speed": np.hypot(s["vx"], s["vy"]), "m": s["m"],
-            "y_over_x": ratio, "mach": np.hypot(s["vx"], s["vy"]) / model.a_s}
+    columns = {"t": s["t"], "x": s["x"], "y": s["y"], "theta": s["theta"],
+               "alpha": s["theta"] - np.arctan(s["vy"] / s["vx"]), "speed": np.hypot(s["vx"], s["vy"]),
+               "m": s["m"], "y_over_x": ratio, "mach": np.hypot(s["vx"], s["vy"]) / model.a_s}
+    return {"columns": columns, "parameters": _full_echo(args, model), "notes": [*notes, *mach_coverage(model, flight)]}
 
 
-def render_full(columns: dict, fmt: str) -> str:
-    """``--model full`` as ``csv`` or ``json`` (``final_y_over_x`` too)."""
+def _full_echo(args, model) -> dict:
+    """What the fuller flight was given: the disturbances and the forces in ``y`` (SI, as the columns)."""
+    import math
+
+    end = ({"range_m": args.range_m} if args.range_m is not None else {"time_s": args.time_s}
+           if args.time_s is not None else {"range": "x-x1=36*lambda/(2*pi)"})
+    return {"rocket": str(args.rocket), "theta1": args.theta1, "thetadot1": args.thetadot1, **end,
+            "epsilon": model.epsilon, "dive_angle_deg": math.degrees(model.delta), "g": model.g,
+            "C_D": model.C_D, "C_M_q": model.C_M_q,
+            "thrust": "curve" if model.thrust_curve is not None else model.T,
+            "burn_time_s": None if model.thrust_curve is not None else model.t_b,
+            "mach_tables": model.has_mach_tables(), "speed_of_sound": model.a_s}
+
+
+def render_full(flight: dict, fmt: str) -> str:
+    """``--model full`` as ``csv`` (``#`` lines: the parameters, then the notes) or ``json``.
+
+    Parameters
+    ----------
+    flight : dict
+        From :func:`full_rows`.
+    fmt : str
+        ``"csv"`` or ``"json"`` (with ``final_y_over_x``, ``parameters`` and ``notes`` beside the columns).
+
+    Returns
+    -------
+    str
+    """
+    columns = flight["columns"]
     if fmt == "json":
         data = {k: columns[k].tolist() for k in FULL_KEYS}
         data["final_y_over_x"] = float(columns["y_over_x"][-1])
+        data["parameters"], data["notes"] = flight["parameters"], flight["notes"]
         return json_text(data, indent=None)
+    if fmt != "csv":
+        raise InputError(f"--format must be csv or json, got {fmt!r}")
     buffer = io.StringIO()
+    buffer.write("# rocket-sym trajectory --model full: " + " ".join(
+        f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in flight["parameters"].items()) + "\n")
+    for note in flight["notes"]:
+        buffer.write(f"# note: {note}\n")
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(FULL_KEYS)
     for row in zip(*(columns[k] for k in FULL_KEYS)):
