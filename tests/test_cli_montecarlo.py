@@ -122,3 +122,9 @@ def test_the_fuller_models_mean_shift_is_explained_by_what_it_flies_differently(
     total, flow, rest = (float(g) for g in numbers.groups())
     assert total == pytest.approx(shift, abs=0.01) and flow + rest == pytest.approx(total, abs=0.01)
     assert flow == pytest.approx(-5.11, abs=0.01) and abs(rest) < 1.0  # the flow's model, not α_A, moves it
+    # The fuller flight's own Mach range beside assess's constant-mass speed check (found by review: only the
+    # latter, Mach 3.59 at burnout, was said, where the fuller flight reaches 4.10, as validate prints).
+    low, high = doc["full_model"]["mach_range"]
+    assert low == pytest.approx(231.5 / 333.46, rel=1e-3) and high == pytest.approx(4.10, abs=0.01)
+    assert any(f"nominal flight reaches Mach {low:.3g} to {high:.3g}" in w for w in doc["warnings"])
+    assert any("through the transonic range" in w and f"{high:.3f}" in w for w in doc["warnings"])

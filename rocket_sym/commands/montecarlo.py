@@ -11,7 +11,8 @@ the sources), ``difference`` (Monte Carlo − budget), ``sampling_error`` (1σ o
 their standard errors, and the budget's share of the variance),
 ``sobol_samples``, ``chunks``, ``chunk_size``, ``backend``, ``workers``, ``planes`` (how the model gives the
 two planes), ``assumptions``, ``warnings``, ``expansion_error_mils`` (linear: its expansions against exact
-flights on the first samples), ``full_model`` (full: the range, the gravity drop removed, the data's notes),
+flights on the first samples), ``full_model`` (full: the range, the gravity drop removed, the nominal flight's ``mach_range``, the data's
+notes),
 ``uncertainty``, ``inputs`` (every input in SI, as ``assess``), ``rocket``.  The computation is :mod:`rocket_sym.numeric.montecarlo`.
 """
 
@@ -186,8 +187,14 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
                                    f"flights by up to {worst:.3g} mils on {EXPANSION_SAMPLES} samples, over 1 % "
                                    "of the dispersion: --model rolling flies them exactly")
     if model == "full":
+        low, high = m.extras["mach"]
         doc["full_model"] = {"range_m": m.extras["range"], "gravity_drop_removed_mils": 1000 * m.extras["drop"]
-                             / m.extras["range"], "notes": full_model_of(rocket)[1]}
+                             / m.extras["range"], "mach_range": [low, high], "notes": full_model_of(rocket)[1]}
+        # assess's speed check is the linear theory's (constant mass, assumption 5): say what this model flies.
+        doc["warnings"].append(f"the fuller model's nominal flight reaches Mach {low:.3g} to {high:.3g} (burning "
+                               "mass, drag and gravity); a speed check from `assess` in these warnings is the "
+                               "linear theory's, at constant mass")
+        doc["warnings"].extend(m.extras["mach_notes"])
     return doc, result
 
 

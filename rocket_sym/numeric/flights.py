@@ -236,7 +236,7 @@ def _rolling(model, c: dict) -> tuple[np.ndarray, np.ndarray]:
 
 def _prepare_full(model, nominal, scalar, sigma, rolled, full_model) -> dict:
     from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
-    from rocket_sym.numeric.full_rocket import full_model_of
+    from rocket_sym.numeric.full_rocket import full_model_of, mach_coverage
 
     fm = full_model_of(model.rocket)[0] if full_model is None else full_model
     X = REFERENCE_LENGTH * float(nominal["lambda_"][0]) / (2 * math.pi)
@@ -248,8 +248,9 @@ def _prepare_full(model, nominal, scalar, sigma, rolled, full_model) -> dict:
         factor = complex(rho) / float(drift_ratio(scalar["K"], scalar["J"], 1.0, scalar["tau1"]))
     p = fm.vector().copy()
     p[PARAMETER_NAMES.index("epsilon")] = 0.0
-    drop = float(integrate(fm, model.primary["V_1"], 0.0, 0.0, end=("range", X), parameters=p[None, :]).y[0])
-    return {"full_model": fm, "range": X, "drop": drop, "thrust_factor": factor}
+    flight = integrate(fm, model.primary["V_1"], 0.0, 0.0, end=("range", X), parameters=p[None, :])
+    return {"full_model": fm, "range": X, "drop": float(flight.y[0]), "thrust_factor": factor,
+            "mach": (float(flight.mach_min[0]), float(flight.mach_max[0])), "mach_notes": mach_coverage(fm, flight)}
 
 
 _FULL_COLUMNS = ("rho_a", "A", "D", "L", "C_N_alpha", "C_M_alpha", "M", "I", "r_e")
