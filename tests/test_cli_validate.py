@@ -90,3 +90,17 @@ def test_a_flight_through_the_transonic_range_on_constant_coefficients_is_warned
     # generic.toml gives no Mach table; its fuller flight goes from Mach 0.69 past 1.2: say so, with numbers.
     warning = [n for n in generic_json["notes"] if "transonic" in n]
     assert len(warning) == 1 and "Mach 0.69" in warning[0] and "[full_model.mach_table]" in warning[0]
+
+
+def test_the_verdict_says_what_the_comparison_leaves_out():
+    # Found by review: "within 5 % on 7 of 7" for generic.toml, whose fuller flight reaches Mach 4.1 on
+    # constant coefficients and has no thrust curve; with Mach tables the same rocket is within 5 % on 3 of 7.
+    from rocket_sym.numeric.validation import validate
+
+    plain = validate(load_rocket(files("rocket_sym.data") / "generic.toml")).verdict
+    assert "within 5 % of the fuller model on 7 of 7" in plain
+    assert f"leaves out, for want of data, {ASSUMPTIONS['3_coefficients']}, {ASSUMPTIONS['4_constant_thrust']}" in plain
+    assert "its Mach range: see the notes" in plain
+    tables = validate(load_rocket(files("rocket_sym.data") / "generic-mach.toml")).verdict
+    assert "on 3 of 7" in tables and ASSUMPTIONS["3_coefficients"] + " (" in tables
+    assert "for want of data, " + ASSUMPTIONS["4_constant_thrust"] in tables and "Mach range" not in tables

@@ -312,12 +312,14 @@ def validate(rocket) -> Validation:
     dv = rocket.disturbances.launch_speed_variation or 0.0
     model, notes = full_model_of(rocket)
     cases = _cases(rocket, assessment)
+    coverage = []
     configs = {"fuller": model, "restored": restore(model, "all")}
     # Assumption 3 with Mach tables: the coefficients frozen at the launch Mach (full_rocket.freeze_tables).
     configs.update({k: restore(model, k, speed=rocket.launch.speed) for k in ASSUMPTIONS})
     if cases:  # does the flight stay within the tables (or, without them, out of the transonic range)?
         longest = max(c[1] for group in cases.values() for c in group)
-        notes = notes + mach_coverage(model, integrate(model, rocket.launch.speed, end=("range", longest)))
+        coverage = mach_coverage(model, integrate(model, rocket.launch.speed, end=("range", longest)))
+        notes = notes + coverage
     values = {}
     for name, m in configs.items():
         if name in ASSUMPTIONS and m == model:
@@ -340,10 +342,13 @@ def validate(rocket) -> Validation:
             effects[key] = {"mils": effect, "percent": 100 * effect / fuller if fuller else None, "modelled": True}
         sources[e.id] = SourceValidation(e.id, e.title, e.mils, fuller, values["restored"][e.id][0], effects, alpha)
     largest = max((s.alpha_max for s in sources.values() if s.alpha_max is not None), default=0.0)
-    return Validation(rocket.name, sources, notes, _verdict(sources), largest)
+    unknown = [key for key in ASSUMPTIONS if configs[key] == model]
+    return Validation(rocket.name, sources, notes, _verdict(sources, unknown, coverage), largest)
 
 
-def _verdict(sources) -> str:
+def _verdict(sources, unknown=(), coverage=()) -> str:
+    """The verdict in words: how many sources are within 5 %, the largest causes, and what the comparison
+    leaves out (the assumptions not modelled for want of data, a flight outside the coefficients' data)."""
     compared = [s for s in sources.values() if s.fuller is not None and s.linear]
     if not compared:
         return "no error source could be flown in the fuller model"
@@ -359,5 +364,9 @@ def _verdict(sources) -> str:
             key, effect = max(modelled.items(), key=lambda kv: abs(kv[1]["mils"]))
             lines.append(f"{s.id}: linear {s.linear:.3g} mils, fuller {s.fuller:.3g} mils; the largest single "
                          f"cause is {ASSUMPTIONS[key]} ({effect['mils']:+.3g} mils)")
+    if unknown:
+        lines.append("this leaves out, for want of data, " + ", ".join(ASSUMPTIONS[k] for k in unknown))
+    if coverage:
+        lines.append("the fuller flight goes where its coefficients have no data (its Mach range: see the notes)")
     return "; ".join(lines)
 
