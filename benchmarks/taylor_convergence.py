@@ -106,16 +106,21 @@ def references(cases):
     return np.array(cached("taylor_reference.json", cases, lambda case: _reference_one(case, f)))
 
 
-def compiled(order, xi_per_step, directory):
-    source = Path(directory) / f"k_{order}_{xi_per_step}.c"
-    source.write_text(kernel_source(runtime.PREFIX, order=order, xi_per_step=xi_per_step))
+def build(source: Path, text: str, *family):
+    """Compile the kernel source ``text`` at ``source`` for this CPU's level and load it (verified, content-named)."""
+    source.write_text(text)
     library = source.with_suffix(".so")
     level = runtime.cpu_level()
     error = disk.compile_shared_library(source, library, disk.find_compiler(),
                                         (*runtime.COMMON_FLAGS, *runtime.FLAGS[level]))
     if error:
         raise RuntimeError(error)
-    return runtime._load_library(disk.load_ctypes_library(library), level)  # verified, content-named
+    return runtime._load_library(disk.load_ctypes_library(library), level, *family)
+
+
+def compiled(order, xi_per_step, directory):
+    return build(Path(directory) / f"k_{order}_{xi_per_step}.c",
+                 kernel_source(runtime.PREFIX, order=order, xi_per_step=xi_per_step))
 
 
 def run(k, cases):

@@ -42,9 +42,8 @@ from pathlib import Path
 
 import numpy as np
 import sympy as sp
-from taylor_convergence import cached, dop853_end, random_flight, timed
+from taylor_convergence import build, cached, dop853_end, random_flight, timed
 
-from rocket_sym.codegen import cache as disk
 from rocket_sym.codegen.taylor_c import kernel_source
 from rocket_sym.codegen.taylor_rolling import MAX_STEPS, MIN_STEPS, ROLLING_INPUTS, rolling_drift_spec
 from rocket_sym.numeric import taylor as runtime
@@ -124,17 +123,9 @@ def references(cases):
 
 
 def compiled(order, xi_per_step, roll_blend, directory):
-    source = Path(directory) / f"r_{order}_{xi_per_step}_{roll_blend}.c"
-    spec = rolling_drift_spec(roll_blend)
-    source.write_text(kernel_source("rs_rolling_", order=order, xi_per_step=xi_per_step, min_steps=MIN_STEPS,
-                                    max_steps=MAX_STEPS, specs=[spec]))
-    library = source.with_suffix(".so")
-    level = runtime.cpu_level()
-    error = disk.compile_shared_library(source, library, disk.find_compiler(),
-                                        (*runtime.COMMON_FLAGS, *runtime.FLAGS[level]))
-    if error:
-        raise RuntimeError(error)
-    return runtime._load_library(disk.load_ctypes_library(library), level, "rolling")
+    text = kernel_source("rs_rolling_", order=order, xi_per_step=xi_per_step, min_steps=MIN_STEPS,
+                         max_steps=MAX_STEPS, specs=[rolling_drift_spec(roll_blend)])
+    return build(Path(directory) / f"r_{order}_{xi_per_step}_{roll_blend}.c", text, "rolling")
 
 
 def columns(rows):
