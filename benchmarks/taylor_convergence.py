@@ -23,7 +23,6 @@ Run: ``python benchmarks/taylor_convergence.py [--orders 16,24,32] [--xi 3,4,5,6
 from __future__ import annotations
 
 import argparse
-import ctypes
 import itertools
 import json
 import math
