@@ -135,9 +135,16 @@ def _check_damping(model: FullModel, raw) -> None:
     if -model.C_M_q * per_unit > MAX_DAMPING_RATIO:
         from rocket_sym.errors import InputError
 
+        # The bound rounded inward (towards 0) at 4 digits, so the value printed is one accepted; ζ with
+        # digits enough to show it is above 1.
+        bound = -MAX_DAMPING_RATIO / per_unit
+        scale = 10.0 ** (math.floor(math.log10(-bound)) - 3)
+        shown = math.ceil(bound / scale) * scale
+        zeta = -model.C_M_q * per_unit
+        digits = max(4, 1 - math.floor(math.log10(zeta - MAX_DAMPING_RATIO)) + 1)
         raise InputError(f"full_model.pitch_damping = {raw} gives the yaw a damping ratio ζ = "
-                         f"{-model.C_M_q * per_unit:.4g} at burnout, beyond critical damping (ζ = 1): expected "
-                         f"{-MAX_DAMPING_RATIO / per_unit:.4g} <= pitch_damping <= 0 for this rocket (ζ = −(C_mq + "
+                         f"{zeta:.{digits}g} at burnout, beyond critical damping (ζ = 1): expected "
+                         f"{shown:.4g} <= pitch_damping <= 0 for this rocket (ζ = −(C_mq + "
                          "C_mα̇) (D/4) (ρ_a A D/(2 I C_Mα))^½ at its smallest inertia and C_Mα; finned rockets have "
                          "ζ of a few hundredths, and beyond 1 the yaw no longer oscillates and the integrator's step "
                          "rule no longer resolves the damping)")

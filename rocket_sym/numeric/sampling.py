@@ -51,7 +51,7 @@ import numpy as np
 from rocket_sym.errors import InputError
 from rocket_sym.notation import FIELD_TABLES, PRIMARY_INPUTS
 from rocket_sym.numeric.dispersion import formulas
-from rocket_sym.numeric.parameters import generated
+from rocket_sym.numeric.parameters import generated, rocket_parameters
 from rocket_sym.numeric.uncertainty import MAX_RELATIVE_SIGMA, uncertainty_of
 
 __all__ = ["Factor", "Model", "build_model", "pint_sample", "generated_modules", "MILS_PER_RADIAN", "FIELD_SYMBOLS", "PLANES"]
@@ -335,6 +335,31 @@ def _check_positive(vals: dict, first_index: int) -> None:
                              f"outside its range; reduce its σ")
 
 
+def _check_sampled_propellant(rocket, u) -> None:
+    """Refuse a mass σ whose samples would burn more than the accepted fraction of their own mass.
+
+    The rocket file's check (:func:`~rocket_sym.numeric.input_limits.check_propellant`) holds for the
+    nominal mass; a sample's mass reaches M − 6σ about once in 1e9 draws (the bound
+    :data:`~rocket_sym.numeric.uncertainty.MAX_RELATIVE_SIGMA` keeps it positive), so the propellant must
+    stay within the limit there, or which samples are refused would depend on the seed.
+    """
+    from rocket_sym.numeric.input_limits import MAX_PROPELLANT_FRACTION
+
+    sigma = {e.key: e for e in u.entries}.get("rocket.mass")
+    mu = rocket.symbol_values()["mu"]
+    propellant = rocket.propellant_mass
+    if propellant is None and rocket.burn_time is not None and mu > 0:
+        propellant = mu * rocket.burn_time
+    if sigma is None or not sigma.sigma or propellant is None:
+        return
+    lowest = rocket.symbol_values()["M"] - 6 * sigma.sigma
+    if propellant >= MAX_PROPELLANT_FRACTION * lowest:
+        raise InputError(f"uncertainty.rocket.mass = {sigma.given!r} lets the sampled mass fall to {lowest:.4g} kg "
+                         f"(6σ below rocket.mass, about once in 1e9 samples), where the propellant burnt by "
+                         f"burnout, {propellant:.4g} kg, would be {propellant / lowest:.3g} of it: expected a "
+                         f"fraction < {MAX_PROPELLANT_FRACTION:g} there too (give a smaller σ, or less propellant)")
+
+
 def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None) -> Model:
     """The sampling model of a rocket and its ``[uncertainty]`` table.
 
@@ -358,6 +383,7 @@ def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None)
     InputError
         A variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must stay positive).
     """
+    rocket_parameters(rocket)  # the nominal rocket's K, J, B, τ₁ checked first, naming the fields behind them
     u = uncertainty_of(rocket) if uncertainty is None else uncertainty
     d = rocket.disturbances
     sampled = {*FIELD_SYMBOLS, *RADII,
@@ -367,6 +393,7 @@ def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None)
             raise InputError(f"uncertainty.{e.key}: the Monte Carlo's model does not vary {e.key} (it varies "
                              f"{', '.join(sorted(sampled))})")
     factors = [Factor(e.key, "normal", e.sigma) for e in u.entries if e.sigma > 0]
+    _check_sampled_propellant(rocket, u)
     # A variation whose disturbance is absent changes nothing: no factor.
     acts = {name: d.aircraft_angle_of_attack is not None for name in _WEATHERCOCKING_VARIATIONS}
     acts["launch_speed_variation"] = True

@@ -1,5 +1,4 @@
-"""Defects found by the second review of issue 12's fixes (rev2), each an ``xfail(strict=True)`` test that
-passes once the defect is fixed."""
+"""Defects found by the second review of issue 12's fixes, each a test that failed before its fix."""
 
 from __future__ import annotations
 
@@ -19,9 +18,6 @@ def _example(name: str, table=None, **fields) -> dict:
     return data
 
 
-@pytest.mark.xfail(strict=True, reason="the critical-damping message rounds its bound to 4 digits: for "
-                   "generic-mach it says 'expected -7792 <= pitch_damping <= 0' and refuses -7792 itself "
-                   "('ζ = 1 ... beyond critical damping (ζ = 1)'): the printed bound must be accepted")
 def test_the_printed_critical_damping_bound_is_accepted():
     from rocket_sym.numeric.full_rocket import full_model_of
 
@@ -32,9 +28,6 @@ def test_the_printed_critical_damping_bound_is_accepted():
     assert model.C_M_q == bound
 
 
-@pytest.mark.xfail(strict=True, reason="montecarlo (every --model) refuses a launch speed that puts tau1 outside "
-                   "0.1-10 with 'tau1 must be >= 0.1 and <= 10 ... got 16.55', naming no rocket-file field, where "
-                   "validate and trajectory name launch.speed and the other fields tau1 comes from")
 def test_montecarlo_names_the_fields_behind_tau1():
     from rocket_sym.numeric.sampling import build_model
 
@@ -44,11 +37,6 @@ def test_montecarlo_names_the_fields_behind_tau1():
     assert "launch.speed" in str(info.value)
 
 
-@pytest.mark.xfail(strict=True, reason="montecarlo --model full of a rocket that validate accepts (generic.toml with "
-                   "burn_time 0.999 of the propellant limit, 0.899 of the mass) dies with 'rocket.mass_flow_rate × "
-                   "rocket.burn_time = ... of rocket.mass = '18.47556060029111 pound'': a sampled value quoted as "
-                   "if it were the file's field; it should fly (noting the samples past the limit) or refuse up front "
-                   "naming the uncertainty field that carries the samples past it")
 def test_montecarlo_near_the_propellant_limit_names_no_sampled_value_as_the_files(tmp_path):
     import subprocess
     import sys
