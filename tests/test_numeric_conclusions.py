@@ -95,3 +95,16 @@ def test_the_stability_sweep_reaches_a_rocket_flown_on_mach_tables():
     factor = replace(FACTORS["static_stability"], values=(0.5, 1.0, 2.0))
     off_axis = sweep_errors(rocket, factor, X)["off_axis_thrust"]
     assert off_axis[0] > 1.2 * off_axis[1] > 1.44 * off_axis[2]  # high stability lessens it, as in generic.toml
+
+
+def test_a_step_is_judged_on_the_log_of_the_change_and_a_non_finite_error_is_refused():
+    # Found by review: the rule said "more than 1 %" where the code tests |Δ ln E| > 0.01, and a NaN counted
+    # as a fall.  The rule now says the log, and the two sides of the threshold are where the log puts them.
+    from rocket_sym.numeric.conclusions import RULE, step_effect
+
+    assert "|Δ ln E| = 0.01" in RULE
+    assert step_effect(100.0, 101.004) == 0 and step_effect(100.0, 101.006) == 1
+    assert step_effect(100.0, 99.006) == 0 and step_effect(100.0, 99.004) == -1
+    for bad in (float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="must be finite"):
+            step_effect(10.0, bad)

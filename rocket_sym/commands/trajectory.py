@@ -197,7 +197,7 @@ def _full_echo(args, model) -> dict:
     end = ({"range_m": args.range_m} if args.range_m is not None else {"time_s": args.time_s}
            if args.time_s is not None else {"range": "x-x1=36*lambda/(2*pi)"})
     return {"rocket": str(args.rocket), "theta1": args.theta1, "thetadot1": args.thetadot1, **end,
-            "epsilon": model.epsilon, "dive_angle_deg": math.degrees(model.delta), "g": model.g,
+            "epsilon": model.epsilon, "dive_angle_deg": round(math.degrees(model.delta), 9), "g": model.g,
             "C_D": model.C_D, "C_M_q": model.C_M_q,
             "thrust": "curve" if model.thrust_curve is not None else model.T,
             "burn_time_s": None if model.thrust_curve is not None else model.t_b,

@@ -57,14 +57,14 @@ __all__ = ["Factor", "FACTORS", "Claim", "CLAIMS", "Series", "Verdict", "verdict
            "OTHER_SOURCES"]
 
 INFLUENCE = 0.01
-"""A step of a sweep shows an influence of the factor when the error changes by more than 1 %,
-|Δ ln E| > 0.01: over the four steps of a sweep about 4 %, below the 5 % within which ``validate`` calls the
+"""A step of a sweep shows an influence of the factor when |Δ ln E| > 0.01 (about 1 %: a rise of more than
+1.005 % or a fall of more than 0.995 %): over the four steps of a sweep about 4 %, below the 5 % within which ``validate`` calls the
 linear theory right.  The same threshold serves both kinds of claim (before this version a claim of direction
 counted a change of 0.1 % for it while "no strong influence" tolerated an elasticity of 0.5, −42 % to +61 %
 over a sweep of four: the review found the rule lopsided)."""
 
-RULE = (f"a step of a sweep shows an influence when the error changes by more than {INFLUENCE:.0%} "
-        f"(|Δ ln E| > {INFLUENCE:g}), one threshold for both kinds of claim; a claim of direction is for a step "
+RULE = (f"a step of a sweep shows an influence when the error changes by more than |Δ ln E| = {INFLUENCE:g} "
+        f"(about {INFLUENCE:.0%}: a rise of 1.005 %, a fall of 0.995 %), one threshold for both kinds of claim; a claim of direction is for a step "
         "with an influence in the claimed direction, 'no strong influence' for a step without one; the claim holds "
         "when every step is for it, fails when none is, and otherwise holds only where it is")
 """The rule in words, as the claims table states it."""
@@ -216,6 +216,8 @@ def step_effect(e0: float, e1: float) -> int:
     >>> step_effect(10.0, 9.8), step_effect(10.0, 9.95), step_effect(10.0, 10.2)
     (-1, 0, 1)
     """
+    if not (math.isfinite(e0) and math.isfinite(e1)):
+        raise ValueError(f"a step of a sweep from error {e0!r} to {e1!r}: the errors must be finite")
     if e0 == e1:
         return 0
     if e0 <= 0 or e1 <= 0:
