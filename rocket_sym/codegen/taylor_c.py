@@ -14,12 +14,15 @@ step grid, a C99 file with no dependency but ``<math.h>``:
   accepted range or not finite (the Python API's validation of a batch in one pass, no copy).
 
 The cases are taken in blocks of ``RS_LANES`` (a macro, set per instruction-set level when the file is
-compiled).  Inside a block, the step loop is outside and the loop over the lanes inside it: its body
-is one whole Taylor step of one case, straight-line code on ``const double`` locals, which the
-compiler vectorises across the lanes (one vector register per value, the lanes of a block side by
-side).  Each lane takes its own number of steps: a lane that is done takes steps of length zero,
-which leave its state exactly as it is, so a case's result does not depend on the other cases of its
-block.
+compiled; 1 or even).  Inside a block, the step loop is outside and the loop over the lanes inside
+it: its body is one whole Taylor step of two cases, lanes ``i`` and ``i + RS_LANES / 2`` (one case
+when ``RS_LANES`` is 1), straight-line code on ``const double`` locals with the two cases' statements
+alternating, which the compiler vectorises across the lanes (one vector register per value, the
+lanes of a block side by side).  The two cases give the core two independent chains of dependent
+operations to overlap, and the sums of the series are running sums placed right after each term
+(:func:`running_sums`: the same additions in the same order, with far fewer values live at once).
+Each lane takes its own number of steps: a lane that is done takes steps of length zero, which leave
+its state exactly as it is, so a case's result does not depend on the other cases of its block.
 
 Examples
 --------
@@ -30,15 +33,24 @@ True
 
 from __future__ import annotations
 
+import re
+
 from rocket_sym.codegen.c_printer import RocketC99Printer, emit_comment
 from rocket_sym.codegen.taylor import (MAX_STEPS, MIN_STEPS, ORDER, XI_PER_STEP, ProductPowers, blended_family,
-                                       blended_grid, drift_ratio_spec, print_recurrence, sensitivity_spec,
-                                       step_grid, step_program)
+                                       Recurrence, blended_grid, drift_ratio_spec, print_recurrence,
+                                       sensitivity_spec, step_grid, step_program)
 
-__all__ = ["TaylorC99Printer", "kernel_source", "DEFAULT_LANES"]
+__all__ = ["TaylorC99Printer", "kernel_source", "running_sums", "DEFAULT_LANES"]
 
 DEFAULT_LANES = 8
 """Cases per block when ``RS_LANES`` is not defined at compile time."""
+
+LAYOUT = {"running_sums": True, "two_cases": True}
+"""How a step is printed: the series summed as it goes (:func:`running_sums`) and two cases per
+iteration of the lane loop.  ``benchmarks/taylor_kernel_layout.py`` times the kernel with either or
+neither (neither, the printing before 2026-12-15, took 1.24 times as long on AVX-512 and 1.55 times
+on AVX2 in one run; the planar kernel's results are the same to the last bit, the rolling kernel's
+move in the last bit, where the compiler now fuses the other product of a sum of two)."""
 
 
 class TaylorC99Printer(ProductPowers, RocketC99Printer):
@@ -68,17 +80,100 @@ def _kinematics(printer, prefix, blended=False):
     ])
 
 
-def _kernel_c(spec, prefix, order, max_steps, printer) -> str:
+def running_sums(steps) -> tuple:
+    """The step's assignments with each sum without a factor split into running partial sums, each placed
+    as soon as its operands are computed.
+
+    ``a + b + c`` (C adds left to right) becomes ``p1 = a + b; p2 = p1 + c`` with the same operations
+    in the same order, so the same result to the last bit; the assignments with a factor ``1/k`` stay
+    whole and keep their order.  Summing a state's series as its terms appear, rather than at the end,
+    keeps about a dozen values live instead of every Taylor coefficient of the step (which the
+    compiler would otherwise keep in memory).
+
+    Parameters
+    ----------
+    steps : sequence of Recurrence
+        :attr:`~rocket_sym.codegen.taylor.StepProgram.recurrence`, in order of evaluation.
+
+    Returns
+    -------
+    tuple of Recurrence
+        The same values in an order of evaluation that respects every dependency; a split sum's last
+        partial keeps its target's name (``<target>_p<j>`` before it).
+
+    Examples
+    --------
+    >>> steps = (Recurrence("u_1", None, (("a", "z"),)), Recurrence("u_2", 0.5, (("a", "u_1"),)),
+    ...          Recurrence("u_new", None, (("z", None), ("u_1", None), ("u_2", None))))
+    >>> [(r.target, print_recurrence(r)) for r in running_sums(steps)]
+    [('u_1', 'a*z'), ('u_new_p1', 'z + u_1'), ('u_2', '0.5*(a*u_1)'), ('u_new', 'u_new_p1 + u_2')]
+    """
+    chains = []
+    for r in steps:
+        if r.scale is not None or len(r.terms) <= 2:
+            chains.append([r])
+            continue
+        names = [f"{r.target}_p{j}" for j in range(1, len(r.terms) - 1)] + [r.target]
+        chain = [Recurrence(names[0], None, r.terms[:2])]
+        chain += [Recurrence(names[j], None, ((names[j - 1], None), r.terms[j + 1])) for j in range(1, len(names))]
+        chains.append(chain)
+    targets = {q.target for chain in chains for q in chain}
+    done, order = set(), []
+    position = [0] * len(chains)
+
+    def ready(q):
+        return all(x in done or x not in targets for term in q.terms for x in term if x is not None)
+
+    def emit(j):
+        q = chains[j][position[j]]
+        order.append(q)
+        done.add(q.target)
+        position[j] += 1
+
+    def flush():
+        progress = True
+        while progress:
+            progress = False
+            for j, chain in enumerate(chains):
+                while len(chain) > 1 and position[j] < len(chain) and ready(chain[position[j]]):
+                    emit(j)
+                    progress = True
+
+    flush()
+    for j, chain in enumerate(chains):
+        if len(chain) == 1:  # in the given order, which computes every operand first
+            if not ready(chain[0]):
+                raise ValueError(f"running_sums: {chain[0].target} reads a value not computed before it")
+            emit(j)
+            flush()
+    if len(order) != len(targets):
+        raise ValueError("running_sums: a sum reads a value that is never computed")
+    return tuple(order)
+
+
+def _two_cases(statements) -> list:
+    """Each statement of one lane's step followed by its copy for lane ``i + RS_LANES / 2`` (locals renamed)."""
+    local = {m.group(1) for m in (re.match(r"const double (\w+) =", s) for s in statements) if m}
+
+    def other(statement):
+        statement = statement.replace("[i]", "[i + RS_LANES / 2]")
+        return re.sub(r"\b\w+\b", lambda m: m.group(0) + "_b" if m.group(0) in local else m.group(0), statement)
+
+    return [line for s in statements for line in (s, other(s))]
+
+
+def _kernel_c(spec, prefix, order, max_steps, printer, layout=LAYOUT) -> str:
     """The block function and the exported batch function of one :class:`KernelSpec`."""
     recurrence = spec.recurrence
     program = step_program(recurrence, order)
     states, params = recurrence.states, recurrence.parameters
     name = spec.name
-    body = [f"            const double {s} = {printer.doprint(e)};" for s, e in program.coefficients]
-    body += [f"            const double {r.target} = {print_recurrence(r)};" for r in program.recurrence]
-    lane_in = [f"            const double {p} = {p}_[i];" for p in params]
-    lane_in += [f"            const double z_{s} = Z_{s}[i];" for s in states]
-    commit = [f"            Z_{s}[i] = {program.outputs[s]};" for s in states]
+    body = [f"const double {s} = {printer.doprint(e)};" for s, e in program.coefficients]
+    steps = running_sums(program.recurrence) if layout["running_sums"] else program.recurrence
+    body += [f"const double {r.target} = {print_recurrence(r)};" for r in steps]
+    lane_in = [f"const double {p} = {p}_[i];" for p in params]
+    lane_in += [f"const double z_{s} = Z_{s}[i];" for s in states]
+    commit = [f"Z_{s}[i] = {program.outputs[s]};" for s in states]
     names = [str(v) for v in spec.inputs]
     used = {str(v) for _, e in spec.outputs for v in e.free_symbols}  # what the outputs read
     kept = [n for n in names if n in used]
@@ -97,6 +192,10 @@ def _kernel_c(spec, prefix, order, max_steps, printer) -> str:
     final = [f"        const double {n} = In_{n}[i];" for n in kept]
     final += [f"        const double z_{s} = Z_{s}[i];" for s in states if f"z_{s}" in used]
     final += [f"        out[{j}][first + i] = {printer.doprint(e)};" for j, (_, e) in enumerate(spec.outputs)]
+    lane = ["const double tau0 = Tau0[i];",
+            "const double xi_next = step + 1.0 < Steps[i] ? Xi1[i] + (step + 1.0) * Hxi[i] : Xi_end[i];",
+            f"const double tau_next = tau_of_xi(xi_next{b_lane});", "const double h = tau_next - tau0;",
+            *lane_in, *body, *commit, "Tau0[i] = tau_next;"]
     outputs = ", ".join(n for n, _ in spec.outputs)
     return f"""/* {name}: one block of m <= RS_LANES cases starting at index first (see {prefix}{name}). */
 static long long block_{name}(long long first, int m, const double *const *in, const long long *stride,
@@ -121,18 +220,18 @@ static long long block_{name}(long long first, int m, const double *const *in, c
         if (Steps[i] > n_max) n_max = Steps[i];
     }}
     for (step = 0.0; step < n_max; step += 1.0) {{
-        for (i = 0; i < RS_LANES; ++i) {{
-            const double tau0 = Tau0[i];
-            /* No branch in the vectorised loop: a lane past its last step has xi_next = xi_end, so
-               tau0 = tau_next, h = 0 and the step leaves its state exactly as it is. */
-            const double xi_next = step + 1.0 < Steps[i] ? Xi1[i] + (step + 1.0) * Hxi[i] : Xi_end[i];
-            const double tau_next = tau_of_xi(xi_next{b_lane});
-            const double h = tau_next - tau0;
-{chr(10).join(lane_in)}
-{chr(10).join(body)}
-{chr(10).join(commit)}
-            Tau0[i] = tau_next;
+        /* No branch in the vectorised loop: a lane past its last step has xi_next = xi_end, so
+           tau0 = tau_next, h = 0 and the step leaves its state exactly as it is. */
+#if RS_LANES == 1
+        for (i = 0; i < 1; ++i) {{
+{chr(10).join("            " + line for line in lane)}
         }}
+#else
+        /* Two cases per iteration, i and i + RS_LANES / 2, their statements alternating. */
+        for (i = 0; i < RS_LANES / {2 if layout["two_cases"] else 1}; ++i) {{
+{chr(10).join("            " + line for line in (_two_cases(lane) if layout["two_cases"] else lane))}
+        }}
+#endif
     }}
     for (i = 0; i < m; ++i) {{
 {chr(10).join(final)}
@@ -163,7 +262,7 @@ _BLEND_CHECK = """
 
 
 def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: float = XI_PER_STEP,
-                  min_steps: int = MIN_STEPS, max_steps: int = MAX_STEPS, specs=None) -> str:
+                  min_steps: int = MIN_STEPS, max_steps: int = MAX_STEPS, specs=None, layout=None) -> str:
     """The C source of the structure-of-arrays Taylor kernels.
 
     Parameters
@@ -179,6 +278,8 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
     specs : sequence of KernelSpec, optional
         The kernels to print; :func:`~rocket_sym.codegen.taylor.drift_ratio_spec` and
         :func:`~rocket_sym.codegen.taylor.sensitivity_spec` by default.
+    layout : dict, optional
+        Overrides of :data:`LAYOUT` (for the benchmark that measures them).
 
     Returns
     -------
@@ -198,13 +299,17 @@ def kernel_source(prefix: str = "rs_taylor_", order: int = ORDER, xi_per_step: f
         + ", each one series in tau.  Kernels: " + ", ".join(s.name for s in specs) + ".",
     ])
     b_arg, b = (", double blend", ", blend") if blended else ("", "")
-    kernels = "\n".join(_kernel_c(spec, prefix, order, max_steps, printer) for spec in specs)
+    layout = {**LAYOUT, **(layout or {})}
+    kernels = "\n".join(_kernel_c(spec, prefix, order, max_steps, printer, layout) for spec in specs)
     return f"""{header}
 
 #include <math.h>
 
 #ifndef RS_LANES
 #define RS_LANES {DEFAULT_LANES}
+#endif
+#if RS_LANES % 2 && RS_LANES != 1
+#error "RS_LANES must be 1 or even (a step's loop takes two cases at a time)"
 #endif
 
 {_kinematics(printer, prefix, blended)}
