@@ -10,7 +10,7 @@ variant (the kernel as shipped) and its largest difference from it, with the loa
 
 The machine may be shared: compare ratios within one run, not absolute times across runs.
 
-Run: ``python benchmarks/taylor_kernel_layout.py [--rounds 15] [--cases 20000]``.
+Run: ``python benchmarks/taylor_kernel_layout.py [--rounds 15] [--cases 20000] [--level x86-64-v3]``.
 """
 
 from __future__ import annotations
@@ -67,10 +67,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--cases", type=int, default=20_000)
+    parser.add_argument("--level", choices=taylor.LEVELS, help="instruction-set level (the CPU's best by default)")
     options = parser.parse_args()
-    level = taylor.kernel().level
-    if level not in taylor.FLAGS:
-        raise SystemExit(f"no compiled kernel on this machine ({level})")
+    level = options.level or taylor.kernel().level
+    if level not in taylor.FLAGS or taylor.LEVELS.index(level) < taylor.LEVELS.index(taylor.cpu_level()):
+        raise SystemExit(f"no compiled kernel at {level} on this machine")
     cases = random_cases(options.cases, 2)
     columns = [np.ascontiguousarray(cases[n]) for n in NAMES] + [np.array([36.0])]
     pointers = (ctypes.c_void_p * 7)(*[a.ctypes.data for a in columns])

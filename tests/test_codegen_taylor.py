@@ -80,3 +80,33 @@ def test_printed_code_reads_no_pow_and_has_the_lanes_innermost():
     assert "long long rs_taylor_drift_ratio(long long first, long long n" in source
     text = module_source(order=8)
     assert "import sympy" not in text and "**" not in text.split("def steps")[1]
+
+
+def test_running_sums_give_the_same_step_to_the_last_bit_and_keep_every_dependency():
+    # The C kernel prints the step with its sums split into running partial sums (taylor_c.running_sums):
+    # evaluated in Python (IEEE doubles, no fused multiply-add) both orders must agree exactly.
+    from rocket_sym.codegen.taylor import Recurrence
+    from rocket_sym.codegen.taylor_c import running_sums
+
+    program = step_program(taylor_recurrence(), 32)
+    reordered = running_sums(program.recurrence)
+    assert {r.target for r in program.recurrence} <= {r.target for r in reordered}
+    env = {"h": 0.37, "tau0": 1.3, "K": 0.2, "J": 0.5, "B": 0.7, "z_y": 0.01, "z_ydot": -0.3, "z_theta": 0.9,
+           "z_thetadot": -0.4}
+    for symbol, expr in program.coefficients:
+        env[str(symbol)] = float(expr.subs({x: env[x.name] for x in expr.free_symbols}))
+    results = []
+    for steps in (program.recurrence, reordered):
+        values = dict(env)
+        for step in steps:  # a NameError here would be a value read before it is computed
+            values[step.target] = eval(print_recurrence(step), {}, values)  # noqa: S307 (generated, trusted)
+        results.append([values[program.outputs[s]] for s in ("y", "ydot", "theta", "thetadot")])
+    assert results[0] == results[1]
+    # The sums start as soon as their first terms exist: the last partial of theta's sum right after theta_32.
+    targets = [r.target for r in reordered]
+    assert targets.index("theta_new") == targets.index("theta_32") + 1
+    with pytest.raises(ValueError, match="u_2 reads a value not computed before it"):  # out of order
+        running_sums((Recurrence("u_2", 0.5, (("a", "u_3"),)), Recurrence("u_3", 0.5, (("a", "z"),))))
+    with pytest.raises(ValueError, match="never computed"):  # two sums reading each other
+        running_sums((Recurrence("u_new", None, (("z", None), ("v_new", None), ("w", None))),
+                      Recurrence("v_new", None, (("z", None), ("u_new", None), ("w", None)))))
