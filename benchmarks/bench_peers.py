@@ -10,7 +10,10 @@ Methods: rocket-sym ``drift_ratio`` (the Taylor kernel, 1e6 cases, two threads),
 batching), numba and JAX (the same RK8; optional ``bench`` extra), heyoka (adaptive Taylor, batch mode,
 optional), CasADi CVODES and the SciPy ``solve_ivp`` (DOP853) loop.  Also: the 288 report cases through
 the API on one thread (median of many calls), the core's attainable rate (an FMA loop compiled with
-the kernel's flags) and the kernel's fraction of it, the load average.
+the kernel's flags) and the kernel's fraction of it (``fraction_of_attainable``); the roofline of the
+kernel's own instruction mix (``fraction_of_attainable_for_mix``: independent chains of the fused
+multiply-adds, multiplications and additions one order of the generated step program has, compiled
+and timed alike; its operations per ns against the kernel's); the load average.
 
 The machine may be shared: compare ratios within one run, not absolute times across runs.
 
@@ -39,28 +42,42 @@ from rocket_sym.numeric import taylor
 from rocket_sym.report.grid import case_arrays, report_cases
 
 NAMES = ("K", "J", "B", "tau1", "theta1", "thetadot1")
-PEAK_C = r"""
+PEAK_TEMPLATE = r"""
 #ifndef RS_LANES
 #define RS_LANES 8
 #endif
 #define CHAINS 8
-/* CHAINS x RS_LANES independent multiply-adds per iteration: the attainable rate of the core. */
-double rs_peak(long long iterations, double m, double c)
+/* CHAINS x RS_LANES independent chains per iteration: @WHAT@. */
+double @SIGNATURE@
 {
-    double a[CHAINS][RS_LANES];
+    double a[CHAINS][RS_LANES];@CONSTANTS@
     double total = 0.0;
     long long it;
     int i, j;
     for (j = 0; j < CHAINS; ++j)
         for (i = 0; i < RS_LANES; ++i) a[j][i] = 1.0 + 1e-3 * (i + RS_LANES * j);
     for (it = 0; it < iterations; ++it)
-        for (j = 0; j < CHAINS; ++j)
-            for (i = 0; i < RS_LANES; ++i) a[j][i] = a[j][i] * m + c;
+@LOOP@
     for (j = 0; j < CHAINS; ++j)
         for (i = 0; i < RS_LANES; ++i) total += a[j][i];
     return total;
 }
 """
+"""The peak loops: ``@LOOP@`` is one iteration's work on the chains ``a[j][i]``."""
+
+
+def peak_source(what, signature, loop, constants=""):
+    """C of a peak loop from :data:`PEAK_TEMPLATE`."""
+    text = PEAK_TEMPLATE
+    for key, value in (("@WHAT@", what), ("@SIGNATURE@", signature), ("@LOOP@", loop), ("@CONSTANTS@", constants)):
+        text = text.replace(key, value)
+    return text
+
+
+PEAK_C = peak_source("multiply-adds, the attainable rate of the core",
+                     "rs_peak(long long iterations, double m, double c)",
+                     "        for (j = 0; j < CHAINS; ++j)\n"
+                     "            for (i = 0; i < RS_LANES; ++i) a[j][i] = a[j][i] * m + c;")
 
 
 def random_cases(n, seed):
@@ -79,37 +96,121 @@ def timed(function, *args):
     return time.perf_counter() - start, value
 
 
-def flops_per_step(order=ORDER):
-    """Floating-point operations of one Taylor step of one case, counted on the generated step program."""
+def operation_mix(order=ORDER):
+    """Vector operations of one Taylor step of one case by kind, counted on the generated step program.
+
+    Each assignment ``scale * (t1 + t2 + ...)`` of the recurrence has its products fused into the
+    additions where there is one to fuse with (as the compiler contracts them: a sum of p products
+    and q plain terms is min(p, n - 1) fused multiply-adds for n = p + q terms, the products left over
+    are multiplications, the additions left over plain additions) and one multiplication by ``1/k``.
+    The coefficients of the step (SymPy's ``count_ops``) and the step grid (6) are counted as
+    ``other`` (one of them a square root).
+    """
     import sympy as sp
 
     program = step_program(taylor_recurrence(), order)
-    count = sum(sp.count_ops(e) for _, e in program.coefficients)
+    mix = {"fma": 0, "mul": 0, "add": 0}
     for r in program.recurrence:
         products = sum(1 for _, b in r.terms if b is not None)
-        count += products + (len(r.terms) - 1) + (1 if r.scale is not None else 0)
-    return int(count) + 6  # the step grid: xi_next (2), tau_of_xi (3, with the square root), h (1)
+        fused = min(products, len(r.terms) - 1)
+        mix["fma"] += fused
+        mix["mul"] += products - fused + (1 if r.scale is not None else 0)
+        mix["add"] += len(r.terms) - 1 - fused
+    mix["other"] = int(sum(sp.count_ops(e) for _, e in program.coefficients)) + 6  # xi_next 2, tau_of_xi 3, h 1
+    return mix
+
+
+def flops_per_step(order=ORDER):
+    """Floating-point operations of one Taylor step of one case, counted on the generated step program
+    (a fused multiply-add counts two)."""
+    mix = operation_mix(order)
+    return 2 * mix["fma"] + mix["mul"] + mix["add"] + mix["other"]
+
+
+def mix_pattern(mix, order=ORDER):
+    """The per-order mix of the series (fused multiply-adds, multiplications, additions), rounded, as a
+    sequence of operations for the peak loop: spread evenly, no addition right after a multiplication
+    (the compiler would fuse the two and change the mix)."""
+    counts = {kind: round(mix[kind] / order) for kind in ("fma", "mul", "add")}
+    sequence, left = [], dict(counts)
+    while any(left.values()):
+        ranked = sorted((k for k in left if left[k]), key=lambda k: -left[k] / counts[k])
+        kind = next((k for k in ranked if not (k == "add" and sequence and sequence[-1] == "mul")), "fma")
+        if kind == "fma" and not left["fma"]:
+            raise ValueError(f"no order of {counts} avoids an addition after a multiplication")
+        sequence.append(kind)
+        left[kind] -= 1
+    return counts, sequence
+
+
+def mix_peak_source(sequence):
+    """C of a loop of CHAINS x RS_LANES independent chains, each applying ``sequence`` per iteration.
+
+    A fused multiply-add is ``x*m + c`` (m = 0.999999, c = 1e-6: x stays near 1), the multiplications
+    alternate between u and 1/u, the additions between +d and -d, so that nothing overflows, underflows
+    or can be simplified by the compiler (no -ffast-math: IEEE operations kept as written).
+    """
+    ops, mul, add = [], 0, 0
+    for kind in sequence:
+        if kind == "fma":
+            ops.append("x = x * m + c;")
+        elif kind == "mul":
+            ops.append("x = x * u;" if mul % 2 == 0 else "x = x * v;")
+            mul += 1
+        else:
+            ops.append("x = x + d;" if add % 2 == 0 else "x = x - d;")
+            add += 1
+    chains = 8
+    load = " ".join(f"double x{j} = a[{j}][i];" for j in range(chains))
+    store = " ".join(f"a[{j}][i] = x{j};" for j in range(chains))
+    steps = "\n".join("            " + " ".join(op.replace("x", f"x{j}") for j in range(chains)) for op in ops)
+    loop = f"        for (i = 0; i < RS_LANES; ++i) {{\n            {load}\n{steps}\n            {store}\n        }}"
+    return peak_source("the kernel's per-order operation mix",
+                       "rs_peak_mix(long long iterations, double m, double c, double u, double d)", loop,
+                       "\n    const double v = 1.0 / u;")
+
+
+def _peak_library(level, source_text):
+    """The peak loop ``source_text`` compiled with the kernel's flags for ``level``: (library, lanes) or None."""
+    flags = (*taylor.COMMON_FLAGS, *taylor.FLAGS[level]) if level in taylor.FLAGS else taylor.COMMON_FLAGS
+    lanes = int(dict(f.split("=") for f in flags if f.startswith("-DRS_LANES")).get("-DRS_LANES", 8))
+    with tempfile.TemporaryDirectory() as tmp:
+        source = Path(tmp) / "peak.c"
+        source.write_text(source_text)
+        library = Path(tmp) / "peak.so"
+        if disk.compile_shared_library(source, library, disk.find_compiler(), flags):
+            return None
+        lib = disk.load_ctypes_library(library)  # the cache's layout: a content-named file and its manifest
+    return None if lib is None else (lib, lanes)
 
 
 def attainable_rate(level):
     """Flops per second of one thread on independent fused multiply-adds, compiled like the kernel."""
-    with tempfile.TemporaryDirectory() as tmp:
-        source = Path(tmp) / "peak.c"
-        source.write_text(PEAK_C)
-        library = Path(tmp) / "peak.so"
-        flags = (*taylor.COMMON_FLAGS, *taylor.FLAGS[level]) if level in taylor.FLAGS else taylor.COMMON_FLAGS
-        error = disk.compile_shared_library(source, library, disk.find_compiler(), flags)
-        if error:
-            return None
-        lib = disk.load_ctypes_library(library)  # the cache's layout: a content-named file and its manifest
-        if lib is None:
-            return None
-        lib.rs_peak.restype = ctypes.c_double
-        lib.rs_peak.argtypes = [ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
-        lanes = int(dict(f.split("=") for f in flags if f.startswith("-DRS_LANES")).get("-DRS_LANES", 8))
-        iterations = 20_000_000
-        best = min(timed(lib.rs_peak, iterations, 0.999999, 1e-6)[0] for _ in range(5))
-        return iterations * 8 * lanes * 2 / best
+    built = _peak_library(level, PEAK_C)
+    if built is None:
+        return None
+    lib, lanes = built
+    lib.rs_peak.restype = ctypes.c_double
+    lib.rs_peak.argtypes = [ctypes.c_longlong, ctypes.c_double, ctypes.c_double]
+    iterations = 20_000_000
+    best = min(timed(lib.rs_peak, iterations, 0.999999, 1e-6)[0] for _ in range(5))
+    return iterations * 8 * lanes * 2 / best
+
+
+def attainable_rate_for_mix(level, sequence):
+    """Operations and flops per second of one thread on independent chains of ``sequence`` (see
+    :func:`mix_pattern`), compiled like the kernel: the roofline of an instruction mix."""
+    built = _peak_library(level, mix_peak_source(sequence))
+    if built is None:
+        return None
+    lib, lanes = built
+    lib.rs_peak_mix.restype = ctypes.c_double
+    lib.rs_peak_mix.argtypes = [ctypes.c_longlong] + [ctypes.c_double] * 4
+    iterations = max(1, 40_000_000 // len(sequence))
+    best = min(timed(lib.rs_peak_mix, iterations, 0.999999, 1e-6, 1.000001, 1e-6)[0] for _ in range(5))
+    per_iteration = iterations * 8 * lanes / best
+    flops = sum(2 if kind == "fma" else 1 for kind in sequence)
+    return {"ops_per_second": per_iteration * len(sequence), "flops_per_second": per_iteration * flops}
 
 
 def main():
@@ -171,12 +272,24 @@ def main():
     steps = taylor.kernel("numpy").steps(big["tau1"][: n_big // 10], np.full(n_big // 10, peers.LENGTH))
     case_steps_per_1e6 = float(np.mean(steps)) * 1e6
     ns = min(times["taylor_kernel_one_thread"]) / case_steps_per_1e6 * 1e9
-    flops = flops_per_step()
+    mix = operation_mix()
+    flops, ops = flops_per_step(), sum(mix.values())
     peak = attainable_rate(k.level)
+    per_order, sequence = mix_pattern(mix)
+    mix_peak = attainable_rate_for_mix(k.level, sequence)
     result["kernel"] = {"order": ORDER, "mean_steps_per_case": float(np.mean(steps)), "ns_per_case_step": ns,
                         "flops_per_case_step": flops, "gflops_one_thread": flops / ns,
                         "attainable_gflops_one_thread": None if peak is None else peak / 1e9,
-                        "fraction_of_attainable": None if peak is None else flops / ns / (peak / 1e9)}
+                        "fraction_of_attainable": None if peak is None else flops / ns / (peak / 1e9),
+                        # The roofline of the kernel's own instruction mix: a loop of independent chains
+                        # of its per-order fused multiply-adds, multiplications and additions.
+                        "operations_per_case_step": {**mix, "total": ops},
+                        "mix_per_order_in_peak_loop": per_order,
+                        "ops_per_ns_one_thread": ops / ns,
+                        "attainable_ops_per_ns_for_mix": None if mix_peak is None else mix_peak["ops_per_second"] / 1e9,
+                        "attainable_gflops_for_mix": None if mix_peak is None else mix_peak["flops_per_second"] / 1e9,
+                        "fraction_of_attainable_for_mix":
+                            None if mix_peak is None else ops / ns / (mix_peak["ops_per_second"] / 1e9)}
     rk8 = table.get("previous_rk8_casadi")
     if rk8:
         result["kernel"]["previous_rk8_ns_per_case_step_two_threads"] = rk8["seconds_per_1e6_min"] / 64e6 * 1e9
