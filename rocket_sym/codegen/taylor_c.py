@@ -48,9 +48,10 @@ DEFAULT_LANES = 8
 LAYOUT = {"running_sums": True, "two_cases": True}
 """How a step is printed: the series summed as it goes (:func:`running_sums`) and two cases per
 iteration of the lane loop.  ``benchmarks/taylor_kernel_layout.py`` times the kernel with either or
-neither (neither, the printing before 2026-12-15, took 1.24 times as long on AVX-512 and 1.55 times
-on AVX2 in one run; the planar kernel's results are the same to the last bit, the rolling kernel's
-move in the last bit, where the compiler now fuses the other product of a sum of two)."""
+neither (neither, the printing before 2026-12-15, took 1.24 times as long at AVX-512 and 1.65 times
+at AVX2 in one run, docs/performance.md; the planar kernel's results are the same to the last bit,
+the rolling kernel's move in the last bit, where the compiler now fuses the other product of a sum
+of two)."""
 
 
 class TaylorC99Printer(ProductPowers, RocketC99Printer):
