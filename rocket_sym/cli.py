@@ -100,6 +100,15 @@ class _Parser(argparse.ArgumentParser):
         return super().parse_known_args(join_negative_numbers(args), namespace)
 
 
+class _Given(argparse.Action):
+    """Store an option's value and remember that it was given on the command line (``args.given``), so a
+    command can refuse an option that does not apply even when its value equals the default."""
+
+    def __call__(self, parser, namespace, values, option_string=None):  # noqa: D102 - argparse hook
+        setattr(namespace, self.dest, values)
+        namespace.given = (*getattr(namespace, "given", ()), self.dest)
+
+
 def _number(name):
     def convert(text):
         try:
@@ -213,19 +222,20 @@ def build_parser() -> argparse.ArgumentParser:
         text += f" (report: {c.report_range}" + (f"; default {defaults[c.name]:g})" if c.name in defaults else ")")
         if c.name not in defaults:
             text += " (required with --model linear)"
-        p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), default=defaults.get(c.name), help=text)
-    p.add_argument("--roll-rate", dest="roll_rate", type=_number("--roll-rate"), default=None,
+        p.add_argument(f"--{c.name}", type=_number(f"--{c.name}"), default=defaults.get(c.name), help=text,
+                       action=_Given)
+    p.add_argument("--roll-rate", dest="roll_rate", type=_number("--roll-rate"), default=None, action=_Given,
                    help="roll rate at launch per unit tau, omega_hat = Omega k^(-1/4): integrate the rolling "
                         "two-plane model (adds z, z_over_x, theta_z, phi; docs/rolling.md)")
-    p.add_argument("--roll-acceleration", dest="roll_acceleration", type=_number("--roll-acceleration"),
+    p.add_argument("--roll-acceleration", dest="roll_acceleration", type=_number("--roll-acceleration"), action=_Given,
                    default=0.0, help="roll acceleration per unit tau^2 (with --roll-rate; default 0)")
-    p.add_argument("--roll-phase", dest="roll_phase", type=_number("--roll-phase"), default=0.0,
+    p.add_argument("--roll-phase", dest="roll_phase", type=_number("--roll-phase"), action=_Given, default=0.0,
                    help="direction of the thrust offset at launch, rad from +y toward +z (with --roll-rate)")
-    p.add_argument("--inertia-ratio", dest="inertia_ratio", type=_number("--inertia-ratio"), default=0.0,
+    p.add_argument("--inertia-ratio", dest="inertia_ratio", type=_number("--inertia-ratio"), action=_Given, default=0.0,
                    help="I_x/I, the gyroscopic term (with --roll-rate; default 0)")
-    p.add_argument("--trim", type=_number("--trim"), default=0.0,
+    p.add_argument("--trim", type=_number("--trim"), action=_Given, default=0.0,
                    help="body-fixed trim angle, rad, in the thrust offset's direction (with --roll-rate)")
-    p.add_argument("--points", type=_integer("--points"), default=361, help="number of output points, >= 2 (default 361)")
+    p.add_argument("--points", type=_integer("--points"), action=_Given, default=361, help="number of output points, >= 2 (default 361)")
     _formats(p, ["csv", "json"], "csv", "csv one row per sample, json the arrays (stable keys)")
 
     p = command("examples", "the report's worked numerical examples",

@@ -76,3 +76,13 @@ def test_join_keeps_other_tokens():
     argv = ["trajectory", "--format", "json", "--K", "-1e-3", "--model=full", "-q", "--tau1", "2"]
     assert join_negative_numbers(argv) == ["trajectory", "--format", "json", "--K=-1e-3", "--model=full", "-q",
                                            "--tau1", "2"]
+
+
+@pytest.mark.parametrize("option", [["--points", "4"], ["--points", "361"], ["--length", "36"], ["--trim", "0"],
+                                    ["--roll-rate", "1"], ["--roll-acceleration", "0"], ["--inertia-ratio", "0.1"]])
+def test_full_model_refuses_the_linear_only_options_even_at_their_defaults(option, capsys):
+    # Found by review: --points, --length, --roll-* and --trim were accepted and ignored by --model full.
+    assert main(["trajectory", "--model", "full", GENERIC, "--time", "1", *option]) == 2
+    err = capsys.readouterr().err
+    assert f"{option[0]} is an option of the linear and rolling models; --model full " in err
+    assert "Traceback" not in err

@@ -154,6 +154,14 @@ FULL_KEYS = ("t", "x", "y", "theta", "alpha", "speed", "m", "y_over_x", "mach")
 Mach tables are read with)."""
 
 
+_LINEAR_ONLY = {
+    "length": "flies to --range metres or for --time seconds (default the report's x - x1 = 36 lambda/2pi)",
+    "points": "gives every integration step", "roll_rate": "has no roll (assumption 1: planar)",
+    **{n: "has no roll (assumption 1: planar)" for n in _ROLLING_OPTIONS},
+}
+"""Options that ``--model full`` refuses when given, with what it does instead."""
+
+
 def full_rows(args) -> dict:
     """``--model full``: the rocket's flight in the fuller model.
 
@@ -178,6 +186,10 @@ def full_rows(args) -> dict:
     for name in ("K", "J", "B", "tau1"):
         if getattr(args, name, None) is not None:
             raise InputError(f"--{name} is a parameter of the linear model; --model full takes ROCKET.toml")
+    for name in getattr(args, "given", ()):
+        if name in _LINEAR_ONLY:
+            raise InputError(f"--{name.replace('_', '-')} is an option of the linear and rolling models; --model "
+                             f"full {_LINEAR_ONLY[name]}")
     rocket = load_rocket(args.rocket)
     model, notes = full_model_of(rocket)
     flight = full_trajectory(rocket, args.theta1, args.thetadot1, range=args.range_m, time=args.time_s, model=model)
