@@ -101,3 +101,26 @@ def test_a_mach_segment_carried_past_its_points_does_not_stop_the_flight():
     slower = integrate(fast.with_changes(T=1.4 * model.T, eta=model.eta / 1.4), rocket.launch.speed, 0.0, 0.5,
                        end=("range", 1262.0))
     assert float(slower.y[0]) < float(flight.y[0])
+
+
+def test_a_climb_that_gravity_turns_over_is_called_so_and_the_climb_named_first(tmp_path):
+    # Found by review: a -90° climb on a 0.05 s burn, which stalls and turns over, was reported as "runs away
+    # (overflows, or tumbles)" with the drag named first and "g sin δ" for δ < 0.
+    from rocket_sym.cli import main
+
+    text = (files("rocket_sym.data") / "generic.toml").read_text()
+    for old, new in (('burn_time = "1.4 s"', 'burn_time = "0.05 s"'), ('dive_angle = "30 deg"', 'dive_angle = "-90 deg"'),
+                     ('speed = "450 knot"', 'speed = "200 knot"')):
+        assert old in text
+        text = text.replace(old, new)
+    (tmp_path / "up.toml").write_text(text)
+    with pytest.raises(InputError) as info:
+        from rocket_sym.numeric.validation import validate
+        from rocket_sym.numeric.rocket import load_rocket
+
+        validate(load_rocket(tmp_path / "up.toml"))
+    message = str(info.value)
+    assert "gravity turns the climb over before the range" in message and "runs away" not in message
+    assert message.split("what slows it: ")[1].startswith("the climb: δ = -90° (launch.dive_angle), gravity "
+                                                          "slowing it by g sin|δ| = 9.807 m/s²")
+    assert main(["validate", str(tmp_path / "up.toml")]) == 2

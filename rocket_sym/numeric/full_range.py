@@ -192,14 +192,23 @@ def refuse(params, i: int, t: float, z, value: float, status: int) -> None:
                       f"2m/(ρ_a A C_D) = {drag_length:.4g} m against the {value - x:.4g} m still to go")
     if one.get("g", 0.0) > 0:
         delta = math.degrees(one.get("delta", 0.0))
-        causes.append(f"the climb: δ = {delta:.4g}° (launch.dive_angle), gravity slowing it by g sin δ" if delta < 0
+        causes.append(f"the climb: δ = {delta:.4g}° (launch.dive_angle), gravity slowing it by g sin|δ| = "
+                      f"{one['g'] * math.sin(math.radians(-delta)):.4g} m/s²" if delta < 0
                       else f"gravity ({one['g']:.4g} m/s²) bending its path down (launch.dive_angle = {delta:.4g}°)")
     if status == DIVERGED:
         causes.append(f"the yaw's damping and stiffness: C_mq + C_mα̇ = {one.get('C_M_q', 0.0):.6g} "
                       f"(full_model.pitch_damping), C_Mα = {one.get('C_M_alpha', 0.0):.6g} (rocket.CM_alpha)")
-    how = (f"it runs away (overflows, or tumbles: |α| > 90°) after t = {t:.4g} s" if status == DIVERGED else
+    gamma = math.degrees(math.atan2(vy, vx))
+    # A climb that gravity turns over: the path steeper than 60° (or turned back) when the body crosses it,
+    # a stall, not an unstable yaw.
+    stalled = status == DIVERGED and one.get("g", 0.0) > 0 and one.get("delta", 0.0) < 0 and (vx <= 0 or abs(gamma) > 60)
+    if stalled:  # the climb first: it is the cause
+        causes.sort(key=lambda cause: not cause.startswith("the climb"))
+    how = (f"gravity turns the climb over before the range (after t = {t:.4g} s the path is at {gamma:.3g}° and "
+           "the body across it, |α| > 90°); it gets" if stalled else
+           f"it runs away (overflows, or tumbles: |α| > 90°) after t = {t:.4g} s" if status == DIVERGED else
            f"within {t:.4g} s ({RANGE_TIME_FACTOR:g} times the range over the launch speed) it gets")
     raise InputError(f"the fuller flight does not reach x = {value:.6g} m: {how} to x = {x:.6g} m, "
-                     f"{math.hypot(vx, vy):.4g} m/s, flight-path angle {math.degrees(math.atan2(vy, vx)):.3g}°; what "
+                     f"{math.hypot(vx, vy):.4g} m/s, flight-path angle {gamma:.3g}°; what "
                      "slows it: "
                      + ("; ".join(causes) if causes else "nothing the file gives"))
