@@ -91,9 +91,8 @@ def validate(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> Case:
     Raises
     ------
     InputError
-        Naming the argument: not a real number, not finite, ``tau1 <= 0``, ``length <= 0``, ``K`` or
-        ``J`` outside ``[0, 2]``, ``tau1`` outside ``[0.1, 10]`` (the bounds of :mod:`rocket_sym.notation`),
-        or shapes that do not broadcast.
+        Naming the argument: not real, not finite, ``length <= 0``, ``K`` or ``J`` outside ``[0, 2]``,
+        ``tau1`` outside ``[0.1, 10]`` (the bounds of :mod:`rocket_sym.notation`), shapes that do not broadcast.
 
     Examples
     --------
@@ -142,8 +141,7 @@ def drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     Taylor-series kernel (:mod:`rocket_sym.numeric.taylor`, order 32, one step per 5 units of the
     blended variable): relative error within 3.3e-11 over the accepted range (tau1 0.1 to 10, K and J
     0 to 2, up to 100 yaw cycles); where disturbances cancel, within 1e-9 of the size of their separate
-    effects (``docs/numerics.md``).  Batches from ``taylor.PARALLEL_MIN_CASES`` cases are shared out
-    among the CPUs.
+    effects (``docs/numerics.md``).  Batches from ``taylor.PARALLEL_MIN_CASES`` cases use every CPU.
 
     Parameters
     ----------
@@ -251,8 +249,8 @@ def _taylor(case: Case, kind: str) -> np.ndarray:
         length = float(np.broadcast_to(case.length, case.shape).flat[err.index])
         steps = k.step_count(float(np.broadcast_to(case.tau1, case.shape).flat[err.index]), length)
         needs = f"{steps} integration steps" if steps >= 0 else "more integration steps than a count can hold"
-        raise InputError(f"length = {length!r} is too long a flight: it needs {needs}, "
-                         f"more than the limit of {k.max_steps} (about 4e5 yaw cycles)") from None
+        raise InputError(f"length = {length!r} is too long a flight: it needs {needs}, more than the limit of "
+                         f"{k.max_steps} (about 4e5 yaw cycles)") from None
 
 
 def rk8_drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):

@@ -375,11 +375,7 @@ _PARSE_ERRORS = (ArithmeticError, AssertionError, AttributeError, LookupError, S
 
 
 def quantity_of(where: str, raw: str, expected: str):
-    """``raw`` as a pint quantity of the shared registry, or an InputError naming ``where`` and ``expected``.
-
-    The text is checked by :func:`~rocket_sym.numeric.input_limits.check_quantity_text` first, so no caller
-    can hand pint a string it could take too long on.
-    """
+    """``raw`` as a pint quantity (text limits checked first), or an InputError naming ``where``, ``expected``."""
     check_quantity_text(where, raw)
     registry = unit_registry()
     try:
