@@ -43,7 +43,7 @@ from rocket_sym.codegen.imports import module_file
 from rocket_sym.codegen.models import source_files
 from rocket_sym.numeric import advance as generic
 from rocket_sym.numeric.batch import threads
-from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, LEVELS, cpu_level, requested_level
+from rocket_sym.numeric.taylor import COMMON_FLAGS, FLAGS, first_library, levels_from, requested_level
 
 __all__ = ["Kernel", "kernel", "advance", "LANES", "PARALLEL_MIN_WORK", "VECTOR_FUNCTIONS", "VECTOR_MATH_FLAGS"]
 
@@ -211,30 +211,16 @@ def kernel(model: str, level: str | None = None) -> Kernel | None:
     if level == "numpy":
         _notice("ROCKET_SYM_ISA=numpy asks for no compiled kernel")
         return None
-    if level not in LEVELS:
-        raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS}")
-    if LEVELS.index(level) < LEVELS.index(cpu_level()):
-        raise ValueError(f"this CPU runs {cpu_level()} at best, not {level}")
     directory = _entry(model)
-    compiler = disk.find_compiler()
-    errors = []
-    for candidate in LEVELS[LEVELS.index(level):]:
-        for name, flags, vector_math in _builds(candidate):
-            library = directory / f"rk8_{name}.so"
-            lib = disk.load_ctypes_library(library)  # verified (owner, mode, SHA-256) before dlopen
-            if lib is None and compiler is not None:
-                error = _compile(model, directory, library, compiler, flags)
-                if error:
-                    errors.append(f"{name}: {error.splitlines()[0]}")
-                    continue
-                lib = disk.load_ctypes_library(library)
-            if lib is not None:
-                try:
-                    return _load(model, lib, candidate, vector_math)
-                except AttributeError as err:
-                    errors.append(f"{name}: {err}")
-    _notice(errors[-1] if errors else "no C compiler found (set CC)")
-    return None
+    builds = [(name, f"rk8_{name}.so", flags, (candidate, vector_math))
+              for candidate in levels_from(level) for name, flags, vector_math in _builds(candidate)]
+    found, errors = first_library(directory, builds,
+                                  lambda library, compiler, flags: _compile(model, directory, library, compiler,
+                                                                            flags),
+                                  lambda lib, extra: _load(model, lib, *extra))
+    if found is None:
+        _notice(errors[-1] if errors else "no C compiler found (set CC)")
+    return found
 
 
 @cache

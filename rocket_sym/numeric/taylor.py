@@ -368,35 +368,94 @@ def kernel(level: str | None = None, family: str = "planar") -> Kernel:
     True
     """
     level = level or requested_level()
-    if level != "numpy" and level not in LEVELS:
-        raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS + ('numpy',)}")
     if family not in FAMILIES:
         raise ValueError(f"unknown kernel family {family!r}; expected one of {tuple(FAMILIES)}")
-    stem = FAMILIES[family].stem
     directory = _entry()
     if level == "numpy":
         return _numpy_kernel(directory, family)
+    builds = [(candidate, f"{FAMILIES[family].stem}_{candidate}.so", (*COMMON_FLAGS, *FLAGS[candidate]), candidate)
+              for candidate in levels_from(level)]
+    found, errors = first_library(directory, builds,
+                                  lambda library, compiler, flags: _compile(directory, library, compiler, flags,
+                                                                            family),
+                                  lambda lib, candidate: _load_library(lib, candidate, family))
+    if found is not None:
+        return found
+    _notice(errors[0] if errors else "no C compiler found (set CC)")
+    return _numpy_kernel(directory, family)
+
+
+def levels_from(level: str) -> tuple:
+    """The instruction-set levels to try from ``level`` down, best first.
+
+    Parameters
+    ----------
+    level : str
+        One of :data:`LEVELS`.
+
+    Returns
+    -------
+    tuple of str
+
+    Raises
+    ------
+    ValueError
+        An unknown level, or one above this CPU's (its library would crash).
+
+    Examples
+    --------
+    >>> levels_from("generic")
+    ('generic',)
+    """
+    if level not in LEVELS:
+        raise ValueError(f"unknown instruction-set level {level!r}; expected one of {LEVELS + ('numpy',)}")
     best = cpu_level()
     if LEVELS.index(level) < LEVELS.index(best):
         raise ValueError(f"this CPU runs {best} at best, not {level}")
+    return LEVELS[LEVELS.index(level):]
+
+
+def first_library(directory: Path, builds, compile_one, load_one):
+    """The first of ``builds`` whose library loads from the cache entry, compiling it on a miss.
+
+    Shared by the Taylor kernels and the RK8 kernels (:mod:`rocket_sym.numeric.rk8_kernel`): each library is
+    verified (owner, mode, SHA-256) before it is loaded; one that fails to compile or to load is passed over.
+
+    Parameters
+    ----------
+    directory : pathlib.Path
+        The cache entry.
+    builds : iterable of (str, str, tuple, object)
+        ``(label, file name, compiler flags, what load_one needs)``, best first.
+    compile_one : callable
+        ``compile_one(library, compiler, flags)``: an error message, or None once ``library`` is built.
+    load_one : callable
+        ``load_one(lib, extra)``: the kernel from a loaded library (AttributeError: a symbol is missing).
+
+    Returns
+    -------
+    kernel : object or None
+        The first that loads; None when none does.
+    errors : list of str
+        ``"label: message"`` of each build passed over.
+    """
     compiler = disk.find_compiler()
     errors = []
-    for candidate in LEVELS[LEVELS.index(level):]:
-        library = directory / f"{stem}_{candidate}.so"
-        lib = disk.load_ctypes_library(library)  # verified (owner, mode, SHA-256) before dlopen
+    for label, name, flags, extra in builds:
+        library = directory / name
+        lib = disk.load_ctypes_library(library)
         if lib is None and compiler is not None:
-            error = _compile(directory, library, compiler, (*COMMON_FLAGS, *FLAGS[candidate]), family)
+            error = compile_one(library, compiler, flags)
             if error:
-                errors.append(f"{candidate}: {error.splitlines()[0]}")
+                errors.append(f"{label}: {error.splitlines()[0]}")
                 continue
             lib = disk.load_ctypes_library(library)
         if lib is not None:
             try:
-                return _load_library(lib, candidate, family)
+                return load_one(lib, extra), errors
             except AttributeError as err:
-                errors.append(f"{candidate}: {err}")
-    _notice(errors[0] if errors else "no C compiler found (set CC)")
-    return _numpy_kernel(directory, family)
+                errors.append(f"{label}: {err}")
+    return None, errors
 
 
 @cache
