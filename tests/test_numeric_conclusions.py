@@ -83,6 +83,11 @@ def test_markdown_lays_out_every_claim_with_its_numbers():
     assert "| -67 % | 1/1 |" not in text and "| -67 % | 2/2 |" in text  # moved 30 -> 10, two steps
     assert "| `a.toml` | off_axis_thrust | 30 | 20 | 10 |" in text
     assert summary_line(doc) == "1 claims: 1 hold, 0 hold only where the numbers say, 0 fail"
+    # What the fuller model still rests on is said (found by review: the table named no assumption).
+    from rocket_sym.numeric.full_rocket import KEPT
+
+    assert "Rests on " not in text
+    assert "Rests on assumption 1 (planar motion" in render_markdown({**doc, "assumptions": KEPT})
 
 
 def test_the_stability_sweep_reaches_a_rocket_flown_on_mach_tables():

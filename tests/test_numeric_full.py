@@ -176,6 +176,7 @@ def test_full_trajectory_api_and_command(tmp_path):
     assert data["parameters"]["theta1"] == 0.01 and data["parameters"]["range_m"] == 700.0
     assert data["parameters"]["dive_angle_deg"] == pytest.approx(30.0) and data["parameters"]["C_D"] == 0.35
     assert any("through the transonic range" in n for n in data["notes"])
+    assert data["notes"][0].startswith("rests on assumption 1 (planar motion") and "assumption 6" in data["notes"][0]
     text = subprocess.run([sys.executable, "-m", "rocket_sym.cli", "trajectory", "--model", "full", str(path),
                            "--theta1", "0.01", "--range", "700"], capture_output=True, text=True).stdout
     head = [line for line in text.splitlines() if line.startswith("#")]

@@ -31,6 +31,9 @@ def test_everything_is_written(report_dir):
                  "figures/linear_within_5_percent.png"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "figures").glob("fig*.png"))) == 13
+    conclusions = json.loads((out / "conclusions.json").read_text())
+    assert conclusions["assumptions"].startswith("assumption 1 (planar motion")
+    assert "Rests on assumption 1" in (out / "conclusions.md").read_text()
 
 
 def test_index_links_resolve_and_show_the_figures_inline(report_dir):

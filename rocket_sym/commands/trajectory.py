@@ -178,7 +178,7 @@ def full_rows(args) -> dict:
     """
     import numpy as np
 
-    from rocket_sym.numeric.full_rocket import full_model_of, full_trajectory, mach_coverage
+    from rocket_sym.numeric.full_rocket import KEPT, full_model_of, full_trajectory, mach_coverage
     from rocket_sym.numeric.rocket import load_rocket
 
     if args.rocket is None:
@@ -199,7 +199,9 @@ def full_rows(args) -> dict:
     columns = {"t": s["t"], "x": s["x"], "y": s["y"], "theta": s["theta"],
                "alpha": s["theta"] - np.arctan(s["vy"] / s["vx"]), "speed": np.hypot(s["vx"], s["vy"]),
                "m": s["m"], "y_over_x": ratio, "mach": np.hypot(s["vx"], s["vy"]) / model.a_s}
-    return {"columns": columns, "parameters": _full_echo(args, model), "notes": [*notes, *mach_coverage(model, flight)]}
+    rests = f"rests on {KEPT}; drops the report's others where the file gives the data (the notes say which it keeps)"
+    return {"columns": columns, "parameters": _full_echo(args, model),
+            "notes": [rests, *notes, *mach_coverage(model, flight)]}
 
 
 def _full_echo(args, model) -> dict:

@@ -50,6 +50,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from rocket_sym.numeric.full import PARAMETER_NAMES
+from rocket_sym.numeric.full_rocket import KEPT
 from rocket_sym.numeric.validation import fly_to_range
 
 __all__ = ["Factor", "FACTORS", "Claim", "CLAIMS", "Series", "Verdict", "verdict", "sweep_errors",
@@ -428,7 +429,8 @@ def conclusions_table(rockets=None) -> dict:
     -------
     dict
         ``{"claims": {key: {"claim", "conclusion", "factor", "direction", **Verdict.to_dict()}},
-        "factors": {key: {"label", "values"}}, "rockets": [...], "skipped": [...], "rule": str}``.
+        "factors": {key: {"label", "values"}}, "rockets": [...], "skipped": [...], "rule": str,
+        "assumptions": str}`` (``assumptions``: what the fuller model still rests on, :data:`full_rocket.KEPT`).
     """
     from rocket_sym.numeric.parameters import rocket_parameters
 
@@ -451,4 +453,4 @@ def conclusions_table(rockets=None) -> dict:
                          "direction": c.direction, **verdict(c, series).to_dict()}
     return {"claims": claims, "factors": {k: {"label": f.label, "values": list(f.values)} for k, f in FACTORS.items()},
             "rockets": list(rockets), "skipped": skipped,
-            "rule": RULE, "influence_threshold": INFLUENCE}
+            "rule": RULE, "influence_threshold": INFLUENCE, "assumptions": KEPT}

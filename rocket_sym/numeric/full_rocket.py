@@ -22,7 +22,7 @@ import math
 from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.thrust_curve import load_thrust_curve
 
-__all__ = ["ASSUMPTIONS", "full_model_of", "restore", "full_trajectory", "mach_coverage", "freeze_tables"]
+__all__ = ["ASSUMPTIONS", "KEPT", "full_model_of", "restore", "full_trajectory", "mach_coverage", "freeze_tables"]
 
 ASSUMPTIONS = {
     "2_drag": "assumption 2: no drag",
@@ -34,6 +34,10 @@ ASSUMPTIONS = {
     "gravity": "no gravity (the report's axes have none; assumption 1 keeps the yaw plane)",
 }
 """The report's simplifications the fuller model drops, by key; :func:`restore` puts each back."""
+
+KEPT = ("assumption 1 (planar motion: one yaw plane, no roll and no wind; cross flow and gust enter as their "
+        "equivalent yaw rates (40), (43)) and assumption 6 (the jet damping η T(t) r_e², as the report models it)")
+"""What the fuller model still rests on of the report's assumptions, whatever the rocket file gives."""
 
 
 def full_model_of(rocket) -> tuple[FullModel, list[str]]:

@@ -49,6 +49,9 @@ def render_markdown(doc: dict) -> str:
              "factor swept at a time around each rocket, the errors measured at the unswept rocket's "
              "x − x₁ = 36 λ/2π. *Moved* is how much the error changed from the first to the last value of the "
              "sweep (the range over the rockets and sources). Rule: " + doc["rule"] + ".", ""]
+    if doc.get("assumptions"):
+        lines += ["Rests on " + doc["assumptions"] + "; the other assumptions are dropped where the rocket's file "
+                  "gives the data (`validate` says which for each rocket).", ""]
     rows = []
     for key, c in doc["claims"].items():
         f = doc["factors"][c["factor"]]
