@@ -51,8 +51,17 @@ def test_the_gravity_panel_flies_gravity_as_validate_does(panels):
     g0 = list(gravity.values).index(1.0)
     for case in CASES:
         assert 0.005 < gravity.ratio(case)[g0] - 1 < BAND  # about 1 %, as validate's gravity column
-        assert gravity.ratio(case)[0] == 1.0  # g = 0 is the reference flight itself
     assert "30°" in gravity.flies and "t_b = 1.4 s" in gravity.flies and "without gravity" in gravity.flies
+    # Independently: validate's gravity column for the same rocket (its fuller flight, with drag, damping and
+    # the falling mass as well) moves the off-axis thrust by the same amount, with the opposite sign (it is
+    # fuller − without gravity, the panel's ratio is without gravity over fuller).
+    from importlib.resources import files
+
+    from rocket_sym.numeric.rocket import load_rocket
+    from rocket_sym.numeric.validation import validate
+
+    effect = validate(load_rocket(files("rocket_sym.data") / "generic.toml")).sources["off_axis_thrust"].effects
+    assert gravity.ratio("off_axis_thrust")[g0] - 1 == pytest.approx(-effect["gravity"]["percent"] / 100, abs=1e-3)
     d = gravity.to_dict()
-    assert d["flies"] == gravity.flies and d["reference_y_over_x"]["yaw_angle"][0] == d["fuller_y_over_x"]["yaw_angle"][0]
+    assert d["flies"] == gravity.flies and d["reference_y_over_x"]["yaw_angle"][1] != d["fuller_y_over_x"]["yaw_angle"][1]
     assert "flies" in panels["drag"].to_dict() and panels["drag"].reference is None
