@@ -167,3 +167,22 @@ def test_the_jet_damping_radii_vary_through_r_e_squared():
     assert check_conversion(rocket, model, variates, count=4) <= 1e-12
     r_e = model.inputs(variates)["primary"]["r_e"]
     assert np.all(r_e != rocket.jet_damping_radius) and np.allclose(r_e, rocket.jet_damping_radius, rtol=0.2)
+
+
+def test_sigma_on_fields_the_monte_carlo_cannot_take_is_refused_by_name_not_a_traceback():
+    # Found by review: a σ on a [full_model] field was a KeyError, a σ on a field whose value is 0 a
+    # ZeroDivisionError, and a σ on the signed launch.dive_angle was told "it must stay positive".
+    from rocket_sym.numeric.sampling import build_model
+
+    with pytest.raises(InputError, match=r"uncertainty\.full_model\.drag_coefficient: the Monte Carlo varies no "
+                                         r"\[full_model\] field"):
+        rocket_from_dict(_with({"full_model": {"drag_coefficient": "10 %"}}))
+    data = _with({"rocket": {"CN_alpha": 0.1}})
+    data["rocket"]["CN_alpha"] = 0.0
+    with pytest.raises(InputError, match=r"uncertainty\.rocket\.CN_alpha = 0\.1: rocket\.CN_alpha is 0 and must be >= 0"):
+        rocket_from_dict(data)
+    for dive in ("30 deg", "0 deg", "-30 deg"):
+        data = _with({"launch": {"dive_angle": "5 deg"}})
+        data["launch"]["dive_angle"] = dive
+        with pytest.raises(InputError, match=r"does not vary launch\.dive_angle"):
+            build_model(rocket_from_dict(data))

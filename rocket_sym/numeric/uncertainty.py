@@ -142,6 +142,10 @@ def flatten_table(raw) -> dict:
     return flat
 
 
+_NOMINAL_TABLES = ("rocket", "launch", "disturbances")
+"""The tables whose fields an ``[uncertainty]`` entry may give σ for (their values are the rocket's own)."""
+
+
 def _nominal(rocket, table: str, name: str):
     obj = {"rocket": rocket, "launch": rocket.launch, "disturbances": rocket.disturbances}[table]
     return getattr(obj, name)
@@ -241,11 +245,21 @@ def uncertainty_of(rocket) -> Uncertainty:
                              "Monte Carlo samples it as a normal variation); give its size in [disturbances]")
         if key not in rocket.given and key not in DEFAULTED:
             raise InputError(f"uncertainty.{key}: the file gives no {key} to vary; give it in [{table}]")
+        if table not in _NOMINAL_TABLES:  # e.g. [full_model]: validate measures its effect instead
+            raise InputError(f"uncertainty.{key}: the Monte Carlo varies no [{table}] field (it varies fields of "
+                             f"{', '.join(f'[{t}]' for t in _NOMINAL_TABLES)}); `rocket-sym validate` shows what "
+                             f"[{table}] changes")
         nominal = _nominal(rocket, table, name)
         sigma, _ = _sigma(key, fields[name], raw, nominal)
-        if key not in SIGNED_FIELDS and sigma > MAX_RELATIVE_SIGMA * abs(nominal):
-            raise InputError(f"uncertainty.{key} = {raw!r} is {sigma / abs(nominal):.3g} of the value: above "
-                             f"1/6 a normal distribution puts {key} below 0 too often (more than 1 in 1e9 "
-                             "samples); it must stay positive")
+        # Only a field that must keep its sign limits σ; a signed field (any sign, e.g. launch.dive_angle) is
+        # left to the sampling model, which says whether it varies it at all.
+        if key not in SIGNED_FIELDS and fields[name].sign in ("positive", "nonnegative"):
+            if nominal == 0:
+                raise InputError(f"uncertainty.{key} = {raw!r}: {key} is 0 and must be >= 0, so a normal σ about it "
+                                 "would put half the samples below 0; give the field a value or drop its σ")
+            if sigma > MAX_RELATIVE_SIGMA * abs(nominal):
+                raise InputError(f"uncertainty.{key} = {raw!r} is {sigma / abs(nominal):.3g} of the value: above "
+                                 f"1/6 a normal distribution puts {key} below 0 too often (more than 1 in 1e9 "
+                                 "samples); it must stay positive")
         entries.append(Entry(key, sigma, nominal, raw if isinstance(raw, str) else repr(raw)))
     return Uncertainty(tuple(entries), directions)
