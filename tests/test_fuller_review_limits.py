@@ -50,3 +50,16 @@ def test_montecarlo_near_the_propellant_limit_names_no_sampled_value_as_the_file
                            "--samples", "100"], capture_output=True, text=True, timeout=300)
     assert "Traceback" not in done.stderr
     assert done.returncode == 0 or "uncertainty.rocket.mass" in done.stderr, done.stderr
+
+
+@pytest.mark.parametrize("value", ["1e-90 kg*m**2", "0.01 kg*m**2", "1000 kg*m**2"])
+def test_a_burnout_inertia_outside_what_burning_can_give_is_refused_by_name(value):
+    # Found by review: 1e-90 was a ZeroDivisionError blamed on nothing, 1e-12 was blamed on pitch_damping, and
+    # 1000 (the loaded inertia is 1.02) was flown to a verdict of "+5979.6 %".
+    from rocket_sym.numeric.full_rocket import full_model_of
+
+    with pytest.raises(InputError, match=r"full_model\.burnout_inertia = .*: expected 0\.1017 <= burnout_inertia "
+                                         r"<= 1\.017 kg m²"):
+        full_model_of(rocket_from_dict(_example("generic.toml", "full_model", burnout_inertia=value)))
+    model, _ = full_model_of(rocket_from_dict(_example("generic.toml", "full_model", burnout_inertia="0.5 kg*m**2")))
+    assert model.smallest_inertia() == pytest.approx(0.5)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 
 from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
+from rocket_sym.numeric.input_limits import MAX_PROPELLANT_FRACTION, check_propellant
 from rocket_sym.numeric.thrust_curve import load_thrust_curve
 
 __all__ = ["ASSUMPTIONS", "KEPT", "full_model_of", "restore", "full_trajectory", "mach_coverage", "freeze_tables"]
@@ -78,12 +79,20 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     impulse = curve.total_impulse if curve is not None else T * t_b
     M, I = v["M"], v["I"]
     if propellant is not None:
-        from rocket_sym.numeric.input_limits import check_propellant
-
         check_propellant(source[0], source[1], propellant, M, rocket.given.get("rocket.mass"))
     burnt = propellant or 0.0
     if "burnout_inertia" in data:
         I_b = data["burnout_inertia"]
+        # Burning takes mass away, so the inertia can only fall, and by no more than the mass may
+        # (MAX_PROPELLANT_FRACTION): a burnout mass of a tenth with the same radius of gyration.
+        low = I * (1 - MAX_PROPELLANT_FRACTION)
+        if not low <= I_b <= I:
+            from rocket_sym.errors import InputError
+
+            raise InputError(f"full_model.burnout_inertia = {rocket.given.get('full_model.burnout_inertia', I_b)!r} "
+                             f"({I_b:.4g} kg m²): expected {low:.4g} <= burnout_inertia <= {I:.4g} kg m² (at most "
+                             f"rocket.transverse_inertia: burning only takes mass away; at least {1 - MAX_PROPELLANT_FRACTION:g} "
+                             "of it, as the burnout mass must be)")
     else:
         I_b = I * (M - burnt) / M
         if burnt:
