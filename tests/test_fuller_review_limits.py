@@ -63,3 +63,15 @@ def test_a_burnout_inertia_outside_what_burning_can_give_is_refused_by_name(valu
         full_model_of(rocket_from_dict(_example("generic.toml", "full_model", burnout_inertia=value)))
     model, _ = full_model_of(rocket_from_dict(_example("generic.toml", "full_model", burnout_inertia="0.5 kg*m**2")))
     assert model.smallest_inertia() == pytest.approx(0.5)
+
+
+def test_a_trajectory_end_out_of_reach_names_the_option():
+    # Found by review: "distance must be finite, got inf" for --time 1e300, an internal scaled distance for
+    # --range 1e6, and "runs away (overflows, or tumbles)" for --range 1e-300.
+    from rocket_sym.numeric.full_rocket import full_trajectory
+
+    rocket = files("rocket_sym.data") / "generic.toml"
+    for kwargs, words in (({"time": 1e300}, r"--time = 1e\+300 s: "), ({"range": 1e6}, r"--range = 1000000\.0 m: .*too long"),
+                          ({"range": 1e-300}, r"--range = 1e-300 m: expected at least 0\.001 m")):
+        with pytest.raises(InputError, match=words):
+            full_trajectory(rocket, **kwargs)

@@ -345,4 +345,10 @@ def full_trajectory(rocket, theta1=0.0, thetadot1=0.0, range=None, time=None, mo
     for name, value in (("theta1", theta1), ("thetadot1", thetadot1)):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
             raise InputError(f"{name} must be a finite number, got {value!r}")
-    return integrate(model, rocket.launch.speed, theta1, thetadot1 / p.thetadot_factor_s, end=end, record=True)
+    option, unit, shortest = ("--time", "s", 1e-6) if time is not None else ("--range", "m", 1e-3)
+    if end[1] < shortest:  # shorter than any step resolves: the flight's checks would misread it
+        raise InputError(f"{option} = {end[1]!r} {unit}: expected at least {shortest:g} {unit}")
+    try:
+        return integrate(model, rocket.launch.speed, theta1, thetadot1 / p.thetadot_factor_s, end=end, record=True)
+    except InputError as err:  # say which end was asked for: the integrator speaks of its own scaled distance
+        raise InputError(f"{option} = {end[1]!r} {unit}: {err}") from None
