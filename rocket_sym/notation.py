@@ -297,7 +297,9 @@ FULL_MODEL_FIELDS = (
            '"0.6 slug*ft**2"', required=False),
     _field("dive_angle", "δ", "delta", "", "rad", "an angle (deprecated here: launch.dive_angle is its place)",
            '"30 deg"', required=False, sign="any", **_DIVE),
-    _field("gravity", "g", "g", "[length]/[time]**2", "m/s**2", "an acceleration", '"9.80665 m/s**2"', **_OPTIONAL),
+    _field("gravity", "g", "g", "[length]/[time]**2", "m/s**2", "an acceleration", '"9.80665 m/s**2"', **_OPTIONAL,
+           limit=30.0, why_limit="the surface gravity of the Earth is 9.78-9.83 m/s² (Jupiter's cloud tops: 24.8); "
+                                 "the fuller model's gravity is one uniform field"),
 )
 """Fields of ``[full_model]`` (optional; and ``thrust_curve``, a .eng/.rse file beside the rocket file): the data
 of the fuller model (:mod:`rocket_sym.numeric.full_rocket`) that the report's assumptions 2-7 leave out."""

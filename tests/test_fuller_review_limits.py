@@ -71,7 +71,19 @@ def test_a_trajectory_end_out_of_reach_names_the_option():
     from rocket_sym.numeric.full_rocket import full_trajectory
 
     rocket = files("rocket_sym.data") / "generic.toml"
-    for kwargs, words in (({"time": 1e300}, r"--time = 1e\+300 s: "), ({"range": 1e6}, r"--range = 1000000\.0 m: .*too long"),
-                          ({"range": 1e-300}, r"--range = 1e-300 m: expected at least 0\.001 m")):
+    for kwargs, words in (({"time": 1e300}, r"--time = 1e\+300 s: expected 1e-06 to 100000 s"), ({"range": 1e6}, r"--range = 1000000\.0 m: .*too long"),
+                          ({"range": 1e-300}, r"--range = 1e-300 m: expected 0\.001 to 1e\+07 m")):
         with pytest.raises(InputError, match=words):
             full_trajectory(rocket, **kwargs)
+
+
+def test_an_air_temperature_or_gravity_no_launch_has_is_refused_by_name():
+    # Found by review: air_temperature = "1 K" (speed of sound 20 m/s: the whole flight supersonic, so not even
+    # the transonic warning) and gravity = "1000 m/s**2" were flown without a word.
+    with pytest.raises(InputError, match=r"launch\.air_temperature = 1 K is outside 180 to 330 K"):
+        from rocket_sym.numeric.atmosphere import launch_atmosphere
+
+        launch_atmosphere(rocket_from_dict(_example("generic.toml", "launch", air_temperature="1 K")).launch)
+    with pytest.raises(InputError, match=r"full_model\.gravity = '1000 m/s\*\*2'.*30"):
+        rocket_from_dict(_example("generic.toml", "full_model", gravity="1000 m/s**2"))
+    rocket_from_dict(_example("generic.toml", "full_model", gravity="9.81 m/s**2"))

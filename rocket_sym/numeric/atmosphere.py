@@ -27,7 +27,7 @@ import numpy as np
 
 from rocket_sym.errors import InputError
 
-__all__ = ["Atmosphere", "atmosphere", "launch_atmosphere", "ALTITUDE_RANGE"]
+__all__ = ["Atmosphere", "atmosphere", "launch_atmosphere", "ALTITUDE_RANGE", "TEMPERATURE_RANGE"]
 
 TROPOPAUSE = 11000.0
 """m: the ISA troposphere's top (h₁₁ of :data:`rocket_sym.symbolic.atmosphere.ISA`)."""
@@ -35,6 +35,10 @@ TROPOPAUSE = 11000.0
 ALTITUDE_RANGE = (-2000.0, 20000.0)
 """m: the altitudes the two layers cover (the ISA's troposphere extended 2 km below sea level, the lower
 stratosphere to 20 km)."""
+
+TEMPERATURE_RANGE = (180.0, 330.0)
+"""K: the air temperatures accepted as ``launch.air_temperature`` (the coldest and hottest air measured near the
+ground are about 184 K and 330 K; the ISA in :data:`ALTITUDE_RANGE` lies between)."""
 
 
 @dataclass(frozen=True)
@@ -142,6 +146,10 @@ def atmosphere(altitude=None, density=None, temperature=None) -> Atmosphere:
         temperature = _temperature(altitude)
         words.append(f"the ISA temperature there, {temperature:.5g} K")
     else:
+        low, high = TEMPERATURE_RANGE
+        if not low <= temperature <= high:
+            raise InputError(f"launch.air_temperature = {temperature:.6g} K is outside {low:g} to {high:g} K, the "
+                             "air's temperatures near the ground and in the ISA's −2 to 20 km")
         words.append(f"air temperature {temperature:.5g} K given")
     a_s = float(_isa().speed_of_sound(T_air=temperature))
     words.append(f"speed of sound (γ_a R T_a)^½ = {a_s:.5g} m/s")

@@ -345,9 +345,12 @@ def full_trajectory(rocket, theta1=0.0, thetadot1=0.0, range=None, time=None, mo
     for name, value in (("theta1", theta1), ("thetadot1", thetadot1)):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
             raise InputError(f"{name} must be a finite number, got {value!r}")
-    option, unit, shortest = ("--time", "s", 1e-6) if time is not None else ("--range", "m", 1e-3)
-    if end[1] < shortest:  # shorter than any step resolves: the flight's checks would misread it
-        raise InputError(f"{option} = {end[1]!r} {unit}: expected at least {shortest:g} {unit}")
+    # Shorter than any step resolves, the flight's checks would misread it; longer, the flat earth of the
+    # fuller model (one uniform gravity, fixed axes) has long stopped holding.
+    option, unit, shortest, longest = ("--time", "s", 1e-6, 1e5) if time is not None else ("--range", "m", 1e-3, 1e7)
+    if not shortest <= end[1] <= longest:
+        raise InputError(f"{option} = {end[1]!r} {unit}: expected {shortest:g} to {longest:g} {unit} (below, shorter "
+                         "than a step resolves; above, beyond the flat earth of the fuller model)")
     try:
         return integrate(model, rocket.launch.speed, theta1, thetadot1 / p.thetadot_factor_s, end=end, record=True)
     except InputError as err:  # say which end was asked for: the integrator speaks of its own scaled distance
