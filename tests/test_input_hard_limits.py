@@ -52,11 +52,13 @@ def test_the_limits_asked_for():
 @pytest.mark.parametrize("table, f", LIMITED, ids=[f"{t}.{f.key}" for t, f in LIMITED])
 def test_beyond_the_hard_limit_is_refused(table, f):
     beyond = -1.01 * f.limit if f.sign == "any" else 1.01 * f.limit
+    raw = f"{beyond!r} {f.si_unit}" if f.dimension else beyond  # a field with a dimension is given with its unit
     with pytest.raises(InputError) as info:
-        rocket_from_dict(_with(table, f.key, beyond))
+        rocket_from_dict(_with(table, f.key, raw))
     message = str(info.value)
-    assert f"{table}.{f.key} = {beyond!r}" in message and f"<= {f.limit:.6g}" in message and f.why_limit in message
-    rocket_from_dict(_with(table, f.key, 0.5 * f.limit))  # inside: read (assess may still warn)
+    assert f"{table}.{f.key} = {raw!r}" in message and f"<= {f.limit:.6g}" in message and f.why_limit in message
+    inside = f"{0.5 * f.limit!r} {f.si_unit}" if f.dimension else 0.5 * f.limit
+    rocket_from_dict(_with(table, f.key, inside))  # inside: read (assess may still warn)
 
 
 @pytest.mark.parametrize("name, other, factor, why", FIELD_RELATIONS, ids=[r[0] for r in FIELD_RELATIONS])
