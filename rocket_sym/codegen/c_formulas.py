@@ -31,7 +31,8 @@ def quantity_argument(name: str) -> CArgument:
     Parameters
     ----------
     name : str
-        A name in :data:`rocket_sym.symbolic.quantities.QUANTITIES`.
+        A name in :data:`rocket_sym.symbolic.quantities.QUANTITIES` (another raises ``KeyError``: the
+        callers pass the symbols of derived formulas, all declared).
 
     Returns
     -------

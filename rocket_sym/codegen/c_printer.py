@@ -72,6 +72,9 @@ class RocketC99Printer(C99CodePrinter):
 class CValue:
     """A value a generated C function takes or returns.
 
+    The one record behind :data:`CArgument` and :data:`CResult`; the function's doc comment
+    (:func:`describe`) prints each as ``name [unit]: description``.
+
     Parameters
     ----------
     name : str
@@ -97,6 +100,10 @@ CResult = CValue
 @dataclass(frozen=True)
 class CRoutine:
     """A C function ``double <prefix><name>(double arg, ...)`` returning one SymPy expression.
+
+    Built by :func:`rocket_sym.codegen.c_formulas.formula_routine` from a declared formula; construction
+    refuses (``ValueError``) an expression in a symbol that is not an argument and a name that is not a C
+    identifier, so every routine prints as a C function that compiles.
 
     Parameters
     ----------

@@ -33,6 +33,10 @@ __all__ = ["CContext", "TargetCode", "CProgram"]
 class CContext:
     """What every emitter needs to know about the project being generated.
 
+    Built once per project by :func:`rocket_sym.codegen.c_project.render_c` (the model hash of
+    :func:`~rocket_sym.codegen.cache.model_key`, the package's version) and passed to every emitter; it
+    also names the public header ``<prefix>rocket.h`` and the static library ``lib<prefix>rocket.a``.
+
     Parameters
     ----------
     prefix : str
@@ -80,6 +84,9 @@ class CContext:
 class CProgram:
     """A command-line program built from one source file and linked against the library.
 
+    Listed in :attr:`TargetCode.programs`; the generated Makefile builds ``name`` from ``source``, the
+    static library and the public header, and the README names it.
+
     Parameters
     ----------
     name : str
@@ -98,6 +105,12 @@ class CProgram:
 @dataclass(frozen=True)
 class TargetCode:
     """What one emitter produced.
+
+    Returned by each emitter of :data:`rocket_sym.codegen.c_project.TARGETS`;
+    :func:`~rocket_sym.codegen.c_project.render_c` writes the ``sources``, ``private_headers`` and
+    ``program_sources`` of all chosen targets into one directory, so their file names must differ across
+    targets (a later target's file would replace an earlier one's), and joins the ``header`` and ``readme``
+    texts in target order.
 
     Parameters
     ----------
@@ -120,10 +133,10 @@ class TargetCode:
     """
 
     name: str
-    sources: dict
+    sources: dict[str, str]
     header: str
     readme: str
-    private_headers: dict = field(default_factory=dict)
-    program_sources: dict = field(default_factory=dict)
-    programs: tuple = ()
+    private_headers: dict[str, str] = field(default_factory=dict)
+    program_sources: dict[str, str] = field(default_factory=dict)
+    programs: tuple[CProgram, ...] = ()
     routines: tuple[CRoutine, ...] = ()

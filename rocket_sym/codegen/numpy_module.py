@@ -29,6 +29,10 @@ __all__ = ["Formula", "numpy_source", "cached_numpy_module"]
 class Formula:
     """One function to generate.
 
+    Built by :func:`rocket_sym.codegen.formula_modules.formulas_of` from the manifest and the derived
+    records; :func:`numpy_source` prints it as ``def <name>(<args>)`` returning ``expr`` in NumPy, with
+    ``doc``, the expression and the argument order as its docstring.
+
     Parameters
     ----------
     name : str
