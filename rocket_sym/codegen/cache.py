@@ -207,7 +207,7 @@ def entry_dir(key: str) -> Path:
     Parameters
     ----------
     key : str
-        From :func:`model_key`.
+        A SHA-256 hex digest from :func:`model_key`; its first 32 characters name the directory.
 
     Returns
     -------
@@ -468,8 +468,9 @@ def load_library(name: str, path):
     Returns
     -------
     casadi.Function or None
-        ``None`` when the library is missing, fails its checks (quarantined, with a notice) or cannot be
-        loaded.
+        The library's function ``name`` (inputs and outputs as compiled); ``None`` when the library is
+        missing, fails its checks (quarantined, with a notice) or CasADi refuses it (a ``RuntimeError``,
+        e.g. no function ``name`` in it; quarantined likewise).
 
     Examples
     --------
@@ -492,8 +493,10 @@ def load_ctypes_library(path):
     Returns
     -------
     ctypes.CDLL or None
-        ``None`` when the library is missing, fails its checks (quarantined, with a notice) or cannot be
-        loaded.
+        The loaded library, its functions untyped until the caller sets ``argtypes`` and ``restype``;
+        ``None`` when the library is missing, fails its checks (quarantined, with a notice) or the
+        dynamic loader refuses it (an ``OSError``, e.g. a library built for another machine; quarantined
+        likewise).
 
     Examples
     --------
