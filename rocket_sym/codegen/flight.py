@@ -141,7 +141,8 @@ def advance_function(functions, n_steps: int, name: str = "advance") -> casadi.F
     functions : dict of str to casadi.Function
         From :func:`library_functions` (or the cache).
     n_steps : int
-        RK8 steps, a positive multiple of ``CHUNK``.
+        RK8 steps, equal in ξ from ``tau_start`` to the end, a positive multiple of ``CHUNK`` (else
+        :func:`end_state` raises a ``ValueError``).
     name : str
         Name of the returned function.
 

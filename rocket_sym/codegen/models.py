@@ -163,11 +163,13 @@ def model(name: str) -> Model:
     Parameters
     ----------
     name : str
-        Looked up in :data:`MODELS`.
+        A key of :data:`MODELS`, e.g. ``"planar"`` (the report's model (20)-(22)) or ``"full"`` (the fuller
+        planar model).
 
     Returns
     -------
     Model
+        The entry of :data:`MODELS` itself (the same frozen record on every call).
 
     Raises
     ------

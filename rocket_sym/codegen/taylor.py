@@ -183,6 +183,7 @@ def taylor_recurrence() -> TaylorRecurrence:
     Returns
     -------
     TaylorRecurrence
+        :func:`derive_recurrence` of the states y, ẏ, θ, θ̇ of (20)-(22), derived once per process.
 
     Examples
     --------
@@ -229,6 +230,8 @@ def step_grid() -> StepGrid:
     Returns
     -------
     StepGrid
+        With the fixed ``BLEND`` of :mod:`rocket_sym.codegen.scheme` (``blend`` is None), derived once per
+        process.
 
     Examples
     --------
@@ -261,6 +264,7 @@ def blended_grid() -> StepGrid:
     Returns
     -------
     StepGrid
+        ``blend`` the symbol ``blend``; ``x_of_tau`` and ``tau_of_x`` as in :func:`step_grid`.
 
     Examples
     --------
@@ -303,6 +307,10 @@ class Recurrence:
 @dataclass(frozen=True)
 class StepProgram:
     """One Taylor step as straight-line assignments, for every printer (C, NumPy) to print alike.
+
+    Built by :func:`step_program`; the C kernel (:mod:`rocket_sym.codegen.taylor_c`) and the NumPy kernel
+    (:mod:`rocket_sym.codegen.taylor_numpy`) print the same program, so both compute the same assignments in the
+    same order.
 
     Attributes
     ----------
@@ -513,6 +521,8 @@ def drift_ratio_spec() -> KernelSpec:
     Returns
     -------
     KernelSpec
+        The planar model's recurrence, the report's launch (y1 = ẏ1 = 0, θ1, θ̇1) and the one output
+        ``y_over_x``, of the final state and ``length``.
 
     Examples
     --------

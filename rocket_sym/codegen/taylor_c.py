@@ -57,6 +57,10 @@ of two)."""
 class TaylorC99Printer(ProductPowers, RocketC99Printer):
     """:class:`RocketC99Printer` writing small integer powers as products (no call to ``pow``).
 
+    The printer of the C kernels of :func:`kernel_source` and :mod:`rocket_sym.codegen.rk8_c` (both with
+    ``order="none"``); :class:`~rocket_sym.codegen.taylor_numpy.TaylorNumPyPrinter` writes the powers alike
+    in the NumPy kernel.
+
     Examples
     --------
     >>> import sympy as sp

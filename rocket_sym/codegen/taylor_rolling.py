@@ -63,6 +63,8 @@ def kernel_options() -> dict:
     Returns
     -------
     dict
+        ``order``, ``xi_per_step``: :data:`ORDER`, :data:`XI_PER_STEP` of this module; ``min_steps``,
+        ``max_steps``: those of the planar kernel (:mod:`rocket_sym.codegen.taylor`).
 
     Examples
     --------
