@@ -103,7 +103,7 @@ class CRoutine:
 
     Built by :func:`rocket_sym.codegen.c_formulas.formula_routine` from a declared formula; construction
     refuses (``ValueError``) an expression in a symbol that is not an argument and a name that is not a C
-    identifier, so every routine prints as a C function that compiles.
+    identifier, so the printed body reads only its arguments (and its own ``const`` locals).
 
     Parameters
     ----------
