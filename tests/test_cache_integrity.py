@@ -75,7 +75,8 @@ def warm(template, tmp_path):
 
 @pytest.fixture
 def fresh_state(monkeypatch):
-    monkeypatch.setattr(safe_store, "_STATE", {"fallback": None, "configured": None, "noticed": set()})
+    monkeypatch.setattr(safe_store, "_STATE", {"fallback": None, "configured": None, "readable": False,
+                                               "noticed": set()})
 
 
 def _entries(root):
@@ -225,6 +226,43 @@ def test_unusable_cache_gives_a_temporary_one(tmp_path, reference, where):
     assert done.stdout == reference
     assert done.stderr.count("using a temporary cache") == 1, done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_a_read_only_cache_is_still_read(warm, reference):
+    # The file system refuses every write below the cache (EROFS), as a read-only mount does: the process
+    # writes to a temporary cache, but reads the intact entries it finds, so nothing is regenerated.
+    code = textwrap.dedent(f"""
+        import errno, os
+        from rocket_sym.codegen import safe_store
+        ROOT = {str(warm)!r}
+        def read_only(real):
+            def call(path, *args, **kwargs):
+                if os.fspath(path).startswith(ROOT):
+                    if real is os.mkdir and os.path.lexists(path):
+                        raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST), os.fspath(path))
+                    raise OSError(errno.EROFS, os.strerror(errno.EROFS), os.fspath(path))
+                return real(path, *args, **kwargs)
+            return call
+        os.utime, os.mkdir, os.replace = read_only(os.utime), read_only(os.mkdir), read_only(os.replace)
+        safe_store.atomic_write = read_only(safe_store.atomic_write)
+        WRITTEN = []
+        def counted(real):
+            def call(path, data, *args):
+                WRITTEN.append(os.fspath(path))
+                return real(path, data, *args)
+            return call
+        safe_store.write_artifact = counted(safe_store.write_artifact)
+    """) + textwrap.dedent(NUMBERS) + "print('written', WRITTEN)\n"
+    done = _run(code, warm)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout == reference + "written []\n"
+    assert done.stderr.count("using a temporary cache") == 1 and "still read" in done.stderr, done.stderr
+    # A damaged entry in the read-only cache is not used (it cannot be quarantined): it is regenerated.
+    _flip_bit(_payloads(warm, "span.casadi")[0])
+    again = _run(code, warm)
+    assert again.returncode == 0 and "Traceback" not in again.stderr, again.stderr
+    assert again.stdout.startswith(reference) and "span.casadi" in again.stdout
+    assert "SHA-256 differs" in again.stderr and "left in place" in again.stderr
 
 
 def test_sweep_removes_leftovers_and_old_keys(tmp_path):

@@ -14,7 +14,7 @@ The key is a SHA-256 of
 
 So a change to the model, the generator, a module they import or a dependency gives a new key: a stale entry is never read,
 it is regenerated.  Nothing read back is trusted unchecked (:mod:`rocket_sym.codegen.safe_store`, the
-rules in ``docs/cache.md``): directories are created 0700 and must be the user's own and not writable
+rules in ``docs/safety.md``): directories are created 0700 and must be the user's own and not writable
 by group or others; every artifact is written as a content-addressed file plus a SHA-256 manifest
 (manifest last, both through a temporary file and :func:`os.replace`), and verified before it is
 deserialised, imported or loaded with ``dlopen``; a failing artifact is quarantined and regenerated,

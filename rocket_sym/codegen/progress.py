@@ -71,8 +71,11 @@ _LINES = _Lines()
 
 
 def _cache_hint() -> str:
+    from rocket_sym.codegen.safe_store import active_fallback
     from rocket_sym.codegen.cache import cache_dir
 
+    if active_fallback() is not None:
+        return "not in the cache; kept for this process only"
     return f"first use; cached in {cache_dir()} for next time"
 
 

@@ -1,6 +1,6 @@
 """The cache's file layer: directories that are the user's own, files that are intact, writes that are atomic.
 
-Rules (``docs/cache.md``), applied before anything read from the cache is loaded (``dlopen`` of a
+Rules (``docs/safety.md``), applied before anything read from the cache is loaded (``dlopen`` of a
 library, import of a generated module, deserialisation of a CasADi function or a pickle):
 
 1. Every directory is created with mode 0700.  The cache root and each entry directory must be owned by
@@ -19,7 +19,10 @@ library, import of a generated module, deserialisation of a CasADi function or a
    file, and renamed into place; it is used only while every file matches.
 5. Any :class:`OSError` (permission, read-only file system, a file where the directory should be, a full
    disk) switches the process to a temporary cache directory, removed at exit, with one notice: the
-   numbers are the same, only the time to regenerate is spent again.
+   numbers are the same.  Everything is written there; an artifact not found there is still read from
+   the configured cache, under rules 1 and 3, so a read-only cache keeps its entries and only what it
+   lacks is regenerated.  A refused artifact that cannot be moved to quarantine is left where it is
+   (named in the notice) and not used.
 
 Examples
 --------
@@ -62,8 +65,9 @@ __all__ = [
 MANIFEST_SUFFIX = ".manifest"
 _MANIFEST_MAX = 65536
 _PAYLOAD = re.compile(r"^[A-Za-z0-9_.+-]+\.[0-9a-f]{16}(\.[A-Za-z0-9]+)?$")
-_STATE: dict = {"fallback": None, "configured": None, "noticed": set()}
-"""Per-process state: the temporary cache once in use, and the notices already printed."""
+_STATE: dict = {"fallback": None, "configured": None, "readable": False, "noticed": set()}
+"""Per-process state: the temporary cache once in use, whether the configured one may still be read (rule 5),
+and the notices already printed."""
 
 
 def notice(message: str) -> None:
@@ -170,8 +174,13 @@ def fallback_root(configured, reason: str) -> Path:
         root = Path(tempfile.mkdtemp(prefix="rocket-sym-cache-"))
         atexit.register(shutil.rmtree, root, ignore_errors=True)
         _STATE["fallback"], _STATE["configured"] = root, Path(configured)
+        try:  # a root that fails rule 1 (someone else's, or writable by others) is never read
+            _STATE["readable"] = os.path.isdir(configured) and check_directory(configured, follow=True) is None
+        except OSError:
+            _STATE["readable"] = False
         notice(f"cache {configured} unusable ({reason}); using a temporary cache for this process "
-               f"(same results, regenerated)")
+               + ("(same results; the entries it has are still read, what it lacks is regenerated)"
+                  if _STATE["readable"] else "(same results, regenerated)"))
     return _STATE["fallback"]
 
 
@@ -294,6 +303,22 @@ def read_artifact(path) -> tuple[Path, bytes] | None:
     tuple of (pathlib.Path, bytes) or None
     """
     path = resolve(path)
+    found = _read_verified(path)
+    counterpart = _configured_counterpart(path)
+    if found is None and counterpart is not None:
+        found = _read_verified(counterpart)
+    return found
+
+
+def _configured_counterpart(path: Path) -> Path | None:
+    """The configured cache's copy of ``path``, a path in the temporary cache (rule 5); else ``None``."""
+    root, configured = _STATE["fallback"], _STATE["configured"]
+    if root is None or not _STATE["readable"] or root not in path.parents:
+        return None
+    return configured / path.relative_to(root)
+
+
+def _read_verified(path: Path) -> tuple[Path, bytes] | None:
     problem = check_directory(path.parent) if path.parent.exists() else "missing"
     if problem == "missing":
         return None
@@ -337,7 +362,12 @@ def quarantine(path, reason: str, also=None, shown=None) -> None:
     """
     path = Path(path)
     root = _root_of(path)
-    folder = secure_directory(root / "quarantine")
+    try:
+        folder = secure_directory(root / "quarantine")
+    except OSError as err:  # a read-only or foreign cache (rule 5): the caller regenerates elsewhere
+        notice(f"cache entry {shown or path} refused ({reason}); left in place (cannot quarantine: "
+               f"{err.strerror or err}), not used")
+        return
     stamp = f"{os.getpid()}-{time.time_ns()}"
     for item in (path, also):
         if item is None or not os.path.lexists(item):
@@ -347,10 +377,15 @@ def quarantine(path, reason: str, also=None, shown=None) -> None:
         try:
             os.replace(item, target)
         except OSError:
-            if item.is_dir() and not item.is_symlink():
-                shutil.rmtree(item, ignore_errors=True)
-            else:
-                item.unlink(missing_ok=True)
+            try:
+                if item.is_dir() and not item.is_symlink():
+                    shutil.rmtree(item, ignore_errors=True)
+                else:
+                    item.unlink(missing_ok=True)
+            except OSError as err:
+                notice(f"cache entry {shown or path} refused ({reason}); left in place (cannot remove: "
+                       f"{err.strerror or err}), not used")
+                return
     notice(f"cache entry {shown or path} refused ({reason}); quarantined in {folder}, regenerating")
 
 

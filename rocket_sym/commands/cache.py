@@ -1,7 +1,7 @@
 """``rocket-sym cache info|clear``: what the on-disk cache holds, and emptying it.
 
 The cache never needs clearing to give correct results (stale entries have other keys, damaged ones are
-refused and regenerated: ``docs/cache.md``); ``clear`` frees the space, ``info`` shows where it is and
+refused and regenerated: ``docs/safety.md``); ``clear`` frees the space, ``info`` shows where it is and
 what it holds.
 """
 
