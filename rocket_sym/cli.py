@@ -296,7 +296,7 @@ def build_parser() -> argparse.ArgumentParser:
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
                        help="use an existing Dask scheduler (tcp://host:8786)")
     p.add_argument("--sobol-samples", type=_integer("--sobol-samples"), default=None, metavar="M",
-                   help="base samples of the Sobol indices (default min(samples, 8192); 0 for none)")
+                   help="base samples of the Sobol indices, at most --samples (default min(samples, 8192); 0 for none)")
     _formats(p, ["markdown", "json"], "markdown", "markdown for reading, json for programs (stable keys)")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="also write montecarlo.json, montecarlo.md and the figures into DIR")
@@ -358,6 +358,11 @@ def main(argv: list[str] | None = None) -> int:
 
         extra["render_derivation"] = render
     try:
+        if os.environ.get("ROCKET_SYM_ISA"):
+            # Checked for every command, not only where a compiled kernel happens to be loaded.
+            from rocket_sym.numeric.taylor import requested_level
+
+            requested_level()
         return int(module.run(args, **extra) or 0)
     except InputError as err:
         print(f"rocket-sym {args.command}: error: {err}", file=sys.stderr)

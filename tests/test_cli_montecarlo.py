@@ -70,6 +70,8 @@ def test_the_rolling_model_says_how_it_gets_the_two_planes(capsys):
 
 @pytest.mark.parametrize("args, words", [(["--samples", "1"], "--samples"), (["--seed", "-1"], "--seed"),
                                          (["--workers", "0"], "--workers"),
+                                         (["--samples", "100", "--sobol-samples", "500"],
+                                          "--sobol-samples 500 is more than --samples 100"),
                                          (["--workers", "1", "--scheduler", "tcp://x"], "not allowed with")])
 def test_bad_arguments_exit_2(args, words, capsys):
     try:

@@ -48,7 +48,12 @@ def test_unset_or_empty_is_the_cpus_best_and_numpy_means_no_compiled_rk8(monkeyp
         rk8_kernel.kernel.cache_clear()
 
 
-@pytest.mark.parametrize("command", [["validate", ROCKET], ["trajectory", "--model", "full", ROCKET]])
+_LINEAR = ["trajectory", "--K", "0.1", "--J", "0.1", "--B", "0", "--tau1", "1", "--theta1", "1", "--thetadot1", "0"]
+
+
+# The linear trajectory runs the CasADi RK8, which compiles its own C: it used to ignore the variable.
+@pytest.mark.parametrize("command", [["validate", ROCKET], ["trajectory", "--model", "full", ROCKET], _LINEAR,
+                                     [*_LINEAR, "--roll-rate", "2"]])
 def test_the_command_line_exits_2_without_a_traceback(command):
     done = subprocess.run([sys.executable, "-m", "rocket_sym.cli", *command], capture_output=True, text=True,
                           env={**os.environ, "ROCKET_SYM_ISA": "bogus"}, timeout=120)

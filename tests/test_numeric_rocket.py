@@ -27,7 +27,7 @@ def to_toml(data: dict) -> str:
         if isinstance(v, bool):
             return "true" if v else "false"
         if isinstance(v, str):
-            return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+            return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
         if isinstance(v, float) and math.isnan(v):
             return "nan"
         if isinstance(v, float) and math.isinf(v):
@@ -159,6 +159,13 @@ BAD = {
     "empty string": (_edit("rocket", "length", ""), ["rocket.length", "not a quantity"]),
     "boolean": (_edit("rocket", "CN_alpha", True), ["rocket.CN_alpha", "not a quantity"]),
     "both r_e forms": (_edit("rocket", "jet_damping_radius", "1 ft"), ["rocket.jet_damping_radius", "not both"]),
+    "name not text": (_edit("rocket", "name", 3), ["rocket.name = 3", "printable text"]),
+    "empty name": (_edit("rocket", "name", ""), ["rocket.name = ''", "1-200 characters"]),
+    "name over two lines": (_edit("rocket", "name", "Mk 4\nMod 0"), ["rocket.name", "printable text"]),
+    "name of 10 kB": (_edit("rocket", "name", "n" * 10_000), ["rocket.name = 'nnn", "...", "1-200 characters"]),
+    "empty thrust curve": (lambda d: d.setdefault("full_model", {}).update(thrust_curve=" "),
+                           ["full_model.thrust_curve = ' '", "must be a file name"]),
+    "field name of 10 kB": (lambda d: d["rocket"].update({"z" * 10_000: 1}), ["unknown field 'rocket.zzz", "..."]),
 }
 
 
@@ -171,6 +178,15 @@ def test_bad_input_raises_input_error_naming_the_field(case):
         rocket_from_dict(data)
     for needle in needles:
         assert needle in str(info.value), f"{case}: {needle!r} not in {info.value}"
+
+
+@pytest.mark.parametrize("case", ["name of 10 kB", "field name of 10 kB"])
+def test_an_error_shows_a_line_of_a_long_input_not_all_of_it(case):
+    data = generic()
+    BAD[case][0](data)
+    with pytest.raises(InputError) as info:
+        rocket_from_dict(data)
+    assert len(str(info.value)) < 1000 and "n" * 100 not in str(info.value) and "z" * 100 not in str(info.value)
 
 
 @pytest.mark.parametrize("command", ["convert", "assess"])

@@ -152,7 +152,7 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     backend, workers, client, progress, on_result
         As :func:`rocket_sym.numeric.montecarlo.run`.
     sobol_samples : int, optional
-        Base samples of the Sobol indices (default ``min(samples, 8192)``).
+        Base samples of the Sobol indices, 0 or 2 to ``samples`` (default ``min(samples, 8192)``).
 
     Returns
     -------
@@ -170,6 +170,9 @@ def montecarlo_document(rocket, samples: int, seed: int, model: str = "linear", 
     if sobol_samples == 1:
         raise InputError("--sobol-samples must be 0 (no Sobol indices) or >= 2 (an index's standard error needs "
                          "two base samples), got 1")
+    if sobol_samples is not None and sobol_samples > samples:
+        raise InputError(f"--sobol-samples {sobol_samples} is more than --samples {samples}: the Sobol base samples "
+                         f"are the first of the samples; expected at most {samples}")
     m = build_model(rocket, kind=model)
     budget = linear_budget(m)
     plan = make_plan(m, samples, seed, sobol_samples, budget)

@@ -33,10 +33,13 @@ from rocket_sym.errors import InputError
 
 __all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
            "MAX_POINTS", "MAX_PROPELLANT_FRACTION", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
-           "check_relations", "check_propellant", "read_rocket_text"]
+           "check_relations", "check_propellant", "read_rocket_text", "echoed", "MAX_NAME_CHARS"]
 
 MAX_CHARS = 100
 """Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
+
+MAX_NAME_CHARS = 200
+"""Longest ``rocket.name`` (it heads every output, and stands in CSV ``#`` lines)."""
 
 MAX_DEPTH = 4
 """Deepest nesting of parentheses in a quantity string."""
@@ -75,9 +78,30 @@ _POWER = re.compile(r"(\*\*|\^)\s*(\(\s*)?([-+]?\s*)(\d+(\.\d*)?|\.\d+)?")
 _DIGITS = re.compile(r"\d+")
 
 
+def echoed(text: str, width: int = 40) -> str:
+    """``text`` as an error message shows it: whole up to ``width`` characters, else cut with ``...``.
+
+    Parameters
+    ----------
+    text : str
+        What the user wrote (a value, a field name), of any length.
+    width : int
+        Most characters shown.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> echoed("18.5 lb"), echoed("x" * 10_000, 8)
+    ('18.5 lb', 'xxxxx...')
+    """
+    return text if len(text) <= width else f"{text[:width - 3]}..."
+
+
 def _fail(where: str, raw: str, why: str) -> InputError:
-    shown = raw if len(raw) <= 40 else f"{raw[:37]}..."
-    return InputError(f"{where} = {shown!r} is not a quantity rocket-sym accepts: {why}")
+    return InputError(f"{where} = {echoed(raw)!r} is not a quantity rocket-sym accepts: {why}")
 
 
 def check_quantity_text(where: str, raw: str) -> None:

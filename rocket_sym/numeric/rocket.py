@@ -50,8 +50,8 @@ from pathlib import Path
 from rocket_sym.errors import InputError
 from rocket_sym.notation import AIRCRAFT_FIELDS, DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, \
     ROCKET_FIELDS, Field
-from rocket_sym.numeric.input_limits import check_limit, check_magnitude, check_quantity_text, check_relations, \
-    read_rocket_text
+from rocket_sym.numeric.input_limits import MAX_NAME_CHARS, check_limit, check_magnitude, check_quantity_text, \
+    check_relations, echoed, read_rocket_text
 from rocket_sym.numeric.rocket_options import Aircraft, relocate, renamed, resolve
 
 __all__ = [
@@ -365,7 +365,7 @@ def _unknown(kind: str, prefix: str, name: str, valid) -> InputError:
     close = difflib.get_close_matches(name, list(valid), n=1, cutoff=0.6)
     hint = (f"; did you mean {prefix + close[0]!r}?" if close
             else f"; valid names: {', '.join(prefix + v for v in valid)}")
-    return InputError(f"unknown {kind} {prefix + name!r}{hint}")
+    return InputError(f"unknown {kind} {echoed(prefix + name, 60)!r}{hint}")
 
 
 _PARSE_ERRORS = (ArithmeticError, AssertionError, AttributeError, LookupError, SyntaxError, TypeError,
@@ -505,8 +505,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         given.update(part)
     check_relations({**{f"rocket.{k}": v for k, v in rocket.items()}}, given)
     curve = (data.get("full_model") or {}).get("thrust_curve")
-    if curve is not None and not isinstance(curve, str):
-        raise InputError(f"full_model.thrust_curve = {curve!r} must be a file name (a .eng or .rse file)")
+    if curve is not None and not (isinstance(curve, str) and curve.strip()):
+        raise InputError(f"full_model.thrust_curve = {echoed(repr(curve))} must be a file name (a .eng or .rse file)")
     # One place for each quantity: [full_model]'s burn time and [aircraft]'s dive angle move home, with a notice.
     notices.extend(relocate({"rocket": rocket, "launch": launch, "aircraft": aircraft, "full_model": full_model},
                             given))
@@ -525,8 +525,8 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         launch["air_density_from_altitude"] = True
         chosen["origin"] = {**chosen["origin"], "launch.air_density": "(the ISA density at launch.altitude)"}
     name = data["rocket"].get("name", source)
-    if not isinstance(name, str):
-        raise InputError(f"rocket.name = {name!r} must be a string")
+    if name is not source and not (isinstance(name, str) and 0 < len(name) <= MAX_NAME_CHARS and name.isprintable()):
+        raise InputError(f"rocket.name = {echoed(repr(name))} must be printable text of 1-{MAX_NAME_CHARS} characters")
     r_e = _jet_damping_radius(rocket)
     built = Rocket(
         name=name,
