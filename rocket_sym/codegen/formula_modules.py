@@ -97,7 +97,8 @@ def burnout_module():
     Returns
     -------
     types.ModuleType
-        ``burnout_tau``, ``burnout_distance``, ``burnout_speed``, ``burnt_mass_fraction``, ``flight_path_angle``.
+        ``burnout_tau``, ``burnout_distance``, ``burnout_speed``, ``burnt_mass_fraction``, ``flight_path_angle``,
+        and their inverses ``tau_of_distance``, ``burn_time_of_distance``.
     """
     return _module("burnout")
 

@@ -129,8 +129,7 @@ def burnout(rocket, p) -> Burnout | None:
     if not ell <= BURNOUT_LIMIT:
         from rocket_sym.errors import InputError
 
-        # τ_b − τ₁ grows as t_b (k^(1/4) t_b), and ℓ_b = (τ_b² − τ₁²)/2: the burn time that ends at the limit.
-        longest = t_b * (math.sqrt(p.tau1**2 + 2 * BURNOUT_LIMIT) - p.tau1) / (tau_b - p.tau1)
+        longest = float(g.burn_time_of_distance(k=p.k_per_s4, tau1=p.tau1, ell_b=BURNOUT_LIMIT))
         raise InputError(f"rocket.burn_time = {rocket.given.get('rocket.burn_time', t_b)!r} ({t_b:.6g} s) puts burnout "
                          f"at x − x₁ = {ell:.4g} λ/2π ({ell / (2 * math.pi):.3g} yaw cycles): expected burnout by "
                          f"x − x₁ = {BURNOUT_LIMIT:g} (burn_time <= {longest:.4g} s for this rocket); a burn that long "

@@ -49,6 +49,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from rocket_sym.numeric.dispersion import metres
 from rocket_sym.numeric.full import PARAMETER_NAMES
 from rocket_sym.numeric.full_rocket import KEPT
 from rocket_sym.numeric.validation import fly_to_range
@@ -437,7 +438,7 @@ def conclusions_table(rockets=None) -> dict:
     rockets = example_rockets() if rockets is None else rockets
     errors, skipped = {}, []
     for name, rocket in rockets.items():
-        X = 36 * rocket_parameters(rocket).lambda_m / (2 * math.pi)
+        X = metres(rocket_parameters(rocket).lambda_m)
         for key, factor in FACTORS.items():
             if factor.needs and not getattr(rocket, factor.needs):
                 skipped.append(f"{factor.key} on {name}: {factor.needs} is 0")

@@ -44,6 +44,7 @@ __all__ = [
     "function_name",
     "REFERENCE_LENGTH",
     "ONE_YAW_CYCLE",
+    "metres",
     "REPORT_ROLL_TIME_S",
     "RollEffect",
     "roll_effect",
@@ -55,6 +56,31 @@ REFERENCE_LENGTH = 36.0
 
 ONE_YAW_CYCLE = 2 * math.pi
 """x − x₁ of one yaw cycle (λ, in units of λ/2π)."""
+
+
+
+def metres(lambda_m, x=REFERENCE_LENGTH):
+    """A distance x − x₁ in the units of (20), λ/2π, in metres.
+
+    Parameters
+    ----------
+    lambda_m : float or array_like
+        The yaw wavelength λ (5), m.
+    x : float or array_like
+        Units of λ/2π; the default is the report's end of flight, :data:`REFERENCE_LENGTH`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        m.
+
+    Examples
+    --------
+    >>> round(metres(2 * math.pi), 12), metres(100.0, ONE_YAW_CYCLE)
+    (36.0, 100.0)
+    """
+    return x * lambda_m / ONE_YAW_CYCLE
+
 
 REPORT_ROLL_TIME_S = 1.0
 """The time implied by the report's "factor of 50 to 100 at 50 to 100 rad/s": R_Ω = Ω × 1 s."""

@@ -43,12 +43,12 @@ Examples
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from rocket_sym.numeric.dispersion import REFERENCE_LENGTH
+from rocket_sym.codegen.formula_modules import burnout_module
+from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, metres
 
 __all__ = ["FLIGHTS", "Expansion", "prepare", "expansion_error", "PLANES_NOTE", "RELATIVE_STEP"]
 
@@ -122,13 +122,13 @@ def _unit_window(K, J, tau1, rise):
     """(y/x)_w at x − x₁ = 36 of ŵ = 1 over a window from τ₁ to τ₁ + ``rise`` (the windowed model, exact)."""
     from rocket_sym.numeric.window import unit_flight
 
-    length = ((tau1 + rise) ** 2 - tau1**2) / 2
+    length = burnout_module().burnout_distance(tau1=tau1, tau_b=tau1 + rise)  # (20): x(τ₁ + Δτ) − x₁
     return np.asarray(unit_flight(K, J, tau1, length, REFERENCE_LENGTH)["y"]) / REFERENCE_LENGTH
 
 
 def _rise(c: dict, name: str):
-    """The window's Δτ (ℓ_w = ((τ₁ + Δτ)² − τ₁²)/2): the cross flow's is fixed by C and λ, not by τ₁."""
-    return np.sqrt(c["tau1"] ** 2 + 2 * c[name]["length"]) - c["tau1"]
+    """The window's Δτ, where (20) reaches its length ℓ_w: the cross flow's is fixed by C and λ, not by τ₁."""
+    return burnout_module().tau_of_distance(tau1=c["tau1"], ell_b=c[name]["length"]) - c["tau1"]
 
 
 def _rolled_per_unit_B(sigma):
@@ -239,7 +239,7 @@ def _prepare_full(model, nominal, scalar, sigma, rolled, full_model) -> dict:
     from rocket_sym.numeric.full_rocket import full_model_of, mach_coverage
 
     fm = full_model_of(model.rocket)[0] if full_model is None else full_model
-    X = REFERENCE_LENGTH * float(nominal["lambda_"][0]) / (2 * math.pi)
+    X = metres(float(nominal["lambda_"][0]))
     factor = 1.0 + 0j
     if rolled:  # the fuller model has no roll: the two-plane model's ρ/(y/x)_B at the nominal rocket
         from rocket_sym.numeric.api import drift_ratio

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 
+from rocket_sym.numeric.dispersion import metres
 from rocket_sym.numeric.full import STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.input_limits import MAX_PROPELLANT_FRACTION, check_propellant
 from rocket_sym.numeric.thrust_curve import load_thrust_curve
@@ -340,8 +341,7 @@ def full_trajectory(rocket, theta1=0.0, thetadot1=0.0, range=None, time=None, mo
     p = rocket_parameters(rocket)
     if model is None:
         model, _ = full_model_of(rocket)
-    end = ("time", time) if time is not None else ("range", range if range is not None else 36 * p.lambda_m
-                                                    / (2 * math.pi))
+    end = ("time", time) if time is not None else ("range", range if range is not None else metres(p.lambda_m))
     for name, value in (("theta1", theta1), ("thetadot1", thetadot1)):
         if not (isinstance(value, (int, float)) and math.isfinite(value)):
             raise InputError(f"{name} must be a finite number, got {value!r}")

@@ -40,6 +40,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.codegen.formula_modules import burnout_module
+from rocket_sym.numeric.dispersion import metres
 from rocket_sym.numeric.full import PARAMETER_NAMES, STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.validation import fly_to_range
 
@@ -185,7 +187,7 @@ def band_panels(rocket=None) -> dict:
     v = rocket.symbol_values()
     model = FullModel.report(M=v["M"], I=v["I"], L=v["L"], A=v["A"], D=v["D"], T=v["T"], C_N_alpha=v["C_N_alpha"],
                              C_M_alpha=v["C_M_alpha"], rho_a=v["rho_a"], mu=v["mu"], r_e=v["r_e"])
-    X = 36 * p.lambda_m / (2 * math.pi)
+    X = metres(p.lambda_m)
     units = {"yaw_angle": (0.0, 1.0, 0.0), "yaw_rate": (0.0, 0.0, 1.0), "off_axis_thrust": (1.0, 0.0, 0.0)}
 
     def linear(delta):
@@ -203,8 +205,7 @@ def band_panels(rocket=None) -> dict:
         values = np.array(values, float)
         flies, reference = report_flies, None
         if key == "burn_length":
-            tau_b = np.sqrt(p.tau1**2 + 4 * math.pi * values)
-            t_b = (tau_b - p.tau1) / p.k_per_s4 ** 0.25
+            t_b = burnout_module().burn_time_of_distance(k=p.k_per_s4, tau1=p.tau1, ell_b=2 * math.pi * values)
             flights = [_fuller(model.with_changes(t_b=float(t)), rocket, X, SMALL) for t in t_b]
             fuller = {c: np.array([f[c][0] for f in flights]) for c in CASES}
             lin = {c: np.full(values.size, y[0]) for c, y in linear([SMALL]).items()}

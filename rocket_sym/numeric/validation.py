@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rocket_sym.numeric.dispersion import metres
 from rocket_sym.numeric.full import PARAMETER_NAMES, integrate
 from rocket_sym.numeric.full_rocket import ASSUMPTIONS, full_model_of, mach_coverage, restore
 
@@ -141,7 +142,7 @@ def _cases(rocket, assessment):
     """The disturbed flights of each source: {source: [(label, range, speed, theta1, rate, epsilon)]}."""
     p = assessment.parameters
     V1 = rocket.launch.speed
-    X36, Xl = 36 * p.lambda_m / (2 * math.pi), p.lambda_m
+    X36, Xl = metres(p.lambda_m), p.lambda_m
     by_id = {e.id: e for e in assessment.errors}
     cases = {}
     eps = rocket.thrust_offset

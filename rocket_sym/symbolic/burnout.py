@@ -10,6 +10,11 @@ that burns for t_b after launch reaches, by (1) and (9):
 * ``burnt_mass_fraction``: f_b = μ t_b / M (the size of the departure from assumption 5);
 * ``flight_path_angle``: γ = (dy/dt)/(dx/dt) = ẏ/τ by (12)-(14): the direction in which the rocket coasts
   on after burnout, and the limit of y/x far beyond it.
+
+:func:`derive_burnout_inverses` solves the first two the other way, for the τ and the burn time at which a
+distance is reached (the window of a cross flow or gust, the longest burn time a limit allows).  They are
+generated beside the others but are not sections of ``derive``'s document: each is one ``sp.solve`` of a
+record above.
 """
 
 from __future__ import annotations
@@ -17,18 +22,22 @@ from __future__ import annotations
 
 import sympy as sp
 
+from rocket_sym.errors import DerivationError
 from rocket_sym.symbolic.derived import Derived, Step, derivation_records
 from rocket_sym.symbolic.dimensionless import derive_dimensionless
 from rocket_sym.symbolic.motion import speed
 from rocket_sym.symbolic.quantities import S, t, tau, x_tau, y_tau
 from rocket_sym.symbolic.scaling import derive_scaling, to_dimensionless
 
-__all__ = ["derive_burnout", "BURNOUT_ORDER"]
+__all__ = ["derive_burnout", "derive_burnout_inverses", "BURNOUT_ORDER", "INVERSE_ORDER"]
 
 SECTION = "Beyond the report: burnout"
 
 BURNOUT_ORDER = ("burnout_tau", "burnout_distance", "burnout_speed", "burnt_mass_fraction", "flight_path_angle")
 """Ids of :func:`derive_burnout`."""
+
+INVERSE_ORDER = ("tau_of_distance", "burn_time_of_distance")
+"""Ids of :func:`derive_burnout_inverses`."""
 
 
 @derivation_records
@@ -73,3 +82,28 @@ def derive_burnout() -> dict[str, Derived]:
         (Step("(dy/dt)/(dx/dt) by the change of variables", sp.Eq(S.gamma, slope)),
          Step("dx′/dτ = τ (14)", sp.Eq(S.gamma, gamma))), SECTION)
     return out
+
+
+@derivation_records
+def derive_burnout_inverses() -> dict[str, Derived]:
+    """τ_b and t_b at which the rocket has flown ℓ_b past launch: ``burnout_distance`` and ``burnout_tau``
+    solved for τ_b and t_b, as :class:`Derived` records keyed by :data:`INVERSE_ORDER`.
+
+    Examples
+    --------
+    >>> derive_burnout_inverses()["tau_of_distance"].equation
+    Eq(tau_b, sqrt(2*ell_b + tau1**2))
+    """
+    forward = derive_burnout()
+    roots = [r for r in sp.solve(forward["burnout_distance"].equation, S.tau_b) if not r.could_extract_minus_sign()]
+    if len(roots) != 1:
+        raise DerivationError(f"(20) solved for τ_b: expected one positive root, got {roots}")
+    (burn_time,) = sp.solve(forward["burnout_tau"].equation, S.t_b)
+    t_of = burn_time.subs(S.tau_b, roots[0])
+    return {"tau_of_distance": Derived(
+                "tau_of_distance", "τ at which ℓ_b has been flown", sp.Eq(S.tau_b, roots[0]), S.tau_b,
+                (Step("ℓ_b = (τ_b² − τ₁²)/2 solved for τ_b > 0", sp.Eq(S.tau_b, roots[0])),), SECTION),
+            "burn_time_of_distance": Derived(
+                "burn_time_of_distance", "Burn time that ends at ℓ_b", sp.Eq(S.t_b, t_of), S.t_b,
+                (Step("τ_b = τ₁ + k^(1/4) t_b solved for t_b", sp.Eq(S.t_b, burn_time)),
+                 Step("τ_b of ℓ_b", sp.Eq(S.t_b, t_of))), SECTION)}

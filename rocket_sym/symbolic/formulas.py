@@ -176,11 +176,12 @@ def burnout_formulas() -> list[FormulaRecord]:
     Returns
     -------
     list of FormulaRecord
-        One per id of :func:`rocket_sym.symbolic.burnout.derive_burnout`.
+        One per id of :func:`rocket_sym.symbolic.burnout.derive_burnout`, then of its
+        :func:`~rocket_sym.symbolic.burnout.derive_burnout_inverses` (τ_b and t_b of a distance flown).
     """
-    from rocket_sym.symbolic.burnout import derive_burnout
+    from rocket_sym.symbolic.burnout import derive_burnout, derive_burnout_inverses
 
-    return _derived_records(derive_burnout())
+    return _derived_records({**derive_burnout(), **derive_burnout_inverses()})
 
 
 def rocket_option_formulas() -> list[FormulaRecord]:
