@@ -122,7 +122,8 @@ def test_trajectory_ends_at_the_drift():
 
 @pytest.mark.parametrize("kwargs, name", [
     (dict(tau1=0.0), "tau1"), (dict(tau1=0.09), "tau1"), (dict(tau1=10.5), "tau1"), (dict(K=-0.1), "K"), (dict(J=3.0), "J"), (dict(roll_rate=60.0), "roll_rate"),
-    (dict(roll_acceleration=10.0), "roll_acceleration"), (dict(inertia_ratio=-1.0), "inertia_ratio"),
+    (dict(roll_acceleration=10.0), "roll_acceleration"), (dict(inertia_ratio=-1.0), "inertia_ratio must be >= 0"),
+    (dict(inertia_ratio=2.5), "inertia_ratio must be <= 2: σ = I_x/I <= 2"), (dict(K=2.5), "K must be <= 2"),
     (dict(trim="x"), "trim"), (dict(length=0.0), "length"), (dict(theta1=np.nan), "theta1"),
     (dict(roll_phase=1j), "roll_phase"), (dict(K=[0.1, 0.2], B=[1, 2, 3]), "broadcast"),
 ])

@@ -142,7 +142,7 @@ def real_arrays(values) -> tuple[dict, dict]:
     return arrays, {n: (float(lo), float(hi)) for n, lo, hi in zip(sized, low, high)}
 
 
-def check_bounds(model: str, arrays, extremes=None) -> None:
+def check_bounds(model: str, arrays, extremes=None, labels=None) -> None:
     """Refuse parameters outside the ranges the model registers (:class:`~rocket_sym.codegen.models.Bound`).
 
     Parameters
@@ -153,6 +153,9 @@ def check_bounds(model: str, arrays, extremes=None) -> None:
         Values by parameter name (names without a bound are not checked).
     extremes : mapping of str to (float, float), optional
         ``(min, max)`` of each non-empty array (from :func:`real_arrays`); computed when omitted.
+    labels : mapping of str to str, optional
+        The name a message gives a parameter, where the caller's argument is named otherwise
+        (``{"sigma": "inertia_ratio"}``); default the parameter's own name.
 
     Raises
     ------
@@ -171,14 +174,15 @@ def check_bounds(model: str, arrays, extremes=None) -> None:
     present = {name: a for name, a in arrays.items() if name in bounds and np.size(a)}
     if extremes is None:
         extremes = {name: (a.min(), a.max()) for name, a in present.items()}
+    label = (labels or {}).get
     for name, bound in bounds.items():
         if name in present and extremes[name][0] < bound.low:
             bad = float(arrays[name][arrays[name] < bound.low].flat[0])
-            raise InputError(f"{name} must be >= {bound.low:g} ({bound.why_low}), got {bad!r}")
+            raise InputError(f"{label(name, name)} must be >= {bound.low:g} ({bound.why_low}), got {bad!r}")
     for name, bound in bounds.items():
         if name in present and extremes[name][1] > bound.high:
             bad = float(arrays[name][arrays[name] > bound.high].flat[0])
-            raise InputError(f"{name} must be <= {bound.high:g}: {bound.why_high}, got {bad!r}")
+            raise InputError(f"{label(name, name)} must be <= {bound.high:g}: {bound.why_high}, got {bad!r}")
 
 
 def spans(model: str, tau_start, distance) -> np.ndarray:

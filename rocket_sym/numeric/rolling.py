@@ -33,10 +33,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.codegen.formula_modules import burnout_module
 from rocket_sym.errors import InputError
 from rocket_sym.notation import CASE
 from rocket_sym.numeric import taylor
-from rocket_sym.numeric.advance import advance, real_array, sample
+from rocket_sym.numeric.advance import advance, check_bounds, real_array, sample
 
 __all__ = ["rolling_drift", "rk8_rolling_drift", "rolling_trajectory", "RollingTrajectory", "ROLL_RATE_MAX",
            "MODEL"]
@@ -79,27 +80,19 @@ def _validate(values: dict) -> dict:
     if bad.any():
         raise InputError(f"tau1 must be >= {tau1.low:g} and <= {tau1.high:g}: {tau1.why_high}, "
                          f"got {float(arrays['tau1'][bad].flat[0])!r}")
-    for name, low, strict, meaning in (("length", 0.0, True, "the distance x - x1 flown"),
-                                       ("K", 0.0, False, "K of (17) is proportional to the lift slope C_Nα > 0"),
-                                       ("J", 0.0, False, "J of (18) is proportional to μ r_e² >= 0"),
-                                       ("inertia_ratio", 0.0, False, "σ = I_x/I >= 0")):
-        bad = arrays[name] <= low if strict else arrays[name] < low
-        if bad.any():
-            sign = ">" if strict else ">="
-            raise InputError(f"{name} must be {sign} {low:g} ({meaning}), got {float(arrays[name][bad].flat[0])!r}")
-    for name, high, meaning in (("K", 2.0, "beyond it the integrator's accuracy is not established"),
-                                ("J", 2.0, "beyond it the integrator's accuracy is not established"),
-                                ("inertia_ratio", 2.0, "σ = I_x/I <= 2 for any rigid body of revolution")):
-        bad = arrays[name] > high
-        if bad.any():
-            raise InputError(f"{name} must be <= {high:g}: {meaning}, got {float(arrays[name][bad].flat[0])!r}")
+    bad = arrays["length"] <= 0
+    if bad.any():
+        raise InputError(f"length must be > 0 (the distance x - x1 flown), got "
+                         f"{float(arrays['length'][bad].flat[0])!r}")
+    check_bounds(MODEL, {"K": arrays["K"], "J": arrays["J"], "sigma": arrays["inertia_ratio"]},
+                 labels={"sigma": "inertia_ratio"})
     try:
         shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in arrays.items() if a.shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
     arrays = {n: np.broadcast_to(a, shape) for n, a in arrays.items()}
-    tau_end = np.sqrt(arrays["tau1"] ** 2 + 2 * arrays["length"])  # (20)
+    tau_end = burnout_module().tau_of_distance(tau1=arrays["tau1"], ell_b=arrays["length"])  # (20)
     with np.errstate(over="ignore"):  # an overflow to inf is refused just below
         end_rate = arrays["roll_rate"] + arrays["roll_acceleration"] * (tau_end - arrays["tau1"])
     for name, rate in (("roll_rate", arrays["roll_rate"]), ("roll_acceleration", end_rate)):
