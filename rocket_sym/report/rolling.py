@@ -26,6 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rocket_sym.codegen.formula_modules import burnout_module
+from rocket_sym.numeric.dispersion import REFERENCE_LENGTH
 from rocket_sym.numeric.rolling import rolling_drift, rolling_trajectory
 
 __all__ = ["Reduction", "reduction", "phase_dependence", "trim_resonance", "launch_spin",
@@ -152,7 +154,8 @@ def trim_resonance(K, J, tau1, omega=OMEGA, roll_acceleration=None) -> dict:
             for x in xs]
     peak, where, drift = (np.array(v) for v in zip(*rows))
     return {"x": xs, "amplification": peak / peak0, "at_tau": where, "drift": drift, "unrolled_peak": peak0,
-            "unrolled_drift": drift0, "tau_end": float(np.sqrt(tau1**2 + 72.0))}
+            "unrolled_drift": drift0,
+            "tau_end": float(burnout_module().tau_of_distance(tau1=tau1, ell_b=REFERENCE_LENGTH))}
 
 
 def launch_spin(K, J, B, tau1, omega, accelerations=(0.5, 1.0, 2.0, 5.0, 10.0, 30.0)) -> dict:
@@ -173,19 +176,20 @@ def launch_spin(K, J, B, tau1, omega, accelerations=(0.5, 1.0, 2.0, 5.0, 10.0, 3
 
     launched = abs(rolling_drift(K, J, B, tau1, omega))
     spun = []
-    tau_end = np.sqrt(tau1**2 + 72.0)
+    tau_end = burnout_module().tau_of_distance(tau1=tau1, ell_b=REFERENCE_LENGTH)
     for a in accelerations:
         reach = tau1 + omega / a
         p = {"K": K, "J": J, "B": B, "a_Omega": a, "sigma": 0.0, "delta_t": 0.0, "delta_q": 0.0}
         state = dict.fromkeys(("y", "ydot", "theta", "thetadot", "y_im", "ydot_im", "theta_im",
                                "thetadot_im", "phi", "omega_hat"), 0.0)
         if reach >= tau_end:
-            end = advance("rolling", p, tau1, state, 36.0)
+            end = advance("rolling", p, tau1, state, REFERENCE_LENGTH)
         else:
-            first = (reach**2 - tau1**2) / 2
+            first = float(burnout_module().burnout_distance(tau1=tau1, tau_b=reach))
             mid = advance("rolling", p, tau1, state, first)
-            end = advance("rolling", {**p, "a_Omega": 0.0}, mid["tau"], {n: mid[n] for n in state}, 36.0 - first)
-        spun.append(abs(end["y"] + 1j * end["y_im"]) / 36.0)
+            end = advance("rolling", {**p, "a_Omega": 0.0}, mid["tau"], {n: mid[n] for n in state},
+                          REFERENCE_LENGTH - first)
+        spun.append(abs(end["y"] + 1j * end["y_im"]) / REFERENCE_LENGTH)
     from rocket_sym.numeric.api import drift_ratio
 
     return {"launched": launched, "spun_up": np.array(spun), "accelerations": np.asarray(accelerations, float),
