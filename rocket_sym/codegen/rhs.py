@@ -131,14 +131,10 @@ def kinematics_functions(system=None) -> Kinematics:
     """
     import sympy as sp
 
-    if system is None:
-        system = model_system()
-    tau = system.independent
-    x_expr = sp.sympify(system.x, strict=True)
-    xi_expr = x_expr + BLEND * tau
-    value = sp.Symbol("value", positive=True)
-    tau_of_x = _positive_root(sp.Eq(x_expr, value), tau, value)
-    tau_of_xi = _positive_root(sp.Eq(xi_expr, value), tau, value)
+    from rocket_sym.codegen.step_grid import change_of_variable
+
+    grid = change_of_variable(model_system() if system is None else system, BLEND)
+    tau, value, xi_expr = grid.tau, grid.value, grid.xi_of_tau
     dtau_dxi = 1 / sp.diff(xi_expr, tau)
 
     def scalar(name, arg_name, expr, arg_symbol):
@@ -146,18 +142,9 @@ def kinematics_functions(system=None) -> Kinematics:
         return casadi.Function(name, [a], [to_casadi(expr, {arg_symbol.name: a})], [arg_name], [name])
 
     return Kinematics(
-        x_of_tau=scalar("x", "tau", x_expr, tau),
-        tau_of_x=scalar("tau", "x", tau_of_x, value),
+        x_of_tau=scalar("x", "tau", grid.x_of_tau, tau),
+        tau_of_x=scalar("tau", "x", grid.tau_of_x, value),
         xi_of_tau=scalar("xi", "tau", xi_expr, tau),
-        tau_of_xi=scalar("tau", "xi", tau_of_xi, value),
+        tau_of_xi=scalar("tau", "xi", grid.tau_of_xi, value),
         dtau_dxi=scalar("dtau_dxi", "tau", dtau_dxi, tau),
     )
-
-
-def _positive_root(equation, tau, value):
-    import sympy as sp
-
-    roots = [r for r in sp.solve(equation, tau) if r.subs(value, sp.Rational(7, 3)).is_positive]
-    if len(roots) != 1:
-        raise ValueError(f"expected one positive root of {equation} for {tau}, got {roots}")
-    return roots[0]

@@ -41,6 +41,7 @@ import sympy as sp
 
 from rocket_sym.codegen.rk8 import Tableau, dop853_tableau
 from rocket_sym.codegen.scheme import BLEND
+from rocket_sym.codegen.step_grid import change_of_variable
 from rocket_sym.codegen.taylor_c import DEFAULT_LANES, TaylorC99Printer
 
 __all__ = ["kernel_source", "kernel_signature"]
@@ -73,16 +74,9 @@ def kernel_signature(system) -> tuple[tuple[str, ...], tuple[str, ...]]:
 
 def _kinematics(system):
     """x(τ), ξ(τ), their inverses and dτ/dξ as SymPy expressions (the change of variable of rhs.py)."""
-    from rocket_sym.codegen.rhs import _positive_root
-
-    tau = system.independent
-    x_expr = sp.sympify(system.x, strict=True)
-    xi_expr = x_expr + BLEND * tau
-    value = sp.Symbol("value", positive=True)
-    return {"x_of_tau": (tau, x_expr), "xi_of_tau": (tau, xi_expr),
-            "tau_of_x": (value, _positive_root(sp.Eq(x_expr, value), tau, value)),
-            "tau_of_xi": (value, _positive_root(sp.Eq(xi_expr, value), tau, value)),
-            "dtau_dxi": (tau, 1 / sp.diff(xi_expr, tau))}
+    g = change_of_variable(system, BLEND)
+    return {"x_of_tau": (g.tau, g.x_of_tau), "xi_of_tau": (g.tau, g.xi_of_tau), "tau_of_x": (g.value, g.tau_of_x),
+            "tau_of_xi": (g.value, g.tau_of_xi), "dtau_dxi": (g.tau, 1 / sp.diff(g.xi_of_tau, g.tau))}
 
 
 def _hoist(expr, invariant, table):

@@ -44,6 +44,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from rocket_sym.codegen.step_grid import StepGrid, blended_grid, step_grid
+
 __all__ = ["ORDER", "XI_PER_STEP", "MIN_STEPS", "MAX_STEPS", "TaylorRecurrence", "taylor_recurrence",
            "derive_recurrence", "Recurrence", "StepProgram", "step_program", "print_recurrence", "ProductPowers",
            "CASE_INPUTS", "KernelSpec", "drift_ratio_spec", "sensitivity_spec", "SENSITIVITY_INPUTS",
@@ -193,95 +195,6 @@ def taylor_recurrence() -> TaylorRecurrence:
     from rocket_sym.codegen.rhs import model_system
 
     return derive_recurrence(model_system())
-
-
-@dataclass(frozen=True)
-class StepGrid:
-    """The change of variable of the step grid, SymPy expressions (solved at generation time).
-
-    Attributes
-    ----------
-    tau : sympy.Symbol
-        The independent variable τ.
-    x_of_tau, xi_of_tau : sympy.Expr
-        x(τ) (20) and ξ = x + BLEND τ.
-    tau_of_x, tau_of_xi : sympy.Expr
-        Their positive inverses, in the symbol ``value``.
-    value : sympy.Symbol
-        The argument of the inverses.
-    blend : sympy.Symbol or None
-        For :func:`blended_grid`, the symbol ``blend`` of ξ = x + blend τ (a value per case); None when
-        the blend is the model's fixed ``BLEND``.
-    """
-
-    tau: sp.Symbol
-    x_of_tau: sp.Expr
-    xi_of_tau: sp.Expr
-    tau_of_x: sp.Expr
-    tau_of_xi: sp.Expr
-    value: sp.Symbol
-    blend: object = None
-
-
-@lru_cache(maxsize=None)
-def step_grid() -> StepGrid:
-    """The model's x(τ), the blended ξ(τ) and their inverses (the RK8's change of variable).
-
-    Returns
-    -------
-    StepGrid
-        With the fixed ``BLEND`` of :mod:`rocket_sym.codegen.scheme` (``blend`` is None), derived once per
-        process.
-
-    Examples
-    --------
-    >>> g = step_grid()
-    >>> g.xi_of_tau
-    tau**2/2 + 2*tau
-    >>> g.tau_of_xi
-    sqrt(2*value + 4) - 2
-    """
-    from rocket_sym.codegen.rhs import _positive_root, model_system
-    from rocket_sym.codegen.scheme import BLEND
-
-    system = model_system()
-    tau = system.independent
-    x_expr = sp.sympify(system.x, strict=True)
-    xi_expr = x_expr + BLEND * tau
-    value = sp.Symbol("value", positive=True)
-    return StepGrid(tau, x_expr, xi_expr, _positive_root(sp.Eq(x_expr, value), tau, value),
-                    _positive_root(sp.Eq(xi_expr, value), tau, value), value)
-
-
-@lru_cache(maxsize=None)
-def blended_grid() -> StepGrid:
-    """The step grid of :func:`step_grid` with the blend a symbol: ξ = x + blend τ, blend > 0 per case.
-
-    A model with a motion faster than the yaw (the rolling model's roll and nutation) takes its steps equal
-    in ξ with a larger blend: a step of Δξ then advances the phase of a rotation at ω per unit τ by at most
-    ω Δξ / blend (:mod:`rocket_sym.codegen.taylor_rolling`).
-
-    Returns
-    -------
-    StepGrid
-        ``blend`` the symbol ``blend``; ``x_of_tau`` and ``tau_of_x`` as in :func:`step_grid`.
-
-    Examples
-    --------
-    >>> g = blended_grid()
-    >>> g.xi_of_tau
-    blend*tau + tau**2/2
-    >>> g.tau_of_xi
-    -blend + sqrt(blend**2 + 2*value)
-    """
-    planar = step_grid()
-    tau, value, blend = planar.tau, planar.value, sp.Symbol("blend", positive=True)
-    xi_expr = planar.x_of_tau + blend * tau
-    roots = [r for r in sp.solve(sp.Eq(xi_expr, value), tau)
-             if r.subs({value: sp.Rational(7, 3), blend: 3}).is_positive]
-    if len(roots) != 1:
-        raise ValueError(f"expected one positive root of {xi_expr} = value, got {roots}")
-    return StepGrid(tau, planar.x_of_tau, xi_expr, planar.tau_of_x, roots[0], value, blend)
 
 
 @dataclass(frozen=True)
