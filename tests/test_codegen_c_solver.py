@@ -239,7 +239,8 @@ def test_overflow_is_reported_not_printed(built):
     out, _ = built
     done = subprocess.run([str(out / "drift_ratio"), "0.05", "0", "0", "1", "1e308", "0", "36"],
                           capture_output=True, text=True, timeout=60)
-    assert done.returncode == 1 and "not finite" in done.stderr and done.stdout == ""
+    # Exit 2, the status of bad input, as the Python API refuses the same inputs with an InputError.
+    assert done.returncode == 2 and "not finite" in done.stderr and done.stdout == ""
 
 
 def _accepted(text: str) -> float | None:

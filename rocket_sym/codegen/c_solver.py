@@ -367,8 +367,9 @@ int main(int argc, char **argv)
         return 2;
     }}
     if (status != {P}OK) {{
+        /* Not finite: the inputs overflowed (bad input, as in Python's InputError); anything else is a failure. */
         fprintf(stderr, "{PROGRAM}: error: %s\\n", {p}status_message(status));
-        return 1;
+        return status == {P}NOT_FINITE ? 2 : 1;
     }}
     printf("%.17g\\n", y_over_x);
     return 0;
@@ -441,7 +442,8 @@ def _readme(p: str, P: str, k: str) -> str:
         "Prints y/(x - x1) with 17 significant digits. Exit status 0 on success; 2 with a message and the "
         "usage for a wrong argument count, a non-number, an argument outside its accepted range (the "
         "message, from the library's status, names the argument, its value and the accepted range) or a "
-        "flight too long to integrate; 1 with a message when the result is not finite.",
+        "flight too long to integrate, or a result that is not finite (the inputs overflowed floating point, "
+        "as Python refuses them); 1 for any other failure.",
         "",
     ])
 
