@@ -59,6 +59,9 @@ __all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_nu
 class Discrepancy:
     """One way a printed form differs from the derived one.
 
+    Found by :func:`compare_forms` and :func:`check_printed`, or by a section's numerical check
+    (:func:`check_numerical`); an :class:`EquationCheck` without any has the status ``"ok"``.
+
     Attributes
     ----------
     kind : str
@@ -78,11 +81,19 @@ class Discrepancy:
 class Erratum:
     """A printed equation that disagrees with the derivation.
 
+    One per :class:`Discrepancy` (:attr:`EquationCheck.errata`), so a printed equation that differs in
+    two ways gives two errata with the same ``id``; they are the rows of the errata table of
+    ``rocket-sym derive`` and the ``"errata"`` list of its JSON (:meth:`as_dict`).
+
     Attributes
     ----------
     id : str
+        The printed equation's id: the report's equation number ("19") or a descriptive id for an
+        unnumbered expression.
     kind : str
+        The discrepancy's kind (see :class:`Discrepancy`).
     reason : str
+        The discrepancy's reason, one line (inline LaTeX between ``$``).
     printed : str
         The printed LaTeX.
     derived : str
@@ -104,10 +115,17 @@ class Erratum:
 class EquationCheck:
     """The comparison of one printed equation with its derived form.
 
+    Built by :func:`check_printed` or :func:`check_numerical`; :func:`check_section` gives one per
+    printed equation, and each is one entry of ``"equations"`` in the JSON of ``rocket-sym derive``
+    (:meth:`derivation.report.DerivationReport.as_json`).
+
     Attributes
     ----------
     printed : PrintedEquation
+        The printed equation (or chain) as transcribed.
     derived : Derived
+        What it is compared with: the derived equation, or for the fitted formulas (28)-(30) the computed
+        counterpart (:func:`check_numerical`).
     section : str
         Title of the section module holding the printed form.
     dimensions : DimensionCheck
@@ -115,6 +133,7 @@ class EquationCheck:
     derived_dimensions : DimensionCheck
         Dimension check of the derived equation.
     discrepancies : tuple of Discrepancy
+        Every way the printed form differs; empty when it agrees (status ``"ok"``).
     remark : str
         What a numerical check found when it found no discrepancy (see :func:`check_numerical`); shown
         as the note instead of "agrees with the derivation".
@@ -232,6 +251,8 @@ def canonical(expr: sp.Basic) -> sp.Basic:
     Parameters
     ----------
     expr : sympy.Basic
+        A printed or derived form, in the declared symbols of :mod:`rocket_sym.symbolic.quantities` and
+        the printed-only ones of :mod:`derivation.printed_symbols`.
 
     Returns
     -------
@@ -446,13 +467,17 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
     Parameters
     ----------
     printed : PrintedEquation
+        The printed equation (or chain); every member is compared.
     derived : Derived
+        Its derived counterpart, solved for ``derived.solve_for``.
     section : str, optional
         Title of the section the printed form stands in.
 
     Returns
     -------
     EquationCheck
+        With the discrepancies found; when the printed form is dimensionally inconsistent, one
+        discrepancy of kind ``dimension`` whose reason also quotes the others.
     """
     target = derived.solve_for
     found: list[Discrepancy] = []
@@ -507,8 +532,11 @@ def check_numerical(printed: PrintedEquation, derived: Derived, section: str,
     Parameters
     ----------
     printed : PrintedEquation
+        The printed formula.
     derived : Derived
+        Its computed counterpart, shown beside it.
     section : str
+        Title of the section the printed form stands in.
     discrepancies : tuple of Discrepancy
         Found by the numerical check.
     remark : str, optional
@@ -517,6 +545,8 @@ def check_numerical(printed: PrintedEquation, derived: Derived, section: str,
     Returns
     -------
     EquationCheck
+        ``discrepancies``, preceded by one of kind ``dimension`` when the printed form is dimensionally
+        inconsistent.
     """
     found = list(discrepancies)
     dimensions = _printed_dimensions(printed)
@@ -542,6 +572,7 @@ def check_section(section: Section) -> tuple[EquationCheck, ...]:
     Returns
     -------
     tuple of EquationCheck
+        One per printed equation, in the report's order.
 
     Raises
     ------

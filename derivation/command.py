@@ -41,6 +41,8 @@ def render(fmt: str) -> str:
     Returns
     -------
     str
+        The whole document in that format (the JSON ends with a newline); read from the cache when this
+        source tree and these versions have rendered it before.
 
     Raises
     ------

@@ -51,6 +51,7 @@ def printed_equations() -> tuple[PrintedEquation, ...]:
     Returns
     -------
     tuple of PrintedEquation
+        Ids ``"28"``, ``"29"``, ``"30"``, each with the members ``y/x`` and the printed form.
     """
     return tuple(
         PrintedEquation(key, _TITLES[key], PRINTED_LATEX[key],
@@ -72,6 +73,8 @@ def derived_equations() -> dict[str, Derived]:
     Returns
     -------
     dict of str to Derived
+        Keyed by ``"28"``, ``"29"``, ``"30"``: the refitted formula, with two steps (which case the
+        printed form fits best, and the refit).
     """
     out = {}
     for key, check in _checks().items():
@@ -97,7 +100,7 @@ def numerical_check(printed: PrintedEquation) -> tuple[tuple[Discrepancy, ...], 
     Parameters
     ----------
     printed : PrintedEquation
-        One of :func:`printed_equations`.
+        (28), (29) or (30), one of :func:`printed_equations`; its ``id`` selects the check.
 
     Returns
     -------

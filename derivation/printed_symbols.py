@@ -41,6 +41,7 @@ class PrintedSymbol:
     Attributes
     ----------
     symbol : sympy.Symbol
+        The SymPy symbol of the printed transcription (:data:`P` gives it by name).
     printed : str
         How the transcription writes it.
     dimension : Dimension
@@ -48,6 +49,8 @@ class PrintedSymbol:
     kind : str
         ``"notation"`` (the report's own variant notation) or ``"transcription"`` (an OCR slip).
     note : str
+        Where the printed text uses it and why it must stand for :attr:`denotes`; quoted in the
+        discrepancy's reason when the forms still differ with that meaning.
     latex : str
         LaTeX as the transcription writes it.
     denotes : sympy.Expr
@@ -67,16 +70,22 @@ class PrintedSymbol:
 class PrintedFunction:
     """A function of t written by the printed text, defined by a derived equation.
 
+    The printed chain rule (10) and (23) write τ and x′ as functions of t; before printed and derived
+    forms are compared, :func:`function_definitions` replaces each by its definition.
+
     Attributes
     ----------
     function : sympy.Expr
         The applied function, e.g. τ(t).
     dimension : Dimension
+        Its dimension, for the dimension check of the printed forms (both are dimensionless).
     defined_by : str
         Id of the derived equation whose solution defines it.
     solve_for : sympy.Basic
         What to solve that equation for.
     note : str
+        Where the printed text writes it and its definition, e.g. "τ(t) = k^(1/4) t, eq. (9)" (for the
+        reader of :data:`PRINTED_FUNCTIONS`; the check uses ``defined_by``).
     """
 
     function: sp.Expr
