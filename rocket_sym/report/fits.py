@@ -149,9 +149,14 @@ def printed_tables_1_4() -> dict[str, np.ndarray]:
 class CaseError:
     """Errors of a formula against one case.
 
+    :func:`check_formula` builds one per case for the printed formula (:attr:`FitCheck.errors`) and one
+    for the refit.  Relative errors are fractions (0.05 is 5 %); the fine grid is :data:`TABLE_K` ×
+    :data:`FINE_TAU1`.
+
     Attributes
     ----------
     case : str
+        The case compared with, one of :data:`CASES`.
     table_max_rel_error : float
         max |formula / computed − 1| over the 16 table points.
     report_table_max_rel_error : float
@@ -213,7 +218,9 @@ def refit(formula: PrintedFormula, computed: ComputedDriftRatios, case: str,
     Parameters
     ----------
     formula : PrintedFormula
+        The formula whose form (degrees of P and R in K) is refitted; its coefficients start the fit.
     computed : ComputedDriftRatios
+        Computed y/x on the fine grid (:func:`computed_drift_ratios`).
     case : str
         One of :data:`CASES`.
     iterations : int
@@ -222,6 +229,7 @@ def refit(formula: PrintedFormula, computed: ComputedDriftRatios, case: str,
     Returns
     -------
     Refit
+        The coefficients of the pass with the smallest maximum relative error, and that error.
 
     Examples
     --------
@@ -267,6 +275,7 @@ class FitCheck:
     Attributes
     ----------
     formula : PrintedFormula
+        The formula checked: a printed one, or a modified one to test the check itself.
     errors : dict of str to CaseError
         Errors of the printed formula against every case.
     best_fit_case : str
@@ -382,6 +391,7 @@ def check_formula(formula: PrintedFormula, computed: ComputedDriftRatios | None 
     Returns
     -------
     FitCheck
+        The errors against every case, the best-fit case beside the label's, and the refit.
 
     Examples
     --------

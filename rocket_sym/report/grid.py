@@ -38,7 +38,22 @@ CASES = {name: dict(case.inputs) for name, case in UNIT_CASES.items()}
 
 @dataclass(frozen=True)
 class ReportCase:
-    """One of the 288 trajectories."""
+    """One of the 288 trajectories.
+
+    Attributes
+    ----------
+    table : int
+        The report's table number, 1 to 24 (:func:`table_of`).
+    K, J : float
+        The table's K and J, from :data:`K_VALUES` and :data:`J_VALUES`.
+    tau1 : float
+        The dimensionless launch time τ₁, one of :data:`TAU1_VALUES`.
+    case : str
+        The disturbance case, a key of :data:`CASES` (the table's column).
+    B, theta1, thetadot1 : float
+        The case's inputs (:data:`CASES`): off-axis thrust B (19), initial yaw angle θ₁ and dimensionless
+        initial yaw rate θ̇₁ (25); one of them is 1, the others 0.
+    """
 
     table: int
     K: float
@@ -62,6 +77,11 @@ def table_of(K: float, J: float) -> int:
     -------
     int
         ``4 * index(J) + index(K) + 1``.
+
+    Raises
+    ------
+    ValueError
+        If ``K`` or ``J`` is not one of the report's values.
 
     Examples
     --------

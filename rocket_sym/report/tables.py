@@ -32,7 +32,8 @@ import numpy as np
 from rocket_sym.errors import InputError
 from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.api import drift_ratio
-from rocket_sym.report.grid import CASES, LENGTH, TAU1_VALUES, case_arrays, report_cases, table_parameters
+from rocket_sym.report.grid import (CASES, LENGTH, TAU1_VALUES, ReportCase, case_arrays, report_cases,
+                                    table_parameters)
 from rocket_sym.report.output import json_text
 
 __all__ = ["TIE_TOLERANCE", "Agreement", "TableCell", "compare_printed", "printed_values", "compute_tables",
@@ -66,6 +67,10 @@ class Agreement:
 
 def compare_printed(value: float, printed: str) -> Agreement:
     """Compare ``value`` with a printed decimal string at the printed number of decimals.
+
+    The printed string sets the precision (``".0935"``: four decimals).  A value within
+    :data:`TIE_TOLERANCE` (relative) of a half unit of the last printed place is a rounding tie: either
+    neighbour is a correct rounding of it, so a printed value one of the two is a ``tie``, not a mismatch.
 
     Parameters
     ----------
@@ -127,17 +132,23 @@ def printed_values() -> dict[tuple[int, float, str], str]:
 
 
 @dataclass(frozen=True)
-class TableCell:
-    """One of the 288 values, with its printed counterpart when the transcription has one."""
+class TableCell(ReportCase):
+    """One of the 288 values, with its printed counterpart when the transcription has one.
 
-    table: int
-    K: float
-    J: float
-    tau1: float
-    case: str
-    B: float
-    theta1: float
-    thetadot1: float
+    The :class:`~rocket_sym.report.grid.ReportCase` (its fields come first, in the same order) with
+    what :func:`compute_tables` found for it.
+
+    Attributes
+    ----------
+    y_over_x : float
+        The computed lateral drift ratio y/x at the end, x − x1 = ``length`` (36 for the tables).
+    printed : str or None
+        The value as printed (``".332"``); ``None`` where the transcription has none (Tables 13-24, cells
+        it lost) and when ``length`` is not 36.
+    agreement : Agreement or None
+        ``y_over_x`` against ``printed`` at the printed precision; ``None`` when ``printed`` is.
+    """
+
     y_over_x: float
     printed: str | None
     agreement: Agreement | None
@@ -178,7 +189,7 @@ def summary(cells) -> dict:
 
     Parameters
     ----------
-    cells : list
+    cells : list of TableCell
         From :func:`compute_tables`.
 
     Returns
@@ -363,7 +374,7 @@ def render(cells, fmt: str = "markdown", length: float = LENGTH) -> str:
 
     Parameters
     ----------
-    cells : list
+    cells : list of TableCell
         From :func:`compute_tables`.
     fmt : str
         ``markdown``, ``csv``, ``json`` or ``latex``.
