@@ -20,6 +20,9 @@ __all__ = ["Step", "Derived", "derivation_records"]
 class Step:
     """One step of a derivation.
 
+    A :class:`Derived` keeps its steps in the order SymPy produced them; ``rocket-sym derive`` shows each
+    as its description and the LaTeX of ``expr``.
+
     Parameters
     ----------
     description : str

@@ -147,6 +147,8 @@ def forces() -> Forces:
     Returns
     -------
     Forces
+        In θ(t), y(t), their derivatives and the symbols of ``S``; built once per process and shared by
+        every model that needs the forces ((1)-(3), the rolling and fuller equations, the dispersion).
 
     Examples
     --------

@@ -247,10 +247,13 @@ def linear_limit(expr: sp.Basic) -> sp.Basic:
     Parameters
     ----------
     expr : sympy.Basic
+        An expression of the fuller equations (a force, a moment, an equation of motion).
 
     Returns
     -------
     sympy.Basic
+        ``expr`` with those replacements; to first order in θ, dy/dt and dθ/dt, with dx/dt = V, it is
+        the report's counterpart (the ``full_limit_*`` derivations check this for (1)-(3)).
 
     Examples
     --------
