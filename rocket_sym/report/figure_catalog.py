@@ -35,6 +35,10 @@ JET_DAMPING_MAX = 0.5
 class FigureSpec:
     """One figure of the report.
 
+    The entries of :data:`FIGURES`: :mod:`rocket_sym.report.figures` draws each figure from its spec,
+    ``rocket-sym reproduce`` and ``docs/figures.md`` print :meth:`commentary` under it, and
+    :mod:`rocket_sym.report.fits` reads ``case`` to check the labels of (28) and (29).
+
     Parameters
     ----------
     number : int
@@ -108,19 +112,27 @@ def _catalog() -> dict[int, FigureSpec]:
         FigureSpec(8, "FIG. 8 INITIAL YAW ANGLE WITH JET DAMPING", "final", "yaw_angle", (JET_DAMPING_MAX,),
                    "Initial yaw angle with jet damping",
                    "the same with J = .5 (Tables 21-24, not in this copy of the report: the points are "
-                   "computed only)."),
+                   "computed only). Jet damping raises this y/x at every table point (K = .05, τ₁ = 1: .377 "
+                   "against .332 at J = 0), as the printed Tables 5-12 already show for J = .10 and .18 "
+                   "(.342, .349): for an initial yaw angle, damping is not the benefit the report's "
+                   "conclusion 2 counts it for the errors other than off-axis thrust."),
         FigureSpec(9, "FIG. 9 INITIAL YAW RATE", "final", "yaw_rate", (0.0,), "Initial yaw rate",
                    "initial yaw rate, J = 0 (third column of Tables 1-4). K matters much more here than for "
                    "a yaw angle."),
         FigureSpec(10, "FIG. 10 INITIAL YAW RATE WITH JET DAMPING", "final", "yaw_rate", (JET_DAMPING_MAX,),
-                   "Initial yaw rate with jet damping", "initial yaw rate with J = .5."),
+                   "Initial yaw rate with jet damping",
+                   "initial yaw rate with J = .5 (Tables 21-24, computed only). Here jet damping lowers y/x "
+                   "at every table point, most at small τ₁ (K = .05: .409 against .514 at τ₁ = .5, .045 "
+                   "against .048 at τ₁ = 3)."),
         FigureSpec(11, "FIG. 11 OFF-AXIS THRUST", "final", "off_axis_thrust", (0.0,), "Off-axis thrust",
                    "off-axis thrust B = 1, J = 0 (fourth column of Tables 1-4). The report reads from it "
                    "that a rocket with K = .05 launched at τ₁ = 1 \"would have a lateral error of .30 of the "
                    "range\": computed .305. Raising τ₁ to 3 brings it to .073, the \"factor of 2 or 3\" (here "
                    "about 4) the report mentions."),
         FigureSpec(12, "FIG. 12 OFF-AXIS THRUST WITH JET DAMPING", "final", "off_axis_thrust",
-                   (JET_DAMPING_MAX,), "Off-axis thrust with jet damping", "off-axis thrust with J = .5."),
+                   (JET_DAMPING_MAX,), "Off-axis thrust with jet damping",
+                   "off-axis thrust with J = .5 (Tables 21-24, computed only): lower at every table point "
+                   "(K = .05, τ₁ = 1: .276 against .305 at J = 0)."),
         FigureSpec(13, r"FIG. 13 $\tau_1^2\, y/x$ VERSUS $\tau_1$", "tau1_squared", "yaw_rate", (0.0,),
                    "τ₁² y/x versus τ₁",
                    "τ₁² y/x of the yaw-rate case (J = 0), the factor of the cross-flow deviation (41). Its "
