@@ -28,10 +28,12 @@ def assess_document(rocket) -> dict:
     Parameters
     ----------
     rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`; its inputs are echoed in SI under ``inputs``.
 
     Returns
     -------
     dict
+        The stable keys of this module's docstring, JSON-ready (errors in mils, angles in radians).
     """
     a = assess(rocket)
     return {

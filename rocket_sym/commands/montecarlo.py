@@ -361,7 +361,8 @@ def render_markdown(doc: dict) -> str:
     Returns
     -------
     str
-        Markdown.
+        Markdown: the Monte Carlo statistics beside the linear budget's, each source's share of the
+        variance (linear and Sobol), the assumptions and the warnings.
     """
     b = doc["linear_budget"]
     lines = [f"# {doc['rocket']}: Monte Carlo dispersion ({doc['model']} model)", "",

@@ -25,7 +25,7 @@ def validate_document(rocket) -> dict:
     Parameters
     ----------
     rocket : Rocket
-        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`; flown as ``assess`` and in the fuller model.
 
     Returns
     -------
@@ -46,7 +46,8 @@ def render_markdown(doc: dict) -> str:
     Returns
     -------
     str
-        Markdown.
+        Markdown: a table of the sources (linear, fuller, restored, each assumption's effect in mils and
+        %), the verdict, the largest angle of attack and the notes on the rocket file.
     """
     keys = list(ASSUMPTIONS)
     lines = [f"# {doc['rocket']}: the linear theory against the fuller model", "",

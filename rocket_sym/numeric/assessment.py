@@ -28,7 +28,7 @@ import numpy as np
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
-from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, formulas, roll_effect
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, RollEffect, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.input_limits import MAX_ANGLE_OF_ATTACK, SOFT_ANGLE_OF_ATTACK
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
@@ -76,10 +76,14 @@ def drift_ratios(K: float, J: float, tau1: float) -> DriftRatios:
     Parameters
     ----------
     K, J, tau1 : float
+        The rocket's coupling (17), jet damping (18) and launch time (24), dimensionless
+        (:func:`~rocket_sym.numeric.parameters.rocket_parameters`).
 
     Returns
     -------
     DriftRatios
+        Of θ₁ = 1, θ̇₁ = 1 and B = 1 by :func:`~rocket_sym.numeric.api.drift_ratio`, the slope by
+        :func:`~rocket_sym.numeric.api.sensitivities`.
     """
     from rocket_sym.numeric.api import drift_ratio, sensitivities
 
@@ -108,6 +112,7 @@ def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_c
     Parameters
     ----------
     K, J, tau1 : float
+        As for :func:`drift_ratios`.
     tau_b : float
         τ at burnout; τ_b − τ₁ = k^(1/4) t_b stays fixed when V₁ (so τ₁) varies.
     one_cycle : float
@@ -160,10 +165,13 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
     Parameters
     ----------
     K, J, tau1 : float
+        As for :func:`drift_ratios`.
 
     Returns
     -------
     PeakAngles
+        The largest |α| over :data:`PEAK_SAMPLES` samples of each unit case's
+        :func:`~rocket_sym.numeric.api.trajectory`, rad.
     """
     from rocket_sym.numeric.api import trajectory
 
@@ -180,14 +188,19 @@ def peak_angles(K: float, J: float, tau1: float) -> PeakAngles:
 class ErrorEstimate(FieldsToDict):
     """One predicted error.
 
+    One :class:`~rocket_sym.numeric.error_sources.ErrorSource` evaluated on a rocket by
+    :func:`evaluate_sources`: its ``id``, ``kind`` and ``formula`` are the source's, ``mils`` its size.
+
     Attributes
     ----------
     id : str
         ``"off_axis_thrust"``, ``"weathercocking_dispersion"``, ``"cross_flow_deviation"``, ...
     title : str
+        The source in words, as the row of the Markdown table names it.
     kind : str
         ``"deviation"`` (systematic: a sight correction) or ``"dispersion"`` (random from round to round).
     mils : float
+        The error's size, mils (1 mil = 10⁻³ rad of the line of sight), from the source's ``size``.
     formula : str
         Id of the derived formula evaluated (``"35"``, ``"off_axis_thrust_error"``).
     inputs : dict
@@ -206,15 +219,25 @@ class ErrorEstimate(FieldsToDict):
 class Assessment:
     """Everything ``rocket-sym assess`` reports.
 
+    Built by :func:`assess` from one rocket file; :func:`rocket_sym.commands.assess.assess_document` makes
+    it the JSON document, :meth:`records` a table of the errors.  Errors in mils, angles in radians.
+
     Attributes
     ----------
     parameters : Parameters
+        K, J, B, τ₁ and the scales of the rocket (:func:`~rocket_sym.numeric.parameters.rocket_parameters`).
     drift : DriftRatios
+        The unit cases at those K, J, τ₁ (:func:`drift_ratios`).
     errors : list of ErrorEstimate
+        One per error source whose needs the rocket file meets, in the order of
+        :data:`~rocket_sym.numeric.error_sources.SOURCES`.
     roll : RollEffect or None
+        The report's roll reduction R_Ω and the resonance check; None without ``disturbances.roll_rate``.
     grid : dict
         ``{"K": "inside"|"outside", ...}`` against :data:`GRID`.
     warnings : list of str
+        Each with its numbers: the rocket file's notices, parameters outside :data:`GRID`, the sources'
+        own warnings, a large angle of attack and the assumptions' checks that fail.
     peak_angle_of_attack : dict
         ``{source: largest |α| in rad}`` for each disturbance given (linear scaling of :class:`PeakAngles`).
     rolled : RolledError or None
@@ -232,10 +255,10 @@ class Assessment:
 
     parameters: Parameters
     drift: DriftRatios
-    errors: list
-    roll: object
+    errors: list[ErrorEstimate]
+    roll: RollEffect | None
     grid: dict
-    warnings: list = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
     rolled: object = None
     burnout: object = None
@@ -280,11 +303,14 @@ def assess(rocket) -> Assessment:
     Parameters
     ----------
     rocket : Rocket
-        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`: its ``[rocket]`` and ``[launch]`` tables give
+        K, J, B, τ₁; a source is evaluated when the fields it needs are given (a thrust offset, a trim
+        angle, entries of ``[disturbances]``).
 
     Returns
     -------
     Assessment
+        The errors in mils, with the warnings and the checks of the assumptions.
     """
     situation = situation_of(rocket)
     p, drift, roll, rolled, burn = (situation.parameters, situation.drift, situation.roll, situation.rolled,

@@ -70,11 +70,17 @@ def elasticity(tau1: float, y_over_x: float, slope: float) -> float:
 
     Parameters
     ----------
-    tau1, y_over_x, slope : float
+    tau1 : float
+        Launch time τ₁ (24).
+    y_over_x : float
+        y/(x − x₁) of the θ̇₁ = 1 unit case at τ₁.
+    slope : float
+        Its d(y/x)/dτ₁ (:attr:`~rocket_sym.numeric.assessment.DriftRatios.yaw_rate_slope`).
 
     Returns
     -------
     float
+        e_V, dimensionless (the generated ``e_V`` of the derivation of (42)).
     """
     return float(formulas().e_V(tau1=tau1, y_over_x=y_over_x, dy_over_x_dtau1=slope))
 

@@ -40,7 +40,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, formulas
+from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, elasticity, formulas
 
 __all__ = ["field_value", "satisfied", "Situation", "ErrorSource", "Disturbance", "SOURCES", "DISTURBANCES"]
 
@@ -291,9 +291,7 @@ def _cross_flow_dispersion(s: Situation) -> dict:
 
 def _cross_flow_slope(s: Situation) -> dict:
     inputs = _cross_flow_dispersion(s)
-    e_V = float(formulas().e_V(tau1=s.parameters.tau1, y_over_x=s.drift.yaw_rate,
-                               dy_over_x_dtau1=s.drift.yaw_rate_slope))
-    return {**inputs, "e_V": e_V}
+    return {**inputs, "e_V": elasticity(s.parameters.tau1, s.drift.yaw_rate, s.drift.yaw_rate_slope)}
 
 
 def _gust_base(s: Situation) -> dict:

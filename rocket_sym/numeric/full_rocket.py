@@ -47,11 +47,20 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     Parameters
     ----------
     rocket : Rocket
-        From :func:`~rocket_sym.numeric.rocket.load_rocket`.
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`: the tables of this module's docstring, with
+        its thrust curve and Mach table when given.
 
     Returns
     -------
     FullModel, list of str
+        The model in SI, and a note for each value not given saying what stands in for it (e.g.
+        ``"full_model.pitch_damping not given: no aerodynamic damping"``).
+
+    Raises
+    ------
+    InputError
+        A propellant mass, ``full_model.burnout_inertia`` or ``full_model.pitch_damping`` that the rocket's
+        mass, inertia and stiffness contradict.
     """
     data, notes = rocket.full_model, []
     v = rocket.symbol_values()

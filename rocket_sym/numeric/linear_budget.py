@@ -218,10 +218,12 @@ def linear_budget(model) -> Budget:
     Parameters
     ----------
     model : Model
+        The sampling model of the rocket and its uncertainty (:func:`~rocket_sym.numeric.sampling.build_model`).
 
     Returns
     -------
     Budget
+        The mean (u, w) and covariance in mils, each factor's contribution and share of tr Σ.
     """
     slices = model.slices()
     normal = [f for f in model.factors if f.kind == "normal" and f.name != "disturbances.gust_speed"]

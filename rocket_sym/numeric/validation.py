@@ -301,10 +301,13 @@ def validate(rocket) -> Validation:
     Parameters
     ----------
     rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`; its fuller model is :func:`full_model_of`'s.
 
     Returns
     -------
     Validation
+        For each error source of ``assess``: its linear value, the fuller model's, the value with all
+        the assumptions restored and the effect of each assumption alone (mils).
     """
     from rocket_sym.numeric.assessment import assess
 
