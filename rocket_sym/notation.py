@@ -31,6 +31,10 @@ __all__ = ["CaseInput", "CASE_INPUTS", "CASE_INPUT_NAMES", "CASE", "Field", "ROC
 class CaseInput:
     """One input of the report's dimensionless case (an argument of ``drift_ratio`` and the C solver).
 
+    The rows of :data:`CASE_INPUTS`: :func:`rocket_sym.numeric.api.validate` refuses values against
+    ``positive``, ``low`` and ``high`` with their ``why_*`` in the message, and the generated C checks the same
+    bounds and prints ``meaning`` in its comments.
+
     Parameters
     ----------
     name : str
@@ -121,6 +125,10 @@ CASE = {c.name: c for c in CASE_INPUTS}
 @dataclass(frozen=True)
 class Field:
     """One field of the rocket description file.
+
+    The rows of :data:`FIELD_TABLES`: the reader (:mod:`rocket_sym.numeric.rocket`) refuses a value of
+    another ``dimension``, converts it to a float in ``si_unit``, then checks ``sign`` and ``limit``,
+    naming the field, ``kind`` and ``example`` in every message.
 
     Parameters
     ----------
@@ -326,6 +334,10 @@ argument order of every generated parameter function (NumPy and C)."""
 @dataclass(frozen=True)
 class UnitCase:
     """One of the report's three unit disturbance cases (the ``case`` column of ``tables --format csv``).
+
+    The rows of :data:`UNIT_CASES`, read by the tables (:mod:`rocket_sym.report.tables`) and by ``assess``
+    (:func:`rocket_sym.numeric.assessment.drift_ratios`), whose error sources scale a case by the size of
+    their disturbance (the motion is linear in B, θ₁ and θ̇₁).
 
     Parameters
     ----------

@@ -75,6 +75,8 @@ class ThrustCurve:
     Attributes
     ----------
     name : str
+        The motor's designation (``"F50"``: the ``.eng`` header's first field, the ``.rse`` ``code``), or
+        ``"constant"``.
     times : tuple of float
         s, increasing, starting at 0.
     thrusts : tuple of float
@@ -243,11 +245,14 @@ def parse_rse(text: str, source: str = "<rse>") -> ThrustCurve:
     Parameters
     ----------
     text : str
+        The file's XML: an ``<engine>`` element with its ``<eng-data t= f=>`` points, alone or nested.
     source : str
+        Its name, for messages.
 
     Returns
     -------
     ThrustCurve
+        Named by the engine's ``code``, with ``propWt`` (grams) as the propellant mass in kg when given.
 
     Raises
     ------
@@ -287,10 +292,12 @@ def load_thrust_curve(path) -> ThrustCurve:
     Parameters
     ----------
     path : str or path-like
+        A RASP ``.eng`` or RockSim ``.rse`` file (the extension in any case).
 
     Returns
     -------
     ThrustCurve
+        As :func:`parse_eng` or :func:`parse_rse` reads it, with the file's name as ``source``.
 
     Raises
     ------
