@@ -72,11 +72,13 @@ def real_array(name: str, value) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
+        Of ``value``'s shape, dtype float64 (no copy when it is one already).
 
     Raises
     ------
     InputError
-        Naming the argument and the value.
+        Naming the argument and the value: not convertible to float (a string, a complex number, ragged
+        lists), or NaN or infinite anywhere.
 
     Examples
     --------

@@ -48,13 +48,6 @@ class Case:
     length: np.ndarray
     shape: tuple
 
-    def rows(self, index=None):
-        """The seven inputs as ``1 x n`` rows (all cases, or those selected by ``index``)."""
-        arrays = [getattr(self, n).ravel() for n in _ARGUMENTS]
-        if index is not None:
-            arrays = [a[index] for a in arrays]
-        return [a.reshape(1, -1) for a in arrays]
-
     def columns(self, index=None):
         """The seven inputs as contiguous 1-D float arrays (all cases, or those selected by ``index``)."""
         arrays = [getattr(self, n).reshape(-1) for n in _ARGUMENTS]
@@ -267,23 +260,33 @@ def rk8_drift_ratio(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0):
     Returns
     -------
     numpy.ndarray or float
+        As :func:`drift_ratio`'s, to about the RK8's accuracy (``docs/numerics.md``).
 
     Examples
     --------
     >>> round(rk8_drift_ratio(K=0.2, J=0.1, B=1.0, tau1=2.0), 3)  # Table 8, off-axis thrust
     0.278
     """
-    case = validate(K, J, B, tau1, theta1, thetadot1, length)
-    out = np.empty(math.prod(case.shape))
-    for n_steps, index in _groups(case) if out.size else ():
-        f = rk.compiled_drift_ratio(n_steps).function
-        if index.size == out.size:  # one step count for all: no gathering, results written in place
-            out[:] = evaluate(f, case.columns())[0]
-        else:
-            out[index] = evaluate(f, case.columns(index))[0]
-    result = out.reshape(case.shape)
+    out, case = _rk8((K, J, B, tau1, theta1, thetadot1, length), "drift_ratio")
+    result = out[0].reshape(case.shape)
     _refuse_non_finite("y/(x - x1)", result, case)
     return float(result) if result.ndim == 0 else result
+
+
+def _rk8(args, kind: str, outputs: int = 1):
+    """The RK8 function ``kind`` on the validated ``args``, one compiled step count per group of cases.
+
+    Returns ``(out, case)``: output ``i`` (of ``outputs``) of case ``j`` at ``out[i, j]``, and the :class:`Case`.
+    """
+    case = validate(*args)
+    out = np.empty((outputs, math.prod(case.shape)))
+    for n_steps, index in _groups(case) if out.size else ():
+        f = rk.compiled_drift_ratio(n_steps, kind).function
+        if index.size == out.shape[1]:  # one step count for all: no gathering, results written in place
+            out[:] = evaluate(f, case.columns())
+        else:
+            out[:, index] = evaluate(f, case.columns(index))
+    return out, case
 
 
 def _refuse_non_finite(what: str, values, case: Case) -> None:
@@ -515,7 +518,7 @@ def _angle_of_attack(theta, ydot, tau):
 
 @dataclass(frozen=True)
 class Sensitivities:
-    """``y / (x - x1)`` and its derivatives, by CasADi's forward automatic differentiation.
+    """``y / (x - x1)`` and its derivatives in ``tau1``, ``K``, ``J``, ``B`` (Taylor or RK8 forward mode).
 
     Attributes
     ----------
@@ -585,16 +588,12 @@ def rk8_sensitivities(K, J, B, tau1, theta1=0.0, thetadot1=0.0, length=36.0) -> 
     Returns
     -------
     Sensitivities
+        As :func:`sensitivities`' (the derivatives of the discrete solution).
 
     Examples
     --------
     >>> round(rk8_sensitivities(K=0.0, J=0.0, B=1.0, tau1=1.0).d_B, 3)
     0.234
     """
-    case = validate(K, J, B, tau1, theta1, thetadot1, length)
-    n = math.prod(case.shape)
-    out = np.empty((5, n))
-    for n_steps, index in _groups(case) if n else ():
-        f = rk.compiled_drift_ratio(n_steps, "sensitivities").function
-        out[:, index] = evaluate(f, case.columns(index))
+    out, case = _rk8((K, J, B, tau1, theta1, thetadot1, length), "sensitivities", outputs=5)
     return _sensitivities_of(out, case.shape)

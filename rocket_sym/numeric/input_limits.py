@@ -93,7 +93,9 @@ def check_quantity_text(where: str, raw: str) -> None:
     Raises
     ------
     InputError
-        Naming the field and the limit.
+        Naming the field and the limit: more than :data:`MAX_CHARS` characters, control characters,
+        parentheses nested deeper than :data:`MAX_DEPTH`, a number of more than :data:`MAX_DIGITS` digits,
+        or a power that is not a plain number, is larger than :data:`MAX_EXPONENT` or is raised again.
 
     Examples
     --------

@@ -77,10 +77,15 @@ SCATTER_POINTS = 5000
 class Plan:
     """What every chunk needs (picklable).
 
+    Built by :func:`make_plan`; each worker gets the plan and a chunk's index (:func:`run_chunk`).
+
     Attributes
     ----------
     model : Model
+        The rocket's sampling model (:func:`~rocket_sym.numeric.sampling.build_model`): SI floats only.
     samples, seed : int
+        Samples of the run and its seed: a sample depends only on the seed and its index
+        (:func:`chunk_seed`).
     sobol_samples : int
         Base samples of the Sobol estimators (the first ones of the run).
     centre : tuple
@@ -88,7 +93,7 @@ class Plan:
     half_width : tuple
         Histogram half-widths (u, w), mils.
     chunk : int
-        Samples per chunk (:data:`CHUNK`).
+        Samples per chunk (:data:`CHUNKS` of the model's kind).
     budget : Budget or None
         The linear budget the centre and widths come from.
     """
@@ -115,6 +120,7 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
     Parameters
     ----------
     model : Model
+        From :func:`~rocket_sym.numeric.sampling.build_model`.
     samples : int
         >= 1.
     seed : int
@@ -127,6 +133,8 @@ def make_plan(model, samples: int, seed: int, sobol_samples: int | None = None,
     Returns
     -------
     Plan
+        The histogram about the budget's mean: on each axis :data:`SPAN` of the budget's σ, but no less
+        than a quarter of the larger σ (nor 1e-3 mils).
     """
     budget = linear_budget(model) if budget is None else budget
     sigma = np.sqrt(np.clip(np.diag(budget.covariance), 0, None))
