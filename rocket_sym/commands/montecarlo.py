@@ -353,6 +353,8 @@ def _index(share: dict, key: str) -> str:
 def render_markdown(doc: dict) -> str:
     """A person's view of :func:`montecarlo_document`.
 
+    What ``montecarlo`` prints by default, and writes to ``montecarlo.md`` beside the figures with ``--out``.
+
     Parameters
     ----------
     doc : dict

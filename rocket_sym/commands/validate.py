@@ -38,6 +38,9 @@ def validate_document(rocket) -> dict:
 def render_markdown(doc: dict) -> str:
     """A person's view of :func:`validate_document`.
 
+    What ``validate`` prints by default; ``reproduce`` writes one such page per example rocket to
+    ``validation.md``.
+
     Parameters
     ----------
     doc : dict

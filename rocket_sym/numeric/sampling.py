@@ -366,6 +366,7 @@ def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None)
     Parameters
     ----------
     rocket : Rocket
+        From :func:`~rocket_sym.numeric.rocket.load_rocket`: the nominal values the samples vary about.
     uncertainty : Uncertainty, optional
         :func:`~rocket_sym.numeric.uncertainty.uncertainty_of` of ``rocket`` when omitted.
     kind : str
@@ -377,11 +378,16 @@ def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None)
     Returns
     -------
     Model
+        Its factors: a normal one per ``[uncertainty]`` entry with σ > 0, per variation of
+        ``[disturbances]`` whose disturbance is given, and for the gust; an angle per given disturbance of
+        random direction.
 
     Raises
     ------
     InputError
-        A variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must stay positive).
+        A variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must stay positive), an
+        ``[uncertainty]`` entry for a field the model does not vary, or a mass σ whose samples (down to
+        M − 6σ) would burn more than the accepted fraction of their own mass.
     """
     rocket_parameters(rocket)  # the nominal rocket's K, J, B, τ₁ checked first, naming the fields behind them
     u = uncertainty_of(rocket) if uncertainty is None else uncertainty

@@ -77,16 +77,19 @@ def field_tables() -> dict:
 class Entry:
     """One uncertain input.
 
+    One key of the file's ``[uncertainty]`` table, checked by :func:`uncertainty_of`: the Monte Carlo
+    samples the field from a normal distribution of standard deviation ``sigma`` about ``nominal``.
+
     Attributes
     ----------
     key : str
-        ``"table.field"``.
+        ``"table.field"`` (``"rocket.mass"``), however the file wrote it (:func:`flatten_table`).
     sigma : float
-        One standard deviation, in the field's SI unit.
+        One standard deviation, in the field's SI unit (a percentage already applied to ``nominal``).
     nominal : float
         The file's value, SI.
     given : str
-        The σ as written.
+        The σ as written (``"0.2 lb"``, ``"2 %"``), for the messages and the JSON.
     """
 
     key: str
@@ -98,6 +101,10 @@ class Entry:
 @dataclass(frozen=True)
 class Uncertainty:
     """The checked ``[uncertainty]`` table.
+
+    Built by :func:`uncertainty_of`, every σ already in SI and checked against its field; the directions
+    with their defaults where the file sets none.  :func:`~rocket_sym.numeric.sampling.build_model` makes
+    one factor of each entry with σ > 0.
 
     Attributes
     ----------
