@@ -116,7 +116,7 @@ class Rocket:
     Parameters
     ----------
     name : str
-        Free text.
+        ``rocket.name``, free text (default: the file's name); the ``rocket`` of every document.
     mass : float
         M, kg.
     transverse_inertia : float

@@ -91,10 +91,13 @@ OUTPUTS = {"drift_ratio": ("y_over_x",), "sensitivities": ("y_over_x", "d_tau1",
 class Family:
     """The kernels of one library: what they integrate, their symbols' prefix and their inputs.
 
+    The values of :data:`FAMILIES`; :func:`kernel` generates, compiles and loads a family's library
+    from them on a cache miss.
+
     Attributes
     ----------
     prefix : str
-        Of the exported C symbols.
+        Of the exported C symbols (:data:`PREFIX`, ``"rs_rolling_"``).
     stem : str
         Of the files in the cache entry (``<stem>_<level>.so``, ``<stem>_numpy.py``).
     kinds : tuple of str
@@ -396,6 +399,7 @@ def levels_from(level: str) -> tuple:
     Returns
     -------
     tuple of str
+        ``level`` and each below it: the libraries :func:`kernel` tries in turn.
 
     Raises
     ------
