@@ -60,7 +60,7 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     ------
     InputError
         A propellant mass, ``full_model.burnout_inertia`` or ``full_model.pitch_damping`` that the rocket's
-        mass, inertia and stiffness contradict.
+        mass, inertia and stiffness contradict; a bad thrust curve (:func:`load_thrust_curve`).
     """
     data, notes = rocket.full_model, []
     v = rocket.symbol_values()

@@ -223,7 +223,7 @@ def linear_budget(model) -> Budget:
     Returns
     -------
     Budget
-        The mean (u, w) and covariance in mils, each factor's contribution and share of tr Σ.
+        The mean (u, w) in mils, the covariance in mils², each factor's contribution and share of tr Σ.
     """
     slices = model.slices()
     normal = [f for f in model.factors if f.kind == "normal" and f.name != "disturbances.gust_speed"]
