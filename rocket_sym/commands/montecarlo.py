@@ -356,6 +356,8 @@ def _index(share: dict, key: str) -> str:
 def render_markdown(doc: dict) -> str:
     """A person's view of :func:`montecarlo_document`.
 
+    What ``montecarlo`` prints by default, and writes to ``montecarlo.md`` beside the figures with ``--out``.
+
     Parameters
     ----------
     doc : dict
@@ -364,7 +366,8 @@ def render_markdown(doc: dict) -> str:
     Returns
     -------
     str
-        Markdown.
+        Markdown: the Monte Carlo statistics beside the linear budget's, each source's share of the
+        variance (linear and Sobol), the assumptions and the warnings.
     """
     b = doc["linear_budget"]
     lines = [f"# {doc['rocket']}: Monte Carlo dispersion ({doc['model']} model)", "",
