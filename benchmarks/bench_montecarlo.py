@@ -57,7 +57,7 @@ def _scipy_linear(model, c, n: int) -> dict:
         for i in range(n):
             tau1 = float(c["tau1"][i])
             params = (float(c["K"][i]), float(c["J"][i]), float(b[plane][i]))
-            sol = solve_ivp(lambda t, z: f(t, z, params), (tau1, float(burnout_module().tau_of_distance(tau1=tau1, ell_b=36.0))),
+            sol = solve_ivp(lambda t, z: f(t, z, params), (tau1, float(burnout_module().tau_of_distance(tau1=tau1, ell=36.0))),
                             [0.0, 0.0, float(c["theta1"][plane][i]), float(c["thetadot1"][plane][i])],
                             method="DOP853", rtol=1e-10, atol=1e-12)
             out.append(sol.y[0, -1] / 36.0)
@@ -87,7 +87,7 @@ def _scipy_rolling(model, c, n: int) -> dict:
         params = (float(c["K"][i]), float(c["J"][i]), float(c["B"][i]), 0.0, sigma, 0.0, 0.0)
         z0 = [0.0, 0.0, float(c["theta1"][1][i]), float(c["thetadot1"][1][i]), 0.0, 0.0, float(c["theta1"][0][i]),
               float(c["thetadot1"][0][i]), float(c["thrust_direction"][i]), float(c["omega_hat"][i])]
-        sol = solve_ivp(lambda t, z: f(t, z, params), (tau1, float(burnout_module().tau_of_distance(tau1=tau1, ell_b=36.0))), z0, method="DOP853",
+        sol = solve_ivp(lambda t, z: f(t, z, params), (tau1, float(burnout_module().tau_of_distance(tau1=tau1, ell=36.0))), z0, method="DOP853",
                         rtol=1e-10, atol=1e-12)
         out.append((sol.y[0, -1] + 1j * sol.y[4, -1]) / 36.0)
     elapsed = time.perf_counter() - start

@@ -14,7 +14,7 @@ import time
 import pytest
 
 from rocket_sym.codegen import cache as disk
-from rocket_sym.codegen import cache_admin, kernels, safe_store
+from rocket_sym.codegen import cache_admin, formula_modules, kernels, safe_store
 from rocket_sym.numeric import parameters
 
 EXAMPLE = "rocket_sym/data/generic.toml"
@@ -339,6 +339,7 @@ def test_parameters_module_damaged_by_one_character(tmp_path, monkeypatch, fresh
     source = _payloads(tmp_path, "numpy_parameters.py")[0]
     text = source.read_text()
     source.write_text(text.replace("\n", "", 1))
+    formula_modules._LOADED.clear()  # as the next process: this one keeps the module it verified
     again = parameters.generated()
     assert "refused" in capsys.readouterr().err
     assert again.FORMULA_TEXT == module.FORMULA_TEXT

@@ -81,3 +81,31 @@ def test_lazy_package_names_count_as_their_modules(tmp_path, monkeypatch):
     user.write_text("def f():\n    from rocket_sym.sub import (\n        thing,\n    )\n")
     monkeypatch.setattr(imports, "_package_root", lambda: root)
     assert {p.name for p in imports.import_closure([user])} == {"user.py", "__init__.py", "impl.py", "helper.py"}
+
+
+@pytest.mark.parametrize("module, changes", [
+    ("symbolic/burnout.py", True), ("symbolic/dispersion.py", True), ("codegen/manifest.py", True),
+    ("codegen/formula_modules.py", True), ("codegen/taylor_c.py", False), ("numeric/budget.py", False),
+])
+def test_a_generated_formula_module_follows_its_derivation(copy, module, changes):
+    # Found by review: the key of the generated NumPy modules hashed only the cache's own files, so an edit
+    # to a derivation (symbolic/burnout.py) was served the module generated before it.
+    from rocket_sym.codegen import formula_modules, numpy_module
+
+    def key():
+        return numpy_module.module_key("burnout", formula_modules._sources("burnout"))
+
+    before = key()
+    _touch(copy / module)
+    assert (key() != before) is changes
+
+
+def test_each_formula_module_is_keyed_by_its_sources(monkeypatch):
+    from rocket_sym.codegen import formula_modules
+
+    seen = {}
+    monkeypatch.setattr(formula_modules, "_LOADED", {})
+    monkeypatch.setattr(formula_modules, "cached_numpy_module",
+                        lambda name, build, extra_files=(), expected=(): seen.setdefault(name, list(extra_files)))
+    formula_modules.burnout_module()
+    assert [p.name for p in seen["burnout"]] == ["formula_modules.py", "formulas.py"]

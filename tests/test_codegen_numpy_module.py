@@ -69,3 +69,13 @@ def test_generated_dispersion_functions_match_the_symbolic_formulas(eq_id):
 
 def test_module_docstring_example_runs():
     assert numpy_module.__doc__ and "numpy.sqrt" in numpy_module.__doc__
+
+
+def test_a_generated_module_is_loaded_once_per_process_and_cache_directory(monkeypatch, tmp_path):
+    from rocket_sym.codegen import formula_modules
+
+    first = formula_modules.burnout_module()
+    assert formula_modules.burnout_module() is first  # not read, verified and executed again
+    monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
+    other = formula_modules.burnout_module()
+    assert other is not first and list(tmp_path.glob("*/numpy_burnout*.py"))

@@ -59,8 +59,27 @@ def formulas_of(module: str) -> list[Formula]:
     return out
 
 
+_LOADED: dict = {}
+"""The modules this process has loaded, by (module, cache directory): each was verified when read, and a lookup
+through the disk cache re-hashes the model's sources (0.4 ms to 40 ms), more than most of their calls compute."""
+
+
 def _module(module: str):
-    return cached_numpy_module(module, lambda: formulas_of(module), expected=[f.name for f in manifest.entries(module)])
+    from rocket_sym.codegen.cache import cache_dir
+
+    key = (module, str(cache_dir()))
+    if key not in _LOADED:
+        _LOADED[key] = cached_numpy_module(module, lambda: formulas_of(module), extra_files=_sources(module),
+                                           expected=[f.name for f in manifest.entries(module)])
+    return _LOADED[key]
+
+
+def _sources(module: str) -> list:
+    """This file (and so the manifest) and the recipe's module: an edit to a derivation they import (read as
+    text, :func:`~rocket_sym.codegen.imports.import_closure`) regenerates the module."""
+    from rocket_sym.codegen.imports import module_file
+
+    return [module_file(__name__), module_file(manifest.RECIPES[module].split(":")[0])]
 
 
 def parameters_module():
@@ -98,7 +117,7 @@ def burnout_module():
     -------
     types.ModuleType
         ``burnout_tau``, ``burnout_distance``, ``burnout_speed``, ``burnt_mass_fraction``, ``flight_path_angle``,
-        and their inverses ``tau_of_distance``, ``burn_time_of_distance``.
+        and ``tau_of_distance`` (τ at x − x₁ = ℓ, of (20)).
     """
     return _module("burnout")
 

@@ -150,7 +150,7 @@ FUNCTIONS: tuple[Generated, ...] = (
                                "gust_dispersion_window", "e_V_window")),
     *(Generated(i, "burnout", i, "declared") for i in ("burnout_tau", "burnout_distance", "burnout_speed",
                                                        "burnt_mass_fraction", "flight_path_angle",
-                                                       "tau_of_distance", "burn_time_of_distance")),
+                                                       "tau_of_distance")),
     Generated("epsilon_from_misalignment", "rocket_options", "thrust_misalignment", "declared"),
     Generated("C_M_alpha_from_margin", "rocket_options", "static_margin", "declared"),
     Generated("empirical_form", "empirical", "empirical_form", "stated"),

@@ -41,7 +41,7 @@ def roll_angle_flown(omega_start, roll_acceleration, tau_start, distance):
     """
     from rocket_sym.codegen.formula_modules import burnout_module
 
-    T = burnout_module().tau_of_distance(tau1=tau_start, ell_b=distance) - tau_start
+    T = burnout_module().tau_of_distance(tau1=tau_start, ell=distance) - tau_start
     w, a = np.asarray(omega_start, float), np.asarray(roll_acceleration, float)
     end = w + a * T
     same = w * end >= 0

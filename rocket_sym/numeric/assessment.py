@@ -128,7 +128,7 @@ def drift_ratios_at_burnout(K: float, J: float, tau1: float, tau_b: float, one_c
 
     h = BURNOUT_STEP * tau1
     t1 = np.array([tau1, tau1, tau1, tau1 - h, tau1 + h])
-    ell = ((t1 + (tau_b - tau1)) ** 2 - t1**2) / 2
+    ell = burnout_formulas().burnout_distance(tau1=t1, tau_b=t1 + (tau_b - tau1))  # the same burn time at each τ₁
     end = planar_at(K, J, np.array([0.0, 0.0, 1.0, 0.0, 0.0]), t1, np.array([1.0, 0.0, 0.0, 0.0, 0.0]),
                     np.array([0.0, 1.0, 0.0, 1.0, 1.0]), ell)
     out = {}

@@ -42,6 +42,7 @@ import math
 from dataclasses import dataclass
 
 from rocket_sym.codegen.formula_modules import burnout_module
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, formulas
 from rocket_sym.numeric.records import FieldsToDict
 
 __all__ = ["ASSUMPTIONS", "UNIFORM_DIRECTION", "MASS_FRACTION_LIMIT", "BURNOUT_LIMIT", "Burnout", "burnout", "Check",
@@ -129,12 +130,12 @@ def burnout(rocket, p) -> Burnout | None:
     if not ell <= BURNOUT_LIMIT:
         from rocket_sym.errors import InputError
 
-        longest = float(g.burn_time_of_distance(k=p.k_per_s4, tau1=p.tau1, ell_b=BURNOUT_LIMIT))
+        longest = float(formulas().flight_time(ell=BURNOUT_LIMIT, k=p.k_per_s4, tau1=p.tau1))
         raise InputError(f"rocket.burn_time = {rocket.given.get('rocket.burn_time', t_b)!r} ({t_b:.6g} s) puts burnout "
-                         f"at x − x₁ = {ell:.4g} λ/2π ({ell / (2 * math.pi):.3g} yaw cycles): expected burnout by "
+                         f"at x − x₁ = {ell:.4g} λ/2π ({ell / ONE_YAW_CYCLE:.3g} yaw cycles): expected burnout by "
                          f"x − x₁ = {BURNOUT_LIMIT:g} (burn_time <= {longest:.4g} s for this rocket); a burn that long "
                          "is the report's thrust throughout (assumption 7) for every error: leave burn_time out")
-    return Burnout(t_b, tau_b, ell, ell / (2 * math.pi),
+    return Burnout(t_b, tau_b, ell, ell / ONE_YAW_CYCLE,
                    float(g.burnout_speed(M=rocket.mass, T=rocket.thrust, V_1=rocket.launch.speed, t_b=t_b)),
                    float(g.burnt_mass_fraction(M=rocket.mass, mu=rocket.mass_flow_rate, t_b=t_b)))
 
@@ -195,7 +196,7 @@ def checks(rocket, p, burn: Burnout | None, peak_angles: dict, large_angle: floa
     """
     out = []
     if burn is not None:
-        cycle = 2 * math.pi
+        cycle = ONE_YAW_CYCLE
         out.append(Check(
             "burnout_before_one_yaw_cycle", (7,), burn.distance, cycle, "λ/2π", burn.distance >= cycle,
             f"burnout after x − x₁ = {burn.distance:.3g} (λ/2π), {burn.yaw_cycles:.2f} yaw cycles: "

@@ -40,6 +40,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from rocket_sym.codegen.formula_modules import burnout_module
 from rocket_sym.numeric.dispersion import REFERENCE_LENGTH, elasticity, formulas
 
 __all__ = ["field_value", "satisfied", "Situation", "ErrorSource", "Disturbance", "SOURCES", "DISTURBANCES"]
@@ -325,7 +326,7 @@ def _burnout_of_tau1(s: Situation):
     rise = s.burnout.tau_b - s.parameters.tau1  # k^(1/4) t_b: fixed when V₁ (so τ₁) varies
 
     def ell_b(tau1):
-        return ((tau1 + rise) ** 2 - tau1**2) / 2
+        return burnout_module().burnout_distance(tau1=tau1, tau_b=tau1 + rise)
     return ell_b
 
 

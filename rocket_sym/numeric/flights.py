@@ -128,7 +128,7 @@ def _unit_window(K, J, tau1, rise):
 
 def _rise(c: dict, name: str):
     """The window's Δτ, where (20) reaches its length ℓ_w: the cross flow's is fixed by C and λ, not by τ₁."""
-    return burnout_module().tau_of_distance(tau1=c["tau1"], ell_b=c[name]["length"]) - c["tau1"]
+    return burnout_module().tau_of_distance(tau1=c["tau1"], ell=c[name]["length"]) - c["tau1"]
 
 
 def _rolled_per_unit_B(sigma):

@@ -40,8 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rocket_sym.codegen.formula_modules import burnout_module
-from rocket_sym.numeric.dispersion import metres
+from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, formulas, metres
 from rocket_sym.numeric.full import PARAMETER_NAMES, STANDARD_GRAVITY, FullModel
 from rocket_sym.numeric.validation import fly_to_range
 
@@ -205,7 +204,7 @@ def band_panels(rocket=None) -> dict:
         values = np.array(values, float)
         flies, reference = report_flies, None
         if key == "burn_length":
-            t_b = burnout_module().burn_time_of_distance(k=p.k_per_s4, tau1=p.tau1, ell_b=2 * math.pi * values)
+            t_b = formulas().flight_time(ell=ONE_YAW_CYCLE * values, k=p.k_per_s4, tau1=p.tau1)  # burnout there
             flights = [_fuller(model.with_changes(t_b=float(t)), rocket, X, SMALL) for t in t_b]
             fuller = {c: np.array([f[c][0] for f in flights]) for c in CASES}
             lin = {c: np.full(values.size, y[0]) for c, y in linear([SMALL]).items()}

@@ -92,7 +92,7 @@ def _validate(values: dict) -> dict:
         shapes = ", ".join(f"{n}: {a.shape}" for n, a in arrays.items() if a.shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
     arrays = {n: np.broadcast_to(a, shape) for n, a in arrays.items()}
-    tau_end = burnout_module().tau_of_distance(tau1=arrays["tau1"], ell_b=arrays["length"])  # (20)
+    tau_end = burnout_module().tau_of_distance(tau1=arrays["tau1"], ell=arrays["length"])  # (20)
     with np.errstate(over="ignore"):  # an overflow to inf is refused just below
         end_rate = arrays["roll_rate"] + arrays["roll_acceleration"] * (tau_end - arrays["tau1"])
     for name, rate in (("roll_rate", arrays["roll_rate"]), ("roll_acceleration", end_rate)):

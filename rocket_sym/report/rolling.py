@@ -155,7 +155,7 @@ def trim_resonance(K, J, tau1, omega=OMEGA, roll_acceleration=None) -> dict:
     peak, where, drift = (np.array(v) for v in zip(*rows))
     return {"x": xs, "amplification": peak / peak0, "at_tau": where, "drift": drift, "unrolled_peak": peak0,
             "unrolled_drift": drift0,
-            "tau_end": float(burnout_module().tau_of_distance(tau1=tau1, ell_b=REFERENCE_LENGTH))}
+            "tau_end": float(burnout_module().tau_of_distance(tau1=tau1, ell=REFERENCE_LENGTH))}
 
 
 def launch_spin(K, J, B, tau1, omega, accelerations=(0.5, 1.0, 2.0, 5.0, 10.0, 30.0)) -> dict:
@@ -176,7 +176,7 @@ def launch_spin(K, J, B, tau1, omega, accelerations=(0.5, 1.0, 2.0, 5.0, 10.0, 3
 
     launched = abs(rolling_drift(K, J, B, tau1, omega))
     spun = []
-    tau_end = burnout_module().tau_of_distance(tau1=tau1, ell_b=REFERENCE_LENGTH)
+    tau_end = burnout_module().tau_of_distance(tau1=tau1, ell=REFERENCE_LENGTH)
     for a in accelerations:
         reach = tau1 + omega / a
         p = {"K": K, "J": J, "B": B, "a_Omega": a, "sigma": 0.0, "delta_t": 0.0, "delta_q": 0.0}

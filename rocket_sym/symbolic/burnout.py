@@ -11,10 +11,10 @@ that burns for t_b after launch reaches, by (1) and (9):
 * ``flight_path_angle``: γ = (dy/dt)/(dx/dt) = ẏ/τ by (12)-(14): the direction in which the rocket coasts
   on after burnout, and the limit of y/x far beyond it.
 
-:func:`derive_burnout_inverses` solves the first two the other way, for the τ and the burn time at which a
-distance is reached (the window of a cross flow or gust, the longest burn time a limit allows).  They are
-generated beside the others but are not sections of ``derive``'s document: each is one ``sp.solve`` of a
-record above.
+:func:`derive_burnout_inverses` gives the τ at which a distance is reached (the end of a flight or of the
+window of a cross flow or gust), generated beside the others but not a section of ``derive``'s document: it is
+the first step of ``flight_time`` (:mod:`rocket_sym.symbolic.dispersion`), whose result is the burn time that
+ends at a distance.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ SECTION = "Beyond the report: burnout"
 BURNOUT_ORDER = ("burnout_tau", "burnout_distance", "burnout_speed", "burnt_mass_fraction", "flight_path_angle")
 """Ids of :func:`derive_burnout`."""
 
-INVERSE_ORDER = ("tau_of_distance", "burn_time_of_distance")
+INVERSE_ORDER = ("tau_of_distance",)
 """Ids of :func:`derive_burnout_inverses`."""
 
 
@@ -86,24 +86,20 @@ def derive_burnout() -> dict[str, Derived]:
 
 @derivation_records
 def derive_burnout_inverses() -> dict[str, Derived]:
-    """τ_b and t_b at which the rocket has flown ℓ_b past launch: ``burnout_distance`` and ``burnout_tau``
-    solved for τ_b and t_b, as :class:`Derived` records keyed by :data:`INVERSE_ORDER`.
+    """τ at which the rocket has flown ℓ past launch, as a :class:`Derived` record keyed by
+    :data:`INVERSE_ORDER`: the first step of ``flight_time`` (:mod:`rocket_sym.symbolic.dispersion`), where
+    (20) is solved for τ once; ``flight_time`` itself is the burn time that ends at ℓ.
 
     Examples
     --------
     >>> derive_burnout_inverses()["tau_of_distance"].equation
-    Eq(tau_b, sqrt(2*ell_b + tau1**2))
+    Eq(tau, sqrt(2*ell + tau1**2))
     """
-    forward = derive_burnout()
-    roots = [r for r in sp.solve(forward["burnout_distance"].equation, S.tau_b) if not r.could_extract_minus_sign()]
-    if len(roots) != 1:
-        raise DerivationError(f"(20) solved for τ_b: expected one positive root, got {roots}")
-    (burn_time,) = sp.solve(forward["burnout_tau"].equation, S.t_b)
-    t_of = burn_time.subs(S.tau_b, roots[0])
-    return {"tau_of_distance": Derived(
-                "tau_of_distance", "τ at which ℓ_b has been flown", sp.Eq(S.tau_b, roots[0]), S.tau_b,
-                (Step("ℓ_b = (τ_b² − τ₁²)/2 solved for τ_b > 0", sp.Eq(S.tau_b, roots[0])),), SECTION),
-            "burn_time_of_distance": Derived(
-                "burn_time_of_distance", "Burn time that ends at ℓ_b", sp.Eq(S.t_b, t_of), S.t_b,
-                (Step("τ_b = τ₁ + k^(1/4) t_b solved for t_b", sp.Eq(S.t_b, burn_time)),
-                 Step("τ_b of ℓ_b", sp.Eq(S.t_b, t_of))), SECTION)}
+    from rocket_sym.symbolic.dispersion import derive_dispersion
+
+    flight = derive_dispersion()["flight_time"]
+    at = flight.steps[0].expr
+    if at.lhs != tau or at.rhs.free_symbols != {S.ell, S.tau1}:
+        raise DerivationError(f"flight_time's first step is not τ at x − x₁ = ℓ: {at}")
+    return {"tau_of_distance": Derived("tau_of_distance", "τ at which ℓ has been flown", at, tau,
+                                       (Step(flight.steps[0].description + " (of flight_time)", at),), SECTION)}
