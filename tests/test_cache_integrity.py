@@ -161,6 +161,8 @@ def test_a_cache_writable_by_others_is_not_used(warm, reference):
     assert done.returncode == 0 and done.stdout == reference
     assert f"cache {shared} unusable ({shared} is writable by group or others (mode 0777))" in done.stderr
     assert done.stderr.count("\n") == 1
+    # Not read through either (a read-only cache's entries are, rule 5): the process regenerated everything.
+    assert "(same results, regenerated)" in done.stderr and "still read" not in done.stderr
 
 
 def _make_foreign(path, monkeypatch):
@@ -265,6 +267,49 @@ def test_a_read_only_cache_is_still_read(warm, reference):
     assert "SHA-256 differs" in again.stderr and "left in place" in again.stderr
 
 
+def test_no_entry_of_a_root_that_others_may_write_is_read_through(tmp_path, monkeypatch, fresh_state):
+    # The fallback's read-through (rule 5) reads only a root that passes rule 1: a valid-looking artifact
+    # in a root writable by others is not returned, even once the process has moved to a temporary cache.
+    root = tmp_path / "shared"
+    artifact = root / ("a" * 32) / "note.txt"
+    safe_store.secure_directory(root)
+    safe_store.secure_directory(artifact.parent)
+    safe_store.write_artifact(artifact, b"planted")
+    fallback = safe_store.fallback_root(root, "test")
+    assert safe_store.read_artifact(artifact)[1] == b"planted"  # rule 1 holds: read through
+    monkeypatch.setattr(safe_store, "_STATE", {"fallback": None, "configured": None, "readable": False,
+                                               "noticed": set()})
+    root.chmod(0o777)
+    assert safe_store.fallback_root(root, "test") != fallback
+    assert safe_store.read_artifact(artifact) is None
+
+
+def test_a_refused_entry_that_cannot_be_moved_is_named_and_left(tmp_path, monkeypatch, fresh_state, capsys):
+    # A read-only cache: neither os.replace nor rmtree can move the entry; the notice must not claim it did.
+    entry = tmp_path / ("b" * 32)
+    safe_store.secure_directory(tmp_path)
+    safe_store.secure_directory(entry)
+    (tmp_path / "quarantine").mkdir(mode=0o700)
+
+    def refuse(*args, **kwargs):
+        raise OSError(30, "Read-only file system")
+    monkeypatch.setattr(safe_store.os, "replace", refuse)
+    monkeypatch.setattr(safe_store.shutil, "rmtree", lambda *a, **k: None)
+    safe_store.quarantine(entry, "a test")
+    assert entry.is_dir() and "left in place" in capsys.readouterr().err
+
+
+def test_a_symlinked_entry_is_quarantined_inside_the_cache(tmp_path, fresh_state):
+    root = tmp_path / "cache"
+    safe_store.secure_directory(root)
+    (tmp_path / "elsewhere").mkdir()
+    link = root / ("c" * 32)
+    link.symlink_to(tmp_path / "elsewhere")
+    safe_store.quarantine(link, "a link")
+    assert not os.path.lexists(link) and (root / "quarantine").is_dir()
+    assert not (tmp_path / "quarantine").exists()
+
+
 def test_sweep_removes_leftovers_and_old_keys(tmp_path):
     old_key, live_key = tmp_path / ("a" * 32), tmp_path / ("b" * 32)
     for entry in (old_key, live_key):
@@ -343,3 +388,23 @@ def test_parameters_module_damaged_by_one_character(tmp_path, monkeypatch, fresh
     again = parameters.generated()
     assert "refused" in capsys.readouterr().err
     assert again.FORMULA_TEXT == module.FORMULA_TEXT
+
+
+def test_clear_says_what_a_read_only_cache_kept(tmp_path, monkeypatch, capsys):
+    from rocket_sym.cli import main
+
+    (tmp_path / ("d" * 32)).mkdir()
+    monkeypatch.setenv("ROCKET_SYM_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(cache_admin.shutil, "rmtree", lambda *a, **k: None)  # as a read-only mount does
+    assert cache_admin.clear(tmp_path) == (0, 1)
+    assert main(["cache", "clear"]) == 1
+    out, err = capsys.readouterr()
+    assert "removed 0 item(s)" in out and "1 item(s)" in err and "could not be removed" in err
+
+
+def test_the_first_use_line_promises_no_cache_once_it_is_temporary(tmp_path, fresh_state):
+    from rocket_sym.codegen import progress
+
+    assert progress._cache_hint().endswith("for next time")
+    safe_store.fallback_root(tmp_path / "unusable", "a test")
+    assert progress._cache_hint() == "not in the cache; kept for this process only"

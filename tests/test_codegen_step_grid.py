@@ -17,6 +17,9 @@ from rocket_sym.codegen.step_grid import blended_grid, change_of_variable, step_
 def test_the_casadi_functions_and_the_c_kernel_take_the_same_grid(name):
     system = model_system(name)
     grid = change_of_variable(system, BLEND)
+    value = sp.Symbol("value", positive=True)
+    expected = {"planar": sp.sqrt(2 * value + 4) - 2, "full": value / 3}[name]  # ξ = τ²/2 + 2τ; ξ = τ + 2τ
+    assert sp.simplify(rk8_c._kinematics(system)["tau_of_xi"][1] - expected) == 0
     assert rk8_c._kinematics(system)["tau_of_xi"] == (grid.value, grid.tau_of_xi)
     k = rhs.kinematics_functions(system)
     for tau in (0.05, 1.0, 7.5):

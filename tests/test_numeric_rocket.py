@@ -162,6 +162,8 @@ BAD = {
     "name not text": (_edit("rocket", "name", 3), ["rocket.name = 3", "printable text"]),
     "empty name": (_edit("rocket", "name", ""), ["rocket.name = ''", "1-200 characters"]),
     "name over two lines": (_edit("rocket", "name", "Mk 4\nMod 0"), ["rocket.name", "printable text"]),
+    "blank name": (_edit("rocket", "name", "   "), ["rocket.name = '   '", "not blank"]),
+    "name with a right-to-left override": (_edit("rocket", "name", "Mk 4\u202e0 doM"), ["rocket.name", "one line"]),
     "name of 10 kB": (_edit("rocket", "name", "n" * 10_000), ["rocket.name = 'nnn", "...", "1-200 characters"]),
     "empty thrust curve": (lambda d: d.setdefault("full_model", {}).update(thrust_curve=" "),
                            ["full_model.thrust_curve = ' '", "must be a file name"]),
@@ -178,6 +180,12 @@ def test_bad_input_raises_input_error_naming_the_field(case):
         rocket_from_dict(data)
     for needle in needles:
         assert needle in str(info.value), f"{case}: {needle!r} not in {info.value}"
+
+
+def test_a_name_in_any_script_with_a_no_break_space_is_accepted():
+    data = generic()
+    data["rocket"]["name"] = "Mk 4\u00a0Mod 0 — 2,75-дюймовая"
+    assert rocket_from_dict(data).name == data["rocket"]["name"]
 
 
 @pytest.mark.parametrize("case", ["name of 10 kB", "field name of 10 kB"])

@@ -16,12 +16,14 @@ Examples
 
 from __future__ import annotations
 
+import contextlib
 import json
-import re
+import os
 import shutil
 import time
 from pathlib import Path
 
+from rocket_sym.codegen.safe_store import ENTRY_NAME as _KEY
 from rocket_sym.codegen.safe_store import MANIFEST_SUFFIX
 
 __all__ = ["STALE_SECONDS", "OLD_KEY_DAYS", "sweep", "info", "clear"]
@@ -32,7 +34,6 @@ STALE_SECONDS = 3600.0
 OLD_KEY_DAYS = 30.0
 """Age (since last use) after which a key directory is removed."""
 
-_KEY = re.compile(r"^[0-9a-f]{32}$")
 
 
 def _entries(root: Path):
@@ -67,10 +68,12 @@ def _stale_files(entry: Path, now: float):
 
 
 def _remove(item: Path) -> None:
+    """Remove a file or a directory tree, as far as the file system lets (a read-only cache: nothing)."""
     if item.is_dir() and not item.is_symlink():
         shutil.rmtree(item, ignore_errors=True)
     else:
-        item.unlink(missing_ok=True)
+        with contextlib.suppress(OSError):
+            item.unlink(missing_ok=True)
 
 
 def sweep(root, keep=None, now: float | None = None) -> list[Path]:
@@ -147,7 +150,7 @@ def info(root) -> dict:
             "total_bytes": total}
 
 
-def clear(root) -> int:
+def clear(root) -> tuple[int, int]:
     """Remove every key directory, pint's cache, the quarantine and leftovers; the root itself stays.
 
     Parameters
@@ -157,15 +160,16 @@ def clear(root) -> int:
 
     Returns
     -------
-    int
-        The number of items removed.
+    removed, kept : int
+        The items removed, and those the file system would not let go (a read-only cache).
     """
     root = Path(root)
-    count = 0
+    removed = kept = 0
     if not root.is_dir():
-        return 0
+        return 0, 0
     for item in root.iterdir():
         if _KEY.match(item.name) or item.name in {"quarantine"} or item.name.startswith(("pint", ".")):
             _remove(item)
-            count += 1
-    return count
+            kept += os.path.lexists(item)
+            removed += not os.path.lexists(item)
+    return removed, kept

@@ -36,6 +36,7 @@ b'abc'
 from __future__ import annotations
 
 import atexit
+import contextlib
 import hashlib
 import json
 import os
@@ -60,9 +61,12 @@ __all__ = [
     "quarantine",
     "sealed_directory",
     "MANIFEST_SUFFIX",
+    "ENTRY_NAME",
 ]
 
 MANIFEST_SUFFIX = ".manifest"
+ENTRY_NAME = re.compile(r"^[0-9a-f]{32}$")
+"""The name of an entry directory: the first 32 hex digits of its key."""
 _MANIFEST_MAX = 65536
 _PAYLOAD = re.compile(r"^[A-Za-z0-9_.+-]+\.[0-9a-f]{16}(\.[A-Za-z0-9]+)?$")
 _STATE: dict = {"fallback": None, "configured": None, "readable": False, "noticed": set()}
@@ -376,22 +380,27 @@ def quarantine(path, reason: str, also=None, shown=None) -> None:
         target = folder / f"{item.parent.name}-{item.name}-{stamp}"
         try:
             os.replace(item, target)
-        except OSError:
-            try:
-                if item.is_dir() and not item.is_symlink():
-                    shutil.rmtree(item, ignore_errors=True)
-                else:
-                    item.unlink(missing_ok=True)
-            except OSError as err:
-                notice(f"cache entry {shown or path} refused ({reason}); left in place (cannot remove: "
-                       f"{err.strerror or err}), not used")
+        except OSError as err:
+            if item.is_dir() and not item.is_symlink():
+                shutil.rmtree(item, ignore_errors=True)
+            else:
+                with contextlib.suppress(OSError):
+                    item.unlink()
+            if os.path.lexists(item):  # a read-only cache: rmtree's errors are ignored, so look
+                notice(f"cache entry {shown or path} refused ({reason}); left in place (cannot move or remove "
+                       f"it: {err.strerror or err}), not used")
                 return
     notice(f"cache entry {shown or path} refused ({reason}); quarantined in {folder}, regenerating")
 
 
 def _root_of(path: Path) -> Path:
-    """The cache root holding ``path`` (the parent of its entry directory)."""
-    return path.parent if path.is_dir() and not path.is_symlink() else path.parent.parent
+    """The cache root holding ``path``: an entry directory's (or pint's folder's) parent, a file's grandparent.
+
+    By name, not by what ``path`` is: a symbolic link in place of an entry directory is an entry too (its
+    quarantine must stay in the cache, not beside it)."""
+    if ENTRY_NAME.match(path.name) or not ENTRY_NAME.match(path.parent.name):
+        return path.parent
+    return path.parent.parent
 
 
 def _seal(folder: Path) -> None:

@@ -7,6 +7,8 @@ what it holds.
 
 from __future__ import annotations
 
+import sys
+
 from rocket_sym.codegen import cache_admin
 from rocket_sym.codegen.cache import configured_dir
 from rocket_sym.report.output import json_text
@@ -48,12 +50,16 @@ def run(args) -> int:
     Returns
     -------
     int
-        The exit status, 0.
+        The exit status: 0, or 1 when ``clear`` could not remove everything.
     """
     root = configured_dir()
     if args.action == "clear":
-        count = cache_admin.clear(root)
-        print(f"removed {count} item(s) from {root}")
+        removed, kept = cache_admin.clear(root)
+        print(f"removed {removed} item(s) from {root}")
+        if kept:
+            print(f"rocket-sym cache: error: {kept} item(s) of {root} could not be removed (a read-only or "
+                  "foreign cache?)", file=sys.stderr)
+            return 1
         return 0
     doc = cache_admin.info(root)
     print(json_text(doc, indent=2) if args.format == "json" else render_markdown(doc), end="\n"

@@ -27,13 +27,14 @@ from __future__ import annotations
 import os
 import re
 import stat
+import unicodedata
 from pathlib import Path
 
 from rocket_sym.errors import InputError
 
 __all__ = ["MAX_CHARS", "MAX_DEPTH", "MAX_DIGITS", "MAX_EXPONENT", "MAGNITUDE", "MAX_FILE_BYTES",
            "MAX_POINTS", "MAX_PROPELLANT_FRACTION", "MAX_ANGLE_OF_ATTACK", "SOFT_ANGLE_OF_ATTACK", "check_quantity_text", "check_magnitude", "check_limit",
-           "check_relations", "check_propellant", "read_rocket_text", "echoed", "MAX_NAME_CHARS"]
+           "check_relations", "check_propellant", "read_rocket_text", "echoed", "plain_text", "MAX_NAME_CHARS"]
 
 MAX_CHARS = 100
 """Longest quantity string ("0.75 slug*ft**2" has 15 characters)."""
@@ -97,7 +98,26 @@ def echoed(text: str, width: int = 40) -> str:
     >>> echoed("18.5 lb"), echoed("x" * 10_000, 8)
     ('18.5 lb', 'xxxxx...')
     """
-    return text if len(text) <= width else f"{text[:width - 3]}..."
+    return text if len(text) <= width else f"{text[:max(width - 3, 1)]}..."
+
+
+def plain_text(text: str) -> bool:
+    """True for text that prints as one line: not blank, no control or format character (Unicode C*).
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> plain_text("Mk 4\u00a0Mod 0 — 2.75-inch"), plain_text("a\\tb"), plain_text("   "), plain_text("a\u202eb")
+    (True, False, False, False)
+    """
+    return bool(text.strip()) and not any(unicodedata.category(c).startswith("C") for c in text)
 
 
 def _fail(where: str, raw: str, why: str) -> InputError:
@@ -326,30 +346,31 @@ def read_rocket_text(path, what: str = "rocket file", limit: int = MAX_FILE_BYTE
     rocket_sym.errors.InputError: rocket file '/dev/null' is a character device, not a regular file
     """
     path = Path(path)
+    shown = echoed(str(path), 80)
     try:
         st = os.stat(path)
-    except OSError as err:
-        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
+    except (OSError, ValueError) as err:  # ValueError: a NUL character in the name
+        raise InputError(f"cannot read {what} {shown!r}: {getattr(err, 'strerror', None) or err}") from None
     if not stat.S_ISREG(st.st_mode):
         kind = ("a FIFO" if stat.S_ISFIFO(st.st_mode) else "a character device" if stat.S_ISCHR(st.st_mode)
                 else "a block device" if stat.S_ISBLK(st.st_mode) else "a directory"
                 if stat.S_ISDIR(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode) else "special")
-        raise InputError(f"{what} {str(path)!r} is {kind}, not a regular file")
+        raise InputError(f"{what} {shown!r} is {kind}, not a regular file")
     if st.st_size > limit:
-        raise InputError(f"{what} {str(path)!r} has {st.st_size} bytes, more than {limit}{why}")
+        raise InputError(f"{what} {shown!r} has {st.st_size} bytes, more than {limit}{why}")
     try:
         # O_NONBLOCK: had the path been swapped for a FIFO since the stat, the open does not wait.
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
         with os.fdopen(fd, "rb") as handle:
             if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
-                raise InputError(f"{what} {str(path)!r} is not a regular file")
+                raise InputError(f"{what} {shown!r} is not a regular file")
             data = handle.read(limit + 1)
     except OSError as err:
-        raise InputError(f"cannot read {what} {str(path)!r}: {err.strerror}") from None
+        raise InputError(f"cannot read {what} {shown!r}: {err.strerror}") from None
     if len(data) > limit:
-        raise InputError(f"{what} {str(path)!r} has more than {limit} bytes{why}")
+        raise InputError(f"{what} {shown!r} has more than {limit} bytes{why}")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError:
-        raise InputError(f"{what} {str(path)!r} is not UTF-8 text") from None
+        raise InputError(f"{what} {shown!r} is not UTF-8 text") from None
 

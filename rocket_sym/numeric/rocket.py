@@ -51,7 +51,7 @@ from rocket_sym.errors import InputError
 from rocket_sym.notation import AIRCRAFT_FIELDS, DISTURBANCE_FIELDS, FIELD_TABLES, LAUNCH_FIELDS, \
     ROCKET_FIELDS, Field
 from rocket_sym.numeric.input_limits import MAX_NAME_CHARS, check_limit, check_magnitude, check_quantity_text, \
-    check_relations, echoed, read_rocket_text
+    check_relations, echoed, plain_text, read_rocket_text
 from rocket_sym.numeric.rocket_options import Aircraft, relocate, renamed, resolve
 
 __all__ = [
@@ -525,8 +525,9 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         launch["air_density_from_altitude"] = True
         chosen["origin"] = {**chosen["origin"], "launch.air_density": "(the ISA density at launch.altitude)"}
     name = data["rocket"].get("name", source)
-    if name is not source and not (isinstance(name, str) and 0 < len(name) <= MAX_NAME_CHARS and name.isprintable()):
-        raise InputError(f"rocket.name = {echoed(repr(name))} must be printable text of 1-{MAX_NAME_CHARS} characters")
+    if name is not source and not (isinstance(name, str) and len(name) <= MAX_NAME_CHARS and plain_text(name)):
+        raise InputError(f"rocket.name = {echoed(repr(name))} must be one line of printable text "
+                         f"(1-{MAX_NAME_CHARS} characters, not blank)")
     r_e = _jet_damping_radius(rocket)
     built = Rocket(
         name=name,

@@ -47,6 +47,7 @@ import numpy as np
 from rocket_sym.codegen import cache as disk
 from rocket_sym.errors import InputError
 from rocket_sym.numeric.batch import threads
+from rocket_sym.numeric.input_limits import echoed
 
 __all__ = ["LEVELS", "FLAGS", "PARALLEL_MIN_CASES", "OUTPUTS", "FAMILIES", "Family", "cpu_level", "Kernel",
            "kernel", "evaluate", "TooLong", "Invalid"]
@@ -233,7 +234,7 @@ def requested_level() -> str:
         return cpu_level()
     expected = ", ".join(LEVELS + ("numpy",))
     if wanted != "numpy" and wanted not in LEVELS:
-        raise InputError(f"ROCKET_SYM_ISA = {wanted!r} is not an instruction-set level; expected one of {expected} "
+        raise InputError(f"ROCKET_SYM_ISA = {echoed(wanted)!r} is not an instruction-set level; expected one of {expected} "
                          "(or unset: the CPU's best)")
     if wanted != "numpy" and LEVELS.index(wanted) < LEVELS.index(cpu_level()):
         raise InputError(f"ROCKET_SYM_ISA = {wanted!r}: this CPU runs {cpu_level()} at best; expected that level "
