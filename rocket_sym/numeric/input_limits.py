@@ -107,10 +107,12 @@ def plain_text(text: str) -> bool:
     Parameters
     ----------
     text : str
+        What the user wrote (``rocket.name``); any script, any Unicode space or punctuation.
 
     Returns
     -------
     bool
+        False also for the empty string and for text of spaces only.
 
     Examples
     --------
