@@ -59,8 +59,9 @@ __all__ = ["Discrepancy", "Erratum", "EquationCheck", "check_printed", "check_nu
 class Discrepancy:
     """One way a printed form differs from the derived one.
 
-    Found by :func:`compare_forms` and :func:`check_printed`, or by a section's numerical check
-    (:func:`check_numerical`); an :class:`EquationCheck` without any has the status ``"ok"``.
+    Found by :func:`compare_forms` and :func:`check_printed`, or by a section's own ``numerical_check``
+    (which :func:`check_numerical` runs, adding its dimension check); an :class:`EquationCheck` without any
+    has the status ``"ok"``.
 
     Attributes
     ----------
@@ -477,7 +478,8 @@ def check_printed(printed: PrintedEquation, derived: Derived, section: str = "")
     -------
     EquationCheck
         With the discrepancies found; when the printed form is dimensionally inconsistent, one
-        discrepancy of kind ``dimension`` whose reason also quotes the others.
+        discrepancy of kind ``dimension`` whose reason also quotes the others; when SymPy proves the derived
+        equation false (the model contradicts its symbols' declared signs), one of kind ``derivation``.
     """
     target = derived.solve_for
     found: list[Discrepancy] = []

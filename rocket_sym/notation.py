@@ -127,8 +127,9 @@ class Field:
     """One field of the rocket description file.
 
     The rows of :data:`FIELD_TABLES`: the reader (:mod:`rocket_sym.numeric.rocket`) refuses a value of
-    another ``dimension``, converts it to a float in ``si_unit``, then checks ``sign`` and ``limit``,
-    naming the field, ``kind`` and ``example`` in every message.
+    another ``dimension``, converts it to a float in ``si_unit``, then checks its magnitude, ``sign`` and
+    ``limit``; the parse, dimension and sign messages name the field, ``kind`` and ``example``, the
+    magnitude and limit messages the field, the range or limit and why.
 
     Parameters
     ----------

@@ -77,8 +77,8 @@ def real_array(name: str, value) -> np.ndarray:
     Raises
     ------
     InputError
-        Naming the argument and the value: not convertible to float (a string, a complex number, ragged
-        lists), or NaN or infinite anywhere.
+        Naming the argument and the value: not convertible to float (a string, a complex number or NumPy
+        complex array, ragged lists), or NaN or infinite anywhere.
 
     Examples
     --------
@@ -88,6 +88,8 @@ def real_array(name: str, value) -> np.ndarray:
     rocket_sym.errors.InputError: K must be a real number or an array of them, got 'x'
     """
     try:
+        if getattr(getattr(value, "dtype", None), "kind", "") == "c":  # NumPy would drop the imaginary part
+            raise TypeError
         array = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
@@ -129,6 +131,8 @@ def real_arrays(values) -> tuple[dict, dict]:
     arrays = {}
     for name, value in values.items():
         try:
+            if getattr(getattr(value, "dtype", None), "kind", "") == "c":
+                raise TypeError
             arrays[name] = np.asarray(value, dtype=float)
         except (TypeError, ValueError):
             real_array(name, value)  # raises, naming the argument

@@ -22,17 +22,21 @@ flow's and the gust's own inclinations θ_F and v/V₁ count too).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rocket_sym.errors import InputError
-from rocket_sym.numeric.budget import ASSUMPTIONS, burnout, checks, generated, total
+from rocket_sym.numeric.budget import ASSUMPTIONS, Burnout, Check, burnout, checks, generated, total
 from rocket_sym.notation import UNIT_CASES
 from rocket_sym.numeric.dispersion import ONE_YAW_CYCLE, REFERENCE_LENGTH, RollEffect, formulas, roll_effect
 from rocket_sym.numeric.error_sources import DISTURBANCES, SOURCES, Situation, satisfied
 from rocket_sym.numeric.input_limits import MAX_ANGLE_OF_ATTACK, SOFT_ANGLE_OF_ATTACK
 from rocket_sym.numeric.parameters import Parameters, rocket_parameters
 from rocket_sym.numeric.records import FieldsToDict
+
+if TYPE_CHECKING:
+    from rocket_sym.numeric.roll_error import RolledError
 
 __all__ = ["GRID", "LARGE_ANGLE", "ErrorEstimate", "Assessment", "DriftRatios", "drift_ratios", "PeakAngles",
            "peak_angles", "assess", "situation_of", "evaluate_sources", "total_sources"]
@@ -260,10 +264,10 @@ class Assessment:
     grid: dict
     warnings: list[str] = field(default_factory=list)
     peak_angle_of_attack: dict = field(default_factory=dict)
-    rolled: object = None
-    burnout: object = None
+    rolled: RolledError | None = None
+    burnout: Burnout | None = None
     at_burnout: dict = field(default_factory=dict)
-    checks: list = field(default_factory=list)
+    checks: list[Check] = field(default_factory=list)
     total: dict = field(default_factory=dict)
 
     def __repr__(self) -> str:

@@ -54,8 +54,9 @@ def full_model_of(rocket) -> tuple[FullModel, list[str]]:
     Returns
     -------
     FullModel, list of str
-        The model in SI, and a note for each value not given saying what stands in for it (e.g.
-        ``"full_model.pitch_damping not given: no aerodynamic damping"``).
+        The model in SI, and notes: each value not given and what stands in for it (e.g.
+        ``"full_model.pitch_damping not given: no aerodynamic damping"``), the air at launch, the Mach
+        table's values at the launch Mach, a climb, a burn time the thrust curve replaces.
 
     Raises
     ------

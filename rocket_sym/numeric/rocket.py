@@ -116,7 +116,7 @@ class Rocket:
     Parameters
     ----------
     name : str
-        ``rocket.name``, free text (default: the file's name); the ``rocket`` of every document.
+        ``rocket.name``, free text (default: the file's name); the ``rocket`` of assess, convert, validate.
     mass : float
         M, kg.
     transverse_inertia : float

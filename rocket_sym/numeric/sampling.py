@@ -385,9 +385,12 @@ def build_model(rocket, uncertainty=None, kind: str = "linear", full_model=None)
     Raises
     ------
     InputError
-        A variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must stay positive), an
-        ``[uncertainty]`` entry for a field the model does not vary, or a mass σ whose samples (down to
-        M − 6σ) would burn more than the accepted fraction of their own mass.
+        The nominal rocket's K, J, B or τ₁ outside their range (:func:`rocket_parameters`, naming the
+        fields behind them); a variation of ``[disturbances]`` too large to sample as a normal (1 + Δ must
+        stay positive; ``launch_speed_variation`` always acts, the others with their disturbance); an
+        ``[uncertainty]`` entry for a field the model does not vary, or for R_e or R_B when the file gives
+        the jet damping radius r_e; a mass σ whose samples (down to M − 6σ) would burn more than the
+        accepted fraction of their own mass.
     """
     rocket_parameters(rocket)  # the nominal rocket's K, J, B, τ₁ checked first, naming the fields behind them
     u = uncertainty_of(rocket) if uncertainty is None else uncertainty

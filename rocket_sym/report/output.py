@@ -58,7 +58,7 @@ def json_text(doc, indent=2, ensure_ascii=False, **options) -> str:
     doc : object
         JSON-serialisable.
     indent : int or None
-        Spaces per level (2, as the outputs are written); ``None`` for one line.
+        Spaces per level (default 2); ``None`` for one line.
     ensure_ascii : bool
         ``False`` keeps Unicode (θ₁, τ₁) as written; ``True`` escapes it.
     **options
