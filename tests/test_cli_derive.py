@@ -120,3 +120,14 @@ def test_rendered_derivation_is_cached_by_a_key_of_the_source(tmp_path, monkeypa
     payload = path.with_name(safe_store._manifest(path)["payload"])
     payload.write_bytes(b"\xff\xfe")  # modified after it was written: refused, recomputed
     assert command.render("markdown") == text
+
+
+def test_the_cached_document_is_keyed_by_the_kernel_level(monkeypatch):
+    # The minimax refits of (28)-(30) move with the drift ratios' last bits (FMA or not): a document derived
+    # with ROCKET_SYM_ISA=numpy must not be served to a run on the compiled kernel, nor the reverse.
+    from derivation.command import _cached_path
+
+    monkeypatch.delenv("ROCKET_SYM_ISA", raising=False)
+    best = _cached_path("json")
+    monkeypatch.setenv("ROCKET_SYM_ISA", "numpy")
+    assert _cached_path("json") != best
