@@ -348,7 +348,7 @@ def read_rocket_text(path, what: str = "rocket file", limit: int = MAX_FILE_BYTE
     rocket_sym.errors.InputError: rocket file '/dev/null' is a character device, not a regular file
     """
     path = Path(path)
-    shown = echoed(str(path), 80)
+    shown = echoed(str(path), 300)  # a real path whole; a 10 kB one cut
     try:
         st = os.stat(path)
     except (OSError, ValueError) as err:  # ValueError: a NUL character in the name
