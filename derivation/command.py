@@ -75,15 +75,16 @@ def _cached_path(fmt: str) -> Path:
     """Where the rendered report of this source tree is kept.
 
     The derivation takes seconds of SymPy; its text depends on the source of ``rocket_sym`` and
-    ``derivation``, the versions and the kernel the fits' numbers come from (its instruction-set level: the
-    minimax refits of (28)-(30) move with the last bits of the drift ratios, FMA or not), which the key
+    ``derivation``, the versions and the kernel the fits' numbers come from (the level it runs at, not the
+    one asked for: the minimax refits of (28)-(30) move with the last bits of the drift ratios, FMA or not,
+    NumPy or C), which the key
     hashes, so a changed source, version or kernel is recomputed, never served stale.
     """
-    from rocket_sym.numeric.taylor import requested_level
+    from rocket_sym.numeric.taylor import kernel
 
     sources = sorted(p for package in (Path(__file__).parent, Path(rocket_sym.__file__).parent)
                      for pattern in ("*.py", "*.csv", "*.toml") for p in package.rglob(pattern))
-    key = disk.model_key(extra_files=sources, options={"derive": fmt, "isa": requested_level()})
+    key = disk.model_key(extra_files=sources, options={"derive": fmt, "isa": kernel().level})
     return disk.entry_dir(key) / f"derivation.{fmt}"
 
 

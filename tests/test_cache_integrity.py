@@ -408,3 +408,18 @@ def test_the_first_use_line_promises_no_cache_once_it_is_temporary(tmp_path, fre
     assert progress._cache_hint().endswith("for next time")
     safe_store.fallback_root(tmp_path / "unusable", "a test")
     assert progress._cache_hint() == "not in the cache; kept for this process only"
+
+
+def test_a_root_named_like_an_entry_keeps_its_quarantine_inside(tmp_path, fresh_state):
+    # Review: a cache root called by 32 hex digits (a uuid4().hex) sent pint's folder's quarantine beside it.
+    root = tmp_path / ("e" * 32)
+    sealed = root / "pint-0.0"
+    safe_store.secure_directory(root)
+    safe_store.secure_directory(sealed)
+    safe_store.quarantine(sealed, "a test")
+    assert (root / "quarantine").is_dir() and not (tmp_path / "quarantine").exists()
+    entry_file = root / ("f" * 32) / "a.txt"
+    safe_store.secure_directory(entry_file.parent)
+    entry_file.write_text("x")
+    safe_store.quarantine(entry_file, "a test")
+    assert not entry_file.exists() and not (tmp_path / "quarantine").exists()

@@ -59,6 +59,8 @@ def test_step_count_grows_with_distance_flown():
     (dict(tau1=1.0, J=[0.1, -3.0]), "J must be >= 0"),
     (dict(tau1=1.0, K=2.5), "K must be <= 2"),
     (dict(tau1=1.0, K=np.array([0.1 + 0.5j])), "K must be a real number"),  # NumPy dropped the imaginary part
+    (dict(tau1=1.0, K=[np.complex128(0.1 + 0.5j)]), "K must be a real number"),
+    (dict(tau1=1.0, B=10**400), "B must be a real number"),  # an int beyond float: was an OverflowError
     (dict(tau1=1.0, J=[0.5, 12.0]), "J must be <= 2"),
 ])
 def test_bad_input_names_the_argument(kwargs, field):

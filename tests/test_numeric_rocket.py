@@ -164,6 +164,7 @@ BAD = {
     "name over two lines": (_edit("rocket", "name", "Mk 4\nMod 0"), ["rocket.name", "printable text"]),
     "blank name": (_edit("rocket", "name", "   "), ["rocket.name = '   '", "not blank"]),
     "name with a right-to-left override": (_edit("rocket", "name", "Mk 4\u202e0 doM"), ["rocket.name", "one line"]),
+    "name with a line separator": (_edit("rocket", "name", "Mk 4\u2028Mod 0"), ["rocket.name", "one line"]),
     "name of 10 kB": (_edit("rocket", "name", "n" * 10_000), ["rocket.name = 'nnn", "...", "1-200 characters"]),
     "empty thrust curve": (lambda d: d.setdefault("full_model", {}).update(thrust_curve=" "),
                            ["full_model.thrust_curve = ' '", "must be a file name"]),
@@ -180,6 +181,14 @@ def test_bad_input_raises_input_error_naming_the_field(case):
         rocket_from_dict(data)
     for needle in needles:
         assert needle in str(info.value), f"{case}: {needle!r} not in {info.value}"
+
+
+def test_a_file_name_that_is_not_one_line_is_shown_quoted(tmp_path):
+    data = generic()
+    del data["rocket"]["name"]
+    path = tmp_path / "two\nlines.toml"
+    path.write_text(to_toml(data))
+    assert load_rocket(path).name == repr("two\nlines")  # the stem, quoted: one line
 
 
 def test_a_name_in_any_script_with_a_no_break_space_is_accepted():

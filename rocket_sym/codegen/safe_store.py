@@ -396,9 +396,9 @@ def quarantine(path, reason: str, also=None, shown=None) -> None:
 def _root_of(path: Path) -> Path:
     """The cache root holding ``path``: an entry directory's (or pint's folder's) parent, a file's grandparent.
 
-    By name, not by what ``path`` is: a symbolic link in place of an entry directory is an entry too (its
-    quarantine must stay in the cache, not beside it)."""
-    if ENTRY_NAME.match(path.name) or not ENTRY_NAME.match(path.parent.name):
+    An entry is known by its own name, so a symbolic link in place of one is an entry too (its quarantine
+    stays in the cache, not beside it), whatever the root itself is called."""
+    if ENTRY_NAME.match(path.name) or (path.is_dir() and not path.is_symlink()):
         return path.parent
     return path.parent.parent
 

@@ -59,6 +59,14 @@ def names(model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return tuple(inputs[:i]), tuple(inputs[i + 1:j])
 
 
+def _as_real(value) -> np.ndarray:
+    """``value`` as float64; TypeError for complex values, which NumPy's cast would keep only the real part of."""
+    array = np.asarray(value)
+    if array.dtype.kind == "c":
+        raise TypeError("complex")
+    return array.astype(float, copy=False)
+
+
 def real_array(name: str, value) -> np.ndarray:
     """``value`` as a float array, refused unless real and finite.
 
@@ -88,10 +96,8 @@ def real_array(name: str, value) -> np.ndarray:
     rocket_sym.errors.InputError: K must be a real number or an array of them, got 'x'
     """
     try:
-        if getattr(getattr(value, "dtype", None), "kind", "") == "c":  # NumPy would drop the imaginary part
-            raise TypeError
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+        array = _as_real(value)
+    except (TypeError, ValueError, OverflowError):
         raise InputError(f"{name} must be a real number or an array of them, got {value!r}") from None
     # min and max propagate NaN and show an infinity: one pass each, the mask only to name the value.
     if array.size and not (np.isfinite(array.min()) and np.isfinite(array.max())):
@@ -131,10 +137,8 @@ def real_arrays(values) -> tuple[dict, dict]:
     arrays = {}
     for name, value in values.items():
         try:
-            if getattr(getattr(value, "dtype", None), "kind", "") == "c":
-                raise TypeError
-            arrays[name] = np.asarray(value, dtype=float)
-        except (TypeError, ValueError):
+            arrays[name] = _as_real(value)
+        except (TypeError, ValueError, OverflowError):
             real_array(name, value)  # raises, naming the argument
     sized = [n for n, a in arrays.items() if a.size]
     if not sized:

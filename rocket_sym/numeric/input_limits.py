@@ -102,7 +102,8 @@ def echoed(text: str, width: int = 40) -> str:
 
 
 def plain_text(text: str) -> bool:
-    """True for text that prints as one line: not blank, no control or format character (Unicode C*).
+    """True for text that prints as one line: not blank, no control or format character (Unicode C*), no line
+    or paragraph separator (Zl, Zp).
 
     Parameters
     ----------
@@ -118,8 +119,11 @@ def plain_text(text: str) -> bool:
     --------
     >>> plain_text("Mk 4\u00a0Mod 0 — 2.75-inch"), plain_text("a\\tb"), plain_text("   "), plain_text("a\u202eb")
     (True, False, False, False)
+    >>> plain_text("Mk 4\\u2028Mod 0")  # a line separator
+    False
     """
-    return bool(text.strip()) and not any(unicodedata.category(c).startswith("C") for c in text)
+    return bool(text.strip()) and not any(unicodedata.category(c)[0] == "C" or unicodedata.category(c) in ("Zl", "Zp")
+                                          for c in text)
 
 
 def _fail(where: str, raw: str, why: str) -> InputError:

@@ -524,7 +524,7 @@ def rocket_from_dict(data: dict, source: str = "<dict>") -> Rocket:
         launch["air_density"] = atmosphere(altitude=launch.get("altitude")).density
         launch["air_density_from_altitude"] = True
         chosen["origin"] = {**chosen["origin"], "launch.air_density": "(the ISA density at launch.altitude)"}
-    name = data["rocket"].get("name", source)
+    name = data["rocket"].get("name", source if plain_text(source) else repr(source))  # a file name: any bytes
     if name is not source and not (isinstance(name, str) and len(name) <= MAX_NAME_CHARS and plain_text(name)):
         raise InputError(f"rocket.name = {echoed(repr(name))} must be one line of printable text "
                          f"(1-{MAX_NAME_CHARS} characters, not blank)")

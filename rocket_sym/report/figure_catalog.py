@@ -114,9 +114,11 @@ def _catalog() -> dict[int, FigureSpec]:
                    "the same with J = .5 (Tables 21-24, not in this copy of the report: the points are "
                    "computed only). Jet damping raises this y/x at every table point (K = .05, τ₁ = 1: .377 "
                    "against .332 at J = 0), as the printed Tables 5-12 already show for J = .10 and .18 "
-                   "(.342, .349). For a yaw angle a larger y/x is a smaller error: the impact lies nearer the "
-                   "direction the rocket points, and the weathercocking error of (31), 1000 (1 − y/x) Δα_A, "
-                   "falls from .668 to .623 per unit Δα_A, the benefit the report's conclusion 2 counts."),
+                   "(.342, .349). For a yaw angle a larger y/x is a smaller error when, as (31) takes it, the "
+                   "pointing is exact and α_A uncertain: the impact lies nearer the direction the rocket "
+                   "points, and the weathercocking error 1000 (1 − y/x) Δα_A falls from .668 to .623 mil per "
+                   "milliradian of Δα_A, the benefit conclusion 2 counts (an aiming error Δψ costs "
+                   "(y/x) Δψ instead, which damping raises)."),
         FigureSpec(9, "FIG. 9 INITIAL YAW RATE", "final", "yaw_rate", (0.0,), "Initial yaw rate",
                    "initial yaw rate, J = 0 (third column of Tables 1-4). K matters much more here than for "
                    "a yaw angle."),

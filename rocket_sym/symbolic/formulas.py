@@ -177,7 +177,7 @@ def burnout_formulas() -> list[FormulaRecord]:
     -------
     list of FormulaRecord
         One per id of :func:`rocket_sym.symbolic.burnout.derive_burnout`, then of its
-        :func:`~rocket_sym.symbolic.burnout.derive_burnout_inverses` (τ_b and t_b of a distance flown).
+        :func:`~rocket_sym.symbolic.burnout.derive_burnout_inverses` (τ at a distance flown).
     """
     from rocket_sym.symbolic.burnout import derive_burnout, derive_burnout_inverses
 
