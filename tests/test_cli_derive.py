@@ -126,8 +126,13 @@ def test_the_cached_document_is_keyed_by_the_kernel_level(monkeypatch):
     # The minimax refits of (28)-(30) move with the drift ratios' last bits (FMA or not): a document derived
     # with ROCKET_SYM_ISA=numpy must not be served to a run on the compiled kernel, nor the reverse.
     from derivation.command import _cached_path
+    from rocket_sym.numeric import taylor
 
     monkeypatch.delenv("ROCKET_SYM_ISA", raising=False)
     best = _cached_path("json")
     monkeypatch.setenv("ROCKET_SYM_ISA", "numpy")
-    assert _cached_path("json") != best
+    taylor.kernel.cache_clear()  # the kernel in use is looked up once per process
+    try:
+        assert taylor.kernel().level == "numpy" and _cached_path("json") != best
+    finally:
+        taylor.kernel.cache_clear()
