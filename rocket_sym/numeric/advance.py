@@ -304,7 +304,7 @@ def extra_spans(model: str, columns, names_in_order) -> np.ndarray | None:
 def _inputs(model, parameters, tau_start, state, distance):
     """Validated, broadcast inputs in the order of the generated ``start`` (without ``n_steps``)."""
     parameter_names, state_names = names(model)
-    arrays = {}
+    values = {}
     for what, given, expected in (("parameters", parameters, parameter_names), ("state", state, state_names)):
         if not hasattr(given, "keys"):
             raise InputError(f"{what} must be a mapping of name to value, got {given!r}")
@@ -314,21 +314,24 @@ def _inputs(model, parameters, tau_start, state, distance):
             raise InputError(f"{what} of model {model} are {', '.join(expected)}"
                              + (f"; missing {', '.join(missing)}" if missing else "")
                              + (f"; unknown {', '.join(map(str, unknown))}" if unknown else ""))
-        arrays.update({n: real_array(n, given[n]) for n in expected})
-    arrays["tau_start"] = real_array("tau_start", tau_start)
-    arrays["distance"] = real_array("distance", distance)
-    if (arrays["tau_start"] <= 0).any():
+        values.update({n: given[n] for n in expected})
+    values["tau_start"], values["distance"] = tau_start, distance
+    # One pass for every argument's finiteness and extremes: the fuller model's piecewise flights call this
+    # once per piece with some 35 arguments (a 500-point thrust curve: 2e4 calls).
+    arrays, extremes = real_arrays(values)
+    if extremes.get("tau_start", (1.0,))[0] <= 0:
         raise InputError(f"tau_start must be > 0, got {float(arrays['tau_start'][arrays['tau_start'] <= 0].flat[0])!r}")
-    if (arrays["distance"] < 0).any():
+    if extremes.get("distance", (0.0,))[0] < 0:
         raise InputError(f"distance must be >= 0, got {float(arrays['distance'][arrays['distance'] < 0].flat[0])!r}")
-    check_bounds(model, arrays)
+    check_bounds(model, arrays, extremes)
     order = [*parameter_names, "tau_start", *state_names, "distance"]
     try:
         shape = np.broadcast_shapes(*(arrays[n].shape for n in order))
     except ValueError:
         shapes = ", ".join(f"{n}: {arrays[n].shape}" for n in order if arrays[n].shape)
         raise InputError(f"the shapes of the arguments do not broadcast together ({shapes})") from None
-    columns = [np.broadcast_to(arrays[n], shape).reshape(-1) for n in order]
+    columns = [arrays[n].reshape(-1) if arrays[n].shape == shape else np.broadcast_to(arrays[n], shape).reshape(-1)
+               for n in order]
     return columns, shape, state_names, extra_spans(model, columns, order)
 
 
