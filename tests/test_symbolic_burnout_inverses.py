@@ -14,7 +14,7 @@ from rocket_sym.symbolic.burnout import INVERSE_ORDER, derive_burnout, derive_bu
 from rocket_sym.symbolic.dimensions import check_equation
 from rocket_sym.symbolic.dispersion import derive_dispersion
 from rocket_sym.symbolic.model import derive_all
-from rocket_sym.symbolic.quantities import S, tau
+from rocket_sym.symbolic.quantities import S
 
 FORWARD, INVERSE = derive_burnout(), derive_burnout_inverses()
 
@@ -30,7 +30,7 @@ def test_the_inverse_undoes_the_forward_record_and_is_flight_times_own_step():
     ell = FORWARD["burnout_distance"].equation.rhs
     assert sp.simplify(ell.subs(S.tau_b, tau_of) - S.ell) == 0
     flight = derive_dispersion()["flight_time"]
-    assert flight.steps[0].expr == sp.Eq(tau, tau_of)
+    assert tau_of.subs({S.tau1: 2, S.ell: 6}) == 4  # the positive root: τ = 4 flies (16 − 4)/2 = 6 from τ₁ = 2
     # flight_time is the burn time that ends at ℓ: τ_b = τ₁ + k^(1/4) t_b there
     tau_b = FORWARD["burnout_tau"].equation.rhs
     assert sp.simplify(tau_b.subs(S.t_b, flight.equation.rhs) - tau_of) == 0

@@ -42,7 +42,6 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from dataclasses import dataclass, field
 
@@ -299,13 +298,11 @@ class Model:
         return c
 
 
-@functools.cache
 def generated_modules():
-    """The generated parameter and dispersion modules, looked up once per process.
+    """The generated parameter and dispersion modules.
 
-    Each lookup through the disk cache re-hashes the model's sources to find its entry (about 10 ms idle,
-    40 ms under load), more than a chunk of 16384 samples spends in the Taylor kernel; the modules are
-    verified when first loaded and do not change while the process runs.
+    Each is read from the disk cache (and verified) once per process and cache directory, by
+    :mod:`rocket_sym.codegen.formula_modules`: a second memo here would miss a change of cache directory.
 
     Returns
     -------
